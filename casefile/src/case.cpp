@@ -1,0 +1,269 @@
+// Case-file schema: parse, override, type-check, range-check.
+#include "tbeam/casefile/case.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <toml.hpp>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/output.hpp"
+
+namespace tbeam {
+namespace {
+
+enum class Kind { number, text };
+
+struct KeySpec {
+  const char* key;
+  Kind kind;
+  const char* exclusive_with;  ///< the other key of an "exactly one of" pair, or nullptr
+  const char* help;
+};
+
+// The schema. Order is the echo order.
+const KeySpec kSchema[] = {
+    {"case.name", Kind::text, nullptr, "free text"},
+    {"case.description", Kind::text, nullptr, "free text"},
+    {"beam.E", Kind::number, nullptr, "Young's modulus [Pa]"},
+    {"beam.G", Kind::number, "beam.nu", "shear modulus [Pa]"},
+    {"beam.nu", Kind::number, "beam.G", "Poisson ratio, G = E/(2(1+nu))"},
+    {"beam.A", Kind::number, nullptr, "area [m^2]"},
+    {"beam.I", Kind::number, nullptr, "second moment of area [m^4]"},
+    {"beam.kappa", Kind::number, nullptr, "shear coefficient k'"},
+    {"beam.m", Kind::number, nullptr, "mass per length [kg/m]"},
+    {"beam.J", Kind::number, nullptr, "rotary inertia per length [kg m], default m*I/A"},
+    {"beam.N", Kind::number, nullptr, "axial force, compression > 0 [N], default 0"},
+    {"foundation.ks", Kind::number, nullptr, "foundation stiffness [N/m^2]"},
+    {"foundation.xi", Kind::number, "foundation.cd", "damping ratio c_d/(2 sqrt(m k_s))"},
+    {"foundation.cd", Kind::number, "foundation.xi", "viscous damping [N s/m^2]"},
+    {"load.F0", Kind::number, nullptr, "force amplitude, +y [N]"},
+    {"load.M0", Kind::number, nullptr, "couple amplitude, sense of +alpha [N m], default 0"},
+    {"load.v", Kind::number, nullptr, "speed [m/s]"},
+    {"load.omega", Kind::number, "load.omega_ratio", "circular frequency [rad/s]"},
+    {"load.omega_ratio", Kind::number, "load.omega", "omega / omega_r(v)"},
+    {"analytic.formulation", Kind::text, nullptr, "\"corrected\" or \"paper\""},
+};
+
+const KeySpec* find_spec(const std::string& key) {
+  for (const auto& spec : kSchema)
+    if (key == spec.key) return &spec;
+  return nullptr;
+}
+
+std::string known_keys_list() {
+  std::string out;
+  for (const auto& spec : kSchema) out += (out.empty() ? "" : ", ") + std::string(spec.key);
+  return out;
+}
+
+struct Entry {
+  toml::value value;
+  std::string origin;  ///< "file" or "--set"
+};
+using Flat = std::map<std::string, Entry>;
+
+void flatten(const toml::value& root, const std::string& origin, Flat& flat) {
+  if (!root.is_table()) throw InputError(origin, "a case file must be a TOML table");
+  for (const auto& [section, table] : root.as_table()) {
+    if (!table.is_table())
+      throw InputError(section, fmt::format("top-level key '{}' is not a section; known keys: {}",
+                                            section, known_keys_list()));
+    for (const auto& [key, value] : table.as_table()) {
+      const std::string full = section + "." + key;
+      if (!find_spec(full))
+        throw InputError(full, fmt::format("unknown key in {}; known keys: {}", origin, known_keys_list()));
+      flat[full] = Entry{value, "file"};
+    }
+  }
+}
+
+toml::value parse_value_text(const std::string& key, const std::string& text) {
+  // A TOML value ("1e7", "\"paper\"", "true"); bare words are taken as strings.
+  try {
+    std::istringstream in("x = " + text);
+    const auto doc = toml::parse(in, "--set " + key);
+    return toml::find(doc, "x");
+  } catch (const std::exception&) {
+    return toml::value(text);
+  }
+}
+
+void apply_override(const std::string& assignment, Flat& flat) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", fmt::format("'{}' is not of the form section.key=value", assignment));
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  const KeySpec* spec = find_spec(key);
+  if (!spec)
+    throw InputError(key, fmt::format("unknown key in --set; known keys: {}", known_keys_list()));
+  if (spec->exclusive_with) flat.erase(spec->exclusive_with);
+  flat[key] = Entry{parse_value_text(key, text), "--set"};
+}
+
+class Reader {
+ public:
+  explicit Reader(const Flat& flat) : flat_(flat) {}
+
+  std::optional<double> number(const std::string& key) {
+    auto it = flat_.find(key);
+    if (it == flat_.end()) return std::nullopt;
+    const auto& v = it->second.value;
+    double x;
+    if (v.is_floating())
+      x = v.as_floating();
+    else if (v.is_integer())
+      x = static_cast<double>(v.as_integer());
+    else
+      throw InputError(key, fmt::format("must be a number (from {}); got a {}", it->second.origin,
+                                        toml::stringize(v.type())));
+    if (!std::isfinite(x)) throw InputError(key, fmt::format("must be finite; got {}", x));
+    used(key, format_exact(x));
+    return x;
+  }
+  std::optional<std::string> text(const std::string& key) {
+    auto it = flat_.find(key);
+    if (it == flat_.end()) return std::nullopt;
+    const auto& v = it->second.value;
+    if (!v.is_string())
+      throw InputError(key, fmt::format("must be a string (from {}); got a {}", it->second.origin,
+                                        toml::stringize(v.type())));
+    std::string s = v.as_string().str;
+    used(key, fmt::format("\"{}\"", s));
+    return s;
+  }
+  double required(const std::string& key) {
+    auto x = number(key);
+    if (!x) throw InputError(key, fmt::format("required key is missing ({})", find_spec(key)->help));
+    return *x;
+  }
+  /// Exactly one of a/b; returns which (0 or 1) and its value.
+  std::pair<int, double> one_of(const std::string& a, const std::string& b) {
+    const bool has_a = flat_.count(a) != 0, has_b = flat_.count(b) != 0;
+    if (has_a && has_b)
+      throw InputError(a, fmt::format("give exactly one of '{}' and '{}', not both", a, b));
+    if (!has_a && !has_b)
+      throw InputError(a, fmt::format("required: give exactly one of '{}' ({}) or '{}' ({})", a,
+                                      find_spec(a)->help, b, find_spec(b)->help));
+    return has_a ? std::make_pair(0, *number(a)) : std::make_pair(1, *number(b));
+  }
+  std::vector<std::string> resolved;
+
+ private:
+  void used(const std::string& key, const std::string& value) {
+    resolved.push_back(fmt::format("{} = {}", key, value));
+  }
+  const Flat& flat_;
+};
+
+void require_range(const std::string& key, double x, double lo, double hi, bool lo_open, bool hi_open) {
+  const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  if (!ok)
+    throw InputError(key, fmt::format("{} is out of range; allowed range {}{}, {}{}", format_exact(x),
+                                      lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"));
+}
+
+Case build(const Flat& flat, const std::string& origin) {
+  Reader r(flat);
+  Case c;
+  c.source = origin;
+  c.name = r.text("case.name").value_or("");
+  c.description = r.text("case.description").value_or("");
+
+  Model& m = c.model;
+  m.E = r.required("beam.E");
+  require_range("beam.E", m.E, 0, INFINITY, true, true);
+  auto [g_kind, g_value] = r.one_of("beam.G", "beam.nu");
+  if (g_kind == 0) {
+    m.G = g_value;
+  } else {
+    require_range("beam.nu", g_value, -1.0, 0.5, true, false);
+    m.G = m.E / (2.0 * (1.0 + g_value));
+    r.resolved.push_back(fmt::format("# beam.G = E/(2(1+nu)) = {}", format_exact(m.G)));
+  }
+  m.A = r.required("beam.A");
+  m.I = r.required("beam.I");
+  m.kappa = r.required("beam.kappa");
+  m.m = r.required("beam.m");
+  if (auto J = r.number("beam.J")) {
+    m.J = *J;
+  } else if (m.A > 0) {
+    m.J = m.m * m.I / m.A;
+    r.resolved.push_back(fmt::format("# beam.J = m*I/A = {}", format_exact(m.J)));
+  }
+  m.N = r.number("beam.N").value_or(0.0);
+  m.ks = r.required("foundation.ks");
+  auto [d_kind, d_value] = r.one_of("foundation.xi", "foundation.cd");
+  if (d_kind == 0) {
+    require_range("foundation.xi", d_value, 0.0, INFINITY, false, true);
+    m.cd = (m.m > 0 && m.ks > 0) ? m.cd_for_xi(d_value) : 0.0;
+  } else {
+    m.cd = d_value;
+  }
+  validate(m);
+
+  MovingLoad& L = c.load;
+  L.F0 = r.required("load.F0");
+  L.M0 = r.number("load.M0").value_or(0.0);
+  L.v = r.required("load.v");
+  auto [w_kind, w_value] = r.one_of("load.omega", "load.omega_ratio");
+  if (w_kind == 0) {
+    L.omega = w_value;
+    validate(m, L);
+  } else {
+    require_range("load.omega_ratio", w_value, 0.0, INFINITY, false, true);
+    c.omega_ratio = w_value;
+    MovingLoad probe = L;
+    probe.omega = 0.0;
+    validate(m, probe);
+    L.omega = std::numeric_limits<double>::quiet_NaN();
+  }
+  c.formulation = r.text("analytic.formulation").value_or("corrected");
+  if (c.formulation != "corrected" && c.formulation != "paper")
+    throw InputError("analytic.formulation",
+                     fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"", c.formulation));
+  c.resolved = std::move(r.resolved);
+  return c;
+}
+
+Case parse_flat(const toml::value& root, const std::vector<std::string>& overrides,
+                const std::string& origin) {
+  Flat flat;
+  flatten(root, origin, flat);
+  for (const auto& o : overrides) apply_override(o, flat);
+  return build(flat, origin);
+}
+
+}  // namespace
+
+Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides,
+                const std::string& origin) {
+  toml::value root;
+  try {
+    std::istringstream in(toml_text);
+    root = toml::parse(in, origin);
+  } catch (const toml::exception& e) {
+    throw InputError(origin, std::string("TOML syntax error: ") + e.what());
+  }
+  return parse_flat(root, overrides, origin);
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("CASE", fmt::format("cannot open case file '{}'", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), overrides, path);
+}
+
+std::vector<std::string> known_case_keys() {
+  std::vector<std::string> out;
+  for (const auto& spec : kSchema) out.emplace_back(spec.key);
+  return out;
+}
+
+}  // namespace tbeam
