@@ -1,5 +1,7 @@
 #include "tbeam/analytic/coefficients.hpp"
 
+#include <limits>
+
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::analytic {
@@ -29,6 +31,9 @@ Coefficients coefficients(const Model& model, double v, double omega) {
   k.g = I * (2.0 * model.J * omega * v / k.B);
   k.h = (model.J * omega * omega - k.kAG) / k.B;  // = b/c, computed directly (trap 4)
   k.b = k.c * k.h;
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  k.c_roundoff = eps * (model.m * omega * omega + model.ks + model.cd * omega) / std::abs(k.S);
+  k.h_roundoff = eps * (model.J * omega * omega + k.kAG) / std::abs(k.B);
   k.A1 = k.f + k.g;
   k.a = k.c + k.h + k.d * k.e + k.f * k.g;
   k.A2 = k.c * k.g + k.h * k.f;
@@ -37,6 +42,14 @@ Coefficients coefficients(const Model& model, double v, double omega) {
 
 cplx Coefficients::characteristic(cplx p) const {
   return (((p + A1) * p + a) * p + A2) * p + b;  // eq (13)
+}
+
+double Coefficients::characteristic_roundoff(cplx p) const {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const double r = std::abs(p);
+  const double terms = r * r * r * r + std::abs(A1) * r * r * r + std::abs(a) * r * r + std::abs(A2) * r + std::abs(b);
+  const double left = std::abs((p + f) * p + c), right = std::abs(Q(p));
+  return 8.0 * eps * terms + c_roundoff * right + h_roundoff * left;
 }
 
 cplx Coefficients::characteristic_derivative(cplx p) const {

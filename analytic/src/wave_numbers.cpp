@@ -16,10 +16,13 @@ namespace {
 // polished roots carry a relative error of a few ulp (~1e-15); 1e-10 leaves five
 // decades of margin. Below it the real part is not trusted for the side.
 constexpr double kImaginaryAxisTolerance = 1e-10;
-// Two roots on the imaginary axis closer than this (relative to the scale) are
-// a coalescence: the double-root condition of a critical velocity (trap 6).
-// A double root splits like √ε under round-off, so 1e-7 ≈ √ε · 1e1.
-constexpr double kCoalescenceTolerance = 1e-7;
+// Front/rear pairs closer than this fraction of the scale are examined for
+// coalescence (below). Farther apart they cannot be a split double root.
+constexpr double kCoalescenceCandidate = 1e-3;
+// A pair is a double root split by round-off when |D| at its midpoint is within
+// this multiple of D's round-off there (a genuine pair at distance δ has
+// |D(midpoint)| ≈ |D''| δ²/8, far above round-off unless δ ~ √round-off).
+constexpr double kCoalescenceRoundoffFactor = 64.0;
 
 }  // namespace
 
@@ -41,7 +44,6 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
 
   cplx rear[4], front[4];
   int nr = 0, nf = 0;
-  bool on_axis[4] = {false, false, false, false};
   bool is_rear[4] = {false, false, false, false};
   for (std::size_t j = 0; j < 4; ++j) {
     const cplx p = q.roots[j];
@@ -49,7 +51,6 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
     if (std::abs(p.real()) > kImaginaryAxisTolerance * scale) {
       side = p.real();
     } else {
-      on_axis[j] = true;
       ++w.limiting_absorption;
       const cplx dp = -coef.characteristic_damping_derivative(p) / coef.characteristic_derivative(p);
       side = dp.real();
@@ -68,18 +69,24 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
       ++nf;
     }
   }
-  // A front and a rear root coalescing on the imaginary axis: the critical
-  // condition. (Two roots of one side may coincide: that is trap 7, handled by
-  // the confluence-safe formulas downstream.)
+  // A front and a rear root coalescing: the double-root condition of a critical
+  // velocity / resonant frequency (trap 6). Under round-off a double root splits
+  // in any direction (e.g. into ±δ real at v = 0, ω = √(k_s/m), where c itself is
+  // a cancellation), so the test is "D vanishes to working precision between
+  // them", not a fixed distance. (Two roots of one side may coincide: trap 7,
+  // handled by the confluence-safe formulas downstream.)
   for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = i + 1; j < 4; ++j)
-      if (on_axis[i] && on_axis[j] && is_rear[i] != is_rear[j] &&
-          std::abs(q.roots[i] - q.roots[j]) < kCoalescenceTolerance * scale)
+    for (std::size_t j = i + 1; j < 4; ++j) {
+      if (is_rear[i] == is_rear[j] || std::abs(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * scale)
+        continue;
+      const cplx mid = 0.5 * (q.roots[i] + q.roots[j]);
+      if (std::abs(coef.characteristic(mid)) <= kCoalescenceRoundoffFactor * coef.characteristic_roundoff(mid))
         throw NumericalError(fmt::format(
-            "v = {} m/s, omega = {} rad/s is a critical velocity / resonant frequency of the undamped "
-            "system: a front and a rear wave number coalesce at p = {}i on the imaginary axis and the "
-            "dynamic stiffness matrix is singular (eq 28)",
-            coef.v, coef.omega, q.roots[i].imag()));
+            "v = {} m/s, omega = {} rad/s is (within round-off of) a critical velocity / resonant "
+            "frequency: a front and a rear wave number coalesce at p = {}{:+}i and the dynamic stiffness "
+            "matrix is singular (eq 28)",
+            coef.v, coef.omega, mid.real(), mid.imag()));
+    }
   if (nr != 2 || nf != 2)
     throw NumericalError(fmt::format(
         "wave numbers at v = {} m/s, omega = {} rad/s: {} roots decay to the rear and {} to the front; "

@@ -29,6 +29,9 @@ struct Coefficients {
   double v = 0.0, omega = 0.0, m = 0.0, J = 0.0;
   cplx c, d, e, f, g, h, b;
   cplx A1, a, A2;  ///< eq (9): A1 = f + g, a = c + h + de + fg, A2 = c g + h f
+  /// Absolute round-off of c and h: both are differences (mω² − k_s, Jω² − k'AG)
+  /// that cancel near √(k_s/m) and √(k'AG/J).
+  double c_roundoff = 0.0, h_roundoff = 0.0;
 
   /// D(p) of eq (13).
   cplx characteristic(cplx p) const;
@@ -36,6 +39,10 @@ struct Coefficients {
   cplx characteristic_derivative(cplx p) const;
   /// ∂D/∂c_d at fixed p: (p v − iω)/S · (p² + g p + h). Used for limiting absorption.
   cplx characteristic_damping_derivative(cplx p) const;
+  /// First-order estimate of the round-off in evaluating D(p), including the
+  /// cancellation in c and h. |D(p)| below a small multiple of it is zero to
+  /// working precision.
+  double characteristic_roundoff(cplx p) const;
   /// Q(p) = p² + g p + h.
   cplx Q(cplx p) const { return (p + g) * p + h; }
   /// g_j of eq (12), second form: D_j = g_j C_j, g_j = −e p / (p² + g p + h).

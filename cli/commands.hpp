@@ -1,0 +1,39 @@
+// cli/commands.hpp — the tbeam subcommands. Each returns a process exit code:
+// 0 success, 2 bad input (InputError), 3 numerical trouble (NumericalError).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tbeam/analytic/stiffness.hpp"
+#include "tbeam/casefile/case.hpp"
+
+namespace tbeam::cli {
+
+/// A case with its load frequency resolved (omega_ratio → omega).
+struct ResolvedCase {
+  Case c;
+  MovingLoad load;
+  analytic::Formulation formulation;
+  double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
+};
+ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
+
+struct CaseArgs {
+  std::string case_path;
+  std::vector<std::string> sets;
+  std::string csv = "-";
+};
+
+int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method);
+int cmd_stiffness(const CaseArgs& a, const std::string& v_range);
+int cmd_critical(const CaseArgs& a, const std::string& omega_range);
+int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max);
+int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
+int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
+
+/// Writes the data of the paper's Figs 5–12 as CSV into out_dir and, if
+/// `plots`, renders PNGs with plots/paper_figures.py. Returns the files written.
+std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir, bool plots);
+
+}  // namespace tbeam::cli

@@ -1,0 +1,1 @@
+tbeam_add_test(test_casefile unit SOURCES test_case.cpp LIBS tbeam_casefile)

@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "tbeam/casefile/case.hpp"
+#include "tbeam/core/error.hpp"
+
+namespace {
+
+const char* kMinimal = R"(
+[beam]
+E = 2.0e11
+G = 7.69e10
+A = 7.686e-3
+I = 3.06e-5
+kappa = 0.2
+m = 60.34
+J = 0.241
+[foundation]
+ks = 1.6e7
+xi = 0.1
+[load]
+F0 = -1.0e4
+v = 200
+omega = 0
+)";
+
+std::string field_of_error(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    tbeam::parse_case(text, sets);
+  } catch (const tbeam::InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
+std::string without_line(const std::string& text, const std::string& key) {
+  return std::regex_replace(text, std::regex("\n" + key + " = [^\n]*"), "");
+}
+
+}  // namespace
+
+TEST(Case, MinimalCaseAndDefaults) {
+  const auto c = tbeam::parse_case(kMinimal);
+  EXPECT_EQ(c.model.N, 0.0);
+  EXPECT_EQ(c.load.M0, 0.0);
+  EXPECT_EQ(c.formulation, "corrected");
+  EXPECT_DOUBLE_EQ(c.model.xi(), 0.1);
+  EXPECT_FALSE(c.has_omega_ratio());
+  EXPECT_EQ(c.load.v, 200.0);  // integer accepted as a number
+}
+
+TEST(Case, DerivedGAndJ) {
+  std::string text = without_line(without_line(kMinimal, "G"), "J");
+  text = std::regex_replace(text, std::regex("kappa = 0.2"), "kappa = 0.2\nnu = 0.3");
+  const auto c = tbeam::parse_case(text);
+  EXPECT_DOUBLE_EQ(c.model.G, 2.0e11 / 2.6);
+  EXPECT_DOUBLE_EQ(c.model.J, 60.34 * 3.06e-5 / 7.686e-3);
+}
+
+TEST(Case, EachRequiredKeyMissingIsNamed) {
+  for (const char* key : {"E", "A", "I", "kappa", "m", "ks", "F0", "v"}) {
+    const std::string f = field_of_error(without_line(kMinimal, key));
+    EXPECT_NE(f.find(std::string(".") + key), std::string::npos) << key << " -> " << f;
+  }
+  EXPECT_EQ(field_of_error(without_line(kMinimal, "G")), "beam.G");     // G or nu
+  EXPECT_EQ(field_of_error(without_line(kMinimal, "xi")), "foundation.xi");  // xi or cd
+  EXPECT_EQ(field_of_error(without_line(kMinimal, "omega")), "load.omega");  // omega or omega_ratio
+}
+
+TEST(Case, ExclusivePairsAreEnforced) {
+  EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n", {}), "");
+  std::string both = std::regex_replace(kMinimal, std::regex("xi = 0.1"), "xi = 0.1\ncd = 100.0");
+  EXPECT_EQ(field_of_error(both), "foundation.xi");
+  // --set of the other key of a pair replaces the file's choice.
+  const auto c = tbeam::parse_case(kMinimal, {"foundation.cd=100"});
+  EXPECT_EQ(c.model.cd, 100.0);
+}
+
+TEST(Case, UnknownKeysTypesAndRanges) {
+  EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n[fem]\nlength = 3\n"), "fem.length");
+  EXPECT_EQ(field_of_error(kMinimal, {"beam.Ee=1"}), "beam.Ee");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.v=fast"}), "load.v");           // type
+  EXPECT_EQ(field_of_error(kMinimal, {"foundation.ks=-1e7"}), "foundation.ks");  // range
+  EXPECT_EQ(field_of_error(kMinimal, {"foundation.xi=-0.1"}), "foundation.xi");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.v=1400"}), "load.v");  // >= shear-wave speed 1399.67
+  EXPECT_EQ(field_of_error(kMinimal, {"analytic.formulation=printed"}), "analytic.formulation");
+  EXPECT_EQ(field_of_error(kMinimal, {"noequals"}), "--set");
+  EXPECT_EQ(field_of_error("[beam\nE = 1"), "<string>");  // TOML syntax
+}
+
+TEST(Case, OverridesApplyInOrderAndBareWordsAreStrings) {
+  const auto c = tbeam::parse_case(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
+  EXPECT_EQ(c.load.v, 150.5);
+  EXPECT_EQ(c.formulation, "paper");
+}
+
+TEST(Case, ErrorMessageGivesTheAllowedRange) {
+  try {
+    tbeam::parse_case(kMinimal, {"foundation.ks=-1"});
+    FAIL();
+  } catch (const tbeam::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("allowed range"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Case, BundledCasesParse) {
+  for (const char* name : {"uic60_paper.toml", "uic60_exact.toml"}) {
+    const auto c = tbeam::load_case(std::string(TBEAM_SOURCE_DIR) + "/cases/" + name);
+    EXPECT_TRUE(c.has_omega_ratio()) << name;
+    EXPECT_EQ(c.model.E, 2e11);
+  }
+}

@@ -1,0 +1,2 @@
+tbeam_add_test(test_cli unit SOURCES test_cli.cpp LIBS tbeam_core)
+add_dependencies(test_cli tbeam)

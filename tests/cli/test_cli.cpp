@@ -1,0 +1,170 @@
+// End-to-end tests of the tbeam executable: CSV contracts, exit codes, bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  const fs::path err = fs::temp_directory_path() /
+                       ("tbeam_cli_stderr_" +
+                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".txt");
+  const std::string cmd = std::string("cd ") + TBEAM_SOURCE_DIR + " && " + TBEAM_BINARY + " " + args +
+                          " 2>" + err.string();
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream ls(line);
+    std::string cell;
+    while (std::getline(ls, cell, ',')) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+fs::path scratch_dir() {
+  // One directory per test: ctest runs the tests of this file in parallel.
+  const fs::path d = fs::temp_directory_path() /
+                     ("tbeam_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const std::string kCase = "cases/uic60_paper.toml";
+
+}  // namespace
+
+TEST(Cli, VersionAndHelpOnEverySubcommand) {
+  const auto v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.out.find("tbeam "), std::string::npos);
+  for (const char* sub : {"summary", "response", "stiffness", "critical", "resonance", "figures"}) {
+    const auto h = run(std::string(sub) + " --help");
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.out.find("--set"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, ResponseCsvContract) {
+  const auto r = run("response " + kCase + " --x1 -1:1:0.5 --csv -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = csv(r.out);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
+  EXPECT_EQ(rows[3][0], "0");
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i].size(), 9u);
+}
+
+TEST(Cli, WavenumberMethodAgreesWithClosedForm) {
+  const auto a = csv(run("response " + kCase + " --x1 -5:5:1 --csv -").out);
+  const auto b = csv(run("response " + kCase + " --x1 -5:5:1 --method wavenumber --csv -").out);
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0, scale = 0;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    worst = std::max(worst, std::abs(std::stod(a[i][1]) - std::stod(b[i][1])));
+    scale = std::max(scale, std::abs(std::stod(b[i][1])));
+  }
+  EXPECT_LT(worst / scale, 1e-8);  // the suite's closed-form/independent bar
+}
+
+TEST(Cli, StiffnessCriticalResonanceContracts) {
+  const auto s = run("stiffness " + kCase + " --v 0:100:50 --csv -");
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_EQ(s.out.substr(0, s.out.find('\n')),
+            "v,K11_re,K11_im,K12_re,K12_im,K21_re,K21_im,K22_re,K22_im,det_re,det_im");
+  EXPECT_EQ(csv(s.out).size(), 4u);
+  const auto c = csv(run("critical " + kCase + " --omega 0:400:400 --csv -").out);
+  ASSERT_EQ(c.size(), 4u);  // header, one row at ω = 0, two at ω = 400
+  EXPECT_EQ(c[0], (std::vector<std::string>{"omega", "vcr"}));
+  EXPECT_NEAR(std::stod(c[1][1]), 558.93, 0.01);
+  EXPECT_NEAR(std::stod(c[2][1]), 189.77, 0.01);
+  EXPECT_LT(std::stod(c[2][1]), std::stod(c[3][1]));  // ascending
+  const auto r = csv(run("resonance " + kCase + " --v 200 --omega-max 5000 --csv -").out);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0], (std::vector<std::string>{"v", "omega_r"}));
+  EXPECT_NEAR(std::stod(r[1][1]), 391.52, 0.01);
+}
+
+TEST(Cli, BadInputExitsTwoNamesTheFieldAndWritesNothing) {
+  const fs::path dir = scratch_dir();
+  const std::string out = (dir / "out.csv").string();
+  struct Bad {
+    std::string args, field;
+  };
+  const std::vector<Bad> bad = {
+      {"response " + kCase + " --set foundation.ks=-1e7", "foundation.ks"},
+      {"response " + kCase + " --set load.v=1400", "load.v"},  // shear-wave speed 1399.67 m/s
+      {"response " + kCase + " --set beam.E2=1", "beam.E2"},
+      {"response " + kCase + " --set foundation.xi=abc", "foundation.xi"},
+      {"response " + kCase + " --x1 0:1", "--x1"},
+      {"stiffness " + kCase + " --v 0:1500:100", "--v"},
+      {"response cases/does_not_exist.toml", "CASE"},
+  };
+  for (const auto& b : bad) {
+    const auto r = run(b.args + " --csv " + out);
+    EXPECT_EQ(r.code, 2) << b.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(b.field), std::string::npos) << b.args << "\n" << r.err;
+    EXPECT_TRUE(fs::is_empty(dir)) << b.args << ": output left behind";
+  }
+  // A required key missing from a case file.
+  std::ifstream in(std::string(TBEAM_SOURCE_DIR) + "/" + kCase);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string t = text.str();
+  t.erase(t.find("E = 2.0e11"), std::string("E = 2.0e11").size());
+  const fs::path broken = fs::temp_directory_path() / "tbeam_cli_missing_E.toml";
+  std::ofstream(broken) << t;
+  const auto r = run("response " + broken.string() + " --csv " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("beam.E"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SingularPointIsANumericalErrorWithContext) {
+  // Undamped at rest at ω = √(k_s/m): K singular (eq 28). Exit 3, no file.
+  const fs::path dir = scratch_dir();
+  const auto r = run("response " + kCase + " --set foundation.xi=0 --set load.v=0 --set load.omega_ratio=1 --csv " +
+                     (dir / "o.csv").string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("critical"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, SummaryIsReadable) {
+  const auto r = run("summary " + kCase);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"Dynamic stiffness", "critical velocity", "Response peaks", "supports the corrected"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
