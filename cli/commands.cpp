@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -30,8 +31,10 @@ ResolvedCase resolve(const std::string& path, const std::vector<std::string>& se
   rc.omega_r = res.empty() ? std::nan("") : res.front().omega;
   if (rc.c.has_omega_ratio()) {
     if (res.empty())
-      throw InputError("load.omega_ratio",
-                       fmt::format("no resonant frequency exists at v = {} m/s; give load.omega instead", rc.load.v));
+      throw InputError(
+          "load.omega_ratio",
+          fmt::format("no resonant frequency exists at v = {} m/s; give load.omega instead",
+                      rc.load.v));
     rc.load.omega = rc.c.omega_ratio * rc.omega_r;
   }
   validate(rc.c.model, rc.load);
@@ -51,8 +54,9 @@ void add_response_row(CsvTable& t, const analytic::ResponsePoint& p) {
 void check_speeds(const Model& m, const std::vector<double>& v, const char* field) {
   for (double x : v)
     if (!(x >= 0.0 && x < m.limit_speed()))
-      throw InputError(field, fmt::format("{} m/s is outside the allowed range [0, {}) (shear-wave/bar speed)",
-                                          x, m.limit_speed()));
+      throw InputError(
+          field, fmt::format("{} m/s is outside the allowed range [0, {}) (shear-wave/bar speed)",
+                             x, m.limit_speed()));
 }
 
 }  // namespace
@@ -71,7 +75,7 @@ int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::stri
   return 0;
 }
 
-int cmd_stiffness(const CaseArgs& a, const std::string& v_range) {
+int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::string& part) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   const auto vs = parse_range(v_range, "--v");
   check_speeds(rc.c.model, vs, "--v");
@@ -81,16 +85,19 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range) {
   for (double v : vs) {
     try {
       const auto K = analytic::stiffness(rc.c.model, v, rc.load.omega, rc.formulation);
-      const auto& k = K.total;
+      const analytic::Matrix2c& k = part == "plus" ? K.plus : part == "minus" ? K.minus : K.total;
+      const cplx det = k.determinant();
       t.add_row({v, k(0, 0).real(), k(0, 0).imag(), k(0, 1).real(), k(0, 1).imag(), k(1, 0).real(),
-                 k(1, 0).imag(), k(1, 1).real(), k(1, 1).imag(), K.det.real(), K.det.imag()});
+                 k(1, 0).imag(), k(1, 1).real(), k(1, 1).imag(), det.real(), det.imag()});
     } catch (const NumericalError& e) {
       ++skipped;
-      std::cerr << "tbeam: warning: row v = " << format_exact(v) << " skipped: " << e.what() << '\n';
+      std::cerr << "tbeam: warning: row v = " << format_exact(v) << " skipped: " << e.what()
+                << '\n';
     }
   }
   t.write(a.csv);
-  if (skipped) std::cerr << "tbeam: warning: " << skipped << " of " << vs.size() << " rows skipped\n";
+  if (skipped)
+    std::cerr << "tbeam: warning: " << skipped << " of " << vs.size() << " rows skipped\n";
   return 0;
 }
 
@@ -98,8 +105,9 @@ int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   const auto ws = parse_range(omega_range, "--omega");
   CsvTable t({"omega", "vcr"});
+  const analytic::DispersionCurves curves(rc.c.model);
   for (double w : ws)
-    for (const auto& p : analytic::critical_velocities(rc.c.model, w)) t.add_row({w, p.v});
+    for (const auto& p : curves.critical_velocities(w)) t.add_row({w, p.v});
   t.write(a.csv);
   return 0;
 }
@@ -110,8 +118,9 @@ int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_ma
   const auto vs = parse_range(v_range, "--v");
   check_speeds(rc.c.model, vs, "--v");
   CsvTable t({"v", "omega_r"});
+  const analytic::DispersionCurves curves(rc.c.model);
   for (double v : vs)
-    for (const auto& p : analytic::resonant_frequencies(rc.c.model, v, omega_max)) t.add_row({v, p.omega});
+    for (const auto& p : curves.resonant_frequencies(v, omega_max)) t.add_row({v, p.omega});
   t.write(a.csv);
   return 0;
 }
@@ -147,7 +156,9 @@ std::array<double, 4> rel_max_error(const std::vector<analytic::ResponsePoint>& 
   return num;
 }
 
-std::string c2s(cplx z) { return fmt::format("{:+.6e} {:+.6e}i", z.real(), z.imag()); }
+std::string c2s(cplx z) {
+  return fmt::format("{:+.6e} {:+.6e}i", z.real(), z.imag());
+}
 
 }  // namespace
 
@@ -161,31 +172,44 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
 
   fmt::print("tbeam {} — case '{}' ({})\n", TBEAM_VERSION, rc.c.name, rc.c.source);
   if (!rc.c.description.empty()) fmt::print("  {}\n", rc.c.description);
-  fmt::print("\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n", m.E, m.G, m.A, m.I, m.kappa);
-  fmt::print("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m, m.J, m.N);
-  fmt::print("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd, m.xi());
-  fmt::print("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s", L.F0, L.M0, L.v, L.omega);
+  fmt::print(
+      "\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n",
+      m.E, m.G, m.A, m.I, m.kappa);
+  fmt::print("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m,
+             m.J, m.N);
+  fmt::print("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd,
+             m.xi());
+  fmt::print("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s",
+             L.F0, L.M0, L.v, L.omega);
   if (std::isfinite(rc.omega_r)) fmt::print(" (= {:.4g} omega_r)", L.omega / rc.omega_r);
-  fmt::print("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n", analytic::to_string(rc.formulation));
+  fmt::print("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n",
+             analytic::to_string(rc.formulation));
 
   fmt::print("Undamped characteristic speeds and frequencies\n");
-  fmt::print("  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
-             m.shear_wave_speed(), m.bar_speed());
+  fmt::print(
+      "  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
+      m.shear_wave_speed(), m.bar_speed());
   fmt::print("  sqrt(k_s/m) = {:.2f} rad/s (v = 0 resonance)\n", m.omega0());
   auto list = [](const std::vector<analytic::CriticalPoint>& pts, bool v) {
     std::string s;
-    for (const auto& p : pts) s += fmt::format("{}{:.2f}", s.empty() ? "" : ", ", v ? p.v : p.omega);
+    for (const auto& p : pts)
+      s += fmt::format("{}{:.2f}", s.empty() ? "" : ", ", v ? p.v : p.omega);
     return s.empty() ? std::string("none") : s;
   };
-  fmt::print("  critical velocity, constant load (omega = 0): {} m/s\n", list(analytic::critical_velocities(undamped, 0.0), true));
-  fmt::print("  critical velocities at omega = {:.2f} rad/s: {} m/s\n", L.omega, list(analytic::critical_velocities(undamped, L.omega), true));
+  fmt::print("  critical velocity, constant load (omega = 0): {} m/s\n",
+             list(analytic::critical_velocities(undamped, 0.0), true));
+  fmt::print("  critical velocities at omega = {:.2f} rad/s: {} m/s\n", L.omega,
+             list(analytic::critical_velocities(undamped, L.omega), true));
   fmt::print("  resonant frequencies at v = {:.2f} m/s (< 1e4 rad/s): {} rad/s\n\n", L.v,
              list(analytic::resonant_frequencies(undamped, L.v, 1e4), false));
 
   const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
   const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
   const auto& w = corr.wave_numbers();
-  fmt::print("Wave numbers (eq 13) [1/m]{}\n", w.limiting_absorption ? fmt::format(" ({} placed by limiting absorption)", w.limiting_absorption) : "");
+  fmt::print("Wave numbers (eq 13) [1/m]{}\n",
+             w.limiting_absorption
+                 ? fmt::format(" ({} placed by limiting absorption)", w.limiting_absorption)
+                 : "");
   fmt::print("  rear  (x1 <= 0)  p1 = {}   p3 = {}\n", c2s(w.p1), c2s(w.p3));
   fmt::print("  front (x1 >= 0)  p2 = {}   p4 = {}\n\n", c2s(w.p2), c2s(w.p4));
 
@@ -195,28 +219,44 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
   for (int i = 0; i < 4; ++i)
     fmt::print("  {:<6} {:>32} {:>32}\n", names[i], c2s(corr.stiffness().total(i / 2, i % 2)),
                c2s(pap.stiffness().total(i / 2, i % 2)));
-  fmt::print("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det), c2s(pap.stiffness().det));
+  fmt::print("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det),
+             c2s(pap.stiffness().det));
 
   const auto rcorr = corr.sample(x), rpap = pap.sample(x);
   const auto pc = peaks(rcorr), pp = peaks(rpap);
   fmt::print("Response peaks on x1 in [{}, {}] m\n", x.front(), x.back());
-  fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper", "at x1 [m]", "paper/corrected");
+  fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper",
+             "at x1 [m]", "paper/corrected");
   const char* q[4] = {"|Phi| [m]", "|Psi| [-]", "|M| [N m]", "|V| [N]"};
   for (int i = 0; i < 4; ++i)
-    fmt::print("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16.6f}\n", q[i], pc[i].value, pc[i].x1,
-               pp[i].value, pp[i].x1, pp[i].value / pc[i].value);
+    fmt::print("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16.6f}\n", q[i], pc[i].value,
+               pc[i].x1, pp[i].value, pp[i].x1, pp[i].value / pc[i].value);
   const double factor = 1.0 - m.m * L.v * L.v / (m.kAG() - m.N);
-  fmt::print("  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = {:.6f}; NOTES trap 1)\n\n", factor);
+  fmt::print(
+      "  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = "
+      "{:.6f}; NOTES trap 1)\n\n",
+      factor);
 
   if (m.cd > 0.0) {
     const auto wi = analytic::wavenumber_integral(m, L, x);
     const auto ec = rel_max_error(rcorr, wi.points), ep = rel_max_error(rpap, wi.points);
-    fmt::print("Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n", wi.evaluations);
-    fmt::print("  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n", "Phi", "Psi", "M", "V");
-    fmt::print("  corrected                                       {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n", ec[0], ec[1], ec[2], ec[3]);
-    fmt::print("  paper (as printed)                              {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n", ep[0], ep[1], ep[2], ep[3]);
-    const bool corrected_wins = *std::max_element(ec.begin(), ec.end()) < *std::max_element(ep.begin(), ep.end());
-    fmt::print("  => the independent method supports the {} formulation\n", corrected_wins ? "corrected" : "paper");
+    fmt::print(
+        "Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n",
+        wi.evaluations);
+    fmt::print("  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n",
+               "Phi", "Psi", "M", "V");
+    fmt::print(
+        "  corrected                                       {:>12.2e} {:>12.2e} {:>12.2e} "
+        "{:>12.2e}\n",
+        ec[0], ec[1], ec[2], ec[3]);
+    fmt::print(
+        "  paper (as printed)                              {:>12.2e} {:>12.2e} {:>12.2e} "
+        "{:>12.2e}\n",
+        ep[0], ep[1], ep[2], ep[3]);
+    const bool corrected_wins =
+        *std::max_element(ec.begin(), ec.end()) < *std::max_element(ep.begin(), ep.end());
+    fmt::print("  => the independent method supports the {} formulation\n",
+               corrected_wins ? "corrected" : "paper");
   } else {
     fmt::print("Independent check skipped: the wavenumber integral needs damping > 0.\n");
   }
@@ -224,7 +264,8 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
     std::vector<std::string> files;
-    for (const auto& [pts, name] : {std::pair{&rcorr, "response_corrected.csv"}, std::pair{&rpap, "response_paper.csv"}}) {
+    for (const auto& [pts, name] :
+         {std::pair{&rcorr, "response_corrected.csv"}, std::pair{&rpap, "response_paper.csv"}}) {
       CsvTable t(kResponseColumns);
       for (const auto& p : *pts) add_response_row(t, p);
       const std::string path = out_dir + "/" + name;
@@ -233,7 +274,8 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
     }
     const auto figs = write_paper_figures(rc, out_dir, true);
     files.insert(files.end(), figs.begin(), figs.end());
-    fmt::print("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n", files.size(), out_dir);
+    fmt::print("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
+               files.size(), out_dir);
   }
   return 0;
 }

@@ -26,7 +26,8 @@ struct CaseArgs {
 };
 
 int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method);
-int cmd_stiffness(const CaseArgs& a, const std::string& v_range);
+/// part: "total" (K, eq 23), "plus" (K⁺, eq 21) or "minus" (K⁻, eq 22).
+int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::string& part);
 int cmd_critical(const CaseArgs& a, const std::string& omega_range);
 int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max);
 int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
@@ -34,6 +35,7 @@ int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// Writes the data of the paper's Figs 5–12 as CSV into out_dir and, if
 /// `plots`, renders PNGs with plots/paper_figures.py. Returns the files written.
-std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir, bool plots);
+std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir,
+                                             bool plots);
 
 }  // namespace tbeam::cli

@@ -30,7 +30,8 @@ std::string shell_quote(const std::string& s) {
 
 }  // namespace
 
-std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir, bool plots) {
+std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir,
+                                             bool plots) {
   namespace fs = std::filesystem;
   fs::create_directories(out_dir);
   std::vector<std::string> files;
@@ -47,10 +48,11 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
     for (double ks : logspace(5e6, 1e9, 61)) {
       Model md = undamped;
       md.ks = ks;
+      const analytic::DispersionCurves curves(md);
       for (double w : {0.0, 200.0, 400.0, 800.0, 1600.0})
-        for (const auto& p : analytic::critical_velocities(md, w)) vc.add_row({ks, w, p.v});
+        for (const auto& p : curves.critical_velocities(w)) vc.add_row({ks, w, p.v});
       for (double v : {0.0, 100.0, 200.0, 300.0, 400.0})
-        for (const auto& p : analytic::resonant_frequencies(md, v, 1e4)) wr.add_row({ks, v, p.omega});
+        for (const auto& p : curves.resonant_frequencies(v, 1e4)) wr.add_row({ks, v, p.omega});
     }
     vc.write(path("fig5_critical_vs_ks.csv"));
     wr.write(path("fig5_resonance_vs_ks.csv"));
@@ -61,8 +63,9 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
     for (double ks : {5e6, 1e7, 1.6e7, 2e7, 5e7, 1e8}) {
       Model md = undamped;
       md.ks = ks;
+      const analytic::DispersionCurves curves(md);
       for (double w : parse_range("0:3000:5", "omega"))
-        for (const auto& p : analytic::critical_velocities(md, w)) t.add_row({ks, w, p.v});
+        for (const auto& p : curves.critical_velocities(w)) t.add_row({ks, w, p.v});
     }
     t.write(path("fig6_vcr_vs_omega.csv"));
   }
@@ -70,8 +73,8 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
   const std::vector<double> speeds = parse_range("0:1000:2", "v");
   for (const auto& [fig, omega] : {std::pair{7, 0.0}, std::pair{8, 400.0}}) {
     for (auto f : {analytic::Formulation::corrected, analytic::Formulation::paper}) {
-      CsvTable t({"xi", "v", "K11_re", "K11_im", "K12_re", "K12_im", "K21_re", "K21_im", "K22_re", "K22_im",
-                  "det_re", "det_im"});
+      CsvTable t({"xi", "v", "K11_re", "K11_im", "K12_re", "K12_im", "K21_re", "K21_im", "K22_re",
+                  "K22_im", "det_re", "det_im"});
       for (double xi : {0.0, 0.01, 0.1, 0.3, 0.8}) {
         Model md = rc.c.model;
         md.cd = md.cd_for_xi(xi);
@@ -80,8 +83,9 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
           try {
             const auto K = analytic::stiffness(md, v, omega, f);
             const auto& k = K.total;
-            t.add_row({xi, v, k(0, 0).real(), k(0, 0).imag(), k(0, 1).real(), k(0, 1).imag(), k(1, 0).real(),
-                       k(1, 0).imag(), k(1, 1).real(), k(1, 1).imag(), K.det.real(), K.det.imag()});
+            t.add_row({xi, v, k(0, 0).real(), k(0, 0).imag(), k(0, 1).real(), k(0, 1).imag(),
+                       k(1, 0).real(), k(1, 0).imag(), k(1, 1).real(), k(1, 1).imag(), K.det.real(),
+                       K.det.imag()});
           } catch (const NumericalError& e) {
             std::cerr << "tbeam: figure " << fig << ": point skipped: " << e.what() << '\n';
           }
@@ -92,33 +96,35 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
   }
   // Figs 9–12: shape functions and responses at the case's v and damping, ω/ω_r = 0 … 4.
   if (!std::isfinite(rc.omega_r))
-    throw InputError("load.v", fmt::format("Figs 9-12 need a resonant frequency at v = {} m/s", rc.load.v));
+    throw InputError("load.v",
+                     fmt::format("Figs 9-12 need a resonant frequency at v = {} m/s", rc.load.v));
   const std::vector<double> ratios = {0.0, 0.5, 1.0, 1.5, 2.5, 4.0};
   const std::vector<double> x = parse_range("-10:10:0.02", "x1");
   {
-    CsvTable t({"ratio", "x1", "phi1_re", "phi1_im", "phi2_re", "phi2_im", "psi1_re", "psi1_im", "psi2_re",
-                "psi2_im"});
+    CsvTable t({"ratio", "x1", "phi1_re", "phi1_im", "phi2_re", "phi2_im", "psi1_re", "psi1_im",
+                "psi2_re", "psi2_im"});
     for (double r : ratios) {
       MovingLoad L = rc.load;
       L.omega = r * rc.omega_r;
       const analytic::MovingLoadSolution s(rc.c.model, L, analytic::Formulation::corrected);
       for (double xi : x) {
         const auto sf = s.shape_functions(xi);
-        t.add_row({r, xi, sf.phi1.real(), sf.phi1.imag(), sf.phi2.real(), sf.phi2.imag(), sf.psi1.real(),
-                   sf.psi1.imag(), sf.psi2.real(), sf.psi2.imag()});
+        t.add_row({r, xi, sf.phi1.real(), sf.phi1.imag(), sf.phi2.real(), sf.phi2.imag(),
+                   sf.psi1.real(), sf.psi1.imag(), sf.psi2.real(), sf.psi2.imag()});
       }
     }
     t.write(path("fig9_shape_functions.csv"));
   }
   for (auto f : {analytic::Formulation::corrected, analytic::Formulation::paper}) {
-    CsvTable t({"ratio", "x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
+    CsvTable t(
+        {"ratio", "x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
     for (double r : ratios) {
       MovingLoad L = rc.load;
       L.omega = r * rc.omega_r;
       const analytic::MovingLoadSolution s(rc.c.model, L, f);
       for (const auto& p : s.sample(x))
-        t.add_row({r, p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),
-                   p.V.real(), p.V.imag()});
+        t.add_row({r, p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(),
+                   p.M.imag(), p.V.real(), p.V.imag()});
     }
     t.write(path(fmt::format("fig10_12_response_{}.csv", analytic::to_string(f))));
   }
@@ -126,15 +132,16 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
     const char* env = std::getenv("TBEAM_PYTHON");
     const std::string python = env ? env : TBEAM_PYTHON;
     const std::string cmd = fmt::format(
-        "{} {} {} --omega-r {} --v {} --xi {} --ks {}", shell_quote(python), shell_quote(TBEAM_PLOT_SCRIPT),
-        shell_quote(out_dir), format_exact(rc.omega_r), format_exact(rc.load.v),
-        format_exact(rc.c.model.xi()), format_exact(rc.c.model.ks));
+        "{} {} {} --omega-r {} --v {} --xi {} --ks {}", shell_quote(python),
+        shell_quote(TBEAM_PLOT_SCRIPT), shell_quote(out_dir), format_exact(rc.omega_r),
+        format_exact(rc.load.v), format_exact(rc.c.model.xi()), format_exact(rc.c.model.ks));
     const int status = python.empty() ? -1 : std::system(cmd.c_str());
     if (status != 0)
-      std::cerr << "tbeam: warning: PNG figures not rendered (python3 with matplotlib needed; ran: " << cmd
-                << "); the CSV files are complete\n";
+      std::cerr << "tbeam: warning: PNG figures not rendered (python3 with matplotlib needed; ran: "
+                << cmd << "); the CSV files are complete\n";
     else
-      for (int fig = 5; fig <= 12; ++fig) files.push_back(fmt::format("{}/fig{}.png", out_dir, fig));
+      for (int fig = 5; fig <= 12; ++fig)
+        files.push_back(fmt::format("{}/fig{}.png", out_dir, fig));
   }
   return files;
 }

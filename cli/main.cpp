@@ -13,46 +13,67 @@ void add_case_args(CLI::App* sub, tbeam::cli::CaseArgs& a, bool csv = true) {
   sub->add_option("CASE", a.case_path, "case file (TOML), e.g. cases/uic60_paper.toml")->required();
   sub->add_option("--set", a.sets, "override a case value, SECTION.KEY=VALUE (repeatable)")
       ->type_name("SECTION.KEY=VALUE");
-  if (csv) sub->add_option("--csv", a.csv, "CSV output file, '-' for stdout")->capture_default_str();
+  if (csv)
+    sub->add_option("--csv", a.csv, "CSV output file, '-' for stdout")->capture_default_str();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "tbeam — infinite Timoshenko beam on a viscoelastic foundation under a harmonic moving load:\n"
+      "tbeam — infinite Timoshenko beam on a viscoelastic foundation under a harmonic moving "
+      "load:\n"
       "closed-form dynamic stiffness (corrected and as printed), critical speeds, and checks."};
   app.set_version_flag("--version", std::string("tbeam ") + TBEAM_VERSION);
   app.require_subcommand(1);
 
   tbeam::cli::CaseArgs a;
-  std::string x1 = "-20:20:0.1", vrange = "0:1000:5", wrange = "0:1000:10", out_dir, method = "closed";
+  std::string x1 = "-20:20:0.1", vrange = "0:1000:5", wrange = "0:1000:10", out_dir,
+              method = "closed", part = "total";
   double omega_max = 1e4;
   bool no_plots = false;
 
-  auto* summary = app.add_subcommand("summary", "readable summary of a case: K, critical speeds, response peaks, independent check");
+  auto* summary = app.add_subcommand(
+      "summary",
+      "readable summary of a case: K, critical speeds, response peaks, independent check");
   add_case_args(summary, a, false);
-  summary->add_option("--out", out_dir, "also write response CSVs and the paper's Figs 5-12 (CSV + PNG) here");
-  summary->add_option("--x1", x1, "x1 window FROM:TO:STEP [m] for the response peaks")->capture_default_str();
+  summary->add_option("--out", out_dir,
+                      "also write response CSVs and the paper's Figs 5-12 (CSV + PNG) here");
+  summary->add_option("--x1", x1, "x1 window FROM:TO:STEP [m] for the response peaks")
+      ->capture_default_str();
 
-  auto* response = app.add_subcommand("response", "moving-frame response: x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
+  auto* response = app.add_subcommand(
+      "response", "moving-frame response: x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
   add_case_args(response, a);
   response->add_option("--x1", x1, "FROM:TO:STEP [m]")->capture_default_str();
-  response->add_option("--method", method, "closed (closed form, eq 26) or wavenumber (independent inverse-Fourier integral)")
-      ->check(CLI::IsMember({"closed", "wavenumber"}))->capture_default_str();
+  response
+      ->add_option(
+          "--method", method,
+          "closed (closed form, eq 26) or wavenumber (independent inverse-Fourier integral)")
+      ->check(CLI::IsMember({"closed", "wavenumber"}))
+      ->capture_default_str();
 
-  auto* stiffness = app.add_subcommand("stiffness", "K(v) at the case's omega: v,K11_re,...,K22_im,det_re,det_im (eq 23)");
+  auto* stiffness = app.add_subcommand(
+      "stiffness", "K(v) at the case's omega: v,K11_re,...,K22_im,det_re,det_im (eq 23)");
   add_case_args(stiffness, a);
   stiffness->add_option("--v", vrange, "FROM:TO:STEP [m/s]")->capture_default_str();
+  stiffness
+      ->add_option("--part", part,
+                   "total (K, eq 23), plus (front half-beam K+, eq 21) or minus (rear K-, eq 22)")
+      ->check(CLI::IsMember({"total", "plus", "minus"}))
+      ->capture_default_str();
 
-  auto* critical = app.add_subcommand("critical", "critical velocities of the undamped system: rows omega,vcr");
+  auto* critical =
+      app.add_subcommand("critical", "critical velocities of the undamped system: rows omega,vcr");
   add_case_args(critical, a);
   critical->add_option("--omega", wrange, "FROM:TO:STEP [rad/s]")->capture_default_str();
 
-  auto* resonance = app.add_subcommand("resonance", "resonant frequencies of the undamped system: rows v,omega_r");
+  auto* resonance = app.add_subcommand(
+      "resonance", "resonant frequencies of the undamped system: rows v,omega_r");
   add_case_args(resonance, a);
   resonance->add_option("--v", vrange, "FROM:TO:STEP [m/s]")->capture_default_str();
-  resonance->add_option("--omega-max", omega_max, "largest frequency reported [rad/s]")->capture_default_str();
+  resonance->add_option("--omega-max", omega_max, "largest frequency reported [rad/s]")
+      ->capture_default_str();
 
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");
   figures->add_option("CASE", a.case_path, "case with the rail data")->capture_default_str();
@@ -71,7 +92,7 @@ int main(int argc, char** argv) {
   try {
     if (*summary) return tbeam::cli::cmd_summary(a, out_dir, x1);
     if (*response) return tbeam::cli::cmd_response(a, x1, method);
-    if (*stiffness) return tbeam::cli::cmd_stiffness(a, vrange);
+    if (*stiffness) return tbeam::cli::cmd_stiffness(a, vrange, part);
     if (*critical) return tbeam::cli::cmd_critical(a, wrange);
     if (*resonance) return tbeam::cli::cmd_resonance(a, vrange, omega_max);
     if (*figures) return tbeam::cli::cmd_figures(a, out_dir, !no_plots);

@@ -47,7 +47,8 @@ cplx Coefficients::characteristic(cplx p) const {
 double Coefficients::characteristic_roundoff(cplx p) const {
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const double r = std::abs(p);
-  const double terms = r * r * r * r + std::abs(A1) * r * r * r + std::abs(a) * r * r + std::abs(A2) * r + std::abs(b);
+  const double terms = r * r * r * r + std::abs(A1) * r * r * r + std::abs(a) * r * r +
+                       std::abs(A2) * r + std::abs(b);
   const double left = std::abs((p + f) * p + c), right = std::abs(Q(p));
   return 8.0 * eps * terms + c_roundoff * right + h_roundoff * left;
 }

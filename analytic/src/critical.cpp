@@ -39,7 +39,8 @@ class Dispersion {
       Aa = kAG_ * kAG_ * k2 / Bb;
     } else {
       const double Bs = m * kb + J * ka;
-      const double disc = std::sqrt((m * kb - J * ka) * (m * kb - J * ka) + 4.0 * m * J * kAG_ * kAG_ * k2);
+      const double disc =
+          std::sqrt((m * kb - J * ka) * (m * kb - J * ka) + 4.0 * m * J * kAG_ * kAG_ * k2);
       if (j == 0) {
         X = 2.0 * c0 / (Bs + disc);  // lower root without cancellation
         Bb = kb - J * X;             // well conditioned on the flexural branch
@@ -56,7 +57,7 @@ class Dispersion {
     const double T = (kAG_ - N) * (EI_ * k2 - J * X) - N * kAG_ + EI_ * Aa;
     const double PO = -Omega * (m * Bb + J * Aa);
     if (PO == 0.0) return std::nullopt;
-    const double v = kappa * T / PO;  // v = P_κ / P_Ω = −dΩ/dκ
+    const double v = kappa * T / PO;        // v = P_κ / P_Ω = −dΩ/dκ
     return Tangency{v, Omega + v * kappa};  // Ω = ω − vκ
   }
 
@@ -77,8 +78,12 @@ double brent(const std::function<double(double)>& f, double a, double b, double 
       d = e = b - a;
     }
     if (std::abs(fc) < std::abs(fb)) {
-      a = b; b = c; c = a;
-      fa = fb; fb = fc; fc = fa;
+      a = b;
+      b = c;
+      c = a;
+      fa = fb;
+      fb = fc;
+      fc = fa;
     }
     const double tol = 2.0 * std::numeric_limits<double>::epsilon() * std::abs(b) + 1e-300;
     const double xm = 0.5 * (c - b);
@@ -124,42 +129,6 @@ constexpr double kScanU = 9.90348755;  // asinh(1e4)
 // branches (e.g. ω = 0, where (κ, Ω) and (−κ, −Ω) give the same speed).
 constexpr double kDuplicateTolerance = 1e-9;
 
-/// All κ where target(tangency(κ)) = 0 on every branch and sign.
-std::vector<CriticalPoint> scan(const Model& model, const std::function<double(const Tangency&)>& target) {
-  const Dispersion disp(model);
-  const double ks = disp.kappa_scale();
-  std::vector<CriticalPoint> out;
-  for (int j = 0; j < disp.branches(); ++j) {
-    for (int sigma : {+1, -1}) {
-      auto F = [&](double kappa) {
-        auto t = disp.at(kappa, j, sigma);
-        return t ? target(*t) : std::numeric_limits<double>::quiet_NaN();
-      };
-      auto record = [&](double kappa) {
-        auto t = disp.at(kappa, j, sigma);
-        if (t) out.push_back({t->v, t->omega, kappa, j});
-      };
-      double k_prev = 0.0, f_prev = 0.0;
-      bool have_prev = false;
-      for (int i = -kScanHalf; i <= kScanHalf; ++i) {
-        const double kappa = ks * std::sinh(kScanU * i / kScanHalf);
-        const double f = F(kappa);
-        if (std::isnan(f)) {
-          have_prev = false;
-          continue;
-        }
-        if (f == 0.0) record(kappa);
-        if (have_prev && f_prev != 0.0 && f != 0.0 && (f_prev > 0) != (f > 0))
-          record(brent(F, k_prev, kappa, f_prev, f));
-        k_prev = kappa;
-        f_prev = f;
-        have_prev = true;
-      }
-    }
-  }
-  return out;
-}
-
 std::vector<CriticalPoint> unique_sorted(std::vector<CriticalPoint> pts, bool by_v) {
   auto key = [by_v](const CriticalPoint& p) { return by_v ? p.v : p.omega; };
   std::sort(pts.begin(), pts.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
@@ -175,24 +144,72 @@ std::vector<CriticalPoint> unique_sorted(std::vector<CriticalPoint> pts, bool by
 
 }  // namespace
 
-std::vector<CriticalPoint> critical_velocities(const Model& model, double omega) {
+DispersionCurves::DispersionCurves(const Model& model) : model_(model) {
   validate(model);
+  const Dispersion disp(model);
+  const double ks = disp.kappa_scale();
+  for (int j = 0; j < disp.branches(); ++j)
+    for (int sigma : {+1, -1}) {
+      std::vector<Sample> c;
+      c.reserve(2 * kScanHalf + 1);
+      for (int i = -kScanHalf; i <= kScanHalf; ++i) {
+        const double kappa = ks * std::sinh(kScanU * i / kScanHalf);
+        const auto t = disp.at(kappa, j, sigma);
+        c.push_back(t ? Sample{kappa, t->v, t->omega, true} : Sample{kappa, 0.0, 0.0, false});
+      }
+      curves_.push_back(std::move(c));
+      ids_.emplace_back(j, sigma);
+    }
+}
+
+/// All κ where target(tangency(κ)) = 0 on every branch and sign: sign changes of
+/// the cached samples, refined by Brent on the exact tangency function.
+template <class Target>
+std::vector<CriticalPoint> DispersionCurves::solve(const Target& target) const {
+  const Dispersion disp(model_);
+  std::vector<CriticalPoint> out;
+  for (std::size_t c = 0; c < curves_.size(); ++c) {
+    const auto [j, sigma] = ids_[c];
+    auto F = [&, j = j, sigma = sigma](double kappa) {
+      auto t = disp.at(kappa, j, sigma);
+      return t ? target(*t) : std::numeric_limits<double>::quiet_NaN();
+    };
+    auto record = [&, j = j, sigma = sigma](double kappa) {
+      auto t = disp.at(kappa, j, sigma);
+      if (t) out.push_back({t->v, t->omega, kappa, j});
+    };
+    const auto& curve = curves_[c];
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+      if (!curve[i].valid) continue;
+      const double f = target(Tangency{curve[i].v, curve[i].omega});
+      if (f == 0.0) record(curve[i].kappa);
+      if (i == 0 || !curve[i - 1].valid) continue;
+      const double fp = target(Tangency{curve[i - 1].v, curve[i - 1].omega});
+      if (fp != 0.0 && f != 0.0 && (fp > 0) != (f > 0))
+        record(brent(F, curve[i - 1].kappa, curve[i].kappa, fp, f));
+    }
+  }
+  return out;
+}
+
+std::vector<CriticalPoint> DispersionCurves::critical_velocities(double omega) const {
   if (!(omega >= 0.0) || !std::isfinite(omega))
-    throw InputError("omega", fmt::format("must be finite and >= 0 (allowed range [0, inf)); got {}", omega));
-  const double vmax = model.limit_speed();
-  auto pts = scan(model, [omega](const Tangency& t) { return t.omega - omega; });
+    throw InputError(
+        "omega", fmt::format("must be finite and >= 0 (allowed range [0, inf)); got {}", omega));
+  const double vmax = model_.limit_speed();
+  auto pts = solve([omega](const Tangency& t) { return t.omega - omega; });
   std::vector<CriticalPoint> keep;
   for (const auto& p : pts)
     if (p.v > 0.0 && p.v < vmax) keep.push_back(p);
   return unique_sorted(keep, true);
 }
 
-std::vector<CriticalPoint> resonant_frequencies(const Model& model, double v, double omega_max) {
-  validate(model);
+std::vector<CriticalPoint> DispersionCurves::resonant_frequencies(double v,
+                                                                  double omega_max) const {
   MovingLoad probe;
   probe.v = v;
-  validate(model, probe);
-  auto pts = scan(model, [v](const Tangency& t) { return t.v - v; });
+  validate(model_, probe);
+  auto pts = solve([v](const Tangency& t) { return t.v - v; });
   std::vector<CriticalPoint> keep;
   for (auto p : pts) {
     p.v = v;
@@ -201,11 +218,20 @@ std::vector<CriticalPoint> resonant_frequencies(const Model& model, double v, do
   return unique_sorted(keep, false);
 }
 
+std::vector<CriticalPoint> critical_velocities(const Model& model, double omega) {
+  return DispersionCurves(model).critical_velocities(omega);
+}
+
+std::vector<CriticalPoint> resonant_frequencies(const Model& model, double v, double omega_max) {
+  return DispersionCurves(model).resonant_frequencies(v, omega_max);
+}
+
 double lowest_resonant_frequency(const Model& model, double v) {
   const auto r = resonant_frequencies(model, v);
   if (r.empty())
     throw NumericalError(fmt::format(
-        "no resonant frequency exists at v = {} m/s (above the constant-load critical velocity?)", v));
+        "no resonant frequency exists at v = {} m/s (above the constant-load critical velocity?)",
+        v));
   return r.front().omega;
 }
 

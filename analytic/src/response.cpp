@@ -53,10 +53,11 @@ MovingLoadSolution::MovingLoadSolution(const Model& model, const MovingLoad& loa
   K_ = analytic::stiffness(waves_, f);
   const double scale = K_.total.cwiseAbs().maxCoeff();
   if (!(std::abs(K_.det) > kSingularDetTolerance * scale * scale))
-    throw NumericalError(fmt::format(
-        "v = {} m/s, omega = {} rad/s: the dynamic stiffness matrix is singular (|det K| = {} against "
-        "|K|^2 = {}); this is a critical velocity / resonant frequency (eq 28)",
-        load.v, load.omega, std::abs(K_.det), scale * scale));
+    throw NumericalError(
+        fmt::format("v = {} m/s, omega = {} rad/s: the dynamic stiffness matrix is singular (|det "
+                    "K| = {} against "
+                    "|K|^2 = {}); this is a critical velocity / resonant frequency (eq 28)",
+                    load.v, load.omega, std::abs(K_.det), scale * scale));
   delta_ = K_.total.partialPivLu().solve(Eigen::Vector2cd(load.F0, load.M0));
 }
 
@@ -67,7 +68,7 @@ ShapeFunctions MovingLoadSolution::shape_functions(double x1) const {
   const Coefficients& k = waves_.coef;
   const cplx Qa = k.Q(pa), Qb = k.Q(pb);
   const cplx ga = -k.e * pa / Qa, gb = -k.e * pb / Qb;  // eq (12)
-  const cplx G = -k.e * (k.h - pa * pb) / (Qa * Qb);     // (g_b − g_a)/(p_b − p_a)
+  const cplx G = -k.e * (k.h - pa * pb) / (Qa * Qb);    // (g_b − g_a)/(p_b − p_a)
   const Exps ex = divided_exp(pa, pb, x1);
   ShapeFunctions s;
   s.phi2 = ex.E / G;  // eq (27), divided-difference form
@@ -90,8 +91,8 @@ ResponsePoint MovingLoadSolution::at(double x1) const {
   r.Psi = s.psi1 * d1 + s.psi2 * d2;
   const cplx dPhi = s.dphi1 * d1 + s.dphi2 * d2;
   const cplx dPsi = s.dpsi1 * d1 + s.dpsi2 * d2;
-  r.M = model_.EI() * dPsi;                                   // M = EI Ψ'
-  r.V = model_.kAG() * (r.Psi - dPhi) + model_.N * dPhi;      // eq (16)
+  r.M = model_.EI() * dPsi;                               // M = EI Ψ'
+  r.V = model_.kAG() * (r.Psi - dPhi) + model_.N * dPhi;  // eq (16)
   return r;
 }
 

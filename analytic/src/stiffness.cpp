@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
-
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
@@ -30,10 +29,11 @@ Matrix2c pair_matrix(const Coefficients& k, cplx pa, cplx pb, Formulation f) {
   // have the same rotation/deflection ratio, P⁺ of eq (14) is singular and no
   // finite K⁺ exists.
   if (!(std::abs(den) > 1e-13 * (std::abs(k.h) + std::abs(P))))
-    throw NumericalError(fmt::format(
-        "v = {} m/s, omega = {} rad/s: the matrix P of eq (14) is singular (g_a = g_b for roots {}{:+}i "
-        "and {}{:+}i); the half-beam stiffness is undefined",
-        k.v, k.omega, pa.real(), pa.imag(), pb.real(), pb.imag()));
+    throw NumericalError(
+        fmt::format("v = {} m/s, omega = {} rad/s: the matrix P of eq (14) is singular (g_a = g_b "
+                    "for roots {}{:+}i "
+                    "and {}{:+}i); the half-beam stiffness is undefined",
+                    k.v, k.omega, pa.real(), pa.imag(), pb.real(), pb.imag()));
   Matrix2c K;
   K(0, 0) = alpha * P * (s + k.g) / den;
   K(0, 1) = k.kAG + alpha * k.Q(pa) * k.Q(pb) / (k.e * den);
@@ -47,11 +47,14 @@ Matrix2c pair_matrix(const Coefficients& k, cplx pa, cplx pb, Formulation f) {
 Formulation parse_formulation(const std::string& name) {
   if (name == "corrected") return Formulation::corrected;
   if (name == "paper") return Formulation::paper;
-  throw InputError("analytic.formulation",
-                   fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"", name));
+  throw InputError(
+      "analytic.formulation",
+      fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"", name));
 }
 
-const char* to_string(Formulation f) { return f == Formulation::paper ? "paper" : "corrected"; }
+const char* to_string(Formulation f) {
+  return f == Formulation::paper ? "paper" : "corrected";
+}
 
 Matrix2c stiffness_front(const Coefficients& coef, cplx p2, cplx p4, Formulation f) {
   return pair_matrix(coef, p2, p4, f);  // eq (21)

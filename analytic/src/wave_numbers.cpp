@@ -39,8 +39,10 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
   for (const auto& p : q.roots) scale = std::max(scale, std::abs(p));
   w.scale = scale;
   if (!(scale > 0.0) || !std::isfinite(scale))
-    throw NumericalError(fmt::format("wave numbers at v = {} m/s, omega = {} rad/s: quartic (13) has "
-                                     "no finite non-zero roots", coef.v, coef.omega));
+    throw NumericalError(
+        fmt::format("wave numbers at v = {} m/s, omega = {} rad/s: quartic (13) has "
+                    "no finite non-zero roots",
+                    coef.v, coef.omega));
 
   cplx rear[4], front[4];
   int nr = 0, nf = 0;
@@ -52,13 +54,15 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
       side = p.real();
     } else {
       ++w.limiting_absorption;
-      const cplx dp = -coef.characteristic_damping_derivative(p) / coef.characteristic_derivative(p);
+      const cplx dp =
+          -coef.characteristic_damping_derivative(p) / coef.characteristic_derivative(p);
       side = dp.real();
       if (!(std::abs(side) > 0.0) || !std::isfinite(side))
-        throw NumericalError(fmt::format(
-            "wave numbers at v = {} m/s, omega = {} rad/s: root p = {}{:+}i lies on the imaginary axis and "
-            "limiting absorption cannot assign it to a side (dp/dc_d = {}{:+}i)",
-            coef.v, coef.omega, p.real(), p.imag(), dp.real(), dp.imag()));
+        throw NumericalError(
+            fmt::format("wave numbers at v = {} m/s, omega = {} rad/s: root p = {}{:+}i lies on "
+                        "the imaginary axis and "
+                        "limiting absorption cannot assign it to a side (dp/dc_d = {}{:+}i)",
+                        coef.v, coef.omega, p.real(), p.imag(), dp.real(), dp.imag()));
     }
     is_rear[j] = side > 0.0;
     if (side > 0.0) {
@@ -77,19 +81,23 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
   // handled by the confluence-safe formulas downstream.)
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
-      if (is_rear[i] == is_rear[j] || std::abs(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * scale)
+      if (is_rear[i] == is_rear[j] ||
+          std::abs(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * scale)
         continue;
       const cplx mid = 0.5 * (q.roots[i] + q.roots[j]);
-      if (std::abs(coef.characteristic(mid)) <= kCoalescenceRoundoffFactor * coef.characteristic_roundoff(mid))
+      if (std::abs(coef.characteristic(mid)) <=
+          kCoalescenceRoundoffFactor * coef.characteristic_roundoff(mid))
         throw NumericalError(fmt::format(
             "v = {} m/s, omega = {} rad/s is (within round-off of) a critical velocity / resonant "
-            "frequency: a front and a rear wave number coalesce at p = {}{:+}i and the dynamic stiffness "
+            "frequency: a front and a rear wave number coalesce at p = {}{:+}i and the dynamic "
+            "stiffness "
             "matrix is singular (eq 28)",
             coef.v, coef.omega, mid.real(), mid.imag()));
     }
   if (nr != 2 || nf != 2)
     throw NumericalError(fmt::format(
-        "wave numbers at v = {} m/s, omega = {} rad/s: {} roots decay to the rear and {} to the front; "
+        "wave numbers at v = {} m/s, omega = {} rad/s: {} roots decay to the rear and {} to the "
+        "front; "
         "the half-beam solution needs two and two (unstable foundation, buckling axial force or a "
         "speed beyond the wave speeds?)",
         coef.v, coef.omega, nr, nf));

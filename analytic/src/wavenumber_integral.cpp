@@ -71,16 +71,19 @@ cplx eval(const Poly& p, cplx x) {
 constexpr int kQ = 4;  // Φ, Ψ, M, V
 
 // QUADPACK qk15 nodes and weights.
-constexpr double kXgk[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                            0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                            0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                            0.207784955007898467600689403773245, 0.0};
-constexpr double kWgk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                            0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                            0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                            0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr double kXgk[8] = {
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+constexpr double kWgk[8] = {
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
 constexpr double kWg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                           0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+                           0.381830050505118944950369775488975,
+                           0.417959183673469387755102040816327};
 
 class Integrand {
  public:
@@ -103,7 +106,8 @@ class Integrand {
     // Root-modulus scale of det (a bound of Fujiwara type), used as λ.
     lambda_ = 0.0;
     for (int k = 0; k < 4; ++k)
-      lambda_ = std::max(lambda_, std::pow(std::abs(det[static_cast<std::size_t>(k)] / det[4]), 1.0 / (4 - k)));
+      lambda_ = std::max(
+          lambda_, std::pow(std::abs(det[static_cast<std::size_t>(k)] / det[4]), 1.0 / (4 - k)));
     const Poly nphi = add(scale(a22_, F0_), scale(a12_, M0_), -1.0);
     const Poly npsi = add(scale(a11_, M0_), scale(a21_, F0_), -1.0);
     const Poly ik = {0.0, I};
@@ -132,7 +136,8 @@ class Integrand {
     const cplx det = A11 * A22 - A12 * A21;
     const cplx phi = (A22 * F0_ - A12 * M0_) / det;
     const cplx psi = (A11 * M0_ - A21 * F0_) / det;
-    const std::array<cplx, kQ> R = {phi, psi, EI_ * I * kappa * psi, kAG_ * psi - kN_ * I * kappa * phi};
+    const std::array<cplx, kQ> R = {phi, psi, EI_ * I * kappa * psi,
+                                    kAG_ * psi - kN_ * I * kappa * phi};
     const cplx u = 1.0 / cplx(lambda_, kappa);
     std::array<cplx, kQ> r;
     for (int q = 0; q < kQ; ++q) {
@@ -169,8 +174,9 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
                                              const WavenumberIntegralOptions& opt) {
   validate(model, load);
   if (!(model.cd > 0.0))
-    throw InputError("foundation.cd", "the wavenumber integral needs damping > 0 (poles on the real axis "
-                                      "otherwise); allowed range (0, inf)");
+    throw InputError("foundation.cd",
+                     "the wavenumber integral needs damping > 0 (poles on the real axis "
+                     "otherwise); allowed range (0, inf)");
   if (opt.series_terms < 2 || opt.series_terms > 16)
     throw InputError("series_terms", "allowed range [2, 16]");
   const Integrand F(model, load, opt.series_terms);
@@ -208,8 +214,8 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
     const auto rp = F.remainder(K), rm = F.remainder(-K);
     double worst = 0.0;
     for (int q = 0; q < kQ; ++q)
-      worst = std::max(worst, (std::abs(rp[q]) + std::abs(rm[q])) * K / opt.series_terms /
-                                  (2.0 * M_PI) / sc[q]);
+      worst = std::max(
+          worst, (std::abs(rp[q]) + std::abs(rm[q])) * K / opt.series_terms / (2.0 * M_PI) / sc[q]);
     if (worst < 0.1 * opt.rel_tol) break;
   }
   res.cutoff = K;
@@ -261,9 +267,10 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
         err = std::max(err, std::abs(k15[q * nx + j] - g7[q * nx + j]) / (2.0 * M_PI) / sc[q]);
     if (err <= budget_per_length * (iv.b - iv.a) || iv.depth > 50) {
       if (iv.depth > 50)
-        throw NumericalError(fmt::format("wavenumber integral: interval [{}, {}] 1/m not resolved after "
-                                         "50 bisections (v = {} m/s, omega = {} rad/s)",
-                                         iv.a, iv.b, load.v, load.omega));
+        throw NumericalError(
+            fmt::format("wavenumber integral: interval [{}, {}] 1/m not resolved after "
+                        "50 bisections (v = {} m/s, omega = {} rad/s)",
+                        iv.a, iv.b, load.v, load.omega));
       for (std::size_t i = 0; i < total.size(); ++i) total[i] += k15[i];
       res.error_estimate = std::max(res.error_estimate, err);
     } else {
@@ -271,10 +278,11 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
       stack.push_back({iv.a, c, iv.depth + 1});
     }
     if (res.evaluations > opt.max_evaluations)
-      throw NumericalError(fmt::format(
-          "wavenumber integral did not converge within {} evaluations (v = {} m/s, omega = {} rad/s, "
-          "xi = {}); lower the damping less or raise max_evaluations",
-          opt.max_evaluations, load.v, load.omega, model.xi()));
+      throw NumericalError(
+          fmt::format("wavenumber integral did not converge within {} evaluations (v = {} m/s, "
+                      "omega = {} rad/s, "
+                      "xi = {}); lower the damping less or raise max_evaluations",
+                      opt.max_evaluations, load.v, load.omega, model.xi()));
   }
   res.points.resize(nx);
   for (std::size_t j = 0; j < nx; ++j) {

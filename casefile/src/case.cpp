@@ -75,7 +75,8 @@ void flatten(const toml::value& root, const std::string& origin, Flat& flat) {
     for (const auto& [key, value] : table.as_table()) {
       const std::string full = section + "." + key;
       if (!find_spec(full))
-        throw InputError(full, fmt::format("unknown key in {}; known keys: {}", origin, known_keys_list()));
+        throw InputError(
+            full, fmt::format("unknown key in {}; known keys: {}", origin, known_keys_list()));
       flat[full] = Entry{value, "file"};
     }
   }
@@ -138,7 +139,8 @@ class Reader {
   }
   double required(const std::string& key) {
     auto x = number(key);
-    if (!x) throw InputError(key, fmt::format("required key is missing ({})", find_spec(key)->help));
+    if (!x)
+      throw InputError(key, fmt::format("required key is missing ({})", find_spec(key)->help));
     return *x;
   }
   /// Exactly one of a/b; returns which (0 or 1) and its value.
@@ -160,11 +162,13 @@ class Reader {
   const Flat& flat_;
 };
 
-void require_range(const std::string& key, double x, double lo, double hi, bool lo_open, bool hi_open) {
+void require_range(const std::string& key, double x, double lo, double hi, bool lo_open,
+                   bool hi_open) {
   const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
   if (!ok)
-    throw InputError(key, fmt::format("{} is out of range; allowed range {}{}, {}{}", format_exact(x),
-                                      lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"));
+    throw InputError(key,
+                     fmt::format("{} is out of range; allowed range {}{}, {}{}", format_exact(x),
+                                 lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"));
 }
 
 Case build(const Flat& flat, const std::string& origin) {
@@ -225,7 +229,8 @@ Case build(const Flat& flat, const std::string& origin) {
   c.formulation = r.text("analytic.formulation").value_or("corrected");
   if (c.formulation != "corrected" && c.formulation != "paper")
     throw InputError("analytic.formulation",
-                     fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"", c.formulation));
+                     fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"",
+                                 c.formulation));
   c.resolved = std::move(r.resolved);
   return c;
 }

@@ -9,11 +9,13 @@ namespace {
 
 void require_positive(const char* field, double value) {
   if (!(std::isfinite(value) && value > 0.0))
-    throw InputError(field, fmt::format("must be a finite number > 0 (allowed range (0, inf)); got {}", value));
+    throw InputError(
+        field, fmt::format("must be a finite number > 0 (allowed range (0, inf)); got {}", value));
 }
 void require_nonnegative(const char* field, double value) {
   if (!(std::isfinite(value) && value >= 0.0))
-    throw InputError(field, fmt::format("must be a finite number >= 0 (allowed range [0, inf)); got {}", value));
+    throw InputError(
+        field, fmt::format("must be a finite number >= 0 (allowed range [0, inf)); got {}", value));
 }
 void require_finite(const char* field, double value) {
   if (!std::isfinite(value))
@@ -32,8 +34,11 @@ void validate(const Model& model) {
   require_nonnegative("beam.J", model.J);
   require_finite("beam.N", model.N);
   if (!(model.N < model.kAG()))
-    throw InputError("beam.N", fmt::format("must be below the shear capacity k'AG = {} N (allowed range (-inf, {})); got {}",
-                                           model.kAG(), model.kAG(), model.N));
+    throw InputError(
+        "beam.N",
+        fmt::format(
+            "must be below the shear capacity k'AG = {} N (allowed range (-inf, {})); got {}",
+            model.kAG(), model.kAG(), model.N));
   require_positive("foundation.ks", model.ks);
   require_nonnegative("foundation.cd", model.cd);
 }
@@ -50,10 +55,11 @@ void validate(const Model& model, const MovingLoad& load) {
     const bool shear = cs <= cb;
     throw InputError(
         "load.v",
-        fmt::format("{} m/s is at or above the {} speed {} = {} m/s, where the moving-frame equations "
-                    "(5)-(6) degenerate (allowed range [0, {}))",
-                    load.v, shear ? "shear-wave" : "bar", shear ? "sqrt((k'AG - N)/m)" : "sqrt(EI/J)",
-                    model.limit_speed(), model.limit_speed()));
+        fmt::format(
+            "{} m/s is at or above the {} speed {} = {} m/s, where the moving-frame equations "
+            "(5)-(6) degenerate (allowed range [0, {}))",
+            load.v, shear ? "shear-wave" : "bar", shear ? "sqrt((k'AG - N)/m)" : "sqrt(EI/J)",
+            model.limit_speed(), model.limit_speed()));
   }
 }
 

@@ -43,8 +43,8 @@ void write_atomically(const std::string& path, const std::function<void(std::ost
 
 void CsvTable::add_row(const std::vector<double>& row) {
   if (row.size() != columns_.size())
-    throw std::logic_error(fmt::format("CsvTable: row has {} values, table has {} columns", row.size(),
-                                       columns_.size()));
+    throw std::logic_error(fmt::format("CsvTable: row has {} values, table has {} columns",
+                                       row.size(), columns_.size()));
   data_.insert(data_.end(), row.begin(), row.end());
 }
 

@@ -14,7 +14,8 @@ double parse_number(const std::string& s, const std::string& field, const std::s
   char* end = nullptr;
   const double value = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(value))
-    throw InputError(field, fmt::format("'{}' is not of the form FROM:TO:STEP with finite numbers", text));
+    throw InputError(field,
+                     fmt::format("'{}' is not of the form FROM:TO:STEP with finite numbers", text));
   return value;
 }
 

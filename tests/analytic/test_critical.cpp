@@ -33,7 +33,8 @@ TEST(Critical, EachCriticalVelocityIsAModeCountChangeWithin1e9) {
           const int below = imaginary_roots(m, c.v * (1 - kCriticalRelTolerance), w);
           const int above = imaginary_roots(m, c.v * (1 + kCriticalRelTolerance), w);
           EXPECT_NE(below, above) << "ks=" << ks << " w=" << w << " vcr=" << c.v;
-          EXPECT_EQ(std::abs(below - above), w == 0.0 ? 4 : 2);  // ω = 0: biquadratic, two pairs at once
+          EXPECT_EQ(std::abs(below - above),
+                    w == 0.0 ? 4 : 2);  // ω = 0: biquadratic, two pairs at once
         }
       }
 }

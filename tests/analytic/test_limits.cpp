@@ -36,8 +36,10 @@ TEST(Limits, StaticEulerBernoulliOnWinkler) {
   // Far field: w(x) = (Pβ/2k) e^{−βx}(cos βx + sin βx).
   for (double x : {-3.0, 1.0, 2.5, 6.0}) {
     const double ax = std::abs(x);
-    const double ref = P * beta / (2 * m.ks) * std::exp(-beta * ax) * (std::cos(beta * ax) + std::sin(beta * ax));
-    EXPECT_NEAR(s.at(x).Phi.real(), ref, kEulerBernoulliLimitTolerance * P * beta / (2 * m.ks)) << x;
+    const double ref =
+        P * beta / (2 * m.ks) * std::exp(-beta * ax) * (std::cos(beta * ax) + std::sin(beta * ax));
+    EXPECT_NEAR(s.at(x).Phi.real(), ref, kEulerBernoulliLimitTolerance * P * beta / (2 * m.ks))
+        << x;
   }
 }
 
@@ -45,7 +47,8 @@ TEST(Limits, TimoshenkoRailIsSofterThanEulerBernoulli) {
   // NOTES: about 6 % for UIC60 with k' = 0.2 (measured 5.9 %); a fact of the data.
   const Model t = test::rail(true), eb = test::euler_bernoulli_rail();
   const double wt = MovingLoadSolution(t, load(1e4, 0, 0), Formulation::corrected).at(0).Phi.real();
-  const double we = MovingLoadSolution(eb, load(1e4, 0, 0), Formulation::corrected).at(0).Phi.real();
+  const double we =
+      MovingLoadSolution(eb, load(1e4, 0, 0), Formulation::corrected).at(0).Phi.real();
   EXPECT_GT(wt / we - 1.0, 0.05);
   EXPECT_LT(wt / we - 1.0, 0.07);
 }
@@ -64,10 +67,12 @@ TEST(Limits, UndampedSubcriticalConstantLoadScaling) {
   const double vcr = std::pow(4.0 * m.ks * m.EI() / (m.m * m.m), 0.25);
   const double w0 = MovingLoadSolution(m, load(1e4, 0, 0), Formulation::corrected).at(0).Phi.real();
   for (double a : {0.3, 0.6, 0.9, 0.99}) {
-    const double w = MovingLoadSolution(m, load(1e4, a * vcr, 0), Formulation::corrected).at(0).Phi.real();
+    const double w =
+        MovingLoadSolution(m, load(1e4, a * vcr, 0), Formulation::corrected).at(0).Phi.real();
     // The residual shear flexibility shifts v_cr by O(4e-8); 1/√(1 − a²) amplifies
     // a relative shift of v_cr by a²/(1 − a²), so the bound grows like 1/(1 − a²).
-    EXPECT_NEAR(w / w0 * std::sqrt(1 - a * a), 1.0, kEulerBernoulliLimitTolerance / (1 - a * a)) << "v/vcr=" << a;
+    EXPECT_NEAR(w / w0 * std::sqrt(1 - a * a), 1.0, kEulerBernoulliLimitTolerance / (1 - a * a))
+        << "v/vcr=" << a;
   }
 }
 
@@ -90,7 +95,8 @@ TEST(Limits, NaturalFrequenciesAtRest) {
     EXPECT_GT(k.a.real(), 0.0);  // p² = −a/2 < 0: a propagating wave
     // At either one K is singular (eq 28) and the solver says so.
     for (const auto& res : r)
-      EXPECT_THROW(MovingLoadSolution(m, load(1e4, 0.0, res.omega), Formulation::corrected), NumericalError);
+      EXPECT_THROW(MovingLoadSolution(m, load(1e4, 0.0, res.omega), Formulation::corrected),
+                   NumericalError);
   }
 }
 
@@ -116,7 +122,8 @@ TEST(Limits, JumpConditionsOfTheMovingFrameEquations) {
 
 TEST(Limits, ShapeFunctionsInterpolateTheNodalDisplacements) {
   // Eq (27) at x1 = 0: φ1 = ψ2 = 1, φ2 = ψ1 = 0 from both sides.
-  const MovingLoadSolution s(test::rail(true, 1.6e7, 0.1), load(1e4, 200, 300), Formulation::corrected);
+  const MovingLoadSolution s(test::rail(true, 1.6e7, 0.1), load(1e4, 200, 300),
+                             Formulation::corrected);
   for (double x : {0.0, -1e-300}) {
     const auto sf = s.shape_functions(x);
     EXPECT_NEAR(std::abs(sf.phi1 - 1.0), 0.0, 1e-15);

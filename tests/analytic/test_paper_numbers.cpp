@@ -17,7 +17,8 @@ constexpr double kPrintedDataTolerance = 5e-5;  // relative, rounded G and J
 
 void check(double computed, double printed, bool rounded_data) {
   if (rounded_data)
-    EXPECT_NEAR(computed / printed, 1.0, kPrintedDataTolerance) << computed << " vs printed " << printed;
+    EXPECT_NEAR(computed / printed, 1.0, kPrintedDataTolerance)
+        << computed << " vs printed " << printed;
   else
     EXPECT_NEAR(computed, printed, kHalfUnit) << computed << " vs printed " << printed;
 }

@@ -60,7 +60,8 @@ TEST(Quartic, RandomSimpleRootsToTheirConditioning) {
 }
 
 TEST(Quartic, WellSeparatedRootsToRoundOff) {
-  const std::array<cplx, 4> r = {cplx(0.33, -0.56), cplx(0.94, 0.79), cplx(-0.26, -1.12), cplx(-1.03, 0.80)};
+  const std::array<cplx, 4> r = {cplx(0.33, -0.56), cplx(0.94, 0.79), cplx(-0.26, -1.12),
+                                 cplx(-1.03, 0.80)};
   for (double s : {1e-3, 1.0, 1e3}) {
     std::array<cplx, 4> rs;
     for (std::size_t i = 0; i < 4; ++i) rs[i] = s * r[i];

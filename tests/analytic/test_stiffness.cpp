@@ -37,10 +37,12 @@ TEST(Stiffness, SymmetricFormEqualsPrintedEquations21And22) {
   for (const auto& p : random_points(300)) {
     const auto w = wave_numbers(with(p), p.v, p.omega);
     EXPECT_LT(rel_diff(stiffness_front(w.coef, w.p2, w.p4, Formulation::paper),
-                       paper_eq21_verbatim(w.coef, w.p2, w.p4)), 1e-10)
+                       paper_eq21_verbatim(w.coef, w.p2, w.p4)),
+              1e-10)
         << "v=" << p.v << " w=" << p.omega;
     EXPECT_LT(rel_diff(stiffness_rear(w.coef, w.p1, w.p3, Formulation::paper),
-                       paper_eq22_verbatim(w.coef, w.p1, w.p3)), 1e-10);
+                       paper_eq22_verbatim(w.coef, w.p1, w.p3)),
+              1e-10);
   }
 }
 
@@ -48,14 +50,20 @@ TEST(Stiffness, SwappingRootsWithinASideLeavesKUnchanged) {
   for (const auto& p : random_points(200)) {
     const auto w = wave_numbers(with(p), p.v, p.omega);
     for (auto f : {Formulation::corrected, Formulation::paper}) {
-      EXPECT_LT(rel_diff(stiffness_front(w.coef, w.p2, w.p4, f), stiffness_front(w.coef, w.p4, w.p2, f)),
-                kIdentityTolerance);
-      EXPECT_LT(rel_diff(stiffness_rear(w.coef, w.p1, w.p3, f), stiffness_rear(w.coef, w.p3, w.p1, f)),
-                kIdentityTolerance);
+      EXPECT_LT(
+          rel_diff(stiffness_front(w.coef, w.p2, w.p4, f), stiffness_front(w.coef, w.p4, w.p2, f)),
+          kIdentityTolerance);
+      EXPECT_LT(
+          rel_diff(stiffness_rear(w.coef, w.p1, w.p3, f), stiffness_rear(w.coef, w.p3, w.p1, f)),
+          kIdentityTolerance);
     }
     // The printed formulas, too (they are symmetric in the pair, with g_j).
-    EXPECT_LT(rel_diff(paper_eq21_verbatim(w.coef, w.p2, w.p4), paper_eq21_verbatim(w.coef, w.p4, w.p2)), 1e-10);
-    EXPECT_LT(rel_diff(paper_eq22_verbatim(w.coef, w.p1, w.p3), paper_eq22_verbatim(w.coef, w.p3, w.p1)), 1e-10);
+    EXPECT_LT(
+        rel_diff(paper_eq21_verbatim(w.coef, w.p2, w.p4), paper_eq21_verbatim(w.coef, w.p4, w.p2)),
+        1e-10);
+    EXPECT_LT(
+        rel_diff(paper_eq22_verbatim(w.coef, w.p1, w.p3), paper_eq22_verbatim(w.coef, w.p3, w.p1)),
+        1e-10);
   }
 }
 
@@ -87,7 +95,7 @@ TEST(Stiffness, DiagonalAtRestAndHalfBeamsSymmetric) {
     const double s = K.total.cwiseAbs().maxCoeff();
     EXPECT_LT(std::abs(K.total(0, 1)), kIdentityTolerance * s);
     EXPECT_LT(std::abs(K.total(1, 0)), kIdentityTolerance * s);
-    EXPECT_LT(std::abs(K.plus(0, 1) - K.plus(1, 0)), kIdentityTolerance * s);   // reciprocity
+    EXPECT_LT(std::abs(K.plus(0, 1) - K.plus(1, 0)), kIdentityTolerance * s);  // reciprocity
     EXPECT_LT(std::abs(K.minus(0, 1) - K.minus(1, 0)), kIdentityTolerance * s);
   }
 }
@@ -99,7 +107,8 @@ TEST(Stiffness, RealAtZeroFrequency) {
   for (double xi : {0.0, 0.1})
     for (double v : {0.0, 150.0, 400.0, 550.0}) {
       const auto K = stiffness(test::rail(true, 1.6e7, xi), v, 0.0, Formulation::corrected);
-      EXPECT_LT(K.total.imag().cwiseAbs().maxCoeff(), kIdentityTolerance * K.total.cwiseAbs().maxCoeff())
+      EXPECT_LT(K.total.imag().cwiseAbs().maxCoeff(),
+                kIdentityTolerance * K.total.cwiseAbs().maxCoeff())
           << "xi=" << xi << " v=" << v;
     }
 }
@@ -126,7 +135,9 @@ TEST(Stiffness, ContinuousAsDampingVanishesThroughTheUndampedLimit) {
   for (auto [v, w] : {std::pair{200.0, 0.0}, std::pair{600.0, 0.0}, std::pair{900.0, 0.0},
                       std::pair{100.0, 400.0}, std::pair{400.0, 400.0}, std::pair{1000.0, 400.0},
                       std::pair{0.0, 700.0}}) {
-    auto K = [&](double xi) { return stiffness(test::rail(true, 1.6e7, xi), v, w, Formulation::corrected).total; };
+    auto K = [&](double xi) {
+      return stiffness(test::rail(true, 1.6e7, xi), v, w, Formulation::corrected).total;
+    };
     const Matrix2c K0 = K(0.0);
     const double d5 = rel_diff(K(1e-5), K0), d6 = rel_diff(K(1e-6), K0), d7 = rel_diff(K(1e-7), K0);
     EXPECT_LT(d7, 1e-4) << "v=" << v << " w=" << w;

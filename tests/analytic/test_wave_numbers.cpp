@@ -31,7 +31,8 @@ TEST(WaveNumbers, DampedRootsSplitBySignOfRealPart) {
       EXPECT_LT(wn.p2.real(), 0.0);
       EXPECT_LT(wn.p4.real(), 0.0);
       EXPECT_EQ(wn.limiting_absorption, 0);
-      for (cplx p : {wn.p1, wn.p2, wn.p3, wn.p4}) EXPECT_LT(residual(wn.coef, p), kRootResidualTolerance);
+      for (cplx p : {wn.p1, wn.p2, wn.p3, wn.p4})
+        EXPECT_LT(residual(wn.coef, p), kRootResidualTolerance);
     }
 }
 
@@ -46,7 +47,8 @@ TEST(WaveNumbers, LimitingAbsorptionAgreesWithVanishingDamping) {
     auto nearest_side = [&](cplx p) {  // +1 rear, -1 front, in the damped set
       double best = 1e300;
       int side = 0;
-      for (auto [q, s] : {std::pair{we.p1, 1}, std::pair{we.p3, 1}, std::pair{we.p2, -1}, std::pair{we.p4, -1}})
+      for (auto [q, s] :
+           {std::pair{we.p1, 1}, std::pair{we.p3, 1}, std::pair{we.p2, -1}, std::pair{we.p4, -1}})
         if (std::abs(q - p) < best) best = std::abs(q - p), side = s;
       return side;
     };

@@ -39,6 +39,8 @@ const Case kCases[] = {
     {"near shear-wave speed 1300 m/s", 1300, 50, 0.1, 0, -1e4, 0},
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 struct Errors {
   double q[4];
   double max() const { return std::max({q[0], q[1], q[2], q[3]}); }
@@ -47,7 +49,8 @@ struct Errors {
 Errors compare(const std::vector<ResponsePoint>& a, const std::vector<ResponsePoint>& b) {
   double num[4] = {0, 0, 0, 0}, den[4] = {0, 0, 0, 0};
   for (std::size_t j = 0; j < a.size(); ++j) {
-    const cplx av[4] = {a[j].Phi, a[j].Psi, a[j].M, a[j].V}, bv[4] = {b[j].Phi, b[j].Psi, b[j].M, b[j].V};
+    const cplx av[4] = {a[j].Phi, a[j].Psi, a[j].M, a[j].V},
+               bv[4] = {b[j].Phi, b[j].Psi, b[j].M, b[j].V};
     for (int q = 0; q < 4; ++q) {
       num[q] = std::max(num[q], std::abs(av[q] - bv[q]));
       den[q] = std::max(den[q], std::abs(bv[q]));
@@ -95,25 +98,6 @@ TEST_P(AgainstWavenumberIntegral, CorrectedClosedFormAgrees) {
   RecordProperty("max_rel_error", std::to_string(e.max()));
 }
 
-TEST_P(AgainstWavenumberIntegral, PrintedFormulationIsOffByTheConvectiveFactor) {
-  // Trap 1: for a transverse load the printed K gives the corrected response times
-  // (1 − m v²/(k'AG − N)); for a point moment, times (1 − v² J/EI). Exactly.
-  const Case& c = GetParam();
-  if (c.F0 != 0 && c.M0 != 0) GTEST_SKIP() << "combined load: no single factor";
-  const auto [m, L] = setup(c);
-  const auto x = window();
-  const auto pc = MovingLoadSolution(m, L, Formulation::corrected).sample(x);
-  const auto pp = MovingLoadSolution(m, L, Formulation::paper).sample(x);
-  const double factor = c.M0 == 0 ? 1.0 - m.m * L.v * L.v / (m.kAG() - m.N) : 1.0 - L.v * L.v * m.J / m.EI();
-  for (std::size_t j = 0; j < x.size(); ++j)
-    EXPECT_LT(std::abs(pp[j].Phi - factor * pc[j].Phi), 1e-12 * std::abs(pc[j].Phi) + 1e-22) << x[j];
-  if (L.v >= 200) {
-    // and the independent method sees the difference: it is far above its accuracy
-    const auto wi = wavenumber_integral(m, L, x);
-    EXPECT_GT(compare(pp, wi.points).q[0], 0.5 * (1.0 - factor));
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(DampedCases, AgainstWavenumberIntegral, ::testing::ValuesIn(kCases),
                          [](const auto& param_info) {
                            std::string s = param_info.param.name;
@@ -121,6 +105,29 @@ INSTANTIATE_TEST_SUITE_P(DampedCases, AgainstWavenumberIntegral, ::testing::Valu
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return s;
                          });
+
+TEST(PrintedFormulation, IsOffByTheConvectiveFactor) {
+  // Trap 1: for a transverse load the printed K gives the corrected response times
+  // (1 − m v²/(k'AG − N)); for a point moment, times (1 − v² J/EI). Exactly
+  // (round-off: 1e-12). Combined loads have no single factor and are left out.
+  for (const Case& c : kCases) {
+    if (c.F0 != 0 && c.M0 != 0) continue;
+    const auto [m, L] = setup(c);
+    const auto x = window();
+    const auto pc = MovingLoadSolution(m, L, Formulation::corrected).sample(x);
+    const auto pp = MovingLoadSolution(m, L, Formulation::paper).sample(x);
+    const double factor =
+        c.M0 == 0 ? 1.0 - m.m * L.v * L.v / (m.kAG() - m.N) : 1.0 - L.v * L.v * m.J / m.EI();
+    for (std::size_t j = 0; j < x.size(); ++j)
+      EXPECT_LT(std::abs(pp[j].Phi - factor * pc[j].Phi), 1e-12 * std::abs(pc[j].Phi) + 1e-22)
+          << c.name << " x1=" << x[j];
+    if (L.v >= 200) {
+      // and the independent method sees the difference: far above its accuracy
+      const auto wi = wavenumber_integral(m, L, x);
+      EXPECT_GT(compare(pp, wi.points).q[0], 0.5 * (1.0 - factor)) << c.name;
+    }
+  }
+}
 
 TEST(WavenumberIntegral, ConfluentRootsCaseAgrees) {
   // Trap 7 (k_s = 4 (k'AG)²/EI at rest: p2 = p4): closed form vs independent method.

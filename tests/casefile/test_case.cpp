@@ -63,7 +63,7 @@ TEST(Case, EachRequiredKeyMissingIsNamed) {
     const std::string f = field_of_error(without_line(kMinimal, key));
     EXPECT_NE(f.find(std::string(".") + key), std::string::npos) << key << " -> " << f;
   }
-  EXPECT_EQ(field_of_error(without_line(kMinimal, "G")), "beam.G");     // G or nu
+  EXPECT_EQ(field_of_error(without_line(kMinimal, "G")), "beam.G");          // G or nu
   EXPECT_EQ(field_of_error(without_line(kMinimal, "xi")), "foundation.xi");  // xi or cd
   EXPECT_EQ(field_of_error(without_line(kMinimal, "omega")), "load.omega");  // omega or omega_ratio
 }
@@ -80,7 +80,7 @@ TEST(Case, ExclusivePairsAreEnforced) {
 TEST(Case, UnknownKeysTypesAndRanges) {
   EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n[fem]\nlength = 3\n"), "fem.length");
   EXPECT_EQ(field_of_error(kMinimal, {"beam.Ee=1"}), "beam.Ee");
-  EXPECT_EQ(field_of_error(kMinimal, {"load.v=fast"}), "load.v");           // type
+  EXPECT_EQ(field_of_error(kMinimal, {"load.v=fast"}), "load.v");                // type
   EXPECT_EQ(field_of_error(kMinimal, {"foundation.ks=-1e7"}), "foundation.ks");  // range
   EXPECT_EQ(field_of_error(kMinimal, {"foundation.xi=-0.1"}), "foundation.xi");
   EXPECT_EQ(field_of_error(kMinimal, {"load.v=1400"}), "load.v");  // >= shear-wave speed 1399.67
@@ -90,7 +90,8 @@ TEST(Case, UnknownKeysTypesAndRanges) {
 }
 
 TEST(Case, OverridesApplyInOrderAndBareWordsAreStrings) {
-  const auto c = tbeam::parse_case(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
+  const auto c =
+      tbeam::parse_case(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
   EXPECT_EQ(c.load.v, 150.5);
   EXPECT_EQ(c.formulation, "paper");
 }

@@ -18,11 +18,12 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() /
-                       ("tbeam_cli_stderr_" +
-                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".txt");
-  const std::string cmd = std::string("cd ") + TBEAM_SOURCE_DIR + " && " + TBEAM_BINARY + " " + args +
-                          " 2>" + err.string();
+  const fs::path err =
+      fs::temp_directory_path() /
+      ("tbeam_cli_stderr_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".txt");
+  const std::string cmd = std::string("cd ") + TBEAM_SOURCE_DIR + " && " + TBEAM_BINARY + " " +
+                          args + " 2>" + err.string();
   Run r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -53,8 +54,9 @@ std::vector<std::vector<std::string>> csv(const std::string& text) {
 
 fs::path scratch_dir() {
   // One directory per test: ctest runs the tests of this file in parallel.
-  const fs::path d = fs::temp_directory_path() /
-                     ("tbeam_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  const fs::path d =
+      fs::temp_directory_path() /
+      ("tbeam_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -80,7 +82,8 @@ TEST(Cli, ResponseCsvContract) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = csv(r.out);
   ASSERT_EQ(rows.size(), 6u);
-  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
   EXPECT_EQ(rows[3][0], "0");
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i].size(), 9u);
 }
@@ -103,6 +106,17 @@ TEST(Cli, StiffnessCriticalResonanceContracts) {
   EXPECT_EQ(s.out.substr(0, s.out.find('\n')),
             "v,K11_re,K11_im,K12_re,K12_im,K21_re,K21_im,K22_re,K22_im,det_re,det_im");
   EXPECT_EQ(csv(s.out).size(), 4u);
+  // K = K⁺ + K⁻ (eq 23) row by row from --part plus/minus.
+  const auto tot = csv(s.out),
+             plus = csv(run("stiffness " + kCase + " --v 0:100:50 --part plus --csv -").out),
+             minus = csv(run("stiffness " + kCase + " --v 0:100:50 --part minus --csv -").out);
+  ASSERT_EQ(plus.size(), 4u);
+  ASSERT_EQ(minus.size(), 4u);
+  for (std::size_t i = 1; i < 4; ++i)
+    for (std::size_t c = 1; c <= 8; ++c)
+      EXPECT_NEAR(
+          std::stod(plus[i][c]) + std::stod(minus[i][c]), std::stod(tot[i][c]),
+          1e-12 * (std::abs(std::stod(plus[i][c])) + std::abs(std::stod(minus[i][c])) + 1.0));
   const auto c = csv(run("critical " + kCase + " --omega 0:400:400 --csv -").out);
   ASSERT_EQ(c.size(), 4u);  // header, one row at ω = 0, two at ω = 400
   EXPECT_EQ(c[0], (std::vector<std::string>{"omega", "vcr"}));
@@ -154,7 +168,8 @@ TEST(Cli, BadInputExitsTwoNamesTheFieldAndWritesNothing) {
 TEST(Cli, SingularPointIsANumericalErrorWithContext) {
   // Undamped at rest at ω = √(k_s/m): K singular (eq 28). Exit 3, no file.
   const fs::path dir = scratch_dir();
-  const auto r = run("response " + kCase + " --set foundation.xi=0 --set load.v=0 --set load.omega_ratio=1 --csv " +
+  const auto r = run("response " + kCase +
+                     " --set foundation.xi=0 --set load.v=0 --set load.omega_ratio=1 --csv " +
                      (dir / "o.csv").string());
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("critical"), std::string::npos) << r.err;
@@ -165,6 +180,7 @@ TEST(Cli, SingularPointIsANumericalErrorWithContext) {
 TEST(Cli, SummaryIsReadable) {
   const auto r = run("summary " + kCase);
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* s : {"Dynamic stiffness", "critical velocity", "Response peaks", "supports the corrected"})
+  for (const char* s :
+       {"Dynamic stiffness", "critical velocity", "Response peaks", "supports the corrected"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }

@@ -11,7 +11,9 @@ TEST(Range, InclusiveGridWithoutAccumulation) {
   EXPECT_EQ(r[200], -20.0 + 200 * 0.1);
 }
 
-TEST(Range, SingleValue) { EXPECT_EQ(tbeam::parse_range("3.5", "--v"), std::vector<double>{3.5}); }
+TEST(Range, SingleValue) {
+  EXPECT_EQ(tbeam::parse_range("3.5", "--v"), std::vector<double>{3.5});
+}
 
 TEST(Range, BadInputNamesTheField) {
   for (const char* bad : {"1:2", "a:2:1", "0:1:0", "2:1:0.1", "0:1:-1", ""}) {

@@ -32,6 +32,29 @@ struct CriticalPoint {
   int branch = 0;      ///< 0: flexural, 1: shear (second spectrum)
 };
 
+/// The dispersion branches of one model, sampled once (the scan does not depend
+/// on v or ω), for many critical-velocity / resonance queries on that model.
+class DispersionCurves {
+ public:
+  explicit DispersionCurves(const Model& model);
+  /// All critical velocities 0 < v < Model::limit_speed() at frequency ω ≥ 0, ascending.
+  std::vector<CriticalPoint> critical_velocities(double omega) const;
+  /// All resonant frequencies 0 ≤ ω ≤ omega_max at speed v ≥ 0, ascending.
+  std::vector<CriticalPoint> resonant_frequencies(
+      double v, double omega_max = std::numeric_limits<double>::infinity()) const;
+
+ private:
+  struct Sample {
+    double kappa, v, omega;
+    bool valid;
+  };
+  template <class Target>
+  std::vector<CriticalPoint> solve(const Target& target) const;
+  Model model_;
+  std::vector<std::vector<Sample>> curves_;  ///< per (branch, sign of Ω)
+  std::vector<std::pair<int, int>> ids_;     ///< (branch, sign) of each curve
+};
+
 /// All critical velocities 0 < v < Model::limit_speed() at frequency ω ≥ 0, ascending.
 std::vector<CriticalPoint> critical_velocities(const Model& model, double omega);
 

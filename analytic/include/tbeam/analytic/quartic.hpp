@@ -21,7 +21,7 @@ struct QuarticRoots {
   bool used_companion = false;  ///< true when the eigenvalue fallback was needed
 };
 
-QuarticRoots solve_quartic(std::complex<double> c3, std::complex<double> c2, std::complex<double> c1,
-                           std::complex<double> c0);
+QuarticRoots solve_quartic(std::complex<double> c3, std::complex<double> c2,
+                           std::complex<double> c1, std::complex<double> c0);
 
 }  // namespace tbeam::analytic

@@ -22,7 +22,7 @@
 namespace tbeam::analytic {
 
 struct ShapeFunctions {
-  cplx phi1, phi2, psi1, psi2;  ///< eq (27)
+  cplx phi1, phi2, psi1, psi2;      ///< eq (27)
   cplx dphi1, dphi2, dpsi1, dpsi2;  ///< their x1-derivatives
 };
 

@@ -18,11 +18,11 @@ namespace tbeam::analytic {
 
 struct WaveNumbers {
   Coefficients coef;
-  cplx p1, p3;  ///< rear half-beam, x1 ≤ 0
-  cplx p2, p4;  ///< front half-beam, x1 ≥ 0
-  double scale = 0.0;              ///< max |p_j|, the wave-number scale [1/m]
-  int limiting_absorption = 0;     ///< how many roots were placed by limiting absorption
-  bool used_companion = false;     ///< the quartic needed its eigenvalue fallback
+  cplx p1, p3;                  ///< rear half-beam, x1 ≤ 0
+  cplx p2, p4;                  ///< front half-beam, x1 ≥ 0
+  double scale = 0.0;           ///< max |p_j|, the wave-number scale [1/m]
+  int limiting_absorption = 0;  ///< how many roots were placed by limiting absorption
+  bool used_companion = false;  ///< the quartic needed its eigenvalue fallback
   /// |p4 − p2| / scale and |p3 − p1| / scale: near 0 means confluent roots on
   /// one side (trap 7). The stiffness and shape-function formulas used by tbeam
   /// have no 0/0 there; these are reported for diagnostics.

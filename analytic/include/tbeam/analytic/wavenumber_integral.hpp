@@ -24,17 +24,17 @@
 namespace tbeam::analytic {
 
 struct WavenumberIntegralOptions {
-  double rel_tol = 1e-11;       ///< target error relative to the response scale
-  int series_terms = 8;         ///< T, terms of the tail subtracted in closed form
+  double rel_tol = 1e-11;             ///< target error relative to the response scale
+  int series_terms = 8;               ///< T, terms of the tail subtracted in closed form
   long max_evaluations = 20'000'000;  ///< integrand evaluations before giving up
 };
 
 struct WavenumberIntegralResult {
   std::vector<ResponsePoint> points;
-  double cutoff = 0.0;         ///< K [1/m]
-  long evaluations = 0;        ///< integrand evaluations (κ nodes)
-  double error_estimate = 0.0; ///< summed |K15 − G7| over accepted intervals (absolute)
-  double scale = 0.0;          ///< response scale the tolerance was relative to
+  double cutoff = 0.0;          ///< K [1/m]
+  long evaluations = 0;         ///< integrand evaluations (κ nodes)
+  double error_estimate = 0.0;  ///< summed |K15 − G7| over accepted intervals (absolute)
+  double scale = 0.0;           ///< response scale the tolerance was relative to
 };
 
 /// Response at `x1` by the wavenumber integral. Throws InputError when c_d = 0

@@ -1,0 +1,2 @@
+add_executable(bench_analytic bench_analytic.cpp)
+target_link_libraries(bench_analytic PRIVATE tbeam_analytic benchmark::benchmark tbeam_options)
