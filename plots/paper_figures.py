@@ -150,8 +150,9 @@ def fig12(out, wr, v, xi):
     c = read(out, "fig10_12_response_corrected.csv")
     p = read(out, "fig10_12_response_paper.csv")
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
-    for ax, (q, label) in zip(axes, (("Phi", "deflection Φ [m]"), ("M", "bending moment M [N m]"),
-                                     ("V", "shear force V [N]"))):
+    for ax, (q, title, symbol, unit) in zip(axes, (("Phi", "deflection", "Φ", "m"),
+                                                   ("M", "bending moment", "M", "N m"),
+                                                   ("V", "shear force", "V", "N"))):
         s = c["ratio"] == 1.0
         sp = p["ratio"] == 1.0
         z = c[f"{q}_re"][s] + 1j * c[f"{q}_im"][s]
@@ -159,11 +160,13 @@ def fig12(out, wr, v, xi):
         ax.plot(c["x1"][s], np.abs(z), "C0", lw=1.2, label="amplitude (corrected)")
         ax.plot(p["x1"][sp], np.abs(zp), "C0", lw=0.8, ls=":", label="amplitude (printed K)")
         ax.set_xlabel("x1 [m]")
-        ax.set_ylabel(f"|{label.split(' ')[-2]}| {label.split(' ')[-1]}")
-        ax.set_title(label, fontsize=10)
+        ax.set_ylabel(f"|{symbol}| [{unit}]")
+        ax.set_title(f"{title} {symbol}", fontsize=10)
         ax.grid(True, alpha=0.3)
         ax2 = ax.twinx()
-        ax2.plot(c["x1"][s], np.degrees(np.arctan2(z.imag, z.real)), "C1--", lw=0.8, label="phase angle")
+        phase = np.degrees(np.arctan2(z.imag, z.real))
+        phase[1:][np.abs(np.diff(phase)) > 180] = np.nan  # break the line at ±180° wraps
+        ax2.plot(c["x1"][s], phase, "C1--", lw=0.8, label="phase angle θ = atan2(Im, Re)")
         ax2.set_ylabel("phase angle θ [deg]")
         ax2.set_ylim(-180, 180)
         if q == "Phi":

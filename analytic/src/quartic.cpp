@@ -19,14 +19,14 @@ cplx cubic_largest_root(cplx a2, cplx a1, cplx a0) {
   if (std::abs(u3b) > std::abs(u3)) u3 = u3b;
   cplx best = -a2 / 3.0;
   if (std::abs(u3) > 0.0) {
-    const cplx u = std::pow(u3, 1.0 / 3.0);
+    const cplx u = std::polar(std::cbrt(std::abs(u3)), std::arg(u3) / 3.0);  // principal cube root
     const cplx w(-0.5, std::sqrt(3.0) / 2.0);
     double best_abs = -1.0;
     cplx uk = u;
     for (int k = 0; k < 3; ++k, uk *= w) {
       const cplx t = uk - p / (3.0 * uk) - a2 / 3.0;
-      if (std::abs(t) > best_abs) {
-        best_abs = std::abs(t);
+      if (std::norm(t) > best_abs) {
+        best_abs = std::norm(t);
         best = t;
       }
     }
@@ -34,10 +34,10 @@ cplx cubic_largest_root(cplx a2, cplx a1, cplx a0) {
   for (int it = 0; it < 4; ++it) {
     const cplx f = ((best + a2) * best + a1) * best + a0;
     const cplx df = (3.0 * best + 2.0 * a2) * best + a1;
-    if (std::abs(df) == 0.0) break;
+    if (df == cplx(0.0)) break;
     const cplx step = f / df;
     best -= step;
-    if (std::abs(step) <= 1e-16 * std::abs(best)) break;
+    if (std::norm(step) <= 1e-32 * std::norm(best)) break;
   }
   return best;
 }
@@ -65,11 +65,12 @@ void polish(const std::array<cplx, 4>& c, std::array<cplx, 4>& r) {
   for (auto& x : r) {
     for (int it = 0; it < 8; ++it) {
       const cplx d = deriv(c, x);
-      if (std::abs(d) == 0.0) break;
-      const cplx step = eval(c, x) / d;
+      if (d == cplx(0.0)) break;
+      const cplx step = eval(c, x) * std::conj(d) / std::norm(d);  // no __divdc3 on the hot path
       if (!std::isfinite(step.real()) || !std::isfinite(step.imag())) break;
       x -= step;
-      if (std::abs(step) <= 4e-16 * std::max(1.0, std::abs(x))) break;
+      // |step| ≤ 4e-16 max(1, |x|), in squared norms (std::abs is hypot: slow)
+      if (std::norm(step) <= 1.6e-31 * std::max(1.0, std::norm(x))) break;
     }
   }
 }

@@ -36,7 +36,8 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
   const QuarticRoots q = solve_quartic(coef.A1, coef.a, coef.A2, coef.b);  // eq (13)
   w.used_companion = q.used_companion;
   double scale = 0.0;
-  for (const auto& p : q.roots) scale = std::max(scale, std::abs(p));
+  for (const auto& p : q.roots) scale = std::max(scale, std::norm(p));
+  scale = std::sqrt(scale);  // squared norms: std::abs is hypot, slow on this path
   w.scale = scale;
   if (!(scale > 0.0) || !std::isfinite(scale))
     throw NumericalError(
@@ -82,7 +83,7 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
       if (is_rear[i] == is_rear[j] ||
-          std::abs(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * scale)
+          std::norm(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * kCoalescenceCandidate * scale * scale)
         continue;
       const cplx mid = 0.5 * (q.roots[i] + q.roots[j]);
       if (std::abs(coef.characteristic(mid)) <=
