@@ -33,6 +33,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(casefile)
 add_subdirectory(analytic)
+add_subdirectory(fem)
 add_subdirectory(cli)
 
 if(TBEAM_BUILD_TESTS)

@@ -46,6 +46,21 @@ const KeySpec kSchema[] = {
     {"load.omega", Kind::number, "load.omega_ratio", "circular frequency [rad/s]"},
     {"load.omega_ratio", Kind::number, "load.omega", "omega / omega_r(v)"},
     {"analytic.formulation", Kind::text, nullptr, "\"corrected\" or \"paper\""},
+    {"fem.length", Kind::number, nullptr, "beam length [m], default from the case"},
+    {"fem.h", Kind::number, nullptr, "element size [m], default from the case"},
+    {"fem.absorb_length", Kind::number, nullptr, "absorbing layer at each end [m]"},
+    {"fem.absorb_strength", Kind::number, nullptr, "absorbing layer peak damping rate [1/s]"},
+    {"fem.integrator", Kind::text, nullptr, "\"ida\" (default) or \"newmark\""},
+    {"fem.rtol", Kind::number, nullptr, "IDA relative tolerance"},
+    {"fem.atol", Kind::number, nullptr, "IDA absolute tolerance on deflection [m]"},
+    {"fem.dt", Kind::number, nullptr, "Newmark time step [s]"},
+    {"fem.travel", Kind::number, nullptr, "distance the load runs before sampling [m]"},
+    {"fem.ramp", Kind::number, nullptr, "smooth-start duration [s]"},
+    {"fem.periods", Kind::number, nullptr, "load periods fitted (integer)"},
+    {"fem.samples_per_period", Kind::number, nullptr, "samples per period (integer)"},
+    {"fem.x1_min", Kind::number, nullptr, "moving-frame window start [m]"},
+    {"fem.x1_max", Kind::number, nullptr, "moving-frame window end [m]"},
+    {"fem.dx1", Kind::number, nullptr, "moving-frame window step [m]"},
 };
 
 const KeySpec* find_spec(const std::string& key) {
@@ -231,6 +246,15 @@ Case build(const Flat& flat, const std::string& origin) {
     throw InputError("analytic.formulation",
                      fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"",
                                  c.formulation));
+  for (const auto& spec : kSchema) {
+    const std::string key = spec.key;
+    if (key.rfind("fem.", 0) != 0) continue;
+    if (spec.kind == Kind::number) {
+      if (auto x = r.number(key)) c.fem_numbers[key.substr(4)] = *x;
+    } else if (auto t = r.text(key)) {
+      c.fem_texts[key.substr(4)] = *t;
+    }
+  }
   c.resolved = std::move(r.resolved);
   return c;
 }

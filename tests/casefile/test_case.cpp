@@ -78,7 +78,8 @@ TEST(Case, ExclusivePairsAreEnforced) {
 }
 
 TEST(Case, UnknownKeysTypesAndRanges) {
-  EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n[fem]\nlength = 3\n"), "fem.length");
+  EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n[fem]\nlenght = 3\n"), "fem.lenght");
+  EXPECT_EQ(field_of_error(std::string(kMinimal) + "\n[fem]\nh = \"fine\"\n"), "fem.h");
   EXPECT_EQ(field_of_error(kMinimal, {"beam.Ee=1"}), "beam.Ee");
   EXPECT_EQ(field_of_error(kMinimal, {"load.v=fast"}), "load.v");                // type
   EXPECT_EQ(field_of_error(kMinimal, {"foundation.ks=-1e7"}), "foundation.ks");  // range
@@ -87,6 +88,14 @@ TEST(Case, UnknownKeysTypesAndRanges) {
   EXPECT_EQ(field_of_error(kMinimal, {"analytic.formulation=printed"}), "analytic.formulation");
   EXPECT_EQ(field_of_error(kMinimal, {"noequals"}), "--set");
   EXPECT_EQ(field_of_error("[beam\nE = 1"), "<string>");  // TOML syntax
+}
+
+TEST(Case, FemSectionIsPassedThroughTyped) {
+  const auto c = tbeam::parse_case(std::string(kMinimal) + "\n[fem]\nh = 0.05\nintegrator = \"newmark\"\n",
+                                   {"fem.rtol=1e-6"});
+  EXPECT_EQ(c.fem_numbers.at("h"), 0.05);
+  EXPECT_EQ(c.fem_numbers.at("rtol"), 1e-6);
+  EXPECT_EQ(c.fem_texts.at("integrator"), "newmark");
 }
 
 TEST(Case, OverridesApplyInOrderAndBareWordsAreStrings) {

@@ -63,3 +63,18 @@ TEST(WriteAtomically, LeavesNothingWhenTheWriterFails) {
   EXPECT_EQ(line, "ok");
   fs::remove_all(dir);
 }
+
+#include "tbeam/core/json.hpp"
+
+TEST(Json, NumbersAreShortestRoundTrip) {
+  nlohmann::json j;
+  j["a"] = 0.1;
+  j["b"] = 1.0 / 3.0;
+  j["c"] = {1, 2.5, "x"};
+  j["d"] = true;
+  const std::string s = tbeam::dump_exact(j, 0);
+  EXPECT_NE(s.find("\"a\": 0.1"), std::string::npos) << s;
+  EXPECT_NE(s.find("0.3333333333333333"), std::string::npos) << s;
+  EXPECT_EQ(nlohmann::json::parse(s)["b"].get<double>(), 1.0 / 3.0);
+  EXPECT_EQ(nlohmann::json::parse(s)["c"][2], "x");
+}

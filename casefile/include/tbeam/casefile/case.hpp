@@ -7,6 +7,9 @@
 //   [foundation] ks, xi | cd                   (xi = c_d / (2 sqrt(m k_s)))
 //   [load]       F0, M0 (default 0), v, omega | omega_ratio
 //   [analytic]   formulation = "corrected" (default) | "paper"
+//   [fem]        length, h, absorb_length, absorb_strength, integrator, rtol, atol,
+//                dt, travel, ramp, periods, samples_per_period, x1_min, x1_max, dx1
+//                (all optional; the FE module checks their ranges)
 //   [case]       name, description (free text)
 //
 // "a | b" means exactly one of the two. `--set section.key=value` overrides a
@@ -17,6 +20,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +38,10 @@ struct Case {
   /// speed v; NaN when load.omega was given. The driver resolves it.
   double omega_ratio = std::numeric_limits<double>::quiet_NaN();
   std::string formulation = "corrected";  ///< "corrected" or "paper"
+  /// The [fem] section as given (key without "fem."): typed here, range-checked
+  /// by the FE module, which this module does not know.
+  std::map<std::string, double> fem_numbers;
+  std::map<std::string, std::string> fem_texts;
   /// Every key as finally used, "section.key = value", for echoing in reports.
   std::vector<std::string> resolved;
 

@@ -1,0 +1,128 @@
+// cli/commands_fem.cpp — `tbeam fem`: the fixed-frame FE run and its moving-frame steady state.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "commands.hpp"
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/json.hpp"
+#include "tbeam/core/output.hpp"
+#include "tbeam/core/range.hpp"
+#include "tbeam/fem/moving_load.hpp"
+
+namespace tbeam::cli {
+
+fem::FemOptions fem_options(const Case& c) {
+  fem::FemOptions o;
+  auto num = [&](const char* key, double& target) {
+    auto it = c.fem_numbers.find(key);
+    if (it != c.fem_numbers.end()) target = it->second;
+  };
+  auto integer = [&](const char* key, int& target) {
+    auto it = c.fem_numbers.find(key);
+    if (it == c.fem_numbers.end()) return;
+    if (it->second != std::floor(it->second) || std::abs(it->second) > 1e6)
+      throw InputError(std::string("fem.") + key, fmt::format("must be an integer; got {}", it->second));
+    target = static_cast<int>(it->second);
+  };
+  num("length", o.length);
+  num("h", o.h);
+  num("absorb_length", o.absorb_length);
+  num("absorb_strength", o.absorb_strength);
+  num("rtol", o.rtol);
+  num("atol", o.atol);
+  num("dt", o.dt);
+  num("travel", o.travel);
+  num("ramp", o.ramp);
+  integer("periods", o.periods);
+  integer("samples_per_period", o.samples_per_period);
+  num("x1_min", o.x1_min);
+  num("x1_max", o.x1_max);
+  num("dx1", o.dx1);
+  if (auto it = c.fem_texts.find("integrator"); it != c.fem_texts.end()) o.integrator = it->second;
+  fem::check(o);
+  return o;
+}
+
+nlohmann::json fem_json(const fem::FemResult& r) {
+  nlohmann::json j;
+  const auto& s = r.stats;
+  j["integrator"] = s.integrator;
+  j["dofs"] = s.dofs;
+  j["steps"] = s.steps;
+  j["residual_evals"] = s.residual_evals;
+  j["jacobian_evals"] = s.jacobian_evals;
+  j["linear_setups"] = s.linear_setups;
+  j["nonlinear_iters"] = s.nonlinear_iters;
+  j["nonlinear_conv_fails"] = s.nonlinear_conv_fails;
+  j["error_test_fails"] = s.error_test_fails;
+  j["wall_seconds"] = s.wall_seconds;
+  const auto& L = r.setup.layout;
+  j["layout"] = {{"length", L.length},          {"h", L.h},         {"absorb_length", L.absorb_length},
+                 {"absorb_strength", L.absorb_strength}, {"x_start", L.x_start}, {"ramp", L.ramp}};
+  j["time"] = {{"t_sample", r.setup.t_sample}, {"t_end", r.setup.t_end}, {"sample_dt", r.setup.sample_dt},
+               {"newmark_dt", r.setup.dt}};
+  j["notes"] = r.setup.notes;
+  j["warnings"] = r.setup.warnings;
+  return j;
+}
+
+int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
+            const std::string& history_path, const std::string& history_x, const std::string& history_x1) {
+  const ResolvedCase rc = resolve(a.case_path, a.sets);
+  fem::FemOptions o = fem_options(rc.c);
+  if (!x1_range.empty()) {
+    const auto x = parse_range(x1_range, "--x1");
+    o.x1_min = x.front();
+    o.x1_max = x.back();
+    o.dx1 = x.size() > 1 ? x[1] - x[0] : 1.0;
+    fem::check(o);
+  }
+  auto list = [](const std::string& text, const char* field) {
+    std::vector<double> out;
+    std::size_t start = 0;
+    while (start <= text.size() && !text.empty()) {
+      const auto comma = text.find(',', start);
+      const auto part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const auto r = parse_range(part, field);
+      out.insert(out.end(), r.begin(), r.end());
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    return out;
+  };
+  o.history_x = list(history_x, "--history-x");
+  o.history_x1 = list(history_x1, "--history-x1");
+  if (!history_path.empty() && o.history_x.empty() && o.history_x1.empty())
+    throw InputError("--history", "give --history-x and/or --history-x1 points");
+  o.progress = std::getenv("CI") == nullptr;
+  const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
+  for (const auto& w : r.setup.warnings) std::cerr << "tbeam: warning: " << w << '\n';
+
+  CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
+  for (const auto& p : r.points)
+    t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(), p.V.real(),
+               p.V.imag()});
+  t.write(a.csv);
+  if (!json_path.empty()) write_json(json_path, fem_json(r));
+  if (!history_path.empty()) {
+    std::vector<std::string> cols = {"t"};
+    for (double x : o.history_x) cols.push_back("w_x_" + format_exact(x));
+    for (double x : o.history_x1) cols.push_back("w_x1_" + format_exact(x));
+    CsvTable h(cols);
+    for (std::size_t k = 0; k < r.history.t.size(); ++k) {
+      std::vector<double> row = {r.history.t[k]};
+      for (const auto& f : r.history.fixed) row.push_back(f[k]);
+      for (const auto& m : r.history.moving) row.push_back(m[k]);
+      h.add_row(row);
+    }
+    h.write(history_path);
+  }
+  std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs, r.stats.steps,
+                           r.stats.integrator, r.stats.wall_seconds);
+  return 0;
+}
+
+}  // namespace tbeam::cli

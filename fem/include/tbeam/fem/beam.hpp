@@ -1,0 +1,77 @@
+// tbeam/fem/beam.hpp — the long fixed-frame beam: mesh, global matrices, loads.
+//
+// Semi-discrete equations (fixed frame, eqs 1–2 of the paper):
+//   M ü + C u̇ + K u = f(t),  u = (w_0, θ_0, w_1, θ_1, …)
+//   M = Σ ∫ m N_wᵀN_w + J N_θᵀN_θ
+//   K = Σ ∫ EI θ'θ' + k'AG γγ + k_s N_wᵀN_w − N N_w'ᵀN_w'      (N > 0 compression)
+//   C = Σ ∫ c_d N_wᵀN_w + a(x) (m N_wᵀN_w + J N_θᵀN_θ)
+// a(x) is the absorbing layer at both ends: mass-proportional damping growing
+// smoothly from 0 to a_max over absorb_length (a = a_max s³, s the depth into the
+// layer), which damps every wave the same per unit time and reflects little when
+// the layer is several wavelengths long. The ends are free.
+// Moving load: F(t) = F0 cos(ωt) r(t) at x_L(t) = x_start + v t and a couple
+// M0 cos(ωt) r(t) (sense of +θ), distributed consistently with the element's own
+// shape functions, f_e = F N_w(ξ_L) + M N_θ(ξ_L); r(t) is a smooth ramp.
+#pragma once
+
+#include <Eigen/Sparse>
+#include <functional>
+#include <vector>
+
+#include "tbeam/core/model.hpp"
+#include "tbeam/fem/element.hpp"
+
+namespace tbeam::fem {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using Vector = Eigen::VectorXd;
+
+struct BeamLayout {
+  double length = 0.0;         ///< total length [m]
+  double h = 0.0;              ///< element size [m]
+  double absorb_length = 0.0;  ///< each end [m]
+  double absorb_strength = 0.0;  ///< a_max [1/s]
+  double x_start = 0.0;        ///< load position at t = 0 [m]
+  double ramp = 0.0;           ///< ramp duration [s]
+  /// Test-only: distribute the point force linearly onto the two deflection DOFs
+  /// (a deliberately worse load model, for showing that comparisons catch it).
+  bool linear_load_split = false;
+};
+
+class FeBeam {
+ public:
+  FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout);
+
+  int nodes() const { return nodes_; }
+  int dofs() const { return 2 * nodes_; }
+  const SparseMatrix& M() const { return M_; }
+  const SparseMatrix& C() const { return C_; }
+  const SparseMatrix& K() const { return K_; }
+  const BeamLayout& layout() const { return layout_; }
+  const TimoshenkoElement& element() const { return element_; }
+  const Model& model() const { return model_; }
+  const MovingLoad& load() const { return load_; }
+
+  double load_position(double t) const { return layout_.x_start + load_.v * t; }
+  double ramp(double t) const;
+  /// f(t) added into `f` (which must have dofs() entries and is zeroed first).
+  void load_vector(double t, Vector& f) const;
+  /// Absorbing-layer damping rate a(x) [1/s].
+  double absorbing_rate(double x) const;
+
+  /// Field values at x from the nodal vector u: w, θ, θ' and w' (element interpolation).
+  struct Field {
+    double w, theta, dtheta, dw;
+  };
+  Field field(const Vector& u, double x) const;
+
+ private:
+  Model model_;
+  MovingLoad load_;
+  BeamLayout layout_;
+  TimoshenkoElement element_;
+  int nodes_;
+  SparseMatrix M_, C_, K_;
+};
+
+}  // namespace tbeam::fem

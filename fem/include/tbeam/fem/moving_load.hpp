@@ -1,0 +1,101 @@
+// tbeam/fem/moving_load.hpp — run the FE beam under the moving harmonic load and
+// extract the steady state in the moving frame.
+//
+// The load runs `travel` metres (transients decay like e^{−c_d t/2m} and radiate
+// into the absorbing layers), then the response at x = x_L(t) + x1 is sampled
+// over `periods` load periods and fitted by least squares to
+//   q(x1, t) = A + Re(Q(x1) e^{iωt}) = A + Q_re cos ωt − Q_im sin ωt,
+// giving Q = Φ, Ψ, M = EI θ', V = k'AG(θ − w') + N w' with the same meaning as
+// the closed form (for ω = 0 the time average, Q_im = 0). The fit over whole
+// periods removes the node-crossing ripple that raw snapshots carry.
+//
+// Defaults adapt to the case through the PDE's own dispersion (the moving-frame
+// wave numbers, roots of det of the transformed eqs 5–6 — computed here from the
+// PDE, not taken from the closed-form solver): element size from the shortest
+// wavelength / decay length, buffers from the slowest spatial decay, absorbing
+// layers from the longest wavelength, travel from the decay rate c_d/2m.
+#pragma once
+
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tbeam/core/model.hpp"
+#include "tbeam/fem/beam.hpp"
+
+namespace tbeam::fem {
+
+inline constexpr double kAuto = std::numeric_limits<double>::quiet_NaN();
+
+/// Options of the FE run (case keys fem.*). NaN means "choose from the case".
+struct FemOptions {
+  double length = kAuto;           ///< fem.length: beam length [m]
+  double h = kAuto;                ///< fem.h: element size [m]
+  double absorb_length = kAuto;    ///< fem.absorb_length: each end [m]
+  double absorb_strength = kAuto;  ///< fem.absorb_strength: a_max [1/s]
+  std::string integrator = "ida";  ///< fem.integrator: "ida" or "newmark"
+  double rtol = 1e-5;              ///< fem.rtol (IDA)
+  double atol = kAuto;             ///< fem.atol (IDA) [m]; default rtol × deflection scale
+  double dt = kAuto;               ///< fem.dt (Newmark) [s]
+  double travel = kAuto;           ///< fem.travel: distance run before sampling [m]
+  double ramp = kAuto;             ///< fem.ramp: smooth-start duration [s]
+  int periods = 2;                 ///< fem.periods: load periods fitted
+  int samples_per_period = 32;     ///< fem.samples_per_period
+  double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;  ///< fem.x1_min, fem.x1_max, fem.dx1 [m]
+  std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
+  std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
+  bool progress = false;           ///< progress line on stderr
+  bool linear_load_split = false;  ///< test only: a deliberately worse load model
+};
+
+/// Throws InputError naming the first bad field ("fem.h", …) and its range.
+void check(const FemOptions& o);
+
+/// The resolved run: every automatic choice made, with the reason for each.
+struct FemSetup {
+  BeamLayout layout;
+  double t_sample = 0.0;     ///< sampling starts [s]
+  double t_end = 0.0;        ///< last sample [s]
+  double sample_dt = 0.0;    ///< between samples [s]
+  double dt = 0.0;           ///< Newmark step [s]
+  double deflection_scale = 0.0;  ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
+  std::vector<std::string> notes;  ///< how each default was chosen
+  std::vector<std::string> warnings;
+};
+
+FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
+
+struct SteadyPoint {
+  double x1;
+  std::complex<double> Phi, Psi, M, V;
+};
+
+struct FemStats {
+  std::string integrator;
+  int dofs = 0;
+  long steps = 0, residual_evals = 0, jacobian_evals = 0, linear_setups = 0, nonlinear_iters = 0,
+       nonlinear_conv_fails = 0, error_test_fails = 0;
+  double wall_seconds = 0.0;
+};
+
+struct History {
+  std::vector<double> t;
+  std::vector<std::vector<double>> fixed;   ///< [point][sample] w at history_x
+  std::vector<std::vector<double>> moving;  ///< [point][sample] w at x_L(t) + history_x1
+};
+
+struct FemResult {
+  FemSetup setup;
+  std::vector<SteadyPoint> points;
+  FemStats stats;
+  History history;
+};
+
+FemResult run_moving_load(const Model& model, const MovingLoad& load, const FemOptions& options);
+
+/// Moving-frame wave numbers p (roots of the PDE's symbol) used to size the run.
+std::vector<std::complex<double>> pde_wave_numbers(const Model& model, const MovingLoad& load);
+
+}  // namespace tbeam::fem

@@ -1,0 +1,95 @@
+#include "tbeam/fem/beam.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "tbeam/core/error.hpp"
+
+namespace tbeam::fem {
+
+FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout)
+    : model_(model), load_(load), layout_(layout), element_(model, layout.h) {
+  const double ne_real = layout.length / layout.h;
+  const auto ne = static_cast<int>(std::llround(ne_real));
+  if (ne < 1 || std::abs(ne_real - ne) > 1e-9 * ne_real)
+    throw InputError("fem.h", fmt::format("fem.length = {} m must be a whole number of elements of fem.h = {} m",
+                                          layout.length, layout.h));
+  nodes_ = ne + 1;
+  const Matrix4 Ke = element_.stiffness() + model.ks * element_.winkler() - model.N * element_.geometric();
+  const Matrix4 Me = element_.mass();
+  const Matrix4 Wm = model.m * element_.winkler() + model.J * element_.rotary();  // m, J weighted
+  std::vector<Eigen::Triplet<double>> tm, tc, tk;
+  tm.reserve(16 * ne);
+  tc.reserve(16 * ne);
+  tk.reserve(16 * ne);
+  for (int e = 0; e < ne; ++e) {
+    const double a = absorbing_rate((e + 0.5) * layout.h);
+    const Matrix4 Ce = model.cd * element_.winkler() + a * Wm;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const int gi = 2 * e + i, gj = 2 * e + j;
+        tm.emplace_back(gi, gj, Me(i, j));
+        tk.emplace_back(gi, gj, Ke(i, j));
+        tc.emplace_back(gi, gj, Ce(i, j));  // kept even where zero: one pattern for all three
+      }
+  }
+  const int n = dofs();
+  M_.resize(n, n);
+  C_.resize(n, n);
+  K_.resize(n, n);
+  M_.setFromTriplets(tm.begin(), tm.end());
+  C_.setFromTriplets(tc.begin(), tc.end());
+  K_.setFromTriplets(tk.begin(), tk.end());
+}
+
+double FeBeam::absorbing_rate(double x) const {
+  const double La = layout_.absorb_length;
+  if (!(La > 0.0)) return 0.0;
+  const double depth = std::max(La - x, x - (layout_.length - La));
+  if (depth <= 0.0) return 0.0;
+  const double s = std::min(depth / La, 1.0);
+  return layout_.absorb_strength * s * s * s;
+}
+
+double FeBeam::ramp(double t) const {
+  if (t <= 0.0) return 0.0;
+  if (t >= layout_.ramp) return 1.0;
+  const double s = std::sin(0.5 * M_PI * t / layout_.ramp);
+  return s * s;
+}
+
+void FeBeam::load_vector(double t, Vector& f) const {
+  f.setZero();
+  const double r = ramp(t);
+  if (r == 0.0) return;
+  const double x = load_position(t);
+  const double ne = nodes_ - 1;
+  const double xi_global = x / layout_.h;
+  if (!(xi_global >= 0.0 && xi_global <= ne))
+    throw NumericalError(fmt::format("the load left the beam at t = {} s (x = {} m, beam [0, {}] m)", t, x,
+                                     layout_.length));
+  const int e = std::min(static_cast<int>(std::floor(xi_global)), nodes_ - 2);
+  const double xi = xi_global - e;
+  const double c = std::cos(load_.omega * t) * r;
+  Vector4 fe = Vector4::Zero();
+  if (layout_.linear_load_split) {
+    fe(0) = load_.F0 * c * (1.0 - xi);
+    fe(2) = load_.F0 * c * xi;
+  } else {
+    fe = load_.F0 * c * element_.deflection(xi);
+  }
+  fe += load_.M0 * c * element_.rotation(xi);
+  f.segment<4>(2 * e) += fe;
+}
+
+FeBeam::Field FeBeam::field(const Vector& u, double x) const {
+  const double xi_global = x / layout_.h;
+  const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
+  const double xi = xi_global - e;
+  const Vector4 ue = u.segment<4>(2 * e);
+  return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue), element_.rotation_slope(xi).dot(ue),
+          element_.deflection_slope(xi).dot(ue)};
+}
+
+}  // namespace tbeam::fem

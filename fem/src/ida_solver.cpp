@@ -1,0 +1,158 @@
+#include "tbeam/fem/ida_solver.hpp"
+
+#include <fmt/format.h>
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <exception>
+
+#include "tbeam/core/error.hpp"
+
+namespace tbeam::fem {
+namespace {
+
+void check(int flag, const char* function) {
+  if (flag < 0) throw NumericalError(fmt::format("SUNDIALS: {} failed with flag {}", function, flag));
+}
+template <class T>
+T* check_ptr(T* p, const char* function) {
+  if (!p) throw NumericalError(fmt::format("SUNDIALS: {} returned NULL", function));
+  return p;
+}
+
+struct ContextDeleter {
+  void operator()(SUNContext c) const { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct IdaDeleter {
+  void operator()(void* mem) const { IDAFree(&mem); }
+};
+
+}  // namespace
+
+struct IdaSolver::Impl {
+  CscPattern pattern;
+  Residual residual;
+  Jacobian jacobian;
+  Weights weights;
+  IdaOptions options;
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y, yp;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
+  std::unique_ptr<void, IdaDeleter> mem;
+  std::exception_ptr error;  ///< first exception thrown inside a callback
+
+  // C callbacks: never let an exception through.
+  static int res(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), N_VGetArrayPointer(rr));
+      return 0;
+    } catch (...) {
+      if (!self->error) self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static int jac(realtype t, realtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J, void* data, N_Vector,
+                 N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      // IDA zeroes the matrix (indexptrs included) before each call: restore the pattern.
+      auto* colptr = SUNSparseMatrix_IndexPointers(J);
+      auto* rowind = SUNSparseMatrix_IndexValues(J);
+      std::copy(self->pattern.colptr.begin(), self->pattern.colptr.end(), colptr);
+      std::copy(self->pattern.rowind.begin(), self->pattern.rowind.end(), rowind);
+      self->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), SUNSparseMatrix_Data(J));
+      return 0;
+    } catch (...) {
+      if (!self->error) self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static int ewt(N_Vector yy, N_Vector w, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->weights(N_VGetArrayPointer(yy), N_VGetArrayPointer(w));
+      return 0;
+    } catch (...) {
+      if (!self->error) self->error = std::current_exception();
+      return -1;
+    }
+  }
+};
+
+IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights, IdaOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.pattern = std::move(pattern);
+  s.residual = std::move(residual);
+  s.jacobian = std::move(jacobian);
+  s.weights = std::move(weights);
+  s.options = options;
+  SUNContext ctx = nullptr;
+  check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+  s.ctx.reset(ctx);
+  const auto n = static_cast<sunindextype>(s.pattern.n);
+  s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+  s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+  const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
+  s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
+  s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));
+  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
+}
+
+IdaSolver::~IdaSolver() = default;
+
+IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
+                          const std::vector<double>& outputs, const Observer& observer) {
+  Impl& s = *impl_;
+  void* mem = s.mem.get();
+  std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
+  std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(s.yp.get()));
+  check(IDAInit(mem, &Impl::res, t0, s.y.get(), s.yp.get()), "IDAInit");
+  check(IDASetUserData(mem, &s), "IDASetUserData");
+  check(IDAWFtolerances(mem, &Impl::ewt), "IDAWFtolerances");
+  check(IDASetLinearSolver(mem, s.LS.get(), s.A.get()), "IDASetLinearSolver");
+  check(IDASetJacFn(mem, &Impl::jac), "IDASetJacFn");
+  check(IDASetMaxOrd(mem, s.options.max_order), "IDASetMaxOrd");
+  check(IDASetMaxNumSteps(mem, s.options.max_steps_between_outputs), "IDASetMaxNumSteps");
+  check(IDASetDeltaCjLSetup(mem, s.options.delta_cj_lsetup), "IDASetDeltaCjLSetup");
+  if (s.options.max_step > 0) check(IDASetMaxStep(mem, s.options.max_step), "IDASetMaxStep");
+  if (s.options.init_step > 0) check(IDASetInitStep(mem, s.options.init_step), "IDASetInitStep");
+  s.error = nullptr;
+  double t = t0;
+  for (double tout : outputs) {
+    const int flag = IDASolve(mem, tout, &t, s.y.get(), s.yp.get(), IDA_NORMAL);
+    if (s.error) std::rethrow_exception(s.error);
+    if (flag < 0)
+      throw NumericalError(fmt::format("IDASolve failed with flag {} at t = {} s (asked for {} s): {}", flag, t,
+                                       tout, IDAGetReturnFlagName(flag)));
+    observer(t, N_VGetArrayPointer(s.y.get()), N_VGetArrayPointer(s.yp.get()));
+  }
+  IdaStats st;
+  check(IDAGetNumSteps(mem, &st.steps), "IDAGetNumSteps");
+  check(IDAGetNumResEvals(mem, &st.residual_evals), "IDAGetNumResEvals");
+  check(IDAGetNumJacEvals(mem, &st.jacobian_evals), "IDAGetNumJacEvals");
+  check(IDAGetNumLinSolvSetups(mem, &st.linear_setups), "IDAGetNumLinSolvSetups");
+  check(IDAGetNumNonlinSolvIters(mem, &st.nonlinear_iters), "IDAGetNumNonlinSolvIters");
+  check(IDAGetNumNonlinSolvConvFails(mem, &st.nonlinear_conv_fails), "IDAGetNumNonlinSolvConvFails");
+  check(IDAGetNumErrTestFails(mem, &st.error_test_fails), "IDAGetNumErrTestFails");
+  check(IDAGetLastOrder(mem, &st.last_order), "IDAGetLastOrder");
+  check(IDAGetLastStep(mem, &st.last_step), "IDAGetLastStep");
+  return st;
+}
+
+}  // namespace tbeam::fem

@@ -1,0 +1,373 @@
+#include "tbeam/fem/moving_load.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/fem/ida_solver.hpp"
+#include "tbeam/fem/newmark.hpp"
+
+namespace tbeam::fem {
+namespace {
+
+using cplx = std::complex<double>;
+
+void positive_or_auto(const char* field, double x) {
+  if (!std::isnan(x) && !(std::isfinite(x) && x > 0.0))
+    throw InputError(field, fmt::format("must be > 0 (allowed range (0, inf)) or omitted for automatic; got {}", x));
+}
+
+// Relative level to which the steady field must have decayed at a buffer's end
+// and transients at the start of sampling: 1e-4 ≪ the 0.5 % accuracy target.
+constexpr double kDecayLevel = 1e-4;
+
+}  // namespace
+
+void check(const FemOptions& o) {
+  positive_or_auto("fem.length", o.length);
+  positive_or_auto("fem.h", o.h);
+  positive_or_auto("fem.absorb_length", o.absorb_length);
+  positive_or_auto("fem.absorb_strength", o.absorb_strength);
+  positive_or_auto("fem.atol", o.atol);
+  positive_or_auto("fem.dt", o.dt);
+  positive_or_auto("fem.travel", o.travel);
+  positive_or_auto("fem.ramp", o.ramp);
+  if (o.integrator != "ida" && o.integrator != "newmark")
+    throw InputError("fem.integrator", fmt::format("'{}' is not allowed; allowed values: \"ida\", \"newmark\"", o.integrator));
+  if (!(o.rtol > 0.0 && o.rtol < 1.0))
+    throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
+  if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
+  if (o.samples_per_period < 8 || o.samples_per_period > 4096)
+    throw InputError("fem.samples_per_period", "allowed range [8, 4096]");
+  if (!(o.x1_min <= 0.0 && o.x1_max >= 0.0 && o.x1_max > o.x1_min))
+    throw InputError("fem.x1_min", fmt::format("the x1 window [{}, {}] must contain 0 and have positive length", o.x1_min, o.x1_max));
+  if (!(o.dx1 > 0.0)) throw InputError("fem.dx1", "allowed range (0, inf)");
+}
+
+std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
+  // Symbol of eqs (5)–(6) for e^{p x1 + iωt}:
+  //   A11 = −S p² − (c_d + 2imω) v p + k_s + iωc_d − mω²,  A12 = k'AG p
+  //   A21 = −k'AG p,  A22 = −B p² − 2iJωv p + k'AG − Jω²;  det = A11 A22 + (k'AG)² p²
+  const double v = L.v, w = L.omega;
+  const double S = md.kAG() - md.N - md.m * v * v, B = md.EI() - v * v * md.J;
+  const cplx a2 = -S, a1 = -cplx(md.cd, 2 * md.m * w) * v, a0 = cplx(md.ks - md.m * w * w, w * md.cd);
+  const cplx b2 = -B, b1 = cplx(0, -2 * md.J * w * v), b0 = md.kAG() - md.J * w * w;
+  // (a2 p² + a1 p + a0)(b2 p² + b1 p + b0) + kAG² p²
+  cplx c[5] = {a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0 + md.kAG() * md.kAG(), a1 * b2 + a2 * b1,
+               a2 * b2};
+  Eigen::Matrix4cd comp = Eigen::Matrix4cd::Zero();
+  for (int i = 0; i < 3; ++i) comp(i + 1, i) = 1.0;
+  for (int i = 0; i < 4; ++i) comp(i, 3) = -c[i] / c[4];
+  Eigen::ComplexEigenSolver<Eigen::Matrix4cd> es(comp, false);
+  std::vector<cplx> out;
+  for (int i = 0; i < 4; ++i) out.push_back(es.eigenvalues()(i));
+  return out;
+}
+
+FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  validate(md, L);
+  check(o);
+  FemSetup s;
+  const auto p = pde_wave_numbers(md, L);
+  double pmax = 0, kmin = 1e300, decay_front = 1e300, decay_rear = 1e300;
+  for (cplx q : p) {
+    pmax = std::max(pmax, std::abs(q));
+    if (std::abs(q.imag()) > 1e-12 * std::abs(q)) kmin = std::min(kmin, std::abs(q.imag()));
+    if (q.real() < 0) decay_front = std::min(decay_front, -q.real());
+    if (q.real() > 0) decay_rear = std::min(decay_rear, q.real());
+  }
+  const double beta = std::pow(md.ks / (4 * md.EI()), 0.25);
+  s.deflection_scale = std::abs(L.F0) * beta / (2 * md.ks) + std::abs(L.M0) * beta * beta / md.ks;
+  const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
+
+  // Element size: 60 elements per shortest wavelength/decay length 2π/|p|max
+  // (measured on the rail: 0.08 m gives < 0.1 % error in Φ away from the load).
+  double h = o.h;
+  if (std::isnan(h)) {
+    h = std::min(0.1, 2 * M_PI / (60 * pmax));
+    s.notes.push_back(fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, pmax));
+  }
+  // Buffers: the steady field must decay to kDecayLevel before the absorbing layer.
+  const double ln = std::log(1.0 / kDecayLevel);
+  auto buffer = [&](double decay, double window_edge, const char* side) {
+    if (!(decay > 1e-9)) {
+      s.warnings.push_back(fmt::format(
+          "the {} field does not decay (undamped radiation): the absorbing layer alone keeps it out", side));
+      return window_edge + 10.0;
+    }
+    return std::max(window_edge + 2.0, ln / decay);
+  };
+  const double front = buffer(decay_front, o.x1_max, "front");
+  const double rear = buffer(decay_rear, -o.x1_min, "rear");
+  double La = o.absorb_length;
+  if (std::isnan(La)) {
+    const double lambda_max = kmin < 1e299 ? 2 * M_PI / kmin : 10.0;
+    La = std::clamp(3.0 * lambda_max, 10.0, 200.0);
+    s.notes.push_back(fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m", La, lambda_max));
+  }
+  double a_max = o.absorb_strength;
+  if (std::isnan(a_max)) {
+    // Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
+    // speed: with a = a_max s³, ∫ = a_max La/4; ask e^{−a_max La/(8c)} ≤ 1e-6.
+    a_max = 8.0 * std::log(1e6) * md.shear_wave_speed() / La;
+    s.notes.push_back(fmt::format("fem.absorb_strength = {:.4g} 1/s", a_max));
+  }
+  // Travel: transients decay like e^{−σt}, σ = c_d/2m.
+  double travel = o.travel;
+  const double sigma = md.cd / (2 * md.m);
+  double t_travel;
+  if (std::isnan(travel)) {
+    if (sigma > 0) {
+      t_travel = ln / sigma;
+    } else {
+      t_travel = 2.0;
+      s.warnings.push_back("no foundation damping: transients do not decay; travel fixed at 2 s of load time");
+    }
+    if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
+    s.notes.push_back(fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
+                                  L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
+  } else {
+    if (!(L.v > 0)) throw InputError("fem.travel", "needs load.v > 0 (give the time through fem.ramp and defaults)");
+    t_travel = travel / L.v;
+  }
+  const int nsamples = o.periods * o.samples_per_period;
+  double window_time;
+  if (T > 0) {
+    window_time = o.periods * T;
+  } else {
+    window_time = L.v > 0 ? 4.0 * h / L.v : 0.0;  // ω = 0: average over four element crossings
+  }
+  s.sample_dt = window_time > 0 ? window_time / nsamples : 0.0;
+  s.t_sample = t_travel;
+  s.t_end = t_travel + (nsamples - 1) * s.sample_dt;
+
+  double dt = o.dt;
+  if (std::isnan(dt)) {
+    // Newmark: ≥ 64 steps per load period (phase error (ωdt)²/12 < 1e-3) and
+    // ≥ 4 steps per element crossing; a whole number of steps per sample.
+    double target = 1e300;
+    if (T > 0) target = std::min(target, T / 64);
+    if (L.v > 0) target = std::min(target, h / (4 * L.v));
+    if (target > 1e299) target = 1e-3;
+    dt = target;
+  }
+  if (s.sample_dt > 0) {
+    const double k = std::ceil(s.sample_dt / dt - 1e-9);
+    dt = s.sample_dt / k;
+  }
+  s.dt = dt;
+
+  BeamLayout& b = s.layout;
+  b.h = h;
+  b.absorb_length = La;
+  b.absorb_strength = a_max;
+  b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
+  b.linear_load_split = o.linear_load_split;
+  const double run_distance = L.v * s.t_end;
+  double length = La + rear + run_distance + front + La;
+  if (!std::isnan(o.length)) {
+    if (o.length < length)
+      throw InputError("fem.length", fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
+                                                 "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
+                                                 o.length, length, La, rear, front, run_distance));
+    length = o.length;
+  }
+  const double ne = std::ceil(length / h - 1e-9);
+  b.length = ne * h;
+  b.x_start = La + rear;
+  if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
+    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h, o.x1_min, o.x1_max));
+  if (h > 2 * M_PI / (10 * pmax))
+    s.warnings.push_back(fmt::format("fem.h = {} m resolves the shortest wave (2π/{:.4g} m) with fewer than 10 "
+                                     "elements: expect large errors", h, pmax));
+  return s;
+}
+
+namespace {
+
+/// Least-squares accumulator for q(t) = A + B cos ωt + C sin ωt at many points.
+class PeriodFit {
+ public:
+  PeriodFit(std::size_t points, double omega) : omega_(omega), sums_(points, Eigen::Matrix<double, 3, 4>::Zero()) {}
+  void add(double t, std::size_t j, const double q[4]) {
+    const Eigen::Vector3d basis(1.0, std::cos(omega_ * t), std::sin(omega_ * t));
+    if (j == 0) G_ += basis * basis.transpose();
+    for (int k = 0; k < 4; ++k) sums_[j].col(k) += basis * q[k];
+  }
+  std::array<cplx, 4> result(std::size_t j) const {
+    std::array<cplx, 4> out;
+    if (omega_ == 0.0) {
+      for (int k = 0; k < 4; ++k) out[k] = sums_[j](0, k) / G_(0, 0);
+      return out;
+    }
+    const Eigen::Matrix<double, 3, 4> c = G_.ldlt().solve(sums_[j]);
+    for (int k = 0; k < 4; ++k) out[k] = cplx(c(1, k), -c(2, k));  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
+    return out;
+  }
+
+ private:
+  double omega_;
+  Eigen::Matrix3d G_ = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Matrix<double, 3, 4>> sums_;
+};
+
+CscPattern first_order_pattern(const SparseMatrix& Kc, const SparseMatrix& Ic) {
+  // J = [[cj I, −I], [K, cj M + C]] on y = (u, w); K, M, C share one pattern.
+  const int n = static_cast<int>(Kc.rows());
+  CscPattern p;
+  p.n = 2 * n;
+  p.colptr.push_back(0);
+  for (int j = 0; j < n; ++j) {  // columns of u: cj I (row j), K (rows n + …)
+    p.rowind.push_back(j);
+    for (SparseMatrix::InnerIterator it(Kc, j); it; ++it) p.rowind.push_back(n + static_cast<int>(it.row()));
+    p.colptr.push_back(static_cast<int>(p.rowind.size()));
+  }
+  for (int j = 0; j < n; ++j) {  // columns of w: −I (row j), cj M + C (rows n + …)
+    p.rowind.push_back(j);
+    for (SparseMatrix::InnerIterator it(Ic, j); it; ++it) p.rowind.push_back(n + static_cast<int>(it.row()));
+    p.colptr.push_back(static_cast<int>(p.rowind.size()));
+  }
+  return p;
+}
+
+}  // namespace
+
+FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  FemResult res;
+  res.setup = plan(md, L, o);
+  const FemSetup& s = res.setup;
+  const FeBeam beam(md, L, s.layout);
+  const int n = beam.dofs();
+  res.stats.dofs = n;
+  res.stats.integrator = o.integrator;
+
+  std::vector<double> x1;
+  const long nx = std::lround(std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9)) + 1;
+  for (long i = 0; i < nx; ++i) x1.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
+
+  // Output times: the sampling window, plus the whole run when histories are asked for.
+  const int nsamples = o.periods * o.samples_per_period;
+  std::vector<double> outputs;
+  const bool want_history = !o.history_x.empty() || !o.history_x1.empty();
+  const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
+  if (want_history) {
+    const long k0 = static_cast<long>(std::ceil(s.t_sample / step_out - 1e-9));
+    for (long k = 1; k < k0; ++k) outputs.push_back(static_cast<double>(k) * step_out);
+  }
+  const double dt = s.dt;
+  for (int k = 0; k < nsamples; ++k) {
+    // On the Newmark step grid: sample times are whole multiples of dt.
+    const double t = s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample;
+    const double snapped = std::round(t / dt) * dt;
+    outputs.push_back(snapped);
+    if (s.sample_dt == 0) break;
+  }
+  const double t_end = outputs.back();
+
+  PeriodFit fit(x1.size(), L.omega);
+  const double kAG = md.kAG(), EI = md.EI(), N = md.N;
+  Vector uvec(n);
+  auto observe = [&](double t, const double* u) {
+    std::copy(u, u + n, uvec.data());
+    if (want_history) {
+      res.history.t.push_back(t);
+      res.history.fixed.resize(o.history_x.size());
+      res.history.moving.resize(o.history_x1.size());
+      for (std::size_t i = 0; i < o.history_x.size(); ++i)
+        res.history.fixed[i].push_back(beam.field(uvec, o.history_x[i]).w);
+      for (std::size_t i = 0; i < o.history_x1.size(); ++i)
+        res.history.moving[i].push_back(beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
+    }
+    if (t < s.t_sample - 1e-9 * dt) return;
+    const double xl = beam.load_position(t);
+    for (std::size_t j = 0; j < x1.size(); ++j) {
+      // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
+      const double x = xl + x1[j] + (x1[j] == 0.0 ? 1e-9 * s.layout.h : 0.0);
+      const auto f = beam.field(uvec, x);
+      const double q[4] = {f.w, f.theta, EI * f.dtheta, kAG * (f.theta - f.dw) + N * f.dw};
+      fit.add(t, j, q);
+    }
+  };
+  const bool show = o.progress && ::isatty(2);
+  auto progress = [&](double t) {
+    if (show) std::fprintf(stderr, "\rtbeam fem: t = %.4f / %.4f s (%3.0f %%)", t, t_end, 100.0 * t / t_end);
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  Vector f(n);
+  if (o.integrator == "newmark") {
+    auto st = integrate_newmark(
+        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt, t_end, outputs,
+        [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);
+    res.stats.steps = st.steps;
+    res.stats.residual_evals = st.load_evals;
+  } else {
+    const SparseMatrix& K = beam.K();
+    const SparseMatrix& M = beam.M();
+    const SparseMatrix& C = beam.C();
+    const CscPattern pattern = first_order_pattern(K, M);
+    const double atol = std::isnan(o.atol) ? o.rtol * s.deflection_scale : o.atol;
+    const double theta_scale = std::pow(md.ks / (4 * md.EI()), 0.25);  // rad per m of deflection
+    // WRMS over 2n components dilutes a local error by √(window DOFs/2n): scale
+    // the weights back so the norm is an RMS over the x1 window, whatever L is.
+    const double window_dofs = 2.0 * (o.x1_max - o.x1_min) / s.layout.h;
+    const double dilution = std::sqrt(2.0 * n / std::max(window_dofs, 1.0));
+    auto residual = [&](double t, const double* y, const double* yp, double* r) {
+      Eigen::Map<const Vector> u(y, n), w(y + n, n), up(yp, n), wp(yp + n, n);
+      Eigen::Map<Vector> ru(r, n), rw(r + n, n);
+      beam.load_vector(t, f);
+      ru = up - w;
+      rw = M * wp + C * w + K * u - f;
+    };
+    auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
+      std::size_t k = 0;
+      for (int j = 0; j < n; ++j) {
+        values[k++] = cj;
+        for (SparseMatrix::InnerIterator it(K, j); it; ++it) values[k++] = it.value();
+      }
+      for (int j = 0; j < n; ++j) {
+        values[k++] = -1.0;
+        SparseMatrix::InnerIterator im(M, j), ic(C, j);
+        for (; im; ++im, ++ic) values[k++] = cj * im.value() + ic.value();
+      }
+    };
+    auto weights = [&](const double*, double* ewt) {
+      for (int i = 0; i < n; ++i) {
+        const double scale = (i % 2 == 0) ? s.deflection_scale : s.deflection_scale * theta_scale;
+        const double tol = (i % 2 == 0) ? atol : atol * theta_scale;
+        ewt[i] = dilution / (o.rtol * scale + tol);
+      }
+      for (int i = n; i < 2 * n; ++i) ewt[i] = 0.0;  // error test on displacements only
+    };
+    IdaOptions io;
+    io.rtol = o.rtol;
+    io.max_step = s.sample_dt > 0 ? s.sample_dt : 0.0;
+    IdaSolver ida(pattern, residual, jacobian, weights, io);
+    std::vector<double> zero(2 * n, 0.0);
+    auto st = ida.solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
+      observe(t, y);
+      progress(t);
+    });
+    res.stats.steps = st.steps;
+    res.stats.residual_evals = st.residual_evals;
+    res.stats.jacobian_evals = st.jacobian_evals;
+    res.stats.linear_setups = st.linear_setups;
+    res.stats.nonlinear_iters = st.nonlinear_iters;
+    res.stats.nonlinear_conv_fails = st.nonlinear_conv_fails;
+    res.stats.error_test_fails = st.error_test_fails;
+  }
+  if (show) std::fprintf(stderr, "\n");
+  res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    const auto q = fit.result(j);
+    res.points.push_back({x1[j], q[0], q[1], q[2], q[3]});
+  }
+  return res;
+}
+
+}  // namespace tbeam::fem
