@@ -33,7 +33,8 @@ int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_ma
 int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
 /// `tbeam fem`: x1_range empty = the case's fem.x1_* keys.
 int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
-            const std::string& history_path, const std::string& history_x, const std::string& history_x1);
+            const std::string& history_path, const std::string& history_x,
+            const std::string& history_x1);
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// Writes the data of the paper's Figs 5–12 as CSV into out_dir and, if

@@ -24,7 +24,8 @@ fem::FemOptions fem_options(const Case& c) {
     auto it = c.fem_numbers.find(key);
     if (it == c.fem_numbers.end()) return;
     if (it->second != std::floor(it->second) || std::abs(it->second) > 1e6)
-      throw InputError(std::string("fem.") + key, fmt::format("must be an integer; got {}", it->second));
+      throw InputError(std::string("fem.") + key,
+                       fmt::format("must be an integer; got {}", it->second));
     target = static_cast<int>(it->second);
   };
   num("length", o.length);
@@ -60,9 +61,15 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   j["error_test_fails"] = s.error_test_fails;
   j["wall_seconds"] = s.wall_seconds;
   const auto& L = r.setup.layout;
-  j["layout"] = {{"length", L.length},          {"h", L.h},         {"absorb_length", L.absorb_length},
-                 {"absorb_strength", L.absorb_strength}, {"x_start", L.x_start}, {"ramp", L.ramp}};
-  j["time"] = {{"t_sample", r.setup.t_sample}, {"t_end", r.setup.t_end}, {"sample_dt", r.setup.sample_dt},
+  j["layout"] = {{"length", L.length},
+                 {"h", L.h},
+                 {"absorb_length", L.absorb_length},
+                 {"absorb_strength", L.absorb_strength},
+                 {"x_start", L.x_start},
+                 {"ramp", L.ramp}};
+  j["time"] = {{"t_sample", r.setup.t_sample},
+               {"t_end", r.setup.t_end},
+               {"sample_dt", r.setup.sample_dt},
                {"newmark_dt", r.setup.dt}};
   j["notes"] = r.setup.notes;
   j["warnings"] = r.setup.warnings;
@@ -70,7 +77,8 @@ nlohmann::json fem_json(const fem::FemResult& r) {
 }
 
 int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
-            const std::string& history_path, const std::string& history_x, const std::string& history_x1) {
+            const std::string& history_path, const std::string& history_x,
+            const std::string& history_x1) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   fem::FemOptions o = fem_options(rc.c);
   if (!x1_range.empty()) {
@@ -85,7 +93,8 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     std::size_t start = 0;
     while (start <= text.size() && !text.empty()) {
       const auto comma = text.find(',', start);
-      const auto part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+      const auto part =
+          text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       const auto r = parse_range(part, field);
       out.insert(out.end(), r.begin(), r.end());
       if (comma == std::string::npos) break;
@@ -103,8 +112,8 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
 
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)
-    t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(), p.V.real(),
-               p.V.imag()});
+    t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),
+               p.V.real(), p.V.imag()});
   t.write(a.csv);
   if (!json_path.empty()) write_json(json_path, fem_json(r));
   if (!history_path.empty()) {
@@ -120,8 +129,8 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     }
     h.write(history_path);
   }
-  std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs, r.stats.steps,
-                           r.stats.integrator, r.stats.wall_seconds);
+  std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
+                           r.stats.steps, r.stats.integrator, r.stats.wall_seconds);
   return 0;
 }
 

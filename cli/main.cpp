@@ -76,13 +76,20 @@ int main(int argc, char** argv) {
       ->capture_default_str();
 
   std::string fem_x1, json_path, history_path, history_x, history_x1;
-  auto* femc = app.add_subcommand("fem", "fixed-frame FE run (IDA+KLU or Newmark): moving-frame steady state, columns as `response`");
+  auto* femc = app.add_subcommand(
+      "fem",
+      "fixed-frame FE run (IDA+KLU or Newmark): moving-frame steady state, columns as `response`");
   add_case_args(femc, a);
-  femc->add_option("--x1", fem_x1, "FROM:TO:STEP window [m] (default: the case's fem.x1_min/x1_max/dx1, else -20:20:0.1)");
+  femc->add_option(
+      "--x1", fem_x1,
+      "FROM:TO:STEP window [m] (default: the case's fem.x1_min/x1_max/dx1, else -20:20:0.1)");
   femc->add_option("--json", json_path, "run statistics and the resolved layout as JSON");
-  femc->add_option("--history", history_path, "time histories of w at --history-x / --history-x1 points (CSV)");
-  femc->add_option("--history-x", history_x, "fixed points x [m], comma-separated values or FROM:TO:STEP");
-  femc->add_option("--history-x1", history_x1, "moving-frame points x1 [m], comma-separated values or FROM:TO:STEP");
+  femc->add_option("--history", history_path,
+                   "time histories of w at --history-x / --history-x1 points (CSV)");
+  femc->add_option("--history-x", history_x,
+                   "fixed points x [m], comma-separated values or FROM:TO:STEP");
+  femc->add_option("--history-x1", history_x1,
+                   "moving-frame points x1 [m], comma-separated values or FROM:TO:STEP");
 
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");
   figures->add_option("CASE", a.case_path, "case with the rail data")->capture_default_str();
@@ -104,7 +111,8 @@ int main(int argc, char** argv) {
     if (*stiffness) return tbeam::cli::cmd_stiffness(a, vrange, part);
     if (*critical) return tbeam::cli::cmd_critical(a, wrange);
     if (*resonance) return tbeam::cli::cmd_resonance(a, vrange, omega_max);
-    if (*femc) return tbeam::cli::cmd_fem(a, fem_x1, json_path, history_path, history_x, history_x1);
+    if (*femc)
+      return tbeam::cli::cmd_fem(a, fem_x1, json_path, history_path, history_x, history_x1);
     if (*figures) return tbeam::cli::cmd_figures(a, out_dir, !no_plots);
   } catch (const tbeam::InputError& e) {
     std::cerr << "tbeam: error: " << e.what() << '\n';

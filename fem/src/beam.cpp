@@ -13,10 +13,12 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   const double ne_real = layout.length / layout.h;
   const auto ne = static_cast<int>(std::llround(ne_real));
   if (ne < 1 || std::abs(ne_real - ne) > 1e-9 * ne_real)
-    throw InputError("fem.h", fmt::format("fem.length = {} m must be a whole number of elements of fem.h = {} m",
-                                          layout.length, layout.h));
+    throw InputError(
+        "fem.h", fmt::format("fem.length = {} m must be a whole number of elements of fem.h = {} m",
+                             layout.length, layout.h));
   nodes_ = ne + 1;
-  const Matrix4 Ke = element_.stiffness() + model.ks * element_.winkler() - model.N * element_.geometric();
+  const Matrix4 Ke =
+      element_.stiffness() + model.ks * element_.winkler() - model.N * element_.geometric();
   const Matrix4 Me = element_.mass();
   const Matrix4 Wm = model.m * element_.winkler() + model.J * element_.rotary();  // m, J weighted
   std::vector<Eigen::Triplet<double>> tm, tc, tk;
@@ -67,8 +69,8 @@ void FeBeam::load_vector(double t, Vector& f) const {
   const double ne = nodes_ - 1;
   const double xi_global = x / layout_.h;
   if (!(xi_global >= 0.0 && xi_global <= ne))
-    throw NumericalError(fmt::format("the load left the beam at t = {} s (x = {} m, beam [0, {}] m)", t, x,
-                                     layout_.length));
+    throw NumericalError(fmt::format(
+        "the load left the beam at t = {} s (x = {} m, beam [0, {}] m)", t, x, layout_.length));
   const int e = std::min(static_cast<int>(std::floor(xi_global)), nodes_ - 2);
   const double xi = xi_global - e;
   const double c = std::cos(load_.omega * t) * r;
@@ -88,8 +90,8 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
   const double xi = xi_global - e;
   const Vector4 ue = u.segment<4>(2 * e);
-  return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue), element_.rotation_slope(xi).dot(ue),
-          element_.deflection_slope(xi).dot(ue)};
+  return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue),
+          element_.rotation_slope(xi).dot(ue), element_.deflection_slope(xi).dot(ue)};
 }
 
 }  // namespace tbeam::fem

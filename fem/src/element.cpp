@@ -18,7 +18,8 @@ TimoshenkoElement::TimoshenkoElement(const Model& model, double h) : model_(mode
   G_.setZero();
   for (int q = 0; q < 4; ++q) {
     const double xi = 0.5 * (pts[q] + 1.0), w = 0.5 * wts[q] * h;
-    const Vector4 Nw = deflection(xi), Nt = rotation(xi), dNw = deflection_slope(xi), dNt = rotation_slope(xi);
+    const Vector4 Nw = deflection(xi), Nt = rotation(xi), dNw = deflection_slope(xi),
+                  dNt = rotation_slope(xi);
     const Vector4 gamma = dNw - Nt;  // shear strain w' − θ
     K_ += w * (model.EI() * dNt * dNt.transpose() + model.kAG() * gamma * gamma.transpose());
     M_ += w * (model.m * Nw * Nw.transpose() + model.J * Nt * Nt.transpose());
@@ -30,8 +31,10 @@ TimoshenkoElement::TimoshenkoElement(const Model& model, double h) : model_(mode
 
 Vector4 TimoshenkoElement::deflection(double x) const {
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
-  return {c * (2 * x * x * x - 3 * x * x - p * x + 1 + p), c * L * (x * x * x - (2 + p / 2) * x * x + (1 + p / 2) * x),
-          c * (-2 * x * x * x + 3 * x * x + p * x), c * L * (x * x * x - (1 - p / 2) * x * x - (p / 2) * x)};
+  return {c * (2 * x * x * x - 3 * x * x - p * x + 1 + p),
+          c * L * (x * x * x - (2 + p / 2) * x * x + (1 + p / 2) * x),
+          c * (-2 * x * x * x + 3 * x * x + p * x),
+          c * L * (x * x * x - (1 - p / 2) * x * x - (p / 2) * x)};
 }
 
 Vector4 TimoshenkoElement::deflection_slope(double x) const {
@@ -43,22 +46,23 @@ Vector4 TimoshenkoElement::deflection_slope(double x) const {
 
 Vector4 TimoshenkoElement::rotation(double x) const {
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
-  return {c * 6.0 / L * (x * x - x), c * (3 * x * x - (4 + p) * x + 1 + p), -c * 6.0 / L * (x * x - x),
-          c * (3 * x * x - (2 - p) * x)};
+  return {c * 6.0 / L * (x * x - x), c * (3 * x * x - (4 + p) * x + 1 + p),
+          -c * 6.0 / L * (x * x - x), c * (3 * x * x - (2 - p) * x)};
 }
 
 Vector4 TimoshenkoElement::rotation_slope(double x) const {
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
-  return Vector4{c * 6.0 / L * (2 * x - 1), c * (6 * x - (4 + p)), -c * 6.0 / L * (2 * x - 1), c * (6 * x - (2 - p))} /
+  return Vector4{c * 6.0 / L * (2 * x - 1), c * (6 * x - (4 + p)), -c * 6.0 / L * (2 * x - 1),
+                 c * (6 * x - (2 - p))} /
          L;
 }
 
 Matrix4 TimoshenkoElement::closed_form_stiffness() const {
   const double L = h_, p = phi_, k = model_.EI() / ((1 + p) * L * L * L);
   Matrix4 K;
-  K << 12, 6 * L, -12, 6 * L,                            //
+  K << 12, 6 * L, -12, 6 * L,                           //
       6 * L, (4 + p) * L * L, -6 * L, (2 - p) * L * L,  //
-      -12, -6 * L, 12, -6 * L,                           //
+      -12, -6 * L, 12, -6 * L,                          //
       6 * L, (2 - p) * L * L, -6 * L, (4 + p) * L * L;
   return k * K;
 }

@@ -8,6 +8,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 
 #include "tbeam/core/error.hpp"
@@ -16,7 +17,8 @@ namespace tbeam::fem {
 namespace {
 
 void check(int flag, const char* function) {
-  if (flag < 0) throw NumericalError(fmt::format("SUNDIALS: {} failed with flag {}", function, flag));
+  if (flag < 0)
+    throw NumericalError(fmt::format("SUNDIALS: {} failed with flag {}", function, flag));
 }
 template <class T>
 T* check_ptr(T* p, const char* function) {
@@ -54,6 +56,11 @@ struct IdaSolver::Impl {
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
   std::unique_ptr<void, IdaDeleter> mem;
   std::exception_ptr error;  ///< first exception thrown inside a callback
+  std::string last_message;  ///< IDA's own error text, kept for the exception
+
+  static void on_error(int, const char* module, const char* function, char* msg, void* data) {
+    static_cast<Impl*>(data)->last_message = fmt::format("{} {}: {}", module, function, msg);
+  }
 
   // C callbacks: never let an exception through.
   static int res(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* data) {
@@ -66,8 +73,8 @@ struct IdaSolver::Impl {
       return -1;
     }
   }
-  static int jac(realtype t, realtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J, void* data, N_Vector,
-                 N_Vector, N_Vector) {
+  static int jac(realtype t, realtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J,
+                 void* data, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<Impl*>(data);
     try {
       // IDA zeroes the matrix (indexptrs included) before each call: restore the pattern.
@@ -75,7 +82,8 @@ struct IdaSolver::Impl {
       auto* rowind = SUNSparseMatrix_IndexValues(J);
       std::copy(self->pattern.colptr.begin(), self->pattern.colptr.end(), colptr);
       std::copy(self->pattern.rowind.begin(), self->pattern.rowind.end(), rowind);
-      self->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), SUNSparseMatrix_Data(J));
+      self->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv),
+                     SUNSparseMatrix_Data(J));
       return 0;
     } catch (...) {
       if (!self->error) self->error = std::current_exception();
@@ -94,7 +102,8 @@ struct IdaSolver::Impl {
   }
 };
 
-IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights, IdaOptions options)
+IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
+                     IdaOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
   s.pattern = std::move(pattern);
@@ -124,6 +133,7 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(s.yp.get()));
   check(IDAInit(mem, &Impl::res, t0, s.y.get(), s.yp.get()), "IDAInit");
   check(IDASetUserData(mem, &s), "IDASetUserData");
+  check(IDASetErrHandlerFn(mem, &Impl::on_error, &s), "IDASetErrHandlerFn");
   check(IDAWFtolerances(mem, &Impl::ewt), "IDAWFtolerances");
   check(IDASetLinearSolver(mem, s.LS.get(), s.A.get()), "IDASetLinearSolver");
   check(IDASetJacFn(mem, &Impl::jac), "IDASetJacFn");
@@ -137,9 +147,14 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   for (double tout : outputs) {
     const int flag = IDASolve(mem, tout, &t, s.y.get(), s.yp.get(), IDA_NORMAL);
     if (s.error) std::rethrow_exception(s.error);
-    if (flag < 0)
-      throw NumericalError(fmt::format("IDASolve failed with flag {} at t = {} s (asked for {} s): {}", flag, t,
-                                       tout, IDAGetReturnFlagName(flag)));
+    if (flag < 0) {
+      char* name = IDAGetReturnFlagName(flag);  // malloc'd by SUNDIALS
+      const std::string flag_name = name ? name : "?";
+      std::free(name);
+      throw NumericalError(
+          fmt::format("IDASolve failed with flag {} ({}) at t = {} s (asked for {} s): {}", flag,
+                      flag_name, t, tout, s.last_message));
+    }
     observer(t, N_VGetArrayPointer(s.y.get()), N_VGetArrayPointer(s.yp.get()));
   }
   IdaStats st;
@@ -148,7 +163,8 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   check(IDAGetNumJacEvals(mem, &st.jacobian_evals), "IDAGetNumJacEvals");
   check(IDAGetNumLinSolvSetups(mem, &st.linear_setups), "IDAGetNumLinSolvSetups");
   check(IDAGetNumNonlinSolvIters(mem, &st.nonlinear_iters), "IDAGetNumNonlinSolvIters");
-  check(IDAGetNumNonlinSolvConvFails(mem, &st.nonlinear_conv_fails), "IDAGetNumNonlinSolvConvFails");
+  check(IDAGetNumNonlinSolvConvFails(mem, &st.nonlinear_conv_fails),
+        "IDAGetNumNonlinSolvConvFails");
   check(IDAGetNumErrTestFails(mem, &st.error_test_fails), "IDAGetNumErrTestFails");
   check(IDAGetLastOrder(mem, &st.last_order), "IDAGetLastOrder");
   check(IDAGetLastStep(mem, &st.last_step), "IDAGetLastStep");

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/fem/first_order.hpp"
 #include "tbeam/fem/ida_solver.hpp"
 #include "tbeam/fem/newmark.hpp"
 
@@ -19,7 +20,9 @@ using cplx = std::complex<double>;
 
 void positive_or_auto(const char* field, double x) {
   if (!std::isnan(x) && !(std::isfinite(x) && x > 0.0))
-    throw InputError(field, fmt::format("must be > 0 (allowed range (0, inf)) or omitted for automatic; got {}", x));
+    throw InputError(
+        field,
+        fmt::format("must be > 0 (allowed range (0, inf)) or omitted for automatic; got {}", x));
 }
 
 // Relative level to which the steady field must have decayed at a buffer's end
@@ -38,14 +41,18 @@ void check(const FemOptions& o) {
   positive_or_auto("fem.travel", o.travel);
   positive_or_auto("fem.ramp", o.ramp);
   if (o.integrator != "ida" && o.integrator != "newmark")
-    throw InputError("fem.integrator", fmt::format("'{}' is not allowed; allowed values: \"ida\", \"newmark\"", o.integrator));
+    throw InputError(
+        "fem.integrator",
+        fmt::format("'{}' is not allowed; allowed values: \"ida\", \"newmark\"", o.integrator));
   if (!(o.rtol > 0.0 && o.rtol < 1.0))
     throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
   if (o.samples_per_period < 8 || o.samples_per_period > 4096)
     throw InputError("fem.samples_per_period", "allowed range [8, 4096]");
   if (!(o.x1_min <= 0.0 && o.x1_max >= 0.0 && o.x1_max > o.x1_min))
-    throw InputError("fem.x1_min", fmt::format("the x1 window [{}, {}] must contain 0 and have positive length", o.x1_min, o.x1_max));
+    throw InputError("fem.x1_min",
+                     fmt::format("the x1 window [{}, {}] must contain 0 and have positive length",
+                                 o.x1_min, o.x1_max));
   if (!(o.dx1 > 0.0)) throw InputError("fem.dx1", "allowed range (0, inf)");
 }
 
@@ -55,11 +62,12 @@ std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
   //   A21 = −k'AG p,  A22 = −B p² − 2iJωv p + k'AG − Jω²;  det = A11 A22 + (k'AG)² p²
   const double v = L.v, w = L.omega;
   const double S = md.kAG() - md.N - md.m * v * v, B = md.EI() - v * v * md.J;
-  const cplx a2 = -S, a1 = -cplx(md.cd, 2 * md.m * w) * v, a0 = cplx(md.ks - md.m * w * w, w * md.cd);
+  const cplx a2 = -S, a1 = -cplx(md.cd, 2 * md.m * w) * v,
+             a0 = cplx(md.ks - md.m * w * w, w * md.cd);
   const cplx b2 = -B, b1 = cplx(0, -2 * md.J * w * v), b0 = md.kAG() - md.J * w * w;
   // (a2 p² + a1 p + a0)(b2 p² + b1 p + b0) + kAG² p²
-  cplx c[5] = {a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0 + md.kAG() * md.kAG(), a1 * b2 + a2 * b1,
-               a2 * b2};
+  cplx c[5] = {a0 * b0, a0 * b1 + a1 * b0, a0 * b2 + a1 * b1 + a2 * b0 + md.kAG() * md.kAG(),
+               a1 * b2 + a2 * b1, a2 * b2};
   Eigen::Matrix4cd comp = Eigen::Matrix4cd::Zero();
   for (int i = 0; i < 3; ++i) comp(i + 1, i) = 1.0;
   for (int i = 0; i < 4; ++i) comp(i, 3) = -c[i] / c[4];
@@ -90,14 +98,17 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   double h = o.h;
   if (std::isnan(h)) {
     h = std::min(0.1, 2 * M_PI / (60 * pmax));
-    s.notes.push_back(fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, pmax));
+    s.notes.push_back(
+        fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, pmax));
   }
   // Buffers: the steady field must decay to kDecayLevel before the absorbing layer.
   const double ln = std::log(1.0 / kDecayLevel);
   auto buffer = [&](double decay, double window_edge, const char* side) {
     if (!(decay > 1e-9)) {
-      s.warnings.push_back(fmt::format(
-          "the {} field does not decay (undamped radiation): the absorbing layer alone keeps it out", side));
+      s.warnings.push_back(
+          fmt::format("the {} field does not decay (undamped radiation): the absorbing layer alone "
+                      "keeps it out",
+                      side));
       return window_edge + 10.0;
     }
     return std::max(window_edge + 2.0, ln / decay);
@@ -108,7 +119,8 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   if (std::isnan(La)) {
     const double lambda_max = kmin < 1e299 ? 2 * M_PI / kmin : 10.0;
     La = std::clamp(3.0 * lambda_max, 10.0, 200.0);
-    s.notes.push_back(fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m", La, lambda_max));
+    s.notes.push_back(fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m",
+                                  La, lambda_max));
   }
   double a_max = o.absorb_strength;
   if (std::isnan(a_max)) {
@@ -126,13 +138,16 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
       t_travel = ln / sigma;
     } else {
       t_travel = 2.0;
-      s.warnings.push_back("no foundation damping: transients do not decay; travel fixed at 2 s of load time");
+      s.warnings.push_back(
+          "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
     }
     if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
     s.notes.push_back(fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
                                   L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
   } else {
-    if (!(L.v > 0)) throw InputError("fem.travel", "needs load.v > 0 (give the time through fem.ramp and defaults)");
+    if (!(L.v > 0))
+      throw InputError("fem.travel",
+                       "needs load.v > 0 (give the time through fem.ramp and defaults)");
     t_travel = travel / L.v;
   }
   const int nsamples = o.periods * o.samples_per_period;
@@ -172,19 +187,24 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   double length = La + rear + run_distance + front + La;
   if (!std::isnan(o.length)) {
     if (o.length < length)
-      throw InputError("fem.length", fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
-                                                 "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
-                                                 o.length, length, La, rear, front, run_distance));
+      throw InputError(
+          "fem.length",
+          fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
+                      "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
+                      o.length, length, La, rear, front, run_distance));
     length = o.length;
   }
   const double ne = std::ceil(length / h - 1e-9);
   b.length = ne * h;
   b.x_start = La + rear;
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
-    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h, o.x1_min, o.x1_max));
+    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
+                                          o.x1_min, o.x1_max));
   if (h > 2 * M_PI / (10 * pmax))
-    s.warnings.push_back(fmt::format("fem.h = {} m resolves the shortest wave (2π/{:.4g} m) with fewer than 10 "
-                                     "elements: expect large errors", h, pmax));
+    s.warnings.push_back(
+        fmt::format("fem.h = {} m resolves the shortest wave (2π/{:.4g} m) with fewer than 10 "
+                    "elements: expect large errors",
+                    h, pmax));
   return s;
 }
 
@@ -193,7 +213,8 @@ namespace {
 /// Least-squares accumulator for q(t) = A + B cos ωt + C sin ωt at many points.
 class PeriodFit {
  public:
-  PeriodFit(std::size_t points, double omega) : omega_(omega), sums_(points, Eigen::Matrix<double, 3, 4>::Zero()) {}
+  PeriodFit(std::size_t points, double omega)
+      : omega_(omega), sums_(points, Eigen::Matrix<double, 3, 4>::Zero()) {}
   void add(double t, std::size_t j, const double q[4]) {
     const Eigen::Vector3d basis(1.0, std::cos(omega_ * t), std::sin(omega_ * t));
     if (j == 0) G_ += basis * basis.transpose();
@@ -206,7 +227,8 @@ class PeriodFit {
       return out;
     }
     const Eigen::Matrix<double, 3, 4> c = G_.ldlt().solve(sums_[j]);
-    for (int k = 0; k < 4; ++k) out[k] = cplx(c(1, k), -c(2, k));  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
+    for (int k = 0; k < 4; ++k)
+      out[k] = cplx(c(1, k), -c(2, k));  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
     return out;
   }
 
@@ -215,25 +237,6 @@ class PeriodFit {
   Eigen::Matrix3d G_ = Eigen::Matrix3d::Zero();
   std::vector<Eigen::Matrix<double, 3, 4>> sums_;
 };
-
-CscPattern first_order_pattern(const SparseMatrix& Kc, const SparseMatrix& Ic) {
-  // J = [[cj I, −I], [K, cj M + C]] on y = (u, w); K, M, C share one pattern.
-  const int n = static_cast<int>(Kc.rows());
-  CscPattern p;
-  p.n = 2 * n;
-  p.colptr.push_back(0);
-  for (int j = 0; j < n; ++j) {  // columns of u: cj I (row j), K (rows n + …)
-    p.rowind.push_back(j);
-    for (SparseMatrix::InnerIterator it(Kc, j); it; ++it) p.rowind.push_back(n + static_cast<int>(it.row()));
-    p.colptr.push_back(static_cast<int>(p.rowind.size()));
-  }
-  for (int j = 0; j < n; ++j) {  // columns of w: −I (row j), cj M + C (rows n + …)
-    p.rowind.push_back(j);
-    for (SparseMatrix::InnerIterator it(Ic, j); it; ++it) p.rowind.push_back(n + static_cast<int>(it.row()));
-    p.colptr.push_back(static_cast<int>(p.rowind.size()));
-  }
-  return p;
-}
 
 }  // namespace
 
@@ -281,7 +284,8 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
       for (std::size_t i = 0; i < o.history_x.size(); ++i)
         res.history.fixed[i].push_back(beam.field(uvec, o.history_x[i]).w);
       for (std::size_t i = 0; i < o.history_x1.size(); ++i)
-        res.history.moving[i].push_back(beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
+        res.history.moving[i].push_back(
+            beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
     }
     if (t < s.t_sample - 1e-9 * dt) return;
     const double xl = beam.load_position(t);
@@ -295,22 +299,21 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   };
   const bool show = o.progress && ::isatty(2);
   auto progress = [&](double t) {
-    if (show) std::fprintf(stderr, "\rtbeam fem: t = %.4f / %.4f s (%3.0f %%)", t, t_end, 100.0 * t / t_end);
+    if (show)
+      std::fprintf(stderr, "\rtbeam fem: t = %.4f / %.4f s (%3.0f %%)", t, t_end,
+                   100.0 * t / t_end);
   };
 
   const auto start = std::chrono::steady_clock::now();
-  Vector f(n);
   if (o.integrator == "newmark") {
     auto st = integrate_newmark(
-        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt, t_end, outputs,
-        [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);
+        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
+        t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
+        progress);
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
   } else {
-    const SparseMatrix& K = beam.K();
-    const SparseMatrix& M = beam.M();
-    const SparseMatrix& C = beam.C();
-    const CscPattern pattern = first_order_pattern(K, M);
+    const FirstOrderBeam dae(beam);
     const double atol = std::isnan(o.atol) ? o.rtol * s.deflection_scale : o.atol;
     const double theta_scale = std::pow(md.ks / (4 * md.EI()), 0.25);  // rad per m of deflection
     // WRMS over 2n components dilutes a local error by √(window DOFs/2n): scale
@@ -318,23 +321,10 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     const double window_dofs = 2.0 * (o.x1_max - o.x1_min) / s.layout.h;
     const double dilution = std::sqrt(2.0 * n / std::max(window_dofs, 1.0));
     auto residual = [&](double t, const double* y, const double* yp, double* r) {
-      Eigen::Map<const Vector> u(y, n), w(y + n, n), up(yp, n), wp(yp + n, n);
-      Eigen::Map<Vector> ru(r, n), rw(r + n, n);
-      beam.load_vector(t, f);
-      ru = up - w;
-      rw = M * wp + C * w + K * u - f;
+      dae.residual(t, y, yp, r);
     };
     auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
-      std::size_t k = 0;
-      for (int j = 0; j < n; ++j) {
-        values[k++] = cj;
-        for (SparseMatrix::InnerIterator it(K, j); it; ++it) values[k++] = it.value();
-      }
-      for (int j = 0; j < n; ++j) {
-        values[k++] = -1.0;
-        SparseMatrix::InnerIterator im(M, j), ic(C, j);
-        for (; im; ++im, ++ic) values[k++] = cj * im.value() + ic.value();
-      }
+      dae.jacobian(cj, values);
     };
     auto weights = [&](const double*, double* ewt) {
       for (int i = 0; i < n; ++i) {
@@ -347,7 +337,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     IdaOptions io;
     io.rtol = o.rtol;
     io.max_step = s.sample_dt > 0 ? s.sample_dt : 0.0;
-    IdaSolver ida(pattern, residual, jacobian, weights, io);
+    IdaSolver ida(dae.pattern(), residual, jacobian, weights, io);
     std::vector<double> zero(2 * n, 0.0);
     auto st = ida.solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
       observe(t, y);
@@ -362,7 +352,8 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     res.stats.error_test_fails = st.error_test_fails;
   }
   if (show) std::fprintf(stderr, "\n");
-  res.stats.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  res.stats.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t j = 0; j < x1.size(); ++j) {
     const auto q = fit.result(j);
     res.points.push_back({x1[j], q[0], q[1], q[2], q[3]});

@@ -9,18 +9,20 @@
 
 namespace tbeam::fem {
 
-NewmarkStats integrate_newmark(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
-                               const Eigen::SparseMatrix<double>& K,
-                               const std::function<void(double, Eigen::VectorXd&)>& load, double dt, double t_end,
-                               const std::vector<double>& outputs,
-                               const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
-                               const std::function<void(double)>& progress) {
+NewmarkStats integrate_newmark(
+    const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
+    const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
+    double dt, double t_end, const std::vector<double>& outputs,
+    const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
+    const std::function<void(double)>& progress) {
   constexpr double gamma = 0.5, beta = 0.25;
   const Eigen::Index n = M.rows();
-  const Eigen::SparseMatrix<double> Keff = K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
+  const Eigen::SparseMatrix<double> Keff =
+      K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Keff);
   if (solver.info() != Eigen::Success)
-    throw NumericalError(fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
+    throw NumericalError(
+        fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), a(n), f(n), rhs(n);
   NewmarkStats st;
   load(0.0, f);
@@ -37,7 +39,8 @@ NewmarkStats integrate_newmark(const Eigen::SparseMatrix<double>& M, const Eigen
     load(t, f);
     ++st.load_evals;
     rhs = f + M * (u / (beta * dt * dt) + v / (beta * dt) + (0.5 / beta - 1.0) * a) +
-          C * ((gamma / (beta * dt)) * u + (gamma / beta - 1.0) * v + dt * (0.5 * gamma / beta - 1.0) * a);
+          C * ((gamma / (beta * dt)) * u + (gamma / beta - 1.0) * v +
+               dt * (0.5 * gamma / beta - 1.0) * a);
     Eigen::VectorXd un = solver.solve(rhs);
     Eigen::VectorXd an = (un - u) / (beta * dt * dt) - v / (beta * dt) - (0.5 / beta - 1.0) * a;
     v += dt * ((1.0 - gamma) * a + gamma * an);

@@ -27,12 +27,12 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 using Vector = Eigen::VectorXd;
 
 struct BeamLayout {
-  double length = 0.0;         ///< total length [m]
-  double h = 0.0;              ///< element size [m]
-  double absorb_length = 0.0;  ///< each end [m]
+  double length = 0.0;           ///< total length [m]
+  double h = 0.0;                ///< element size [m]
+  double absorb_length = 0.0;    ///< each end [m]
   double absorb_strength = 0.0;  ///< a_max [1/s]
-  double x_start = 0.0;        ///< load position at t = 0 [m]
-  double ramp = 0.0;           ///< ramp duration [s]
+  double x_start = 0.0;          ///< load position at t = 0 [m]
+  double ramp = 0.0;             ///< ramp duration [s]
   /// Test-only: distribute the point force linearly onto the two deflection DOFs
   /// (a deliberately worse load model, for showing that comparisons catch it).
   bool linear_load_split = false;

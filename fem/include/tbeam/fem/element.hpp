@@ -38,11 +38,11 @@ class TimoshenkoElement {
   /// dN_θ/dx.
   Vector4 rotation_slope(double xi) const;
 
-  Matrix4 stiffness() const { return K_; }          ///< bending + shear, ∫ EI θ'θ' + k'AG γγ
-  Matrix4 mass() const { return M_; }               ///< ∫ m N_wᵀN_w + J N_θᵀN_θ
-  Matrix4 winkler() const { return W_; }            ///< ∫ N_wᵀ N_w (times k_s or c_d)
-  Matrix4 rotary() const { return R_; }             ///< ∫ N_θᵀ N_θ
-  Matrix4 geometric() const { return G_; }          ///< ∫ N_w'ᵀ N_w' (times −N)
+  Matrix4 stiffness() const { return K_; }  ///< bending + shear, ∫ EI θ'θ' + k'AG γγ
+  Matrix4 mass() const { return M_; }       ///< ∫ m N_wᵀN_w + J N_θᵀN_θ
+  Matrix4 winkler() const { return W_; }    ///< ∫ N_wᵀ N_w (times k_s or c_d)
+  Matrix4 rotary() const { return R_; }     ///< ∫ N_θᵀ N_θ
+  Matrix4 geometric() const { return G_; }  ///< ∫ N_w'ᵀ N_w' (times −N)
   /// Friedman–Kosmatka's closed-form stiffness (for tests of the quadrature).
   Matrix4 closed_form_stiffness() const;
 

@@ -25,10 +25,11 @@ struct CscPattern {
 
 struct IdaOptions {
   double rtol = 1e-4;
-  int max_order = 2;        ///< BDF orders 3–5 are unstable on lightly damped high modes
-  double max_step = 0.0;    ///< 0: IDA's default (none)
-  double init_step = 0.0;   ///< 0: IDA's estimate
-  double delta_cj_lsetup = 0.25;  ///< IDASetDeltaCjLSetup: refactor when cj changes by more than this
+  int max_order = 2;       ///< BDF orders 3–5 are unstable on lightly damped high modes
+  double max_step = 0.0;   ///< 0: IDA's default (none)
+  double init_step = 0.0;  ///< 0: IDA's estimate
+  double delta_cj_lsetup =
+      0.25;  ///< IDASetDeltaCjLSetup: refactor when cj changes by more than this
   long max_steps_between_outputs = 100000;
 };
 
@@ -43,12 +44,14 @@ class IdaSolver {
  public:
   using Residual = std::function<void(double t, const double* y, const double* yp, double* r)>;
   /// Fill `values` (aligned with the pattern's rowind) with dF/dy + cj dF/dy'.
-  using Jacobian = std::function<void(double t, double cj, const double* y, const double* yp, double* values)>;
+  using Jacobian =
+      std::function<void(double t, double cj, const double* y, const double* yp, double* values)>;
   /// Error weights ewt_i (IDA: ||e|| = sqrt(mean((e_i ewt_i)²)); 0 excludes a component).
   using Weights = std::function<void(const double* y, double* ewt)>;
   using Observer = std::function<void(double t, const double* y, const double* yp)>;
 
-  IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights, IdaOptions options);
+  IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
+            IdaOptions options);
   ~IdaSolver();
   IdaSolver(const IdaSolver&) = delete;
   IdaSolver& operator=(const IdaSolver&) = delete;

@@ -44,10 +44,10 @@ struct FemOptions {
   int periods = 2;                 ///< fem.periods: load periods fitted
   int samples_per_period = 32;     ///< fem.samples_per_period
   double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;  ///< fem.x1_min, fem.x1_max, fem.dx1 [m]
-  std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
-  std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
-  bool progress = false;           ///< progress line on stderr
-  bool linear_load_split = false;  ///< test only: a deliberately worse load model
+  std::vector<double> history_x;                    ///< fixed points whose w(t) is recorded
+  std::vector<double> history_x1;                   ///< moving-frame points whose w(t) is recorded
+  bool progress = false;                            ///< progress line on stderr
+  bool linear_load_split = false;                   ///< test only: a deliberately worse load model
 };
 
 /// Throws InputError naming the first bad field ("fem.h", …) and its range.
@@ -56,11 +56,11 @@ void check(const FemOptions& o);
 /// The resolved run: every automatic choice made, with the reason for each.
 struct FemSetup {
   BeamLayout layout;
-  double t_sample = 0.0;     ///< sampling starts [s]
-  double t_end = 0.0;        ///< last sample [s]
-  double sample_dt = 0.0;    ///< between samples [s]
-  double dt = 0.0;           ///< Newmark step [s]
-  double deflection_scale = 0.0;  ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
+  double t_sample = 0.0;           ///< sampling starts [s]
+  double t_end = 0.0;              ///< last sample [s]
+  double sample_dt = 0.0;          ///< between samples [s]
+  double dt = 0.0;                 ///< Newmark step [s]
+  double deflection_scale = 0.0;   ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
   std::vector<std::string> notes;  ///< how each default was chosen
   std::vector<std::string> warnings;
 };

@@ -1,0 +1,44 @@
+// Helpers: small finite beams assembled from FeBeam, with nodal constraints.
+#pragma once
+
+#include <Eigen/Dense>
+#include <vector>
+
+#include "tbeam/fem/beam.hpp"
+
+namespace tbeam::test {
+
+inline Model rail_beam(double ks = 0.0) {
+  Model m;
+  m.E = 2e11;
+  m.A = 7.686e-3;
+  m.I = 3.06e-5;
+  m.kappa = 0.2;
+  m.m = 60.34;
+  m.G = 7.69e10;
+  m.J = 0.241;
+  m.ks = ks;
+  return m;
+}
+
+inline fem::FeBeam finite_beam(const Model& m, double length, int elements) {
+  fem::BeamLayout b;
+  b.length = length;
+  b.h = length / elements;
+  MovingLoad L;
+  return fem::FeBeam(m, L, b);
+}
+
+/// Dense matrix with the listed DOFs removed (homogeneous constraints).
+inline Eigen::MatrixXd reduce(const Eigen::SparseMatrix<double>& A, const std::vector<int>& fixed) {
+  const Eigen::MatrixXd D(A);
+  std::vector<int> keep;
+  for (int i = 0; i < D.rows(); ++i)
+    if (std::find(fixed.begin(), fixed.end(), i) == fixed.end()) keep.push_back(i);
+  Eigen::MatrixXd R(keep.size(), keep.size());
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    for (std::size_t j = 0; j < keep.size(); ++j) R(i, j) = D(keep[i], keep[j]);
+  return R;
+}
+
+}  // namespace tbeam::test

@@ -1,0 +1,180 @@
+// Integrators: energy conservation (Newmark to round-off, IDA to its tolerance),
+// analytic Jacobian against finite differences, failures reported with context.
+#include <gtest/gtest.h>
+
+#include <Eigen/SparseCholesky>
+
+#include "small_beam.hpp"
+#include "tbeam/core/error.hpp"
+#include "tbeam/fem/first_order.hpp"
+#include "tbeam/fem/ida_solver.hpp"
+#include "tbeam/fem/newmark.hpp"
+
+using namespace tbeam;
+using namespace tbeam::fem;
+
+namespace {
+
+double energy(const FeBeam& b, const Vector& u, const Vector& v) {
+  return 0.5 * v.dot(b.M() * v) + 0.5 * u.dot(b.K() * u);
+}
+
+/// A smooth initial shape (half sine in w over the beam, its slope in θ).
+Vector initial_shape(const FeBeam& b) {
+  Vector u(b.dofs());
+  const double ell = b.layout().length;
+  for (int i = 0; i < b.nodes(); ++i) {
+    const double x = i * b.layout().h;
+    u(2 * i) = 1e-3 * std::sin(M_PI * x / ell);
+    u(2 * i + 1) = 1e-3 * M_PI / ell * std::cos(M_PI * x / ell);
+  }
+  return u;
+}
+
+}  // namespace
+
+TEST(Newmark, ConservesEnergyToRoundOffWithoutDamping) {
+  const auto beam = test::finite_beam(test::rail_beam(1.6e7), 12.0, 60);  // undamped, on springs
+  const int n = beam.dofs();
+  // A force pulse at mid-span for 2 ms, then free vibration.
+  auto load = [&](double t, Vector& f) {
+    f.setZero();
+    if (t < 2e-3) f(n / 2 - 1) = 1e4 * std::sin(M_PI * t / 2e-3);
+  };
+  const double dt = 1e-4;
+  std::vector<double> outputs;
+  for (int k = 30; k <= 3000; k += 30) outputs.push_back(k * dt);
+  std::vector<double> E;
+  integrate_newmark(
+      beam.M(), beam.C(), beam.K(), load, dt, 0.3, outputs,
+      [&](double, const Vector& u, const Vector& v) { E.push_back(energy(beam, u, v)); });
+  ASSERT_EQ(E.size(), outputs.size());
+  const double E0 = E.front();
+  double drift = 0;
+  for (double e : E) drift = std::max(drift, std::abs(e - E0) / E0);
+  EXPECT_GT(E0, 0.0);
+  EXPECT_LT(drift, 1e-11);  // round-off accumulation over 3000 steps
+}
+
+TEST(Ida, ConservesEnergyToItsTolerance) {
+  // BDF2 is dissipative: the energy lost over the run must shrink with rtol
+  // (measured: drift ≈ 40 × rtol at rtol = 1e-6, 1e-7 on this beam); the bound is 200 × rtol.
+  const auto beam = test::finite_beam(test::rail_beam(1.6e7), 12.0, 40);
+  const FirstOrderBeam dae(beam);
+  const int n = beam.dofs();
+  const Vector u0 = initial_shape(beam);
+  Eigen::SimplicialLDLT<SparseMatrix> mass(beam.M());
+  const Vector a0 = mass.solve(-(beam.K() * u0));
+  std::vector<double> y0(2 * n, 0.0), yp0(2 * n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    y0[i] = u0(i);
+    yp0[n + i] = a0(i);
+  }
+  const double E0 = energy(beam, u0, Vector::Zero(n));
+  double previous_drift = 1.0;
+  for (double rtol : {1e-6, 1e-7}) {
+    IdaOptions o;
+    o.rtol = rtol;
+    IdaSolver ida(
+        dae.pattern(),
+        [&](double t, const double* y, const double* yp, double* r) { dae.residual(t, y, yp, r); },
+        [&](double, double cj, const double*, const double*, double* v) { dae.jacobian(cj, v); },
+        [&](const double* y, double* ewt) {
+          for (int i = 0; i < 2 * n; ++i) ewt[i] = 1.0 / (rtol * std::abs(y[i]) + rtol * 1e-3);
+        },
+        o);
+    std::vector<double> outputs;
+    for (int k = 1; k <= 20; ++k) outputs.push_back(0.01 * k);
+    double drift = 0;
+    ida.solve(0.0, y0, yp0, outputs, [&](double, const double* y, const double*) {
+      Eigen::Map<const Vector> u(y, n), v(y + n, n);
+      drift = std::max(drift, std::abs(energy(beam, u, v) - E0) / E0);
+    });
+    EXPECT_LT(drift, 200 * rtol) << "rtol " << rtol;
+    EXPECT_LT(drift, previous_drift);
+    previous_drift = drift;
+  }
+}
+
+TEST(FirstOrderBeam, AnalyticJacobianMatchesFiniteDifferences) {
+  Model m = test::rail_beam(1.6e7);
+  m.cd = 5000;
+  m.N = 2e5;
+  BeamLayout b;
+  b.length = 3.0;
+  b.h = 0.25;
+  b.absorb_length = 1.0;
+  b.absorb_strength = 300;
+  b.ramp = 1e-3;
+  b.x_start = 1.1;
+  MovingLoad L;
+  L.F0 = -1e4;
+  L.M0 = 500;
+  L.v = 100;
+  L.omega = 300;
+  const FeBeam beam(m, L, b);
+  const FirstOrderBeam dae(beam);
+  const int N = dae.size();
+  const auto& p = dae.pattern();
+  const double cj = 1234.5, t = 2e-3;
+  std::vector<double> values(p.rowind.size());
+  dae.jacobian(cj, values.data());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, N);
+  for (int j = 0; j < N; ++j)
+    for (int k = p.colptr[j]; k < p.colptr[j + 1]; ++k) J(p.rowind[k], j) += values[k];
+  // Residual is linear in (y, y'): central differences are exact up to round-off.
+  std::vector<double> y(N), yp(N), r1(N), r2(N);
+  for (int i = 0; i < N; ++i) y[i] = 1e-4 * std::sin(i), yp[i] = 1e-3 * std::cos(i);
+  Eigen::MatrixXd Jfd(N, N);
+  for (int j = 0; j < N; ++j) {
+    const double eps = 1e-6;
+    auto a = y, ap = yp, bb = y, bp = yp;
+    a[j] += eps, ap[j] += cj * eps, bb[j] -= eps, bp[j] -= cj * eps;  // d/dy + cj d/dy'
+    dae.residual(t, a.data(), ap.data(), r1.data());
+    dae.residual(t, bb.data(), bp.data(), r2.data());
+    for (int i = 0; i < N; ++i) Jfd(i, j) = (r1[i] - r2[i]) / (2 * eps);
+  }
+  EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * J.cwiseAbs().maxCoeff());
+}
+
+TEST(Ida, CallbackExceptionsAreRethrownNotSwallowed) {
+  CscPattern p;
+  p.n = 1;
+  p.colptr = {0, 1};
+  p.rowind = {0};
+  IdaSolver ida(
+      p,
+      [](double t, const double*, const double*, double*) {
+        if (t > 0.0) throw InputError("test.field", "thrown inside the residual");
+      },
+      [](double, double cj, const double*, const double*, double* v) { v[0] = cj; },
+      [](const double*, double* w) { w[0] = 1.0; }, IdaOptions{});
+  EXPECT_THROW(ida.solve(0.0, {0.0}, {0.0}, {1.0}, [](double, const double*, const double*) {}),
+               InputError);
+}
+
+TEST(Ida, FailureIsANumericalErrorWithTheTimeReached) {
+  // y' = −1e6 (y − sin 1e4 t) at an absurd tolerance, 5 steps per output: IDA gives up.
+  CscPattern p;
+  p.n = 1;
+  p.colptr = {0, 1};
+  p.rowind = {0};
+  IdaOptions o;
+  o.max_steps_between_outputs = 5;
+  IdaSolver ida(
+      p,
+      [](double t, const double* y, const double* yp, double* r) {
+        r[0] = yp[0] + 1e6 * (y[0] - std::sin(1e4 * t));
+      },
+      [](double, double cj, const double*, const double*, double* v) { v[0] = cj + 1e6; },
+      [](const double* y, double* w) { w[0] = 1.0 / (1e-8 * std::abs(y[0]) + 1e-12); }, o);
+  try {
+    ida.solve(0.0, {0.0}, {0.0}, {1.0}, [](double, const double*, const double*) {});
+    FAIL();
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("IDASolve failed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at t = "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("IDA_"), std::string::npos)
+        << e.what();  // IDA's flag name
+  }
+}

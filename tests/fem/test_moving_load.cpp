@@ -1,0 +1,139 @@
+// The FE model under the moving harmonic load against the closed form.
+// Reference: closed form (analytic module), corrected and as printed. The FE
+// model knows nothing of it; agreement is the cross-validation of both.
+#include <gtest/gtest.h>
+
+#include "tbeam/analytic/critical.hpp"
+#include "tbeam/analytic/response.hpp"
+#include "tbeam/core/error.hpp"
+#include "tbeam/fem/moving_load.hpp"
+
+using namespace tbeam;
+
+namespace {
+
+// The bar for the paper's rail, relative to max |Φ| on |x1| ≤ 5 m.
+constexpr double kPhiTolerance = 5e-3;
+
+Model rail(double xi) {
+  Model m;
+  m.E = 2e11;
+  m.A = 7.686e-3;
+  m.I = 3.06e-5;
+  m.kappa = 0.2;
+  m.m = 60.34;
+  m.G = 7.69e10;
+  m.J = 0.241;
+  m.ks = 1.6e7;
+  m.cd = m.cd_for_xi(xi);
+  return m;
+}
+
+MovingLoad load(double omega) {
+  MovingLoad L;
+  L.F0 = -1e4;
+  L.v = 200;
+  L.omega = omega;
+  return L;
+}
+
+double omega_r() {
+  Model m = rail(0.0);
+  return analytic::lowest_resonant_frequency(m, 200.0);
+}
+
+double phi_error(const fem::FemResult& r, const Model& m, const MovingLoad& L,
+                 analytic::Formulation f) {
+  const analytic::MovingLoadSolution s(m, L, f);
+  double num = 0, den = 0;
+  for (const auto& p : r.points) {
+    const auto a = s.at(p.x1);
+    num = std::max(num, std::abs(a.Phi - p.Phi));
+    den = std::max(den, std::abs(a.Phi));
+  }
+  return num / den;
+}
+
+fem::FemOptions window5(const std::string& integrator) {
+  fem::FemOptions o;
+  o.integrator = integrator;
+  o.x1_min = -5;
+  o.x1_max = 5;
+  o.dx1 = 0.1;
+  return o;
+}
+
+}  // namespace
+
+struct MovingCase {
+  const char* integrator;
+  double omega_factor;  // ω / ω_r
+};
+
+class PaperRail : public ::testing::TestWithParam<MovingCase> {};
+
+TEST_P(PaperRail, FeMatchesTheCorrectedClosedFormNotThePrintedOne) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(GetParam().omega_factor * omega_r());
+  const auto r = fem::run_moving_load(m, L, window5(GetParam().integrator));
+  const double e_corr = phi_error(r, m, L, analytic::Formulation::corrected);
+  const double e_paper = phi_error(r, m, L, analytic::Formulation::paper);
+  RecordProperty("phi_error_corrected", std::to_string(e_corr));
+  RecordProperty("phi_error_paper", std::to_string(e_paper));
+  EXPECT_LT(e_corr, kPhiTolerance);
+  // The printed K is 2.04 % off at 200 m/s; the FE model must see that.
+  EXPECT_GT(e_paper, 1.5e-2);
+  EXPECT_GT(e_paper, 3 * e_corr);
+}
+
+INSTANTIATE_TEST_SUITE_P(Runs, PaperRail,
+                         ::testing::Values(MovingCase{"newmark", 0.0}, MovingCase{"newmark", 1.0},
+                                           MovingCase{"ida", 0.0}, MovingCase{"ida", 1.0}),
+                         [](const auto& i) {
+                           return std::string(i.param.integrator) +
+                                  (i.param.omega_factor == 0 ? "_omega0" : "_omega_r");
+                         });
+
+TEST(AbsorbingEnds, ReflectionIsSmallAgainstAMuchLongerBeam) {
+  // Same case twice: default layers, and layers 3× as long behind 60 m more of
+  // buffer each side (what reflects from the first cannot reach the window of
+  // the second). The difference bounds the reflection seen in the window.
+  const Model m = rail(0.1);
+  const MovingLoad L = load(omega_r());
+  const auto a = fem::run_moving_load(m, L, window5("newmark"));
+  auto o = window5("newmark");
+  o.absorb_length = 3 * a.setup.layout.absorb_length;
+  o.length = a.setup.layout.length + 2 * (2 * a.setup.layout.absorb_length + 60.0);
+  // keep the load start where the window sees the same distance run
+  const auto b = fem::run_moving_load(m, L, o);
+  double num = 0, den = 0;
+  for (std::size_t j = 0; j < a.points.size(); ++j) {
+    num = std::max(num, std::abs(a.points[j].Phi - b.points[j].Phi));
+    den = std::max(den, std::abs(b.points[j].Phi));
+  }
+  RecordProperty("reflection", std::to_string(num / den));
+  EXPECT_LT(num / den, 1e-3);  // well below the 0.5 % accuracy bar
+}
+
+TEST(FemInput, TooCoarseOrTooShortIsRefusedWithTheKeyNamed) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(0.0);
+  auto o = window5("newmark");
+  o.h = 6.0;
+  try {
+    fem::plan(m, L, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "fem.h");
+  }
+  o = window5("newmark");
+  o.length = 50.0;
+  try {
+    fem::plan(m, L, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "fem.length");
+  }
+  o = window5("rk4");
+  EXPECT_THROW(fem::plan(m, L, o), InputError);
+}
