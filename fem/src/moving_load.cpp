@@ -200,11 +200,17 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
     throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
                                           o.x1_min, o.x1_max));
-  if (h > 2 * M_PI / (10 * pmax))
-    s.warnings.push_back(
-        fmt::format("fem.h = {} m resolves the shortest wave (2π/{:.4g} m) with fewer than 10 "
-                    "elements: expect large errors",
-                    h, pmax));
+  // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
+  // than 10 gives errors of several per cent (the element converges at O(h²)).
+  const double shortest = 2 * M_PI / pmax;
+  if (h > shortest / 4)
+    throw InputError("fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
+                                          "(allowed range (0, {:.4g}] m, 4 elements per wave)",
+                                          h, shortest, shortest / 4));
+  if (h > shortest / 10)
+    s.warnings.push_back(fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
+                                     "elements: expect errors of several per cent",
+                                     h, shortest));
   return s;
 }
 

@@ -70,7 +70,7 @@ TEST(Cli, VersionAndHelpOnEverySubcommand) {
   const auto v = run("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.out.find("tbeam "), std::string::npos);
-  for (const char* sub : {"summary", "response", "stiffness", "critical", "resonance", "figures"}) {
+  for (const char* sub : {"summary", "response", "stiffness", "critical", "resonance", "fem", "figures"}) {
     const auto h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
     EXPECT_NE(h.out.find("--set"), std::string::npos) << sub;
@@ -183,4 +183,42 @@ TEST(Cli, SummaryIsReadable) {
   for (const char* s :
        {"Dynamic stiffness", "critical velocity", "Response peaks", "supports the corrected"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, FemCsvJsonAndHistoryContracts) {
+  const fs::path dir = scratch_dir();
+  const std::string csvp = (dir / "fem.csv").string(), jsonp = (dir / "fem.json").string(),
+                    hist = (dir / "hist.csv").string();
+  const auto r = run("fem " + kCase + " --set fem.integrator=newmark --x1 -2:2:1 --csv " + csvp + " --json " + jsonp +
+                     " --history " + hist + " --history-x 70 --history-x1 0,1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream c(csvp), j(jsonp), h(hist);
+  std::stringstream cs, js, hs;
+  cs << c.rdbuf();
+  js << j.rdbuf();
+  hs << h.rdbuf();
+  const auto rows = csv(cs.str());
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(cs.str().substr(0, cs.str().find('\n')), "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
+  for (const char* key : {"\"steps\"", "\"dofs\"", "\"wall_seconds\"", "\"layout\"", "\"integrator\": \"newmark\""})
+    EXPECT_NE(js.str().find(key), std::string::npos) << key;
+  EXPECT_EQ(hs.str().substr(0, hs.str().find('\n')), "t,w_x_70,w_x1_0,w_x1_1");
+  EXPECT_GT(csv(hs.str()).size(), 100u);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, FemBadInputNamesTheKeyAndWritesNothing) {
+  const fs::path dir = scratch_dir();
+  const std::string out = (dir / "fem.csv").string();
+  for (const auto& [set, field] : {std::pair<std::string, std::string>{"fem.h=5", "fem.h"},
+                                   {"fem.length=10", "fem.length"},
+                                   {"fem.integrator=rk4", "fem.integrator"},
+                                   {"fem.periods=1.5", "fem.periods"},
+                                   {"fem.rtol=2", "fem.rtol"}}) {
+    const auto r = run("fem " + kCase + " --set " + set + " --csv " + out);
+    EXPECT_EQ(r.code, 2) << set << "\n" << r.err;
+    EXPECT_NE(r.err.find(field), std::string::npos) << set << "\n" << r.err;
+    EXPECT_TRUE(fs::is_empty(dir)) << set;
+  }
+  fs::remove_all(dir);
 }
