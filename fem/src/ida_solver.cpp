@@ -117,6 +117,11 @@ IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, W
   const auto n = static_cast<sunindextype>(s.pattern.n);
   s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
   s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+  // Fused vector operations (linear combinations in one pass): IDA's own vector
+  // work is most of a step on this problem; IDA's internal vectors are cloned
+  // from y and inherit the setting.
+  check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  check(N_VEnableFusedOps_Serial(s.yp.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
   s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
   s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));
