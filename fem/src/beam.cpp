@@ -90,8 +90,18 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
   const double xi = xi_global - e;
   const Vector4 ue = u.segment<4>(2 * e);
+  auto midpoint_gamma = [&](int k) {
+    const Vector4 uk = u.segment<4>(2 * k);
+    return (element_.deflection_slope(0.5) - element_.rotation(0.5)).dot(uk);
+  };
+  const int other = xi < 0.5 ? std::max(e - 1, 0) : std::min(e + 1, nodes_ - 2);
+  double gamma = midpoint_gamma(e);
+  if (other != e) {
+    const double s = std::abs(xi - 0.5);  // distance to e's midpoint, in elements
+    gamma = (1.0 - s) * gamma + s * midpoint_gamma(other);
+  }
   return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue),
-          element_.rotation_slope(xi).dot(ue), element_.deflection_slope(xi).dot(ue)};
+          element_.rotation_slope(xi).dot(ue), element_.deflection_slope(xi).dot(ue), gamma};
 }
 
 }  // namespace tbeam::fem

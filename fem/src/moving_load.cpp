@@ -299,7 +299,8 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
       // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
       const double x = xl + x1[j] + (x1[j] == 0.0 ? 1e-9 * s.layout.h : 0.0);
       const auto f = beam.field(uvec, x);
-      const double q[4] = {f.w, f.theta, EI * f.dtheta, kAG * (f.theta - f.dw) + N * f.dw};
+      // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
+      const double q[4] = {f.w, f.theta, EI * f.dtheta, -kAG * f.gamma + N * f.dw};
       fit.add(t, j, q);
     }
   };

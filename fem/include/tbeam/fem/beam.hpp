@@ -62,7 +62,12 @@ class FeBeam {
   /// Field values at x from the nodal vector u: w, θ, θ' and w' (element interpolation).
   struct Field {
     double w, theta, dtheta, dw;
+    double gamma;  ///< shear strain w' − θ recovered from element midpoints (see field())
   };
+  /// w, θ, θ' and w' interpolate within the element containing x. The element's
+  /// shear strain is constant and exact to O(h²) only at its midpoint, so γ is
+  /// interpolated linearly between the midpoints of the two nearest elements
+  /// (superconvergent recovery; O(h²) instead of O(h)).
   Field field(const Vector& u, double x) const;
 
  private:
