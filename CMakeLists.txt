@@ -34,6 +34,7 @@ add_subdirectory(core)
 add_subdirectory(casefile)
 add_subdirectory(analytic)
 add_subdirectory(fem)
+add_subdirectory(compare)
 add_subdirectory(cli)
 
 if(TBEAM_BUILD_TESTS)

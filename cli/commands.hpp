@@ -34,7 +34,17 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
 /// `tbeam fem`: x1_range empty = the case's fem.x1_* keys.
 int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
             const std::string& history_path, const std::string& history_x,
-            const std::string& history_x1);
+            const std::string& history_x1, const std::string& export_path);
+/// `tbeam verify`: exit 0 when every quantity passes the gate, 1 when any fails.
+int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
+               const std::string& fe_results);
+/// `tbeam converge`: one of h_list, rtol_list, dt_list (comma-separated values or ranges).
+int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string& rtol_list,
+                 const std::string& dt_list, int jobs, const std::string& emit_dir,
+                 const std::string& json_path, const std::string& out_dir);
+/// `tbeam collect`: the study from run_*.json files written by emitted jobs.
+int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
+                const std::string& out_dir);
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// Writes the data of the paper's Figs 5–12 as CSV into out_dir and, if

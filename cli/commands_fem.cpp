@@ -78,7 +78,7 @@ nlohmann::json fem_json(const fem::FemResult& r) {
 
 int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
             const std::string& history_path, const std::string& history_x,
-            const std::string& history_x1) {
+            const std::string& history_x1, const std::string& export_path) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   fem::FemOptions o = fem_options(rc.c);
   if (!x1_range.empty()) {
@@ -107,6 +107,7 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   if (!history_path.empty() && o.history_x.empty() && o.history_x1.empty())
     throw InputError("--history", "give --history-x and/or --history-x1 points");
   o.progress = std::getenv("CI") == nullptr;
+  o.export_history = !export_path.empty();
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
   for (const auto& w : r.setup.warnings) std::cerr << "tbeam: warning: " << w << '\n';
 
@@ -128,6 +129,18 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
       h.add_row(row);
     }
     h.write(history_path);
+  }
+  if (!export_path.empty()) {
+    // The external-results format of compare/external.hpp (README "Checking another FE code").
+    write_atomically(export_path, [&](std::ostream& out) {
+      out << "# tbeam-fe-history 1\n";
+      out << "# written by tbeam fem from " << rc.c.source << "\n";
+      out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";
+      out << "t,x,w,theta\n";
+      for (const auto& row : r.history.nodes)
+        out << format_exact(row[0]) << ',' << format_exact(row[1]) << ',' << format_exact(row[2])
+            << ',' << format_exact(row[3]) << '\n';
+    });
   }
   std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
                            r.stats.steps, r.stats.integrator, r.stats.wall_seconds);

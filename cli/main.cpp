@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <thread>
 
 #include "commands.hpp"
 #include "tbeam/core/error.hpp"
@@ -91,6 +92,48 @@ int main(int argc, char** argv) {
   femc->add_option("--history-x1", history_x1,
                    "moving-frame points x1 [m], comma-separated values or FROM:TO:STEP");
 
+  std::string export_path;
+  femc->add_option("--export-history", export_path,
+                   "write nodal (t, x, w, theta) over the sampling window in the format `verify "
+                   "--fe-results` reads");
+
+  std::string fe_results;
+  auto* verify = app.add_subcommand(
+      "verify",
+      "FE model (ours, or another code's results) against the closed form: table, gate, report");
+  add_case_args(verify, a, false);
+  verify->add_option("--json", json_path,
+                     "results as JSON ({\"pass\", \"quantities\": {...}, \"fem\": {...}})");
+  verify->add_option("--out", out_dir, "write a report (Markdown, CSV, PNG) into this directory");
+  verify->add_option("--fe-results", fe_results,
+                     "another FE code's time history (CSV t,x,w[,theta]; README)");
+
+  std::string h_list, rtol_list, dt_list, emit_dir, param = "h";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto* converge =
+      app.add_subcommand("converge", "convergence study: errors, observed orders, Richardson, GCI");
+  add_case_args(converge, a);
+  converge->add_option("--h", h_list, "element sizes [m], comma-separated (or FROM:TO:STEP)");
+  converge->add_option("--rtol", rtol_list, "IDA relative tolerances, comma-separated");
+  converge->add_option("--dt", dt_list, "Newmark time steps [s], comma-separated");
+  converge->add_option("--jobs", jobs, "runs in parallel")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  converge->add_option("--emit", emit_dir,
+                       "do not run: write one case file per run and jobs.txt here");
+  converge->add_option("--json", json_path, "study as JSON");
+  converge->add_option("--out", out_dir, "write convergence.csv/json and a log-log plot here");
+
+  std::string collect_dir;
+  auto* collect =
+      app.add_subcommand("collect", "convergence study from the run_*.json files of emitted jobs");
+  collect->add_option("DIR", collect_dir, "directory given to converge --emit")->required();
+  collect->add_option("--param", param, "h, rtol or dt")
+      ->check(CLI::IsMember({"h", "rtol", "dt"}))
+      ->capture_default_str();
+  collect->add_option("--json", json_path, "study as JSON");
+  collect->add_option("--out", out_dir, "write convergence.csv/json and a log-log plot here");
+
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");
   figures->add_option("CASE", a.case_path, "case with the rail data")->capture_default_str();
   a.case_path = "cases/uic60_paper.toml";
@@ -112,7 +155,13 @@ int main(int argc, char** argv) {
     if (*critical) return tbeam::cli::cmd_critical(a, wrange);
     if (*resonance) return tbeam::cli::cmd_resonance(a, vrange, omega_max);
     if (*femc)
-      return tbeam::cli::cmd_fem(a, fem_x1, json_path, history_path, history_x, history_x1);
+      return tbeam::cli::cmd_fem(a, fem_x1, json_path, history_path, history_x, history_x1,
+                                 export_path);
+    if (*verify) return tbeam::cli::cmd_verify(a, json_path, out_dir, fe_results);
+    if (*converge)
+      return tbeam::cli::cmd_converge(a, h_list, rtol_list, dt_list, jobs, emit_dir, json_path,
+                                      out_dir);
+    if (*collect) return tbeam::cli::cmd_collect(collect_dir, param, json_path, out_dir);
     if (*figures) return tbeam::cli::cmd_figures(a, out_dir, !no_plots);
   } catch (const tbeam::InputError& e) {
     std::cerr << "tbeam: error: " << e.what() << '\n';

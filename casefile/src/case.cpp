@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 #include <toml.hpp>
+#include <tuple>
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
@@ -61,6 +62,18 @@ const KeySpec kSchema[] = {
     {"fem.x1_min", Kind::number, nullptr, "moving-frame window start [m]"},
     {"fem.x1_max", Kind::number, nullptr, "moving-frame window end [m]"},
     {"fem.dx1", Kind::number, nullptr, "moving-frame window step [m]"},
+    {"fem.defect", Kind::text, nullptr,
+     "test only: \"none\", \"linear_load_split\", \"foundation_damping_sign\""},
+    {"compare.tol_Phi", Kind::number, nullptr, "gate tolerance for the deflection"},
+    {"compare.tol_Psi", Kind::number, nullptr, "gate tolerance for the rotation"},
+    {"compare.tol_M", Kind::number, nullptr, "gate tolerance for the bending moment"},
+    {"compare.tol_V", Kind::number, nullptr, "gate tolerance for the shear force"},
+    {"compare.norm", Kind::text, nullptr, "\"rel_max\" or \"rel_l2\""},
+    {"compare.window", Kind::text, nullptr, "\"away\" (default) or \"full\""},
+    {"compare.exclude_elements", Kind::number, nullptr,
+     "half-width excluded around the load, in elements"},
+    {"compare.x_start", Kind::number, nullptr, "external results: load position at t = 0 [m]"},
+    {"compare.periods", Kind::number, nullptr, "external results: load periods fitted"},
 };
 
 const KeySpec* find_spec(const std::string& key) {
@@ -248,11 +261,16 @@ Case build(const Flat& flat, const std::string& origin) {
                                  c.formulation));
   for (const auto& spec : kSchema) {
     const std::string key = spec.key;
-    if (key.rfind("fem.", 0) != 0) continue;
-    if (spec.kind == Kind::number) {
-      if (auto x = r.number(key)) c.fem_numbers[key.substr(4)] = *x;
-    } else if (auto t = r.text(key)) {
-      c.fem_texts[key.substr(4)] = *t;
+    for (auto [prefix, numbers, texts] :
+         {std::tuple{"fem.", &c.fem_numbers, &c.fem_texts},
+          std::tuple{"compare.", &c.compare_numbers, &c.compare_texts}}) {
+      const std::string pre = prefix;
+      if (key.rfind(pre, 0) != 0) continue;
+      if (spec.kind == Kind::number) {
+        if (auto x = r.number(key)) (*numbers)[key.substr(pre.size())] = *x;
+      } else if (auto t = r.text(key)) {
+        (*texts)[key.substr(pre.size())] = *t;
+      }
     }
   }
   c.resolved = std::move(r.resolved);

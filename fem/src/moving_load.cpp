@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/period_fit.hpp"
 #include "tbeam/fem/first_order.hpp"
 #include "tbeam/fem/ida_solver.hpp"
 #include "tbeam/fem/newmark.hpp"
@@ -40,6 +41,13 @@ void check(const FemOptions& o) {
   positive_or_auto("fem.dt", o.dt);
   positive_or_auto("fem.travel", o.travel);
   positive_or_auto("fem.ramp", o.ramp);
+  if (o.defect != "none" && o.defect != "linear_load_split" &&
+      o.defect != "foundation_damping_sign")
+    throw InputError(
+        "fem.defect",
+        fmt::format("'{}' is not allowed; allowed values: \"none\", \"linear_load_split\", "
+                    "\"foundation_damping_sign\"",
+                    o.defect));
   if (o.integrator != "ida" && o.integrator != "newmark")
     throw InputError(
         "fem.integrator",
@@ -182,7 +190,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   b.absorb_length = La;
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
-  b.linear_load_split = o.linear_load_split;
+  b.linear_load_split = o.defect == "linear_load_split";
   const double run_distance = L.v * s.t_end;
   double length = La + rear + run_distance + front + La;
   if (!std::isnan(o.length)) {
@@ -204,53 +212,27 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   // than 10 gives errors of several per cent (the element converges at O(h²)).
   const double shortest = 2 * M_PI / pmax;
   if (h > shortest / 4)
-    throw InputError("fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
-                                          "(allowed range (0, {:.4g}] m, 4 elements per wave)",
-                                          h, shortest, shortest / 4));
+    throw InputError(
+        "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
+                             "(allowed range (0, {:.4g}] m, 4 elements per wave)",
+                             h, shortest, shortest / 4));
   if (h > shortest / 10)
-    s.warnings.push_back(fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
-                                     "elements: expect errors of several per cent",
-                                     h, shortest));
+    s.warnings.push_back(
+        fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
+                    "elements: expect errors of several per cent",
+                    h, shortest));
   return s;
 }
 
-namespace {
-
-/// Least-squares accumulator for q(t) = A + B cos ωt + C sin ωt at many points.
-class PeriodFit {
- public:
-  PeriodFit(std::size_t points, double omega)
-      : omega_(omega), sums_(points, Eigen::Matrix<double, 3, 4>::Zero()) {}
-  void add(double t, std::size_t j, const double q[4]) {
-    const Eigen::Vector3d basis(1.0, std::cos(omega_ * t), std::sin(omega_ * t));
-    if (j == 0) G_ += basis * basis.transpose();
-    for (int k = 0; k < 4; ++k) sums_[j].col(k) += basis * q[k];
-  }
-  std::array<cplx, 4> result(std::size_t j) const {
-    std::array<cplx, 4> out;
-    if (omega_ == 0.0) {
-      for (int k = 0; k < 4; ++k) out[k] = sums_[j](0, k) / G_(0, 0);
-      return out;
-    }
-    const Eigen::Matrix<double, 3, 4> c = G_.ldlt().solve(sums_[j]);
-    for (int k = 0; k < 4; ++k)
-      out[k] = cplx(c(1, k), -c(2, k));  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
-    return out;
-  }
-
- private:
-  double omega_;
-  Eigen::Matrix3d G_ = Eigen::Matrix3d::Zero();
-  std::vector<Eigen::Matrix<double, 3, 4>> sums_;
-};
-
-}  // namespace
+namespace {}  // namespace
 
 FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o) {
   FemResult res;
   res.setup = plan(md, L, o);
   const FemSetup& s = res.setup;
-  const FeBeam beam(md, L, s.layout);
+  Model fe_model = md;
+  if (o.defect == "foundation_damping_sign") fe_model.cd = -md.cd;  // test only: a wrong sign
+  const FeBeam beam(fe_model, L, s.layout);
   const int n = beam.dofs();
   res.stats.dofs = n;
   res.stats.integrator = o.integrator;
@@ -278,7 +260,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   }
   const double t_end = outputs.back();
 
-  PeriodFit fit(x1.size(), L.omega);
+  PeriodFit<4> fit(x1.size(), L.omega);
   const double kAG = md.kAG(), EI = md.EI(), N = md.N;
   Vector uvec(n);
   auto observe = [&](double t, const double* u) {
@@ -295,6 +277,14 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     }
     if (t < s.t_sample - 1e-9 * dt) return;
     const double xl = beam.load_position(t);
+    if (o.export_history) {
+      const double h = s.layout.h;
+      const int i0 = std::max(0, static_cast<int>(std::floor((xl + o.x1_min) / h)) - 4);
+      const int i1 =
+          std::min(beam.nodes() - 1, static_cast<int>(std::ceil((xl + o.x1_max) / h)) + 4);
+      for (int i = i0; i <= i1; ++i)
+        res.history.nodes.push_back({t, i * h, uvec(2 * i), uvec(2 * i + 1)});
+    }
     for (std::size_t j = 0; j < x1.size(); ++j) {
       // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
       const double x = xl + x1[j] + (x1[j] == 0.0 ? 1e-9 * s.layout.h : 0.0);

@@ -9,7 +9,9 @@
 //   [analytic]   formulation = "corrected" (default) | "paper"
 //   [fem]        length, h, absorb_length, absorb_strength, integrator, rtol, atol,
 //                dt, travel, ramp, periods, samples_per_period, x1_min, x1_max, dx1
-//                (all optional; the FE module checks their ranges)
+//                defect (test only) — all optional; the FE module checks their ranges
+//   [compare]    tol_Phi, tol_Psi, tol_M, tol_V, norm, window, exclude_elements,
+//                x_start, periods — all optional; the comparison module checks them
 //   [case]       name, description (free text)
 //
 // "a | b" means exactly one of the two. `--set section.key=value` overrides a
@@ -42,6 +44,9 @@ struct Case {
   /// by the FE module, which this module does not know.
   std::map<std::string, double> fem_numbers;
   std::map<std::string, std::string> fem_texts;
+  /// The [compare] section, likewise (range-checked by the comparison module).
+  std::map<std::string, double> compare_numbers;
+  std::map<std::string, std::string> compare_texts;
   /// Every key as finally used, "section.key = value", for echoing in reports.
   std::vector<std::string> resolved;
 

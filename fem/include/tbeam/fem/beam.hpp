@@ -33,8 +33,8 @@ struct BeamLayout {
   double absorb_strength = 0.0;  ///< a_max [1/s]
   double x_start = 0.0;          ///< load position at t = 0 [m]
   double ramp = 0.0;             ///< ramp duration [s]
-  /// Test-only: distribute the point force linearly onto the two deflection DOFs
-  /// (a deliberately worse load model, for showing that comparisons catch it).
+  /// Test only (FemOptions::defect): the point force split linearly onto the two
+  /// deflection DOFs, a deliberately worse load model for the gate's own test.
   bool linear_load_split = false;
 };
 

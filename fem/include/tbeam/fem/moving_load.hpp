@@ -16,6 +16,7 @@
 // layers from the longest wavelength, travel from the decay rate c_d/2m.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -47,7 +48,13 @@ struct FemOptions {
   std::vector<double> history_x;                    ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;                   ///< moving-frame points whose w(t) is recorded
   bool progress = false;                            ///< progress line on stderr
-  bool linear_load_split = false;                   ///< test only: a deliberately worse load model
+  /// Test only (fem.defect): "linear_load_split" distributes the force linearly
+  /// onto the deflection DOFs; "foundation_damping_sign" flips c_d in the FE
+  /// model. Both exist to show that the comparison gate catches real errors.
+  std::string defect = "none";
+  /// Record (t, x, w, θ) of the nodes around the window at every sample time,
+  /// in the external-history format of compare/external.hpp.
+  bool export_history = false;
 };
 
 /// Throws InputError naming the first bad field ("fem.h", …) and its range.
@@ -81,6 +88,7 @@ struct FemStats {
 };
 
 struct History {
+  std::vector<std::array<double, 4>> nodes;  ///< export_history: rows (t, x, w, θ)
   std::vector<double> t;
   std::vector<std::vector<double>> fixed;   ///< [point][sample] w at history_x
   std::vector<std::vector<double>> moving;  ///< [point][sample] w at x_L(t) + history_x1

@@ -1,0 +1,38 @@
+// tbeam/compare/external.hpp — another FE code's time history, read and reduced
+// to the moving-frame steady state the same way as tbeam's own FE model.
+//
+// File format ("tbeam FE history", CSV, documented in README):
+//   # tbeam-fe-history 1
+//   # x_start = 61.55            load position at t = 0 [m] (fixed frame); required
+//   t,x,w[,theta]                one header row
+//   0.1788,50.0,-1.2e-05,3e-06   one row per (time, node), any order
+// t [s], x [m] node position, w [m] deflection (+y up), theta [rad] rotation
+// (optional). The load is at x_L(t) = x_start + v t with v and ω from the case.
+// The last `periods` load periods in the file are fitted (all times for ω = 0);
+// at each time w (and θ) are interpolated to x_L(t) + x1 by 4-point Lagrange
+// interpolation over the nodes (O(h⁴) for smooth fields).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tbeam/compare/metrics.hpp"
+#include "tbeam/core/model.hpp"
+
+namespace tbeam::compare {
+
+struct ExternalHistory {
+  double x_start = 0.0;
+  std::vector<double> times;                     ///< ascending
+  std::vector<std::vector<double>> x, w, theta;  ///< per time: nodes sorted by x
+  bool has_theta = false;
+};
+
+/// Reads the file; InputError (naming the file and line) on any format problem.
+ExternalHistory read_external_history(const std::string& path);
+
+/// Moving-frame Φ (and Ψ if present) on `x1`. M and V are marked absent.
+Series extract_steady_state(const ExternalHistory& h, const MovingLoad& load,
+                            const std::vector<double>& x1, int periods);
+
+}  // namespace tbeam::compare

@@ -1,0 +1,39 @@
+// tbeam/compare/gate.hpp — the pass/fail gate of a cross-validation.
+//
+// A quantity passes when its `norm` ("rel_max" or "rel_l2") on the gated
+// window ("away" from the load, or "full") is ≤ its tolerance. Defaults
+// (case keys compare.*): 1 % for Φ, Ψ, M and V on the away window, with
+// exclude = 3 element lengths. Where the 1 % comes from: the FE model's
+// default-mesh error measured over the bundled cases is ≤ 0.61 % (Φ) and
+// ≤ 0.52 % (V away from the load), so 1 % leaves a factor ≈ 2 for other cases;
+// the printed K is 2 % off at 200 m/s, so 1 % still separates right from wrong.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "tbeam/compare/metrics.hpp"
+
+namespace tbeam::compare {
+
+struct GateOptions {
+  std::array<double, kQuantities> tol = {1e-2, 1e-2, 1e-2, 1e-2};  ///< compare.tol_Phi … tol_V
+  std::string norm = "rel_max";  ///< compare.norm: "rel_max" | "rel_l2"
+  std::string window = "away";   ///< compare.window: "away" | "full"
+  double exclude_elements =
+      3.0;  ///< compare.exclude_elements: half-width of the excluded zone, in h
+};
+
+/// Throws InputError naming the bad compare.* field.
+void check(const GateOptions& g);
+
+struct GateResult {
+  bool pass = true;
+  std::array<bool, kQuantities> quantity_pass = {true, true, true, true};
+  std::array<double, kQuantities> value = {0, 0, 0, 0};  ///< the gated norm
+};
+
+GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
+                      const GateOptions& g);
+
+}  // namespace tbeam::compare

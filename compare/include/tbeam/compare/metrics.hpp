@@ -1,0 +1,45 @@
+// tbeam/compare/metrics.hpp — error norms between two moving-frame responses.
+//
+// For each quantity q ∈ {Φ, Ψ, M, V} on a common x1 grid, relative to the
+// reference r (the closed form):
+//   rel_l2  = ‖q − r‖₂ / ‖r‖₂            rel_max = max|q − r| / max|r|
+//   re_max, im_max: the same max error of the real and imaginary parts / max|r|
+//   amp_max = max| |q| − |r| | / max|r|
+//   phase_max_deg = max |arg(q/r)| over points where |r| ≥ 10 % of max|r|
+// "full" uses every point; "away" drops |x1| < exclude, the few elements where
+// the shear kink under the load limits any C⁰/C¹ element to O(h).
+#pragma once
+
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+namespace tbeam::compare {
+
+inline constexpr int kQuantities = 4;
+inline const std::array<const char*, kQuantities> kQuantityNames = {"Phi", "Psi", "M", "V"};
+
+/// A moving-frame response: x1 and the complex amplitudes of Φ, Ψ, M, V.
+/// `present[q]` is false for a quantity the source does not provide (e.g. an
+/// external code that reports deflections only).
+struct Series {
+  std::vector<double> x1;
+  std::array<std::vector<std::complex<double>>, kQuantities> q;
+  std::array<bool, kQuantities> present = {true, true, true, true};
+};
+
+struct QuantityError {
+  double rel_l2 = 0, rel_max = 0, re_max = 0, im_max = 0, amp_max = 0, phase_max_deg = 0;
+};
+
+struct WindowErrors {
+  double exclude = 0.0;  ///< half-width left out around x1 = 0 [m]
+  std::size_t points = 0;
+  std::array<QuantityError, kQuantities> q;
+};
+
+/// Errors of `test` against `reference` (same x1 grid, checked).
+WindowErrors errors(const Series& test, const Series& reference, double exclude);
+
+}  // namespace tbeam::compare

@@ -1,0 +1,31 @@
+// tbeam/compare/verify.hpp — one cross-validation: closed form (corrected and
+// as printed) against an FE steady state, on the case's x1 window.
+#pragma once
+
+#include "tbeam/analytic/stiffness.hpp"
+#include "tbeam/compare/gate.hpp"
+#include "tbeam/compare/metrics.hpp"
+#include "tbeam/core/model.hpp"
+#include "tbeam/fem/moving_load.hpp"
+
+namespace tbeam::compare {
+
+struct Verification {
+  Series corrected, paper, fe;
+  WindowErrors full, away;              ///< FE against the corrected closed form
+  WindowErrors paper_full, paper_away;  ///< FE against the printed formulation
+  GateResult gate;
+  double h = 0.0;  ///< element size that set the excluded zone [m]
+};
+
+/// Closed form on `x1` for both formulations.
+Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
+                   const std::vector<double>& x1);
+/// tbeam's own FE result as a Series.
+Series from_fem(const fem::FemResult& r);
+
+/// Compares `fe` with the closed form; `h` is the FE element size (for the excluded zone).
+Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
+                    const GateOptions& g);
+
+}  // namespace tbeam::compare

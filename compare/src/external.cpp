@@ -1,0 +1,141 @@
+#include "tbeam/compare/external.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/period_fit.hpp"
+
+namespace tbeam::compare {
+namespace {
+
+double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, double x,
+                 const std::string& what) {
+  const auto n = xs.size();
+  if (n < 4)
+    throw InputError("--fe-results", fmt::format("{}: fewer than 4 nodes at one time", what));
+  if (x < xs.front() || x > xs.back())
+    throw InputError("--fe-results",
+                     fmt::format("{}: x = {} m lies outside the nodes given [{}, {}] m", what, x,
+                                 xs.front(), xs.back()));
+  auto it = std::upper_bound(xs.begin(), xs.end(), x);
+  std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - xs.begin() - 2, 0));
+  i = std::min(i, n - 4);
+  double s = 0;
+  for (std::size_t a = i; a < i + 4; ++a) {
+    double l = 1;
+    for (std::size_t b = i; b < i + 4; ++b)
+      if (b != a) l *= (x - xs[b]) / (xs[a] - xs[b]);
+    s += l * ys[a];
+  }
+  return s;
+}
+
+}  // namespace
+
+ExternalHistory read_external_history(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--fe-results", fmt::format("cannot open '{}'", path));
+  ExternalHistory h;
+  bool have_start = false, have_header = false;
+  int col_t = -1, col_x = -1, col_w = -1, col_th = -1;
+  std::map<double, std::vector<std::array<double, 3>>> rows;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      const auto eq = line.find('=');
+      if (eq != std::string::npos && line.find("x_start") != std::string::npos &&
+          line.find("x_start") < eq) {
+        h.x_start = std::strtod(line.c_str() + eq + 1, nullptr);
+        have_start = true;
+      }
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    if (!have_header) {
+      for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
+        if (cells[c] == "t") col_t = c;
+        if (cells[c] == "x") col_x = c;
+        if (cells[c] == "w") col_w = c;
+        if (cells[c] == "theta") col_th = c;
+      }
+      if (col_t < 0 || col_x < 0 || col_w < 0)
+        throw InputError(
+            "--fe-results",
+            fmt::format("{}:{}: header must name columns t, x, w (theta optional)", path, lineno));
+      h.has_theta = col_th >= 0;
+      have_header = true;
+      continue;
+    }
+    auto num = [&](int c) {
+      if (c >= static_cast<int>(cells.size()))
+        throw InputError("--fe-results", fmt::format("{}:{}: too few columns", path, lineno));
+      char* end = nullptr;
+      const double v = std::strtod(cells[c].c_str(), &end);
+      if (end == cells[c].c_str() || !std::isfinite(v))
+        throw InputError("--fe-results",
+                         fmt::format("{}:{}: '{}' is not a finite number", path, lineno, cells[c]));
+      return v;
+    };
+    rows[num(col_t)].push_back({num(col_x), num(col_w), h.has_theta ? num(col_th) : 0.0});
+  }
+  if (!have_start)
+    throw InputError("--fe-results",
+                     fmt::format("{}: the header comment '# x_start = <m>' is missing", path));
+  if (rows.empty()) throw InputError("--fe-results", fmt::format("{}: no data rows", path));
+  for (auto& [t, r] : rows) {
+    std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+    h.times.push_back(t);
+    std::vector<double> x, w, th;
+    for (const auto& e : r) x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]);
+    h.x.push_back(std::move(x));
+    h.w.push_back(std::move(w));
+    h.theta.push_back(std::move(th));
+  }
+  return h;
+}
+
+Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
+                            const std::vector<double>& x1, int periods) {
+  const double t_last = h.times.back();
+  const double t_first = L.omega > 0 ? t_last - periods * 2 * M_PI / L.omega : h.times.front();
+  PeriodFit<2> fit(x1.size(), L.omega);
+  for (std::size_t k = 0; k < h.times.size(); ++k) {
+    const double t = h.times[k];
+    if (t < t_first - 1e-12 * std::abs(t_last)) continue;
+    for (std::size_t j = 0; j < x1.size(); ++j) {
+      const double x = h.x_start + L.v * t + x1[j];
+      const std::string what = fmt::format("t = {} s", t);
+      const double q[2] = {lagrange4(h.x[k], h.w[k], x, what),
+                           h.has_theta ? lagrange4(h.x[k], h.theta[k], x, what) : 0.0};
+      fit.add(t, j, q);
+    }
+  }
+  if (fit.samples() < (L.omega > 0 ? 8u : 1u))
+    throw InputError("--fe-results",
+                     fmt::format("only {} time samples in the last {} load period(s); need >= 8",
+                                 fit.samples(), periods));
+  Series s;
+  s.x1 = x1;
+  for (auto& q : s.q) q.resize(x1.size());
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    const auto r = fit.result(j);
+    s.q[0][j] = r[0];
+    s.q[1][j] = r[1];
+  }
+  s.present = {true, h.has_theta, false, false};
+  return s;
+}
+
+}  // namespace tbeam::compare

@@ -1,0 +1,57 @@
+#include "tbeam/compare/metrics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tbeam/core/error.hpp"
+
+namespace tbeam::compare {
+
+WindowErrors errors(const Series& test, const Series& ref, double exclude) {
+  if (test.x1.size() != ref.x1.size())
+    throw InputError("x1", fmt::format("the two responses have {} and {} points", test.x1.size(),
+                                       ref.x1.size()));
+  for (std::size_t j = 0; j < ref.x1.size(); ++j)
+    if (std::abs(test.x1[j] - ref.x1[j]) > 1e-9 * (1.0 + std::abs(ref.x1[j])))
+      throw InputError("x1", fmt::format("the two responses are on different grids (x1 = {} vs {})",
+                                         test.x1[j], ref.x1[j]));
+  WindowErrors w;
+  w.exclude = exclude;
+  std::vector<std::size_t> idx;
+  for (std::size_t j = 0; j < ref.x1.size(); ++j)
+    if (!(std::abs(ref.x1[j]) < exclude)) idx.push_back(j);
+  w.points = idx.size();
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!test.present[k] || !ref.present[k]) continue;
+    const auto& a = test.q[k];
+    const auto& r = ref.q[k];
+    double num2 = 0, den2 = 0, maxerr = 0, maxref = 0, re = 0, im = 0, amp = 0;
+    for (std::size_t j : idx) {
+      const auto d = a[j] - r[j];
+      num2 += std::norm(d);
+      den2 += std::norm(r[j]);
+      maxerr = std::max(maxerr, std::abs(d));
+      maxref = std::max(maxref, std::abs(r[j]));
+      re = std::max(re, std::abs(d.real()));
+      im = std::max(im, std::abs(d.imag()));
+      amp = std::max(amp, std::abs(std::abs(a[j]) - std::abs(r[j])));
+    }
+    double phase = 0;
+    for (std::size_t j : idx)
+      if (std::abs(r[j]) >= 0.1 * maxref && std::abs(a[j]) > 0)
+        phase = std::max(phase, std::abs(std::arg(a[j] / r[j])) * 180.0 / M_PI);
+    QuantityError& e = w.q[k];
+    const double m = maxref > 0 ? maxref : 1.0;
+    e.rel_l2 = den2 > 0 ? std::sqrt(num2 / den2) : std::sqrt(num2);
+    e.rel_max = maxerr / m;
+    e.re_max = re / m;
+    e.im_max = im / m;
+    e.amp_max = amp / m;
+    e.phase_max_deg = phase;
+  }
+  return w;
+}
+
+}  // namespace tbeam::compare
