@@ -43,6 +43,7 @@ fem::FemOptions fem_options(const Case& c) {
   num("x1_max", o.x1_max);
   num("dx1", o.dx1);
   if (auto it = c.fem_texts.find("integrator"); it != c.fem_texts.end()) o.integrator = it->second;
+  if (auto it = c.fem_texts.find("defect"); it != c.fem_texts.end()) o.defect = it->second;
   fem::check(o);
   return o;
 }

@@ -259,6 +259,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     if (s.sample_dt == 0) break;
   }
   const double t_end = outputs.back();
+  const double t_first_sample = outputs[outputs.size() - static_cast<std::size_t>(s.sample_dt > 0 ? nsamples : 1)];
 
   PeriodFit<4> fit(x1.size(), L.omega);
   const double kAG = md.kAG(), EI = md.EI(), N = md.N;
@@ -275,7 +276,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
         res.history.moving[i].push_back(
             beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
     }
-    if (t < s.t_sample - 1e-9 * dt) return;
+    if (t < t_first_sample - 1e-9 * dt) return;  // sampling starts at the first (snapped) sample
     const double xl = beam.load_position(t);
     if (o.export_history) {
       const double h = s.layout.h;
