@@ -145,11 +145,6 @@ void print_table(const ResolvedCase& rc, const VerifyRun& r) {
         v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k],
         v.gate.quantity_pass[k] ? "pass" : "FAIL", v.paper_away.q[k].rel_max);
   }
-  double worst_c = 0, best_p = 1e300;
-  for (int k = 0; k < kQuantities; ++k)
-    if (v.fe.present[k])
-      worst_c = std::max(worst_c, v.away.q[k].rel_max),
-      best_p = std::min(best_p, v.paper_away.q[k].rel_max);
   fmt::print("\n  RESULT: {}", v.gate.pass ? "PASS" : "FAIL");
   const double e_corr = v.away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
   if (!v.gate.pass && e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
