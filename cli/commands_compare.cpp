@@ -148,12 +148,17 @@ void print_table(const ResolvedCase& rc, const VerifyRun& r) {
   fmt::print("\n  RESULT: {}", v.gate.pass ? "PASS" : "FAIL");
   const double e_corr = v.away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
   if (!v.gate.pass && e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
-    fmt::print(" — the FE result is far from both closed forms (Phi: {:.2e} corrected, {:.2e} printed K)", e_corr, e_paper);
+    fmt::print(
+        " — the FE result is far from both closed forms (Phi: {:.2e} corrected, {:.2e} printed K)",
+        e_corr, e_paper);
   else if (e_paper > 2 * e_corr)
-    fmt::print(" — the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed K)", e_corr,
-               e_paper);
+    fmt::print(
+        " — the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed "
+        "K)",
+        e_corr, e_paper);
   else if (e_corr > 2 * e_paper)
-    fmt::print(" — the FE model is closer to the printed K (Phi: {:.2e} vs {:.2e} corrected)", e_paper, e_corr);
+    fmt::print(" — the FE model is closer to the printed K (Phi: {:.2e} vs {:.2e} corrected)",
+               e_paper, e_corr);
   else
     fmt::print(" — here the two formulations are within the FE accuracy of each other");
   fmt::print("\n");

@@ -14,4 +14,21 @@ add_subdirectory(core)
 add_subdirectory(casefile)
 add_subdirectory(analytic)
 add_subdirectory(fem)
+add_subdirectory(compare)
 add_subdirectory(cli)
+
+# Every bundled case is a cross-validation: `tbeam verify CASE` must exit 0.
+# Cases tagged "long" (case.tags) also carry the label `long` and stay out of
+# the default run (scripts/test.sh runs ctest -LE long); `ctest -L verification`
+# runs them all.
+file(GLOB TBEAM_CASES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
+foreach(case_file ${TBEAM_CASES})
+  get_filename_component(stem ${case_file} NAME_WE)
+  file(STRINGS ${case_file} long_tag REGEX "^tags *= *\"[^\"]*long")
+  set(labels verification)
+  if(long_tag)
+    list(APPEND labels long)
+  endif()
+  add_test(NAME verify_${stem} COMMAND tbeam verify ${case_file} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(verify_${stem} PROPERTIES LABELS "${labels}" ENVIRONMENT "CI=1" TIMEOUT 600)
+endforeach()

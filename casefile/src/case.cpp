@@ -29,6 +29,7 @@ struct KeySpec {
 const KeySpec kSchema[] = {
     {"case.name", Kind::text, nullptr, "free text"},
     {"case.description", Kind::text, nullptr, "free text"},
+    {"case.tags", Kind::text, nullptr, "free text; \"long\" keeps the case out of the default CTest run"},
     {"beam.E", Kind::number, nullptr, "Young's modulus [Pa]"},
     {"beam.G", Kind::number, "beam.nu", "shear modulus [Pa]"},
     {"beam.nu", Kind::number, "beam.G", "Poisson ratio, G = E/(2(1+nu))"},
@@ -205,6 +206,7 @@ Case build(const Flat& flat, const std::string& origin) {
   c.source = origin;
   c.name = r.text("case.name").value_or("");
   c.description = r.text("case.description").value_or("");
+  c.tags = r.text("case.tags").value_or("");
 
   Model& m = c.model;
   m.E = r.required("beam.E");

@@ -177,6 +177,17 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     if (T > 0) target = std::min(target, T / 64);
     if (L.v > 0) target = std::min(target, h / (4 * L.v));
     if (target > 1e299) target = 1e-3;
+    // Near a resonance the response is sensitive to frequency errors by ~1/ξ, and
+    // Newmark's period error grows like (Ω dt)²: measured Φ error 1.2e-3 at
+    // ξ = 0.1 and 1.3e-2 at ξ = 0.01 with the same dt. Keep (Ω dt)²/ξ fixed below
+    // ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005).
+    const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
+    if (damping_factor < 1.0)
+      s.notes.push_back(fmt::format("Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping", damping_factor));
+    if (md.xi() < 0.005)
+      s.warnings.push_back("damping ratio below 0.005: the response near resonance is sensitive to the time step; "
+                           "check convergence in fem.dt");
+    target *= damping_factor;
     dt = target;
   }
   if (s.sample_dt > 0) {

@@ -70,10 +70,13 @@ TEST(Cli, VersionAndHelpOnEverySubcommand) {
   const auto v = run("--version");
   EXPECT_EQ(v.code, 0);
   EXPECT_NE(v.out.find("tbeam "), std::string::npos);
-  for (const char* sub : {"summary", "response", "stiffness", "critical", "resonance", "fem", "figures"}) {
+  for (const char* sub : {"summary", "response", "stiffness", "critical", "resonance", "fem",
+                          "verify", "converge", "collect", "figures"}) {
     const auto h = run(std::string(sub) + " --help");
     EXPECT_EQ(h.code, 0) << sub;
-    EXPECT_NE(h.out.find("--set"), std::string::npos) << sub;
+    if (std::string(sub) != "collect") {
+      EXPECT_NE(h.out.find("--set"), std::string::npos) << sub;
+    }
   }
 }
 
@@ -189,8 +192,9 @@ TEST(Cli, FemCsvJsonAndHistoryContracts) {
   const fs::path dir = scratch_dir();
   const std::string csvp = (dir / "fem.csv").string(), jsonp = (dir / "fem.json").string(),
                     hist = (dir / "hist.csv").string();
-  const auto r = run("fem " + kCase + " --set fem.integrator=newmark --x1 -2:2:1 --csv " + csvp + " --json " + jsonp +
-                     " --history " + hist + " --history-x 70 --history-x1 0,1");
+  const auto r =
+      run("fem " + kCase + " --set fem.integrator=newmark --x1 -2:2:1 --csv " + csvp + " --json " +
+          jsonp + " --history " + hist + " --history-x 70 --history-x1 0,1");
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream c(csvp), j(jsonp), h(hist);
   std::stringstream cs, js, hs;
@@ -199,8 +203,10 @@ TEST(Cli, FemCsvJsonAndHistoryContracts) {
   hs << h.rdbuf();
   const auto rows = csv(cs.str());
   ASSERT_EQ(rows.size(), 6u);
-  EXPECT_EQ(cs.str().substr(0, cs.str().find('\n')), "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
-  for (const char* key : {"\"steps\"", "\"dofs\"", "\"wall_seconds\"", "\"layout\"", "\"integrator\": \"newmark\""})
+  EXPECT_EQ(cs.str().substr(0, cs.str().find('\n')),
+            "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
+  for (const char* key :
+       {"\"steps\"", "\"dofs\"", "\"wall_seconds\"", "\"layout\"", "\"integrator\": \"newmark\""})
     EXPECT_NE(js.str().find(key), std::string::npos) << key;
   EXPECT_EQ(hs.str().substr(0, hs.str().find('\n')), "t,w_x_70,w_x1_0,w_x1_1");
   EXPECT_GT(csv(hs.str()).size(), 100u);
@@ -220,5 +226,64 @@ TEST(Cli, FemBadInputNamesTheKeyAndWritesNothing) {
     EXPECT_NE(r.err.find(field), std::string::npos) << set << "\n" << r.err;
     EXPECT_TRUE(fs::is_empty(dir)) << set;
   }
+  fs::remove_all(dir);
+}
+
+TEST(Cli, VerifyExitCodesAndJsonContract) {
+  const fs::path dir = scratch_dir();
+  const std::string json = (dir / "v.json").string();
+  const std::string fast = " --set fem.integrator=newmark --set fem.x1_min=-5 --set fem.x1_max=5";
+  auto ok = run("verify " + kCase + fast + " --json " + json);
+  EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("RESULT: PASS"), std::string::npos) << ok.out;
+  std::ifstream in(json);
+  std::stringstream js;
+  js << in.rdbuf();
+  for (const char* key : {"\"pass\": true", "\"quantities\"", "\"Phi\"", "\"Psi\"", "\"M\"",
+                          "\"V\"", "\"rel_l2\"", "\"rel_max\"", "\"tol\"", "\"fem\"", "\"steps\""})
+    EXPECT_NE(js.str().find(key), std::string::npos) << key;
+  // A deliberately broken FE variant must fail the gate: exit 1, not 2.
+  auto broken = run("verify " + kCase + fast + " --set fem.defect=foundation_damping_sign");
+  EXPECT_EQ(broken.code, 1) << broken.out << broken.err;
+  EXPECT_NE(broken.out.find("FAIL"), std::string::npos);
+  // Bad input: exit 2, key named.
+  auto bad = run("verify " + kCase + fast + " --set compare.tol_Phi=-1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("compare.tol_Phi"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ExternalResultsWorkedExample) {
+  // The README's example: our own FE model exports a history, verify judges it.
+  const fs::path dir = scratch_dir();
+  const std::string hist = (dir / "history.csv").string();
+  const std::string fast = " --set fem.integrator=newmark --set fem.x1_min=-5 --set fem.x1_max=5";
+  ASSERT_EQ(run("fem " + kCase + fast + " --csv " + (dir / "fem.csv").string() +
+                " --export-history " + hist)
+                .code,
+            0);
+  const auto r = run("verify " + kCase + fast + " --fe-results " + hist);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("external results"), std::string::npos);
+  EXPECT_NE(r.out.find("not given"), std::string::npos);  // M, V are not in a deflection history
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ConvergeEmitAndCollect) {
+  const fs::path dir = scratch_dir();
+  const std::string fast = " --set fem.integrator=newmark --set fem.x1_min=-5 --set fem.x1_max=5";
+  const auto e =
+      run("converge cases/uic60_constant_load.toml --h 0.16,0.08 --emit " + dir.string() + fast);
+  ASSERT_EQ(e.code, 0) << e.err;
+  ASSERT_TRUE(fs::exists(dir / "jobs.txt"));
+  for (const char* stem : {"run_00", "run_01"}) {
+    const auto v = run("verify " + (dir / (std::string(stem) + ".toml")).string() + " --json " +
+                       (dir / (std::string(stem) + ".json")).string());
+    EXPECT_EQ(v.code, 0) << v.out << v.err;
+  }
+  const auto c = run("collect " + dir.string());
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("Convergence study in h (2 runs)"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("0.16"), std::string::npos);
   fs::remove_all(dir);
 }

@@ -32,7 +32,8 @@ namespace tbeam {
 
 struct Case {
   std::string name;
-  std::string description;
+    std::string description;
+  std::string tags;  ///< case.tags, e.g. "long"
   std::string source;  ///< file the case was read from
   Model model;
   MovingLoad load;  ///< load.omega is NaN when omega_ratio was given instead

@@ -1,0 +1,74 @@
+// The external-results reader and extraction, on a manufactured history whose
+// steady state is known exactly: w(x, t) = Re(Φ(x − x_L(t)) e^{iωt}).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tbeam/compare/external.hpp"
+#include "tbeam/core/error.hpp"
+
+using namespace tbeam;
+using namespace tbeam::compare;
+namespace fs = std::filesystem;
+
+namespace {
+std::complex<double> phi(double x1) {
+  return std::complex<double>(std::exp(-0.3 * x1 * x1), 0.2 * std::sin(x1));
+}
+
+std::string write_history(const std::string& name, bool theta,
+                          const std::string& header_extra = "") {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream out(p);
+  out << "# tbeam-fe-history 1\n" << header_extra << (theta ? "t,x,w,theta\n" : "t,x,w\n");
+  const double v = 50, w = 100, x0 = 10;
+  for (int k = 0; k < 80; ++k) {
+    const double t = 1.0 + k * (2 * M_PI / w) / 40.0;  // 2 periods, 40 samples each
+    for (int i = 0; i <= 400; ++i) {
+      const double x = 50.0 + 0.05 * i;
+      const double x1 = x - (x0 + v * t);
+      const double val = std::real(phi(x1) * std::exp(std::complex<double>(0, w * t)));
+      out << t << ',' << x << ',' << val;
+      if (theta) out << ',' << 2 * val;
+      out << '\n';
+    }
+  }
+  return p.string();
+}
+}  // namespace
+
+TEST(External, RecoversAKnownSteadyState) {
+  const auto path = write_history("tbeam_ext_ok.csv", true, "# x_start = 10\n");
+  MovingLoad L;
+  L.v = 50;
+  L.omega = 100;
+  const auto h = read_external_history(path);
+  EXPECT_TRUE(h.has_theta);
+  EXPECT_EQ(h.times.size(), 80u);
+  std::vector<double> x1 = {-3, -1, 0, 0.5, 2};
+  const auto s = extract_steady_state(h, L, x1, 2);
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    // 4-point Lagrange on a 0.05 m grid: error O(h⁴ Φ'''') ≈ 1e-6 here.
+    EXPECT_LT(std::abs(s.q[0][j] - phi(x1[j])), 1e-5) << x1[j];
+    EXPECT_LT(std::abs(s.q[1][j] - 2.0 * phi(x1[j])), 2e-5) << x1[j];
+  }
+  EXPECT_FALSE(s.present[2]);
+  EXPECT_FALSE(s.present[3]);
+}
+
+TEST(External, FormatErrorsNameTheProblem) {
+  auto expect = [](const std::string& path, const std::string& needle) {
+    try {
+      read_external_history(path);
+      FAIL() << path;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  expect(write_history("tbeam_ext_nostart.csv", false), "x_start");
+  expect("/nonexistent/file.csv", "cannot open");
+  const fs::path p = fs::temp_directory_path() / "tbeam_ext_bad.csv";
+  std::ofstream(p) << "# x_start = 0\nt,x,w\n0.1,1,abc\n";
+  expect(p.string(), ":3:");
+}
