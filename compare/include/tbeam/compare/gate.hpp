@@ -4,9 +4,10 @@
 // window ("away" from the load, or "full") is ≤ its tolerance. Defaults
 // (case keys compare.*): 1 % for Φ, Ψ, M and V on the away window, with
 // exclude = 3 element lengths. Where the 1 % comes from: the FE model's
-// default-mesh error measured over the bundled cases is ≤ 0.61 % (Φ) and
-// ≤ 0.52 % (V away from the load), so 1 % leaves a factor ≈ 2 for other cases;
-// the printed K is 2 % off at 200 m/s, so 1 % still separates right from wrong.
+// default-mesh error on the away window, measured over the bundled cases, is
+// ≤ 0.16 % for Φ and ≤ 0.75 % for V (v = 400 m/s), and ≤ 0.61 % for Φ over
+// --set variations of the paper case (README); the printed K is 2 % off at
+// 200 m/s, so 1 % still separates right from wrong.
 #pragma once
 
 #include <array>
