@@ -12,6 +12,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
+#include "tbeam/core/reference_data.hpp"
 
 using namespace tbeam;
 using namespace tbeam::analytic;
@@ -19,17 +20,7 @@ using namespace tbeam::analytic;
 namespace {
 
 Model rail(double xi) {
-  Model m;
-  m.E = 2e11;
-  m.G = 7.69e10;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = m.cd_for_xi(xi);
-  return m;
+  return uic60_rail(Moduli::printed, 1.6e7, xi);
 }
 
 std::vector<double> window401() {

@@ -10,6 +10,7 @@
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
+#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 using namespace tbeam;
@@ -17,11 +18,7 @@ using namespace tbeam;
 namespace {
 
 Model rail() {
-  Model m;
-  m.E = 2e11; m.A = 7.686e-3; m.I = 3.06e-5; m.kappa = 0.2; m.m = 60.34; m.G = 7.69e10; m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = m.cd_for_xi(0.1);
-  return m;
+  return uic60_rail(Moduli::printed, 1.6e7, 0.1);
 }
 
 double phi_error(const fem::FemResult& r, const analytic::MovingLoadSolution& s) {
@@ -47,7 +44,8 @@ int main() {
   const analytic::MovingLoadSolution exact(m, L, analytic::Formulation::corrected);
 
   std::printf("Per-step cost per DOF (short run: 5 m of travel, h = 0.08 m, IDA rtol = 1e-4)\n");
-  std::printf("%8s %14s %14s %14s %10s\n", "DOFs", "newmark [ns]", "ida [ns]", "ida steps", "ida/newmark");
+  std::printf("%8s %14s %14s %14s %10s\n", "DOFs", "newmark [ns]", "ida [ns]", "ida steps",
+              "ida/newmark");
   for (int dofs : {4000, 8000, 16000, 32000, 64000}) {
     double cost[2];
     long ida_steps = 0;
@@ -64,12 +62,14 @@ int main() {
       cost[k] = r.stats.wall_seconds / (static_cast<double>(r.stats.steps) * r.stats.dofs) * 1e9;
       if (k == 1) ida_steps = r.stats.steps;
     }
-    std::printf("%8d %14.1f %14.1f %14ld %10.2f\n", dofs, cost[0], cost[1], ida_steps, cost[1] / cost[0]);
+    std::printf("%8d %14.1f %14.1f %14ld %10.2f\n", dofs, cost[0], cost[1], ida_steps,
+                cost[1] / cost[0]);
   }
   std::printf("(target: IDA per-step cost per DOF <= 2x Newmark's; flat columns = O(n))\n\n");
 
   std::printf("Time to accuracy (full run, default layout per h)\n");
-  std::printf("%10s %8s %10s %10s %12s %10s\n", "integrator", "h [m]", "setting", "wall [s]", "Phi error", "steps");
+  std::printf("%10s %8s %10s %10s %12s %10s\n", "integrator", "h [m]", "setting", "wall [s]",
+              "Phi error", "steps");
   struct Best {
     double t1 = 1e300, t01 = 1e300;
   } best[2];
@@ -83,8 +83,9 @@ int main() {
       o.dt = f * h / (4 * L.v);
       const auto r = fem::run_moving_load(m, L, o);
       const double e = phi_error(r, exact);
-      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "newmark", h, ("dt x" + std::to_string(f).substr(0, 4)).c_str(),
-                  r.stats.wall_seconds, e, r.stats.steps);
+      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "newmark", h,
+                  ("dt x" + std::to_string(f).substr(0, 4)).c_str(), r.stats.wall_seconds, e,
+                  r.stats.steps);
       if (e < 1e-2) best[0].t1 = std::min(best[0].t1, r.stats.wall_seconds);
       if (e < 1e-3) best[0].t01 = std::min(best[0].t01, r.stats.wall_seconds);
     }
@@ -99,17 +100,20 @@ int main() {
       const double e = phi_error(r, exact);
       char setting[32];
       std::snprintf(setting, sizeof setting, "rtol %.0e", rtol);
-      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "ida", h, setting, r.stats.wall_seconds, e, r.stats.steps);
+      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "ida", h, setting, r.stats.wall_seconds,
+                  e, r.stats.steps);
       if (e < 1e-2) best[1].t1 = std::min(best[1].t1, r.stats.wall_seconds);
       if (e < 1e-3) best[1].t01 = std::min(best[1].t01, r.stats.wall_seconds);
     }
   }
-  auto show = [](double t) { return t < 1e299 ? std::to_string(t).substr(0, 6) : std::string("not reached"); };
+  auto show = [](double t) {
+    return t < 1e299 ? std::to_string(t).substr(0, 6) : std::string("not reached");
+  };
   std::printf("\n%-28s %12s %12s %10s\n", "fastest to", "newmark [s]", "ida [s]", "ida/newmark");
-  std::printf("%-28s %12s %12s %10.2f\n", "1 % error", show(best[0].t1).c_str(), show(best[1].t1).c_str(),
-              best[1].t1 / best[0].t1);
-  std::printf("%-28s %12s %12s %10.2f\n", "0.1 % error", show(best[0].t01).c_str(), show(best[1].t01).c_str(),
-              best[1].t01 / best[0].t01);
+  std::printf("%-28s %12s %12s %10.2f\n", "1 % error", show(best[0].t1).c_str(),
+              show(best[1].t1).c_str(), best[1].t1 / best[0].t1);
+  std::printf("%-28s %12s %12s %10.2f\n", "0.1 % error", show(best[0].t01).c_str(),
+              show(best[1].t01).c_str(), best[1].t01 / best[0].t01);
   std::printf("(target: IDA time-to-0.1 %% <= 2x Newmark's)\n");
   return 0;
 }

@@ -5,23 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tbeam/core/model.hpp"
+#include "tbeam/core/reference_data.hpp"
 
 namespace tbeam::test {
 
 /// printed = true: G = 7.69e10, J = 0.241 as printed; false: G = E/2.6, J = m I/A.
 inline Model rail(bool printed = true, double ks = 1.6e7, double xi = 0.0) {
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = printed ? 7.69e10 : m.E / 2.6;
-  m.J = printed ? 0.241 : m.m * m.I / m.A;
-  m.ks = ks;
-  m.cd = m.cd_for_xi(xi);
-  return m;
+  return uic60_rail(printed ? Moduli::printed : Moduli::unrounded, ks, xi);
 }
 
 /// Euler–Bernoulli limit of the rail: shear stiffness ×1e6, no rotary inertia.

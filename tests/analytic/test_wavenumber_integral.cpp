@@ -39,7 +39,9 @@ const Case kCases[] = {
     {"near shear-wave speed 1300 m/s", 1300, 50, 0.1, 0, -1e4, 0},
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 struct Errors {
   double q[4];

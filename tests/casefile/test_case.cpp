@@ -91,8 +91,8 @@ TEST(Case, UnknownKeysTypesAndRanges) {
 }
 
 TEST(Case, FemSectionIsPassedThroughTyped) {
-  const auto c = tbeam::parse_case(std::string(kMinimal) + "\n[fem]\nh = 0.05\nintegrator = \"newmark\"\n",
-                                   {"fem.rtol=1e-6"});
+  const auto c = tbeam::parse_case(
+      std::string(kMinimal) + "\n[fem]\nh = 0.05\nintegrator = \"newmark\"\n", {"fem.rtol=1e-6"});
   EXPECT_EQ(c.fem_numbers.at("h"), 0.05);
   EXPECT_EQ(c.fem_numbers.at("rtol"), 1e-6);
   EXPECT_EQ(c.fem_texts.at("integrator"), "newmark");

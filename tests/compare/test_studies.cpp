@@ -4,21 +4,13 @@
 
 #include "tbeam/compare/convergence.hpp"
 #include "tbeam/compare/verify.hpp"
+#include "tbeam/core/reference_data.hpp"
 
 using namespace tbeam;
 using namespace tbeam::compare;
 
 TEST(Study, ElementSizeConvergence) {
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = 7.69e10;
-  m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = m.cd_for_xi(0.1);
+  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
   MovingLoad L;
   L.F0 = -1e4;
   L.v = 200;
@@ -53,16 +45,7 @@ TEST(Study, ElementSizeConvergence) {
 
 TEST(Study, GateCatchesAWrongDampingSign) {
   // The deliberately broken FE variant (fem.defect) must fail the gate.
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = 7.69e10;
-  m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = m.cd_for_xi(0.1);
+  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
   MovingLoad L;
   L.F0 = -1e4;
   L.v = 200;

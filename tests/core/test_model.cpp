@@ -2,20 +2,11 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/model.hpp"
+#include "tbeam/core/reference_data.hpp"
 
 namespace {
 tbeam::Model rail() {
-  tbeam::Model m;
-  m.E = 2e11;
-  m.G = 7.69e10;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = 0.0;
-  return m;
+  return tbeam::uic60_rail();
 }
 std::string field_of(const tbeam::Model& m, const tbeam::MovingLoad& L) {
   try {

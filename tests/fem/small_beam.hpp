@@ -4,21 +4,14 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/beam.hpp"
 
 namespace tbeam::test {
 
+/// The paper's rail, undamped, on a foundation of stiffness ks (0: free beam).
 inline Model rail_beam(double ks = 0.0) {
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = 7.69e10;
-  m.J = 0.241;
-  m.ks = ks;
-  return m;
+  return uic60_rail(Moduli::printed, ks, 0.0);
 }
 
 inline fem::FeBeam finite_beam(const Model& m, double length, int elements) {

@@ -6,6 +6,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 using namespace tbeam;
@@ -16,17 +17,7 @@ namespace {
 constexpr double kPhiTolerance = 5e-3;
 
 Model rail(double xi) {
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = 7.69e10;
-  m.J = 0.241;
-  m.ks = 1.6e7;
-  m.cd = m.cd_for_xi(xi);
-  return m;
+  return uic60_rail(Moduli::printed, 1.6e7, xi);
 }
 
 MovingLoad load(double omega) {

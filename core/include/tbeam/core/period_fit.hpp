@@ -18,7 +18,8 @@ namespace tbeam {
 template <int Q>
 class PeriodFit {
  public:
-  PeriodFit(std::size_t points, double omega) : omega_(omega), sums_(points, Eigen::Matrix<double, 3, Q>::Zero()) {}
+  PeriodFit(std::size_t points, double omega)
+      : omega_(omega), sums_(points, Eigen::Matrix<double, 3, Q>::Zero()) {}
 
   /// Adds the samples of all Q quantities at point j, time t. Call for every j at each t.
   void add(double t, std::size_t j, const double* q) {
@@ -38,7 +39,8 @@ class PeriodFit {
       return out;
     }
     const Eigen::Matrix<double, 3, Q> c = G_.ldlt().solve(sums_[j]);
-    for (int k = 0; k < Q; ++k) out[k] = {c(1, k), -c(2, k)};  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
+    for (int k = 0; k < Q; ++k)
+      out[k] = {c(1, k), -c(2, k)};  // Re(Q e^{iωt}) = Q_re cos − Q_im sin
     return out;
   }
 
