@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 Q = [("Phi", "deflection Φ [m]"), ("Psi", "rotation Ψ [-]"), ("M", "bending moment M [N m]"), ("V", "shear force V [N]")]
+SYMBOL = {"Phi": "|Φ| [m]", "Psi": "|Ψ| [-]", "M": "|M| [N m]", "V": "|V| [N]"}
 
 
 def read(path):
@@ -59,15 +60,20 @@ def verify(out):
         ax[0, j].plot(x, np.abs(zc), "C0", lw=1.4, label="corrected")
         ax[0, j].plot(x, np.abs(zp), "C1", lw=0.9, ls="--", label="printed K")
         ax[0, j].plot(x, np.abs(zf), "k:", lw=1.2, label="FE")
-        ax[0, j].set_ylabel(f"|{label.split(' ')[-2]}|")
+        ax[0, j].set_ylabel(SYMBOL[q])
         ax[0, j].set_title(label, fontsize=9)
         ph = np.degrees(np.angle(zc))
         ph[1:][np.abs(np.diff(ph)) > 180] = np.nan
         phf = np.degrees(np.angle(zf))
         phf[1:][np.abs(np.diff(phf)) > 180] = np.nan
+        # phase is meaningless where the amplitude is negligible: draw it only
+        # where |reference| >= 1 % of its maximum
+        small = np.abs(zc) < 0.01 * np.nanmax(np.abs(zc))
+        ph[small] = np.nan
+        phf[small] = np.nan
         ax[1, j].plot(x, ph, "C0", lw=1.4)
         ax[1, j].plot(x, phf, "k:", lw=1.2)
-        ax[1, j].set_ylabel("phase [deg]")
+        ax[1, j].set_ylabel("phase [deg] (where |ref| ≥ 1 % of max)")
         ax[1, j].set_xlabel("x1 [m]")
         for a in ax[:, j]:
             a.grid(True, alpha=0.3)
