@@ -333,6 +333,22 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
     fmt::print(" {:>11} {:>6.2f}", "", compare::fitted_order(p, ea[k]));
   fmt::print(" {:>11} {:>6.2f}\n", "", compare::fitted_order(p, ef));
 
+  // A study where an error grows under refinement is dominated by another error
+  // source (e.g. IDA's time error at fixed rtol in an --h study, or a floor).
+  std::vector<std::string> diagnostics;
+  for (int k = 0; k < kQuantities; ++k)
+    for (std::size_t i = 0; i + 1 < rows.size(); ++i)
+      if (rows[i].present[k] && orders[k][i] < 0) {
+        diagnostics.push_back(fmt::format(
+            "{} (away) grows from {} = {:.4g} to {:.4g}: another error dominates there{}",
+            kQuantityNames[k], param, rows[i].param, rows[i + 1].param,
+            param == "h" ? " (with IDA at fixed rtol the time error does not shrink with h: use "
+                           "fem.integrator = "
+                           "\"newmark\", whose default dt follows h, or tighten fem.rtol with h)"
+                         : ""));
+        break;
+      }
+  for (const auto& d : diagnostics) fmt::print("  note: {}\n", d);
   std::vector<double> f;
   for (const auto& r : rows) f.push_back(r.functional_fe);
   const auto rich = compare::richardson(p, f);
@@ -352,6 +368,7 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
   for (int k = 0; k < kQuantities; ++k)
     j["fitted_order"][kQuantityNames[k]] = compare::fitted_order(p, ea[k]);
   j["functional"] = {{"name", "Re Phi(0)"}, {"exact", exact}};
+  j["notes"] = diagnostics;
   if (rich) {
     fmt::print(
         "\n  Richardson on Re Phi(0) (three finest runs): apparent order {:.3f}, extrapolated "
