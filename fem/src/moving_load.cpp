@@ -55,8 +55,8 @@ void check(const FemOptions& o) {
   if (!(o.rtol > 0.0 && o.rtol < 1.0))
     throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
-  if (o.samples_per_period < 8 || o.samples_per_period > 4096)
-    throw InputError("fem.samples_per_period", "allowed range [8, 4096]");
+    if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
+    throw InputError("fem.samples_per_period", "allowed range [8, 4096], or 0 for automatic");
   if (!(o.x1_min <= 0.0 && o.x1_max >= 0.0 && o.x1_max > o.x1_min))
     throw InputError("fem.x1_min",
                      fmt::format("the x1 window [{}, {}] must contain 0 and have positive length",
@@ -158,7 +158,17 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
                        "needs load.v > 0 (give the time through fem.ramp and defaults)");
     t_travel = travel / L.v;
   }
-  const int nsamples = o.periods * o.samples_per_period;
+    int spp = o.samples_per_period;
+  if (spp == 0) {
+    spp = 32;
+        // 16 per crossing: a sampling synchronous with node crossing only aliases
+    // ripple harmonics ≥ 16 of the crossing frequency, which are negligible.
+    if (T > 0 && L.v > 0) spp = std::max(spp, static_cast<int>(std::ceil(16.0 * T * L.v / h)));
+    spp = std::min(spp, 4096);
+    s.notes.push_back(fmt::format("fem.samples_per_period = {}: at least 16 per element crossing", spp));
+  }
+  s.samples_per_period = spp;
+  const int nsamples = o.periods * spp;
   double window_time;
   if (T > 0) {
     window_time = o.periods * T;
@@ -190,11 +200,16 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     target *= damping_factor;
     dt = target;
   }
-  if (s.sample_dt > 0) {
-    const double k = std::ceil(s.sample_dt / dt - 1e-9);
-    dt = s.sample_dt / k;
-  }
+      // One step for the whole run, a whole number of steps per sample. (The steady
+  // state inherits the time error of the last decay time of the travel, so a
+  // finer step only while sampling is not enough: measured at ω = 0, Φ's
+  // h-convergence order drops from 2.0 to 1.7 with a coarser travel step.)
+  // The travel is rounded up to whole steps so that samples lie on the grid.
+  if (s.sample_dt > 0) dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
+  s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
+  s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;
+  s.dt_sample = dt;
 
   BeamLayout& b = s.layout;
   b.h = h;
@@ -253,20 +268,24 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   for (long i = 0; i < nx; ++i) x1.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
 
   // Output times: the sampling window, plus the whole run when histories are asked for.
-  const int nsamples = o.periods * o.samples_per_period;
+    const int nsamples = o.periods * s.samples_per_period;
   std::vector<double> outputs;
   const bool want_history = !o.history_x.empty() || !o.history_x1.empty();
   const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
   if (want_history) {
     const long k0 = static_cast<long>(std::ceil(s.t_sample / step_out - 1e-9));
-    for (long k = 1; k < k0; ++k) outputs.push_back(static_cast<double>(k) * step_out);
+        // on the travel step grid (Newmark observes only at its steps)
+    const long stride = std::max(1L, std::lround(step_out / s.dt));
+    for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
+      outputs.push_back(static_cast<double>(k) * s.dt);
+    (void)k0;
   }
   const double dt = s.dt;
   for (int k = 0; k < nsamples; ++k) {
     // On the Newmark step grid: sample times are whole multiples of dt.
-    const double t = s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample;
-    const double snapped = std::round(t / dt) * dt;
-    outputs.push_back(snapped);
+        // On the Newmark grid: t_sample is a whole number of travel steps and
+    // sample_dt a whole number of sampling steps.
+    outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
     if (s.sample_dt == 0) break;
   }
   const double t_end = outputs.back();
@@ -315,9 +334,10 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
 
   const auto start = std::chrono::steady_clock::now();
   if (o.integrator == "newmark") {
+        std::vector<NewmarkSegment> segments = {{s.t_sample, s.dt}};
+    if (t_end > s.t_sample) segments.push_back({t_end, s.dt_sample});
     auto st = integrate_newmark(
-        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
-        t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
+        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, segments, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
         progress);
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
@@ -345,7 +365,8 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     };
     IdaOptions io;
     io.rtol = o.rtol;
-    io.max_step = s.sample_dt > 0 ? s.sample_dt : 0.0;
+        // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
+    // not force small steps.
     IdaSolver ida(dae.pattern(), residual, jacobian, weights, io);
     std::vector<double> zero(2 * n, 0.0);
     auto st = ida.solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {

@@ -46,7 +46,7 @@ TEST(Newmark, ConservesEnergyToRoundOffWithoutDamping) {
   for (int k = 30; k <= 3000; k += 30) outputs.push_back(k * dt);
   std::vector<double> E;
   integrate_newmark(
-      beam.M(), beam.C(), beam.K(), load, dt, 0.3, outputs,
+      beam.M(), beam.C(), beam.K(), load, {{0.3, dt}}, outputs,
       [&](double, const Vector& u, const Vector& v) { E.push_back(energy(beam, u, v)); });
   ASSERT_EQ(E.size(), outputs.size());
   const double E0 = E.front();

@@ -5,9 +5,9 @@
 // (case keys compare.*): 1 % for Φ, Ψ, M and V on the away window, with
 // exclude = 3 element lengths. Where the 1 % comes from: the FE model's
 // default-mesh error on the away window, measured over the bundled cases, is
-// ≤ 0.16 % for Φ and ≤ 0.75 % for V (v = 400 m/s), and ≤ 0.61 % for Φ over
-// --set variations of the paper case (README); the printed K is 2 % off at
-// 200 m/s, so 1 % still separates right from wrong.
+// ≤ 0.084 % for Φ and ≤ 0.51 % for V (v = 400 m/s), and ≤ 0.44 % for Φ over
+// --set variations of the paper case, load point included (README); the
+// printed K is 2 % off at 200 m/s, so 1 % still separates right from wrong.
 #pragma once
 
 #include <array>

@@ -43,7 +43,11 @@ struct FemOptions {
   double travel = kAuto;           ///< fem.travel: distance run before sampling [m]
   double ramp = kAuto;             ///< fem.ramp: smooth-start duration [s]
   int periods = 2;                 ///< fem.periods: load periods fitted
-  int samples_per_period = 32;     ///< fem.samples_per_period
+  /// fem.samples_per_period; 0 = automatic: max(32, 16 per element crossing).
+  /// Samples must not be synchronous with node crossing (period h/v): if they
+  /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
+  /// 4 % at ω = 2.5 ω_r, h = 0.04 m, where T/32 = h/v exactly).
+  int samples_per_period = 0;
   double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;  ///< fem.x1_min, fem.x1_max, fem.dx1 [m]
   std::vector<double> history_x;                    ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;                   ///< moving-frame points whose w(t) is recorded
@@ -65,8 +69,10 @@ struct FemSetup {
   BeamLayout layout;
   double t_sample = 0.0;           ///< sampling starts [s]
   double t_end = 0.0;              ///< last sample [s]
-  double sample_dt = 0.0;          ///< between samples [s]
-  double dt = 0.0;                 ///< Newmark step [s]
+    double sample_dt = 0.0;    ///< between samples [s]
+  int samples_per_period = 0;  ///< resolved
+    double dt = 0.0;           ///< Newmark step during the travel [s]
+  double dt_sample = 0.0;    ///< Newmark step during sampling (divides sample_dt) [s]
   double deflection_scale = 0.0;   ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
   std::vector<std::string> notes;  ///< how each default was chosen
   std::vector<std::string> warnings;
