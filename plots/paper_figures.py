@@ -14,27 +14,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_io import read_csv, save  # noqa: E402
 
 
-def read(out, name):
-    path = os.path.join(out, name)
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    return {h: data[:, i] for i, h in enumerate(header)}
+def read_csv_in(out, name):
+    return read_csv(os.path.join(out, name))
 
 
-def save(fig, out, name):
-    fig.tight_layout()
-    tmp = os.path.join(out, name + ".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, os.path.join(out, name))
-    plt.close(fig)
 
 
 def fig5(out):
-    vc = read(out, "fig5_critical_vs_ks.csv")
-    wr = read(out, "fig5_resonance_vs_ks.csv")
+    vc = read_csv_in(out, "fig5_critical_vs_ks.csv")
+    wr = read_csv_in(out, "fig5_resonance_vs_ks.csv")
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     for w in np.unique(vc["omega"]):
         s = vc["omega"] == w
@@ -52,7 +43,7 @@ def fig5(out):
 
 
 def fig6(out):
-    d = read(out, "fig6_vcr_vs_omega.csv")
+    d = read_csv_in(out, "fig6_vcr_vs_omega.csv")
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for ks in np.unique(d["ks"]):
         s = d["ks"] == ks
@@ -65,8 +56,8 @@ def fig6(out):
 
 
 def fig_stiffness(out, number, omega):
-    c = read(out, f"fig{number}_stiffness_corrected.csv")
-    p = read(out, f"fig{number}_stiffness_paper.csv")
+    c = read_csv_in(out, f"fig{number}_stiffness_corrected.csv")
+    p = read_csv_in(out, f"fig{number}_stiffness_paper.csv")
     names = ["K11", "K12", "K21", "K22", "det"]
     fig, axes = plt.subplots(2, 5, figsize=(17, 6.5), sharex=True)
     xis = np.unique(c["xi"])
@@ -98,7 +89,7 @@ def fig_stiffness(out, number, omega):
 
 
 def fig9(out, wr, v, xi):
-    d = read(out, "fig9_shape_functions.csv")
+    d = read_csv_in(out, "fig9_shape_functions.csv")
     names = [("phi1", "φ1"), ("phi2", "φ2 [m]"), ("psi1", "ψ1 [1/m]"), ("psi2", "ψ2")]
     fig, axes = plt.subplots(4, 3, figsize=(14, 11), sharex=True)
     pairs = [(0.0, 0.5), (1.0, 1.5), (2.5, 4.0)]
@@ -120,8 +111,8 @@ def fig9(out, wr, v, xi):
 
 
 def fig_response(out, number, quantities, wr, v, xi):
-    c = read(out, "fig10_12_response_corrected.csv")
-    p = read(out, "fig10_12_response_paper.csv")
+    c = read_csv_in(out, "fig10_12_response_corrected.csv")
+    p = read_csv_in(out, "fig10_12_response_paper.csv")
     pairs = [(0.0, 0.5), (1.0, 1.5), (2.5, 4.0)]
     fig, axes = plt.subplots(2 * len(quantities), 3, figsize=(14, 4.2 * len(quantities)), sharex=True)
     for qi, (q, label) in enumerate(quantities):
@@ -147,8 +138,8 @@ def fig_response(out, number, quantities, wr, v, xi):
 
 
 def fig12(out, wr, v, xi):
-    c = read(out, "fig10_12_response_corrected.csv")
-    p = read(out, "fig10_12_response_paper.csv")
+    c = read_csv_in(out, "fig10_12_response_corrected.csv")
+    p = read_csv_in(out, "fig10_12_response_paper.csv")
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for ax, (q, title, symbol, unit) in zip(axes, (("Phi", "deflection", "Φ", "m"),
                                                    ("M", "bending moment", "M", "N m"),

@@ -10,24 +10,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_io import read_csv, save  # noqa: E402
 
 Q = [("Phi", "deflection Φ [m]"), ("Psi", "rotation Ψ [-]"), ("M", "bending moment M [N m]"), ("V", "shear force V [N]")]
 SYMBOL = {"Phi": "|Φ| [m]", "Psi": "|Ψ| [-]", "M": "|M| [N m]", "V": "|V| [N]"}
 
 
-def read(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-    d = np.genfromtxt(path, delimiter=",", skip_header=1, ndmin=2)
-    return {h: d[:, i] for i, h in enumerate(header)}
-
-
-def save(fig, out, name):
-    fig.tight_layout()
-    tmp = os.path.join(out, name + ".tmp.png")
-    fig.savefig(tmp, dpi=100)
-    os.replace(tmp, os.path.join(out, name))
-    plt.close(fig)
 
 
 def z(d, q):
@@ -35,7 +23,7 @@ def z(d, q):
 
 
 def verify(out):
-    fe, c, p = (read(os.path.join(out, n)) for n in ("fe.csv", "corrected.csv", "paper.csv"))
+    fe, c, p = (read_csv(os.path.join(out, n)) for n in ("fe.csv", "corrected.csv", "paper.csv"))
     x = c["x1"]
     present = [q for q, _ in Q if not np.all(np.isnan(fe[f"{q}_re"]))]
     fig, ax = plt.subplots(2, len(present), figsize=(4.2 * len(present), 6.5), sharex=True, squeeze=False)
@@ -51,7 +39,7 @@ def verify(out):
         ax[1, j].set_xlabel("x1 [m]")
     ax[0, 0].legend(fontsize=7)
     fig.suptitle("FE vs closed form: real and imaginary parts", fontsize=11)
-    save(fig, out, "response.png")
+    save(fig, out, "response.png", dpi=100)
 
     fig, ax = plt.subplots(2, len(present), figsize=(4.2 * len(present), 6.5), sharex=True, squeeze=False)
     for j, q in enumerate(present):
@@ -79,7 +67,7 @@ def verify(out):
             a.grid(True, alpha=0.3)
     ax[0, 0].legend(fontsize=7)
     fig.suptitle("amplitude and phase", fontsize=11)
-    save(fig, out, "amplitude_phase.png")
+    save(fig, out, "amplitude_phase.png", dpi=100)
 
     fig, a = plt.subplots(figsize=(8, 4.2))
     for q in present:
@@ -91,11 +79,11 @@ def verify(out):
     a.set(xlabel="x1 [m]", ylabel="|error| / max|reference|", title="error along x1")
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=7)
-    save(fig, out, "error.png")
+    save(fig, out, "error.png", dpi=100)
 
 
 def convergence(out):
-    d = read(os.path.join(out, "convergence.csv"))
+    d = read_csv(os.path.join(out, "convergence.csv"))
     param = list(d.keys())[0]
     h = d[param]
     fig, a = plt.subplots(figsize=(6.5, 4.8))
@@ -108,7 +96,7 @@ def convergence(out):
     a.set(xlabel=param, ylabel="rel_max error vs closed form", title="convergence")
     a.grid(True, which="both", alpha=0.3)
     a.legend(fontsize=7)
-    save(fig, out, "convergence.png")
+    save(fig, out, "convergence.png", dpi=100)
 
 
 if __name__ == "__main__":

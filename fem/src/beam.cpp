@@ -90,10 +90,7 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
   const double xi = xi_global - e;
   const Vector4 ue = u.segment<4>(2 * e);
-  auto midpoint_gamma = [&](int k) {
-    const Vector4 uk = u.segment<4>(2 * k);
-    return (element_.deflection_slope(0.5) - element_.rotation(0.5)).dot(uk);
-  };
+  auto midpoint_gamma = [&](int k) { return element_.midpoint_shear().dot(u.segment<4>(2 * k)); };
   const int other = xi < 0.5 ? std::max(e - 1, 0) : std::min(e + 1, nodes_ - 2);
   double gamma = midpoint_gamma(e);
   if (other != e) {

@@ -6,6 +6,7 @@ namespace tbeam::fem {
 
 TimoshenkoElement::TimoshenkoElement(const Model& model, double h) : model_(model), h_(h) {
   phi_ = 12.0 * model.EI() / (model.kAG() * h * h);
+  midpoint_shear_ = deflection_slope(0.5) - rotation(0.5);
   // 4-point Gauss–Legendre on [0, 1]: exact to degree 7.
   const double a = std::sqrt(3.0 / 7.0 - 2.0 / 7.0 * std::sqrt(6.0 / 5.0));
   const double b = std::sqrt(3.0 / 7.0 + 2.0 / 7.0 * std::sqrt(6.0 / 5.0));

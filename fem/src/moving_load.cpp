@@ -55,7 +55,7 @@ void check(const FemOptions& o) {
   if (!(o.rtol > 0.0 && o.rtol < 1.0))
     throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
-    if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
+  if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
     throw InputError("fem.samples_per_period", "allowed range [8, 4096], or 0 for automatic");
   if (!(o.x1_min <= 0.0 && o.x1_max >= 0.0 && o.x1_max > o.x1_min))
     throw InputError("fem.x1_min",
@@ -158,14 +158,15 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
                        "needs load.v > 0 (give the time through fem.ramp and defaults)");
     t_travel = travel / L.v;
   }
-    int spp = o.samples_per_period;
+  int spp = o.samples_per_period;
   if (spp == 0) {
     spp = 32;
-        // 16 per crossing: a sampling synchronous with node crossing only aliases
+    // 16 per crossing: a sampling synchronous with node crossing only aliases
     // ripple harmonics ≥ 16 of the crossing frequency, which are negligible.
     if (T > 0 && L.v > 0) spp = std::max(spp, static_cast<int>(std::ceil(16.0 * T * L.v / h)));
     spp = std::min(spp, 4096);
-    s.notes.push_back(fmt::format("fem.samples_per_period = {}: at least 16 per element crossing", spp));
+    s.notes.push_back(
+        fmt::format("fem.samples_per_period = {}: at least 16 per element crossing", spp));
   }
   s.samples_per_period = spp;
   const int nsamples = o.periods * spp;
@@ -193,14 +194,16 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     // ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005).
     const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
     if (damping_factor < 1.0)
-      s.notes.push_back(fmt::format("Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping", damping_factor));
+      s.notes.push_back(fmt::format(
+          "Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping", damping_factor));
     if (md.xi() < 0.005)
-      s.warnings.push_back("damping ratio below 0.005: the response near resonance is sensitive to the time step; "
-                           "check convergence in fem.dt");
+      s.warnings.push_back(
+          "damping ratio below 0.005: the response near resonance is sensitive to the time step; "
+          "check convergence in fem.dt");
     target *= damping_factor;
     dt = target;
   }
-      // One step for the whole run, a whole number of steps per sample. (The steady
+  // One step for the whole run, a whole number of steps per sample. (The steady
   // state inherits the time error of the last decay time of the travel, so a
   // finer step only while sampling is not enough: measured at ω = 0, Φ's
   // h-convergence order drops from 2.0 to 1.7 with a coarser travel step.)
@@ -268,28 +271,27 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   for (long i = 0; i < nx; ++i) x1.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
 
   // Output times: the sampling window, plus the whole run when histories are asked for.
-    const int nsamples = o.periods * s.samples_per_period;
+  const int nsamples = o.periods * s.samples_per_period;
   std::vector<double> outputs;
   const bool want_history = !o.history_x.empty() || !o.history_x1.empty();
   const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
   if (want_history) {
-    const long k0 = static_cast<long>(std::ceil(s.t_sample / step_out - 1e-9));
-        // on the travel step grid (Newmark observes only at its steps)
+    // on the travel step grid (Newmark observes only at its steps)
     const long stride = std::max(1L, std::lround(step_out / s.dt));
     for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
       outputs.push_back(static_cast<double>(k) * s.dt);
-    (void)k0;
   }
   const double dt = s.dt;
   for (int k = 0; k < nsamples; ++k) {
     // On the Newmark step grid: sample times are whole multiples of dt.
-        // On the Newmark grid: t_sample is a whole number of travel steps and
+    // On the Newmark grid: t_sample is a whole number of travel steps and
     // sample_dt a whole number of sampling steps.
     outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
     if (s.sample_dt == 0) break;
   }
   const double t_end = outputs.back();
-  const double t_first_sample = outputs[outputs.size() - static_cast<std::size_t>(s.sample_dt > 0 ? nsamples : 1)];
+  const double t_first_sample =
+      outputs[outputs.size() - static_cast<std::size_t>(s.sample_dt > 0 ? nsamples : 1)];
 
   PeriodFit<4> fit(x1.size(), L.omega);
   const double kAG = md.kAG(), EI = md.EI(), N = md.N;
@@ -334,10 +336,11 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
 
   const auto start = std::chrono::steady_clock::now();
   if (o.integrator == "newmark") {
-        std::vector<NewmarkSegment> segments = {{s.t_sample, s.dt}};
+    std::vector<NewmarkSegment> segments = {{s.t_sample, s.dt}};
     if (t_end > s.t_sample) segments.push_back({t_end, s.dt_sample});
     auto st = integrate_newmark(
-        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, segments, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
+        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); },
+        segments, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
         progress);
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
@@ -365,7 +368,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     };
     IdaOptions io;
     io.rtol = o.rtol;
-        // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
+    // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
     // not force small steps.
     IdaSolver ida(dae.pattern(), residual, jacobian, weights, io);
     std::vector<double> zero(2 * n, 0.0);

@@ -11,8 +11,8 @@ namespace tbeam::fem {
 
 NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
-    const Eigen::SparseMatrix<double>& K,                                const std::function<void(double, Eigen::VectorXd&)>& load,
-                               const std::vector<NewmarkSegment>& segments, const std::vector<double>& outputs,
+    const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
+    const std::vector<NewmarkSegment>& segments, const std::vector<double>& outputs,
     const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
     const std::function<void(double)>& progress) {
   constexpr double gamma = 0.5, beta = 0.25;
@@ -25,15 +25,16 @@ NewmarkStats integrate_newmark(
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass(M);
     a = mass.solve(f);
   }
-  const double t_final = segments.empty() ? 0.0 : segments.back().t_end;
   std::size_t next = 0;
   double t0 = 0.0;
   for (const auto& seg : segments) {
     const double dt = seg.dt;
-    const Eigen::SparseMatrix<double> Keff = K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
+    const Eigen::SparseMatrix<double> Keff =
+        K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Keff);
     if (solver.info() != Eigen::Success)
-      throw NumericalError(fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
+      throw NumericalError(
+          fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
     const long nsteps = static_cast<long>(std::ceil((seg.t_end - t0) / dt - 1e-9));
     const long progress_every = std::max(1L, nsteps / 50);
     for (long k = 1; k <= nsteps; ++k) {
@@ -41,7 +42,8 @@ NewmarkStats integrate_newmark(
       load(t, f);
       ++st.load_evals;
       rhs = f + M * (u / (beta * dt * dt) + v / (beta * dt) + (0.5 / beta - 1.0) * a) +
-            C * ((gamma / (beta * dt)) * u + (gamma / beta - 1.0) * v + dt * (0.5 * gamma / beta - 1.0) * a);
+            C * ((gamma / (beta * dt)) * u + (gamma / beta - 1.0) * v +
+                 dt * (0.5 * gamma / beta - 1.0) * a);
       Eigen::VectorXd un = solver.solve(rhs);
       Eigen::VectorXd an = (un - u) / (beta * dt * dt) - v / (beta * dt) - (0.5 / beta - 1.0) * a;
       v += dt * ((1.0 - gamma) * a + gamma * an);
@@ -57,7 +59,6 @@ NewmarkStats integrate_newmark(
     }
     t0 = t0 + static_cast<double>(nsteps) * dt;
   }
-  (void)t_final;
   return st;
 }
 

@@ -37,6 +37,9 @@ class TimoshenkoElement {
   Vector4 rotation(double xi) const;
   /// dN_θ/dx.
   Vector4 rotation_slope(double xi) const;
+  /// Shear strain w' − θ at the midpoint, N_w'(½) − N_θ(½) (constant over the
+  /// element for FK interpolation; superconvergent at the midpoint).
+  const Vector4& midpoint_shear() const { return midpoint_shear_; }
 
   Matrix4 stiffness() const { return K_; }  ///< bending + shear, ∫ EI θ'θ' + k'AG γγ
   Matrix4 mass() const { return M_; }       ///< ∫ m N_wᵀN_w + J N_θᵀN_θ
@@ -50,6 +53,7 @@ class TimoshenkoElement {
   Model model_;
   double h_, phi_;
   Matrix4 K_, M_, W_, R_, G_;
+  Vector4 midpoint_shear_;
 };
 
 }  // namespace tbeam::fem

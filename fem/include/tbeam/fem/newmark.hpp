@@ -28,8 +28,8 @@ struct NewmarkSegment {
 /// within 1e-9 dt of one of `outputs` (which must lie on the step grid).
 NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
-    const Eigen::SparseMatrix<double>& K,                                const std::function<void(double, Eigen::VectorXd&)>& load,
-                               const std::vector<NewmarkSegment>& segments, const std::vector<double>& outputs,
+    const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
+    const std::vector<NewmarkSegment>& segments, const std::vector<double>& outputs,
     const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
     const std::function<void(double)>& progress = {});
 
