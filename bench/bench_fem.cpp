@@ -80,11 +80,11 @@ int main() {
       o.h = h;
       o.x1_min = -5;
       o.x1_max = 5;
-      o.dt = f * h / (4 * L.v);
+      o.dt = f * h / (16 * L.v);  // the default is h/(16 v): 16 samples per element crossing
       const auto r = fem::run_moving_load(m, L, o);
       const double e = phi_error(r, exact);
       std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "newmark", h,
-                  ("dt x" + std::to_string(f).substr(0, 4)).c_str(), r.stats.wall_seconds, e,
+                  ("h/16v x" + std::to_string(f).substr(0, 4)).c_str(), r.stats.wall_seconds, e,
                   r.stats.steps);
       if (e < 1e-2) best[0].t1 = std::min(best[0].t1, r.stats.wall_seconds);
       if (e < 1e-3) best[0].t01 = std::min(best[0].t01, r.stats.wall_seconds);
