@@ -5,8 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tbeam/analytic/stiffness.hpp"
 #include "tbeam/casefile/case.hpp"
+#include "tbeam/fem/moving_load.hpp"
 
 namespace tbeam::cli {
 
@@ -18,6 +21,11 @@ struct ResolvedCase {
   double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
 };
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
+
+/// The case's [fem] section as FE options (range-checked; commands_fem.cpp).
+fem::FemOptions fem_options(const Case& c);
+/// Run statistics and the resolved layout of an FE run, for JSON outputs.
+nlohmann::json fem_json(const fem::FemResult& r);
 
 struct CaseArgs {
   std::string case_path;

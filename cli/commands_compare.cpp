@@ -23,8 +23,7 @@
 
 namespace tbeam::cli {
 
-fem::FemOptions fem_options(const Case& c);        // commands_fem.cpp
-nlohmann::json fem_json(const fem::FemResult& r);  // commands_fem.cpp
+
 
 namespace {
 
