@@ -2,10 +2,9 @@
 // 0 success, 2 bad input (InputError), 3 numerical trouble (NumericalError).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tbeam/analytic/stiffness.hpp"
 #include "tbeam/casefile/case.hpp"

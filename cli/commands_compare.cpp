@@ -23,8 +23,6 @@
 
 namespace tbeam::cli {
 
-
-
 namespace {
 
 using compare::kQuantities;

@@ -287,3 +287,23 @@ TEST(Cli, ConvergeEmitAndCollect) {
   EXPECT_NE(c.out.find("0.16"), std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
+  const fs::path dir = scratch_dir();
+  const auto r = run("figures " + kCase + " --out " + dir.string() + " --no-plots");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f :
+       {"fig5_critical_vs_ks.csv", "fig5_resonance_vs_ks.csv", "fig6_vcr_vs_omega.csv",
+        "fig7_stiffness_corrected.csv", "fig7_stiffness_paper.csv", "fig8_stiffness_corrected.csv",
+        "fig8_stiffness_paper.csv", "fig9_shape_functions.csv", "fig10_12_response_corrected.csv",
+        "fig10_12_response_paper.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "fig8_stiffness_corrected.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "xi,v,K11_re,K11_im,K12_re,K12_im,K21_re,K21_im,K22_re,K22_im,det_re,det_im");
+  // Fig 8 at ω = 400 rad/s: the undamped sweep must have no point skipped as
+  // singular except possibly exactly at a critical speed (none on a 2 m/s grid).
+  EXPECT_EQ(r.err.find("skipped"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
