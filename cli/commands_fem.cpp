@@ -68,10 +68,11 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                  {"absorb_strength", L.absorb_strength},
                  {"x_start", L.x_start},
                  {"ramp", L.ramp}};
-  j["time"] = {
-      {"t_sample", r.setup.t_sample},           {"t_end", r.setup.t_end},
-      {"sample_dt", r.setup.sample_dt},         {"newmark_dt", r.setup.dt},
-      {"newmark_dt_sample", r.setup.dt_sample}, {"samples_per_period", r.setup.samples_per_period}};
+  j["time"] = {{"t_sample", r.setup.t_sample},
+               {"t_end", r.setup.t_end},
+               {"sample_dt", r.setup.sample_dt},
+               {"newmark_dt", r.setup.dt},
+               {"samples_per_period", r.setup.samples_per_period}};
   j["notes"] = r.setup.notes;
   j["warnings"] = r.setup.warnings;
   return j;

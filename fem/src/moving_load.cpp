@@ -212,7 +212,6 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;
-  s.dt_sample = dt;
 
   BeamLayout& b = s.layout;
   b.h = h;
@@ -253,8 +252,6 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   return s;
 }
 
-namespace {}  // namespace
-
 FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o) {
   FemResult res;
   res.setup = plan(md, L, o);
@@ -283,15 +280,11 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   }
   const double dt = s.dt;
   for (int k = 0; k < nsamples; ++k) {
-    // On the Newmark step grid: sample times are whole multiples of dt.
-    // On the Newmark grid: t_sample is a whole number of travel steps and
-    // sample_dt a whole number of sampling steps.
+    // On the Newmark grid: plan() makes t_sample and sample_dt whole numbers of steps.
     outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
     if (s.sample_dt == 0) break;
   }
   const double t_end = outputs.back();
-  const double t_first_sample =
-      outputs[outputs.size() - static_cast<std::size_t>(s.sample_dt > 0 ? nsamples : 1)];
 
   PeriodFit<4> fit(x1.size(), L.omega);
   const double kAG = md.kAG(), EI = md.EI(), N = md.N;
@@ -308,7 +301,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
         res.history.moving[i].push_back(
             beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
     }
-    if (t < t_first_sample - 1e-9 * dt) return;  // sampling starts at the first (snapped) sample
+    if (t < s.t_sample - 1e-9 * dt) return;
     const double xl = beam.load_position(t);
     if (o.export_history) {
       const double h = s.layout.h;
@@ -336,11 +329,9 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
 
   const auto start = std::chrono::steady_clock::now();
   if (o.integrator == "newmark") {
-    std::vector<NewmarkSegment> segments = {{s.t_sample, s.dt}};
-    if (t_end > s.t_sample) segments.push_back({t_end, s.dt_sample});
     auto st = integrate_newmark(
-        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); },
-        segments, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
+        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
+        t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
         progress);
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
@@ -358,13 +349,16 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
       dae.jacobian(cj, values);
     };
+    // Constant weights (global scales, not |y_i|), computed once; IDA asks every step.
+    std::vector<double> ewt_const(2 * static_cast<std::size_t>(n),
+                                  0.0);  // velocities: 0, no error test
+    for (int i = 0; i < n; ++i) {
+      const double scale = (i % 2 == 0) ? s.deflection_scale : s.deflection_scale * theta_scale;
+      const double tol = (i % 2 == 0) ? atol : atol * theta_scale;
+      ewt_const[static_cast<std::size_t>(i)] = dilution / (o.rtol * scale + tol);
+    }
     auto weights = [&](const double*, double* ewt) {
-      for (int i = 0; i < n; ++i) {
-        const double scale = (i % 2 == 0) ? s.deflection_scale : s.deflection_scale * theta_scale;
-        const double tol = (i % 2 == 0) ? atol : atol * theta_scale;
-        ewt[i] = dilution / (o.rtol * scale + tol);
-      }
-      for (int i = n; i < 2 * n; ++i) ewt[i] = 0.0;  // error test on displacements only
+      std::copy(ewt_const.begin(), ewt_const.end(), ewt);
     };
     IdaOptions io;
     io.rtol = o.rtol;

@@ -46,19 +46,20 @@ TEST(Newmark, ConservesEnergyToRoundOffWithoutDamping) {
   for (int k = 30; k <= 3000; k += 30) outputs.push_back(k * dt);
   std::vector<double> E;
   integrate_newmark(
-      beam.M(), beam.C(), beam.K(), load, {{0.3, dt}}, outputs,
+      beam.M(), beam.C(), beam.K(), load, dt, 0.3, outputs,
       [&](double, const Vector& u, const Vector& v) { E.push_back(energy(beam, u, v)); });
   ASSERT_EQ(E.size(), outputs.size());
   const double E0 = E.front();
   double drift = 0;
   for (double e : E) drift = std::max(drift, std::abs(e - E0) / E0);
   EXPECT_GT(E0, 0.0);
-  EXPECT_LT(drift, 1e-11);  // round-off accumulation over 3000 steps
+  // Round-off accumulated over 3000 steps: measured 9.8e-14; the bound leaves two decades.
+  EXPECT_LT(drift, 1e-11);
 }
 
 TEST(Ida, ConservesEnergyToItsTolerance) {
   // BDF2 is dissipative: the energy lost over the run must shrink with rtol
-  // (measured: drift ≈ 40 × rtol at rtol = 1e-6, 1e-7 on this beam); the bound is 200 × rtol.
+  // (measured: drift = 0.13 × rtol at rtol = 1e-6 and 1e-7 on this beam); the bound is rtol.
   const auto beam = test::finite_beam(test::rail_beam(1.6e7), 12.0, 40);
   const FirstOrderBeam dae(beam);
   const int n = beam.dofs();
@@ -90,7 +91,7 @@ TEST(Ida, ConservesEnergyToItsTolerance) {
       Eigen::Map<const Vector> u(y, n), v(y + n, n);
       drift = std::max(drift, std::abs(energy(beam, u, v) - E0) / E0);
     });
-    EXPECT_LT(drift, 200 * rtol) << "rtol " << rtol;
+    EXPECT_LT(drift, rtol) << "rtol " << rtol;
     EXPECT_LT(drift, previous_drift);
     previous_drift = drift;
   }

@@ -71,8 +71,7 @@ struct FemSetup {
   double t_end = 0.0;              ///< last sample [s]
   double sample_dt = 0.0;          ///< between samples [s]
   int samples_per_period = 0;      ///< resolved
-  double dt = 0.0;                 ///< Newmark step during the travel [s]
-  double dt_sample = 0.0;          ///< Newmark step during sampling (divides sample_dt) [s]
+  double dt = 0.0;                 ///< Newmark step, a whole number per sample [s]
   double deflection_scale = 0.0;   ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
   std::vector<std::string> notes;  ///< how each default was chosen
   std::vector<std::string> warnings;

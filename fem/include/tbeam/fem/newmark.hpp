@@ -17,19 +17,14 @@ struct NewmarkStats {
   long load_evals = 0;
 };
 
-/// One stretch of constant step: integrate until t_end with step dt.
-struct NewmarkSegment {
-  double t_end, dt;
-};
-
-/// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)) through the
-/// segments in order (K_eff is refactored when the step changes). `load(t, f)`
-/// writes f(t); `observer(t, u, u̇)` is called after every step whose time is
-/// within 1e-9 dt of one of `outputs` (which must lie on the step grid).
+/// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)) with step dt up
+/// to t_end. `load(t, f)` writes f(t); `observer(t, u, u̇)` is called after every
+/// step whose time is within 1e-9 dt of one of `outputs` (which must lie on the
+/// step grid).
 NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
     const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
-    const std::vector<NewmarkSegment>& segments, const std::vector<double>& outputs,
+    double dt, double t_end, const std::vector<double>& outputs,
     const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
     const std::function<void(double)>& progress = {});
 
