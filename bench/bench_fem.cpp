@@ -10,6 +10,7 @@
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
+#include "tbeam/compare/verify.hpp"
 #include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
@@ -21,14 +22,9 @@ Model rail() {
   return uic60_rail(Moduli::printed, 1.6e7, 0.1);
 }
 
-double phi_error(const fem::FemResult& r, const analytic::MovingLoadSolution& s) {
-  double num = 0, den = 0;
-  for (const auto& p : r.points) {
-    const auto a = s.at(p.x1);
-    num = std::max(num, std::abs(a.Phi - p.Phi));
-    den = std::max(den, std::abs(a.Phi));
-  }
-  return num / den;
+/// max |Φ_FE − Φ| / max |Φ| over the window, the load point included.
+double phi_error(const fem::FemResult& r, const compare::Series& exact) {
+  return compare::errors(compare::from_fem(r), exact, 0.0).q[0].rel_max;
 }
 
 }  // namespace
@@ -41,7 +37,9 @@ int main() {
   L.F0 = -1e4;
   L.v = 200;
   L.omega = analytic::lowest_resonant_frequency(und, 200.0);
-  const analytic::MovingLoadSolution exact(m, L, analytic::Formulation::corrected);
+  std::vector<double> window;  // FemOptions' x1 grid below: -5 … 5 m, step 0.1
+  for (int i = 0; i <= 100; ++i) window.push_back(-5.0 + 0.1 * i);
+  const auto exact = compare::closed_form(m, L, analytic::Formulation::corrected, window);
 
   std::printf("Per-step cost per DOF (short run: 5 m of travel, h = 0.08 m, IDA rtol = 1e-4)\n");
   std::printf("%8s %14s %14s %14s %10s\n", "DOFs", "newmark [ns]", "ida [ns]", "ida steps",

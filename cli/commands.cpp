@@ -12,6 +12,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
+#include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
@@ -140,22 +141,6 @@ std::array<Peak, 4> peaks(const std::vector<analytic::ResponsePoint>& pts) {
   return pk;
 }
 
-/// max_x |a − b| / max_x |b| for each quantity.
-std::array<double, 4> rel_max_error(const std::vector<analytic::ResponsePoint>& a,
-                                    const std::vector<analytic::ResponsePoint>& b) {
-  std::array<double, 4> num{}, den{};
-  for (std::size_t j = 0; j < a.size(); ++j) {
-    const cplx av[4] = {a[j].Phi, a[j].Psi, a[j].M, a[j].V};
-    const cplx bv[4] = {b[j].Phi, b[j].Psi, b[j].M, b[j].V};
-    for (int q = 0; q < 4; ++q) {
-      num[q] = std::max(num[q], std::abs(av[q] - bv[q]));
-      den[q] = std::max(den[q], std::abs(bv[q]));
-    }
-  }
-  for (int q = 0; q < 4; ++q) num[q] = den[q] > 0 ? num[q] / den[q] : num[q];
-  return num;
-}
-
 std::string c2s(cplx z) {
   return fmt::format("{:+.6e} {:+.6e}i", z.real(), z.imag());
 }
@@ -239,7 +224,12 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
 
   if (m.cd > 0.0) {
     const auto wi = analytic::wavenumber_integral(m, L, x);
-    const auto ec = rel_max_error(rcorr, wi.points), ep = rel_max_error(rpap, wi.points);
+    // max |closed form − integral| / max |integral|, per quantity
+    const auto wref = compare::from_points(wi.points);
+    const auto errs_c = compare::errors(compare::from_points(rcorr), wref, 0.0);
+    const auto errs_p = compare::errors(compare::from_points(rpap), wref, 0.0);
+    std::array<double, 4> ec{}, ep{};
+    for (int k = 0; k < 4; ++k) ec[k] = errs_c.q[k].rel_max, ep[k] = errs_p.q[k].rel_max;
     fmt::print(
         "Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n",
         wi.evaluations);

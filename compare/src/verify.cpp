@@ -1,23 +1,23 @@
 #include "tbeam/compare/verify.hpp"
 
-#include "tbeam/analytic/response.hpp"
-
 namespace tbeam::compare {
 
-Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
-                   const std::vector<double>& x1) {
-  const analytic::MovingLoadSolution s(m, L, f);
+Series from_points(const std::vector<analytic::ResponsePoint>& points) {
   Series out;
-  out.x1 = x1;
-  for (auto& q : out.q) q.reserve(x1.size());
-  for (double x : x1) {
-    const auto p = s.at(x);
+  for (auto& q : out.q) q.reserve(points.size());
+  for (const auto& p : points) {
+    out.x1.push_back(p.x1);
     out.q[0].push_back(p.Phi);
     out.q[1].push_back(p.Psi);
     out.q[2].push_back(p.M);
     out.q[3].push_back(p.V);
   }
   return out;
+}
+
+Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
+                   const std::vector<double>& x1) {
+  return from_points(analytic::MovingLoadSolution(m, L, f).sample(x1));
 }
 
 Series from_fem(const fem::FemResult& r) {

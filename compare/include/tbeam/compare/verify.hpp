@@ -2,7 +2,7 @@
 // as printed) against an FE steady state, on the case's x1 window.
 #pragma once
 
-#include "tbeam/analytic/stiffness.hpp"
+#include "tbeam/analytic/response.hpp"
 #include "tbeam/compare/gate.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/model.hpp"
@@ -18,6 +18,8 @@ struct Verification {
   double h = 0.0;  ///< element size that set the excluded zone [m]
 };
 
+/// Closed-form (or wavenumber-integral) response points as a Series.
+Series from_points(const std::vector<analytic::ResponsePoint>& points);
 /// Closed form on `x1` for both formulations.
 Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
                    const std::vector<double>& x1);
