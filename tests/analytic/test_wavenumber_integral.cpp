@@ -93,8 +93,7 @@ TEST_P(AgainstWavenumberIntegral, CorrectedClosedFormAgrees) {
   const auto cf = MovingLoadSolution(m, L, Formulation::corrected).sample(x);
   const Errors e = compare(cf, wi.points);
   for (int q = 0; q < 4; ++q) {
-    // A quantity the load does not excite is identically zero; skip its ratio.
-    if (std::isnan(e.q[q])) continue;
+    // Every case excites all four quantities, so a NaN here is a defect (it fails).
     EXPECT_LT(e.q[q], kAgreement) << GetParam().name << " quantity " << q;
   }
   RecordProperty("max_rel_error", std::to_string(e.max()));

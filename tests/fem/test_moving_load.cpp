@@ -86,16 +86,16 @@ INSTANTIATE_TEST_SUITE_P(Runs, PaperRail,
                          });
 
 TEST(AbsorbingEnds, ReflectionIsSmallAgainstAMuchLongerBeam) {
-  // Same case twice: default layers, and layers 3× as long behind 60 m more of
-  // buffer each side (what reflects from the first cannot reach the window of
-  // the second). The difference bounds the reflection seen in the window.
+  // Same case twice: default layers, and layers 3× as long with 4 La + 120 m
+  // more beam (plan() puts the extra length ahead of the load; behind it the
+  // longer layer alone absorbs more). The difference bounds the reflection seen
+  // in the window.
   const Model m = rail(0.1);
   const MovingLoad L = load(omega_r());
   const auto a = fem::run_moving_load(m, L, window5("newmark"));
   auto o = window5("newmark");
   o.absorb_length = 3 * a.setup.layout.absorb_length;
   o.length = a.setup.layout.length + 2 * (2 * a.setup.layout.absorb_length + 60.0);
-  // keep the load start where the window sees the same distance run
   const auto b = fem::run_moving_load(m, L, o);
   double num = 0, den = 0;
   for (std::size_t j = 0; j < a.points.size(); ++j) {
