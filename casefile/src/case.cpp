@@ -309,10 +309,5 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   return parse_case(text.str(), overrides, path);
 }
 
-std::vector<std::string> known_case_keys() {
-  std::vector<std::string> out;
-  for (const auto& spec : kSchema) out.emplace_back(spec.key);
-  return out;
-}
 
 }  // namespace tbeam

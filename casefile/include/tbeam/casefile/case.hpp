@@ -61,7 +61,5 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
 Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides = {},
                 const std::string& origin = "<string>");
 
-/// All keys the case schema knows, "section.key".
-std::vector<std::string> known_case_keys();
 
 }  // namespace tbeam
