@@ -2,7 +2,11 @@
 
 namespace tbeam::compare {
 
-Series from_points(const std::vector<analytic::ResponsePoint>& points) {
+namespace {
+
+/// Any sequence of points with x1, Phi, Psi, M, V (closed form or FE) as a Series.
+template <class Point>
+Series series_of(const std::vector<Point>& points) {
   Series out;
   for (auto& q : out.q) q.reserve(points.size());
   for (const auto& p : points) {
@@ -15,21 +19,19 @@ Series from_points(const std::vector<analytic::ResponsePoint>& points) {
   return out;
 }
 
-Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
-                   const std::vector<double>& x1) {
-  return from_points(analytic::MovingLoadSolution(m, L, f).sample(x1));
+}  // namespace
+
+Series from_points(const std::vector<analytic::ResponsePoint>& points) {
+  return series_of(points);
 }
 
 Series from_fem(const fem::FemResult& r) {
-  Series s;
-  for (const auto& p : r.points) {
-    s.x1.push_back(p.x1);
-    s.q[0].push_back(p.Phi);
-    s.q[1].push_back(p.Psi);
-    s.q[2].push_back(p.M);
-    s.q[3].push_back(p.V);
-  }
-  return s;
+  return series_of(r.points);
+}
+
+Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
+                   const std::vector<double>& x1) {
+  return from_points(analytic::MovingLoadSolution(m, L, f).sample(x1));
 }
 
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
