@@ -12,6 +12,7 @@
 #include <exception>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/fem/nvector_kernels.hpp"
 
 namespace tbeam::fem {
 namespace {
@@ -122,6 +123,10 @@ IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, W
   // from y and inherit the setting.
   check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
   check(N_VEnableFusedOps_Serial(s.yp.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+  if (s.options.fast_vector_ops) {
+    install_fast_serial_ops(s.y.get());
+    install_fast_serial_ops(s.yp.get());
+  }
   const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
   s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
   s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));

@@ -31,6 +31,9 @@ struct IdaOptions {
   double delta_cj_lsetup =
       0.25;  ///< IDASetDeltaCjLSetup: refactor when cj changes by more than this
   long max_steps_between_outputs = 100000;
+  /// Compiled vector kernels in place of Debian's unoptimised serial ones
+  /// (nvector_kernels.hpp); false only to measure the difference.
+  bool fast_vector_ops = true;
 };
 
 struct IdaStats {
