@@ -43,6 +43,8 @@ fem::FemOptions fem_options(const Case& c) {
   num("x1_max", o.x1_max);
   num("dx1", o.dx1);
   if (auto it = c.fem_texts.find("integrator"); it != c.fem_texts.end()) o.integrator = it->second;
+  if (auto it = c.fem_texts.find("ida_linear_solver"); it != c.fem_texts.end())
+    o.ida_linear_solver = it->second;
   if (auto it = c.fem_texts.find("defect"); it != c.fem_texts.end()) o.defect = it->second;
   fem::check(o);
   return o;
@@ -52,6 +54,7 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   nlohmann::json j;
   const auto& s = r.stats;
   j["integrator"] = s.integrator;
+  if (s.integrator == "ida") j["ida_linear_solver"] = s.ida_linear_solver;
   j["dofs"] = s.dofs;
   j["steps"] = s.steps;
   j["residual_evals"] = s.residual_evals;

@@ -29,7 +29,8 @@ struct KeySpec {
 const KeySpec kSchema[] = {
     {"case.name", Kind::text, nullptr, "free text"},
     {"case.description", Kind::text, nullptr, "free text"},
-    {"case.tags", Kind::text, nullptr, "free text; \"long\" keeps the case out of the default CTest run"},
+    {"case.tags", Kind::text, nullptr,
+     "free text; \"long\" keeps the case out of the default CTest run"},
     {"beam.E", Kind::number, nullptr, "Young's modulus [Pa]"},
     {"beam.G", Kind::number, "beam.nu", "shear modulus [Pa]"},
     {"beam.nu", Kind::number, "beam.G", "Poisson ratio, G = E/(2(1+nu))"},
@@ -53,6 +54,8 @@ const KeySpec kSchema[] = {
     {"fem.absorb_length", Kind::number, nullptr, "absorbing layer at each end [m]"},
     {"fem.absorb_strength", Kind::number, nullptr, "absorbing layer peak damping rate [1/s]"},
     {"fem.integrator", Kind::text, nullptr, "\"ida\" (default) or \"newmark\""},
+    {"fem.ida_linear_solver", Kind::text, nullptr,
+     "IDA's Newton systems: \"reduced\" (default, n x n KLU) or \"full\" (2n x 2n KLU)"},
     {"fem.rtol", Kind::number, nullptr, "IDA relative tolerance"},
     {"fem.atol", Kind::number, nullptr, "IDA absolute tolerance on deflection [m]"},
     {"fem.dt", Kind::number, nullptr, "Newmark time step [s]"},
@@ -308,6 +311,5 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   text << in.rdbuf();
   return parse_case(text.str(), overrides, path);
 }
-
 
 }  // namespace tbeam

@@ -62,9 +62,15 @@ double FeBeam::ramp(double t) const {
 }
 
 void FeBeam::load_vector(double t, Vector& f) const {
-  f.setZero();
+  f.setZero(dofs());
+  int first = 0;
+  Vector4 fe;
+  if (element_load(t, first, fe)) f.segment<4>(first) = fe;
+}
+
+bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
   const double r = ramp(t);
-  if (r == 0.0) return;
+  if (r == 0.0) return false;
   const double x = load_position(t);
   const double ne = nodes_ - 1;
   const double xi_global = x / layout_.h;
@@ -74,15 +80,16 @@ void FeBeam::load_vector(double t, Vector& f) const {
   const int e = std::min(static_cast<int>(std::floor(xi_global)), nodes_ - 2);
   const double xi = xi_global - e;
   const double c = std::cos(load_.omega * t) * r;
-  Vector4 fe = Vector4::Zero();
   if (layout_.linear_load_split) {
+    fe.setZero();
     fe(0) = load_.F0 * c * (1.0 - xi);
     fe(2) = load_.F0 * c * xi;
   } else {
     fe = load_.F0 * c * element_.deflection(xi);
   }
   fe += load_.M0 * c * element_.rotation(xi);
-  f.segment<4>(2 * e) += fe;
+  first_dof = 2 * e;
+  return true;
 }
 
 FeBeam::Field FeBeam::field(const Vector& u, double x) const {

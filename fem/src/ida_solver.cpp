@@ -48,7 +48,8 @@ struct IdaDeleter {
 struct IdaSolver::Impl {
   CscPattern pattern;
   Residual residual;
-  Jacobian jacobian;
+  Jacobian jacobian;    ///< KLU mode
+  LinearSolver linear;  ///< caller's-solver mode
   Weights weights;
   IdaOptions options;
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
@@ -91,6 +92,40 @@ struct IdaSolver::Impl {
       return -1;
     }
   }
+  // Caller's-solver mode: an opaque SUNMatrix stands for J; its "Jacobian
+  // evaluation" is linear.setup, and a direct SUNLinearSolver calls linear.solve.
+  static int setup_user(realtype t, realtype cj, N_Vector, N_Vector, N_Vector, SUNMatrix,
+                        void* data, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(data);
+    try {
+      self->linear.setup(t, cj);
+      return 0;
+    } catch (...) {
+      if (!self->error) self->error = std::current_exception();
+      return -1;
+    }
+  }
+  static SUNMatrix_ID matrix_id(SUNMatrix) { return SUNMATRIX_CUSTOM; }
+  static int matrix_zero(SUNMatrix) { return 0; }  // nothing stored
+  static void matrix_destroy(SUNMatrix A) { SUNMatFreeEmpty(A); }
+  static SUNLinearSolver_Type solver_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+  static int solver_setup(SUNLinearSolver, SUNMatrix) { return 0; }  // done in setup_user
+  static int solver_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+    auto* self = static_cast<Impl*>(S->content);
+    try {
+      self->linear.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
+      return SUNLS_SUCCESS;
+    } catch (...) {
+      if (!self->error) self->error = std::current_exception();
+      return SUNLS_PACKAGE_FAIL_UNREC;
+    }
+  }
+  static int solver_free(SUNLinearSolver S) {
+    S->content = nullptr;  // the Impl, not owned
+    SUNLinSolFreeEmpty(S);
+    return 0;
+  }
+
   static int ewt(N_Vector yy, N_Vector w, void* data) {
     auto* self = static_cast<Impl*>(data);
     try {
@@ -103,6 +138,11 @@ struct IdaSolver::Impl {
   }
 };
 
+namespace {
+// The context and the two state vectors, common to both modes.
+void make_vectors(IdaSolver::Impl& s, sunindextype n);
+}  // namespace
+
 IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
                      IdaOptions options)
     : impl_(std::make_unique<Impl>()) {
@@ -112,10 +152,45 @@ IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, W
   s.jacobian = std::move(jacobian);
   s.weights = std::move(weights);
   s.options = options;
+  const auto n = static_cast<sunindextype>(s.pattern.n);
+  make_vectors(s, n);
+  SUNContext ctx = s.ctx.get();
+  const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
+  s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
+  s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));
+  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
+}
+
+IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weights,
+                     IdaOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& s = *impl_;
+  s.residual = std::move(residual);
+  s.linear = std::move(linear);
+  s.weights = std::move(weights);
+  s.options = options;
+  make_vectors(s, n);
+  SUNContext ctx = s.ctx.get();
+  SUNMatrix A = check_ptr(SUNMatNewEmpty(ctx), "SUNMatNewEmpty");
+  A->ops->getid = &Impl::matrix_id;
+  A->ops->zero = &Impl::matrix_zero;
+  A->ops->destroy = &Impl::matrix_destroy;
+  s.A.reset(A);
+  SUNLinearSolver LS = check_ptr(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
+  LS->content = &s;
+  LS->ops->gettype = &Impl::solver_type;
+  LS->ops->setup = &Impl::solver_setup;
+  LS->ops->solve = &Impl::solver_solve;
+  LS->ops->free = &Impl::solver_free;
+  s.LS.reset(LS);
+  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
+}
+
+namespace {
+void make_vectors(IdaSolver::Impl& s, sunindextype n) {
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   s.ctx.reset(ctx);
-  const auto n = static_cast<sunindextype>(s.pattern.n);
   s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
   s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
   // Fused vector operations (linear combinations in one pass): IDA's own vector
@@ -127,11 +202,8 @@ IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, W
     install_fast_serial_ops(s.y.get());
     install_fast_serial_ops(s.yp.get());
   }
-  const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
-  s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
-  s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));
-  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
 }
+}  // namespace
 
 IdaSolver::~IdaSolver() = default;
 
@@ -146,7 +218,7 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   check(IDASetErrHandlerFn(mem, &Impl::on_error, &s), "IDASetErrHandlerFn");
   check(IDAWFtolerances(mem, &Impl::ewt), "IDAWFtolerances");
   check(IDASetLinearSolver(mem, s.LS.get(), s.A.get()), "IDASetLinearSolver");
-  check(IDASetJacFn(mem, &Impl::jac), "IDASetJacFn");
+  check(IDASetJacFn(mem, s.linear.solve ? &Impl::setup_user : &Impl::jac), "IDASetJacFn");
   check(IDASetMaxOrd(mem, s.options.max_order), "IDASetMaxOrd");
   check(IDASetMaxNumSteps(mem, s.options.max_steps_between_outputs), "IDASetMaxNumSteps");
   check(IDASetDeltaCjLSetup(mem, s.options.delta_cj_lsetup), "IDASetDeltaCjLSetup");

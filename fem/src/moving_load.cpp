@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/period_fit.hpp"
@@ -52,6 +53,10 @@ void check(const FemOptions& o) {
     throw InputError(
         "fem.integrator",
         fmt::format("'{}' is not allowed; allowed values: \"ida\", \"newmark\"", o.integrator));
+  if (o.ida_linear_solver != "reduced" && o.ida_linear_solver != "full")
+    throw InputError("fem.ida_linear_solver",
+                     fmt::format("'{}' is not allowed; allowed values: \"reduced\", \"full\"",
+                                 o.ida_linear_solver));
   if (!(o.rtol > 0.0 && o.rtol < 1.0))
     throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
@@ -364,7 +369,18 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     io.rtol = o.rtol;
     // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
     // not force small steps.
-    IdaSolver ida(dae.pattern(), residual, jacobian, weights, io);
+    std::unique_ptr<FirstOrderBeam::ReducedSolver> reduced;
+    std::unique_ptr<IdaSolver> solver;
+    if (o.ida_linear_solver == "reduced") {
+      reduced = std::make_unique<FirstOrderBeam::ReducedSolver>(dae);
+      IdaSolver::LinearSolver linear{[&](double, double cj) { reduced->setup(cj); },
+                                     [&](const double* b, double* x) { reduced->solve(b, x); }};
+      solver = std::make_unique<IdaSolver>(dae.size(), residual, linear, weights, io);
+    } else {
+      solver = std::make_unique<IdaSolver>(dae.pattern(), residual, jacobian, weights, io);
+    }
+    IdaSolver& ida = *solver;
+    res.stats.ida_linear_solver = o.ida_linear_solver;
     std::vector<double> zero(2 * n, 0.0);
     auto st = ida.solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
       observe(t, y);

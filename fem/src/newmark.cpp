@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
@@ -27,10 +28,22 @@ NewmarkStats integrate_newmark(
   }
   const Eigen::SparseMatrix<double> Keff =
       K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(Keff);
+  // The mesh numbers DOFs along the beam: K_eff is banded and the natural order
+  // has no fill (AMD measured no better).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
+      solver(Keff);
   if (solver.info() != Eigen::Success)
     throw NumericalError(
         fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
+  // M and C share one compressed pattern on the FE beam: both products in one
+  // pass (as the IDA residual does); otherwise two Eigen products.
+  const bool fused =
+      M.isCompressed() && C.isCompressed() && M.nonZeros() == C.nonZeros() &&
+      std::equal(M.outerIndexPtr(), M.outerIndexPtr() + n + 1, C.outerIndexPtr()) &&
+      std::equal(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros(), C.innerIndexPtr());
+  const double a0 = 1.0 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1.0 / (beta * dt),
+               a3 = 0.5 / beta - 1.0, a4 = gamma / beta - 1.0, a5 = dt * (0.5 * gamma / beta - 1.0);
+  Eigen::VectorXd p(n), q(n), un(n), an(n);
   const long nsteps = static_cast<long>(std::ceil(t_end / dt - 1e-9));
   const long progress_every = std::max(1L, nsteps / 100);
   std::size_t next = 0;
@@ -38,11 +51,23 @@ NewmarkStats integrate_newmark(
     const double t = static_cast<double>(k) * dt;
     load(t, f);
     ++st.load_evals;
-    rhs = f + M * (u / (beta * dt * dt) + v / (beta * dt) + (0.5 / beta - 1.0) * a) +
-          C * ((gamma / (beta * dt)) * u + (gamma / beta - 1.0) * v +
-               dt * (0.5 * gamma / beta - 1.0) * a);
-    Eigen::VectorXd un = solver.solve(rhs);
-    Eigen::VectorXd an = (un - u) / (beta * dt * dt) - v / (beta * dt) - (0.5 / beta - 1.0) * a;
+    // rhs = f + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a)
+    p = a0 * u + a2 * v + a3 * a;
+    q = a1 * u + a4 * v + a5 * a;
+    if (fused) {
+      rhs = f;
+      const int* colptr = M.outerIndexPtr();
+      const int* row = M.innerIndexPtr();
+      const double *mv = M.valuePtr(), *cv = C.valuePtr();
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const double pj = p[j], qj = q[j];
+        for (int i = colptr[j]; i < colptr[j + 1]; ++i) rhs[row[i]] += mv[i] * pj + cv[i] * qj;
+      }
+    } else {
+      rhs = f + M * p + C * q;
+    }
+    un = solver.solve(rhs);
+    an = a0 * (un - u) - a2 * v - a3 * a;
     v += dt * ((1.0 - gamma) * a + gamma * an);
     u.swap(un);
     a.swap(an);

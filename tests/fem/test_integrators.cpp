@@ -1,8 +1,11 @@
 // Integrators: energy conservation (Newmark to round-off, IDA to its tolerance),
-// analytic Jacobian against finite differences, failures reported with context.
+// analytic Jacobian against finite differences, the one-pass residual and the
+// reduced Newton solver against direct evaluations, failures reported with context.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 
 #include "small_beam.hpp"
 #include "tbeam/core/error.hpp"
@@ -97,7 +100,9 @@ TEST(Ida, ConservesEnergyToItsTolerance) {
   }
 }
 
-TEST(FirstOrderBeam, AnalyticJacobianMatchesFiniteDifferences) {
+/// A short beam with every term switched on: damping, axial force, absorbing
+/// layer, a force and a couple part-way through the ramp.
+FeBeam everything_beam() {
   Model m = test::rail_beam(1.6e7);
   m.cd = 5000;
   m.N = 2e5;
@@ -113,7 +118,126 @@ TEST(FirstOrderBeam, AnalyticJacobianMatchesFiniteDifferences) {
   L.M0 = 500;
   L.v = 100;
   L.omega = 300;
-  const FeBeam beam(m, L, b);
+  return FeBeam(m, L, b);
+}
+
+TEST(FirstOrderBeam, ResidualIsTheSemiDiscreteEquation) {
+  // The one-pass residual against F written with Eigen's products (an
+  // independent evaluation of the same formula): equal to round-off.
+  const FeBeam beam = everything_beam();
+  const FirstOrderBeam dae(beam);
+  const int n = beam.dofs();
+  std::vector<double> y(2 * n), yp(2 * n), r(2 * n);
+  for (int i = 0; i < 2 * n; ++i) y[i] = 1e-4 * std::sin(i + 1.0), yp[i] = 1e-2 * std::cos(3.0 * i);
+  const double t = 7e-4;  // inside the ramp, load part-way along an element
+  dae.residual(t, y.data(), yp.data(), r.data());
+  Eigen::Map<const Vector> u(y.data(), n), w(y.data() + n, n), up(yp.data(), n),
+      wp(yp.data() + n, n);
+  Vector f;
+  beam.load_vector(t, f);
+  ASSERT_GT(f.cwiseAbs().maxCoeff(), 0.0);
+  const Vector rw = beam.M() * wp + beam.C() * w + beam.K() * u - f;
+  const Vector ru = up - w;
+  double scale = 0, err = 0;
+  for (int i = 0; i < n; ++i) {
+    scale = std::max({scale, std::abs(rw(i)), std::abs(ru(i))});
+    err = std::max({err, std::abs(r[i] - ru(i)), std::abs(r[n + i] - rw(i))});
+  }
+  EXPECT_LT(err, 1e-13 * scale);  // round-off of sums of ~18 terms
+}
+
+TEST(FirstOrderBeam, ReducedSolverSolvesTheFullNewtonSystem) {
+  // x from the n × n elimination must satisfy the 2n × 2n system J x = b,
+  // J from jacobian() (itself checked against finite differences below), for
+  // a first factorisation and a refactorisation at another cj.
+  const FeBeam beam = everything_beam();
+  const FirstOrderBeam dae(beam);
+  const int N = dae.size();
+  const auto& p = dae.pattern();
+  FirstOrderBeam::ReducedSolver solver(dae);
+  for (double cj : {2.0e4, 3.1e5}) {
+    std::vector<double> values(p.rowind.size());
+    dae.jacobian(cj, values.data());
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(N, N);
+    for (int j = 0; j < N; ++j)
+      for (int k = p.colptr[j]; k < p.colptr[j + 1]; ++k) J(p.rowind[k], j) += values[k];
+    Vector b(N), x(N);
+    for (int i = 0; i < N; ++i) b(i) = std::cos(0.7 * i) * (i < N / 2 ? 1e-3 : 1e3);
+    solver.setup(cj);
+    EXPECT_EQ(solver.cj(), cj);
+    solver.solve(b.data(), x.data());
+    const Vector x_dense = J.lu().solve(b);
+    // Both are backward stable; their difference is bounded by cond(J) ε ‖x‖.
+    const double cond = J.lu().rcond() > 0 ? 1.0 / J.lu().rcond() : 1e300;
+    EXPECT_LT((J * x - b).norm(), 1e-12 * (J.norm() * x.norm())) << "cj " << cj;
+    EXPECT_LT((x - x_dense).norm(), 10 * cond * 2.2e-16 * x_dense.norm()) << "cj " << cj;
+  }
+}
+
+TEST(Ida, ReducedAndFullLinearSolversGiveTheSameRun) {
+  // The same DAE, IDA's Newton systems solved by the n × n elimination (user
+  // linear solver) or by SUNLinSol_KLU on J: the solutions differ by round-off
+  // only, so IDA takes the same steps and ends at the same state.
+  const FeBeam beam = everything_beam();
+  const FirstOrderBeam dae(beam);
+  const int N = dae.size();
+  auto residual = [&](double t, const double* y, const double* yp, double* r) {
+    dae.residual(t, y, yp, r);
+  };
+  auto weights = [&](const double*, double* ewt) {
+    for (int i = 0; i < N; ++i) ewt[i] = i < N / 2 ? 1.0 / (1e-6 * 1e-4) : 0.0;
+  };
+  IdaOptions o;
+  o.rtol = 1e-6;
+  std::vector<double> outputs{5e-4, 1e-3, 2e-3}, zero(N, 0.0), end[2];
+  long steps[2] = {0, 0};
+  {
+    IdaSolver full(
+        dae.pattern(), residual,
+        [&](double, double cj, const double*, const double*, double* v) { dae.jacobian(cj, v); },
+        weights, o);
+    steps[0] = full.solve(0.0, zero, zero, outputs,
+                          [&](double, const double* y, const double*) { end[0].assign(y, y + N); })
+                   .steps;
+  }
+  {
+    FirstOrderBeam::ReducedSolver reduced(dae);
+    IdaSolver::LinearSolver linear{[&](double, double cj) { reduced.setup(cj); },
+                                   [&](const double* b, double* x) { reduced.solve(b, x); }};
+    IdaSolver ida(N, residual, linear, weights, o);
+    const auto st =
+        ida.solve(0.0, zero, zero, outputs,
+                  [&](double, const double* y, const double*) { end[1].assign(y, y + N); });
+    steps[1] = st.steps;
+    EXPECT_GT(st.jacobian_evals, 0);  // setups are counted as Jacobian evaluations
+  }
+  EXPECT_EQ(steps[0], steps[1]);
+  double scale = 0, diff = 0;
+  for (int i = 0; i < N / 2; ++i) {
+    scale = std::max(scale, std::abs(end[0][i]));
+    diff = std::max(diff, std::abs(end[0][i] - end[1][i]));
+  }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT(diff, 1e-9 * scale);  // round-off, amplified over the run: far below rtol
+}
+
+TEST(Ida, UserLinearSolverExceptionsAreRethrown) {
+  IdaSolver::LinearSolver linear{
+      [](double, double) {},
+      [](const double*, double*) { throw NumericalError("thrown inside the linear solve"); }};
+  IdaSolver ida(
+      1, [](double, const double* y, const double* yp, double* r) { r[0] = yp[0] + y[0] - 1.0; },
+      linear, [](const double*, double* w) { w[0] = 1.0; }, IdaOptions{});
+  try {
+    ida.solve(0.0, {0.0}, {1.0}, {1.0}, [](double, const double*, const double*) {});
+    FAIL();
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("thrown inside the linear solve"), std::string::npos);
+  }
+}
+
+TEST(FirstOrderBeam, AnalyticJacobianMatchesFiniteDifferences) {
+  const FeBeam beam = everything_beam();
   const FirstOrderBeam dae(beam);
   const int N = dae.size();
   const auto& p = dae.pattern();

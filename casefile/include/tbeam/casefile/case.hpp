@@ -7,7 +7,8 @@
 //   [foundation] ks, xi | cd                   (xi = c_d / (2 sqrt(m k_s)))
 //   [load]       F0, M0 (default 0), v, omega | omega_ratio
 //   [analytic]   formulation = "corrected" (default) | "paper"
-//   [fem]        length, h, absorb_length, absorb_strength, integrator, rtol, atol,
+//   [fem]        length, h, absorb_length, absorb_strength, integrator,
+//                ida_linear_solver, rtol, atol,
 //                dt, travel, ramp, periods, samples_per_period, x1_min, x1_max, dx1
 //                defect (test only) — all optional; the FE module checks their ranges
 //   [compare]    tol_Phi, tol_Psi, tol_M, tol_V, norm, window, exclude_elements,

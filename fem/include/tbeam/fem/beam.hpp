@@ -54,8 +54,11 @@ class FeBeam {
 
   double load_position(double t) const { return layout_.x_start + load_.v * t; }
   double ramp(double t) const;
-  /// f(t) added into `f` (which must have dofs() entries and is zeroed first).
+  /// f(t) into `f` (resized to dofs() and zeroed first).
   void load_vector(double t, Vector& f) const;
+  /// The non-zero part of f(t): entries first_dof … first_dof + 3 are `fe`.
+  /// Returns false (and leaves the outputs alone) while the ramp is still zero.
+  bool element_load(double t, int& first_dof, Vector4& fe) const;
   /// Absorbing-layer damping rate a(x) [1/s].
   double absorbing_rate(double x) const;
 

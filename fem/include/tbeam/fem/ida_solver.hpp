@@ -1,9 +1,10 @@
-// tbeam/fem/ida_solver.hpp — a thin C++ owner of SUNDIALS IDA with a sparse
-// KLU linear solver, for F(t, y, y') = 0.
+// tbeam/fem/ida_solver.hpp — a thin C++ owner of SUNDIALS IDA for
+// F(t, y, y') = 0, its Newton systems solved either by SUNLinSol_KLU on a sparse
+// Jacobian or by a linear solver the caller supplies.
 //
 // It knows nothing of beams (after deal.II's SUNDIALS::IDA): the caller gives
-// residual, Jacobian (dF/dy + cj dF/dy' into a fixed CSC pattern), error-weight
-// and observer callbacks. SUNDIALS handles are held by RAII owners, every
+// residual, Jacobian (dF/dy + cj dF/dy' into a fixed CSC pattern) or
+// setup/solve, error-weight and observer callbacks. SUNDIALS handles are held by RAII owners, every
 // return code is checked and reported with the function's name, and no
 // exception crosses a C frame: a callback's exception is captured, IDA is told
 // the failure is unrecoverable, and the exception is rethrown after IDASolve.
@@ -53,8 +54,23 @@ class IdaSolver {
   using Weights = std::function<void(const double* y, double* ewt)>;
   using Observer = std::function<void(double t, const double* y, const double* yp)>;
 
+  /// A linear solver of the caller's own for IDA's Newton systems (after
+  /// deal.II's setup_jacobian / solve_with_jacobian): setup(t, cj) prepares
+  /// J = dF/dy + cj dF/dy'; solve(b, x) writes x = J⁻¹ b for the J of the last
+  /// setup (IDA itself rescales x when cj has moved since, as for any direct
+  /// solver).
+  struct LinearSolver {
+    std::function<void(double t, double cj)> setup;
+    std::function<void(const double* b, double* x)> solve;
+  };
+
+  /// Newton systems solved by SUNLinSol_KLU on the given sparse Jacobian.
   IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
             IdaOptions options);
+  /// Newton systems solved by `linear` (n unknowns). IDA sees a direct solver
+  /// with an opaque matrix: `linear.setup` runs where a Jacobian would be
+  /// evaluated, and counts as one.
+  IdaSolver(int n, Residual residual, LinearSolver linear, Weights weights, IdaOptions options);
   ~IdaSolver();
   IdaSolver(const IdaSolver&) = delete;
   IdaSolver& operator=(const IdaSolver&) = delete;

@@ -37,12 +37,16 @@ struct FemOptions {
   double absorb_length = kAuto;    ///< fem.absorb_length: each end [m]
   double absorb_strength = kAuto;  ///< fem.absorb_strength: a_max [1/s]
   std::string integrator = "ida";  ///< fem.integrator: "ida" or "newmark"
-  double rtol = 1e-5;              ///< fem.rtol (IDA)
-  double atol = kAuto;             ///< fem.atol (IDA) [m]; default rtol × deflection scale
-  double dt = kAuto;               ///< fem.dt (Newmark) [s]
-  double travel = kAuto;           ///< fem.travel: distance run before sampling [m]
-  double ramp = kAuto;             ///< fem.ramp: smooth-start duration [s]
-  int periods = 2;                 ///< fem.periods: load periods fitted
+  /// fem.ida_linear_solver: IDA's Newton systems by "reduced" (velocities
+  /// eliminated: KLU on cj² M + cj C + K, n × n) or "full" (SUNLinSol_KLU on the
+  /// 2n × 2n Jacobian). Same answer to round-off; "reduced" is faster.
+  std::string ida_linear_solver = "reduced";
+  double rtol = 1e-5;     ///< fem.rtol (IDA)
+  double atol = kAuto;    ///< fem.atol (IDA) [m]; default rtol × deflection scale
+  double dt = kAuto;      ///< fem.dt (Newmark) [s]
+  double travel = kAuto;  ///< fem.travel: distance run before sampling [m]
+  double ramp = kAuto;    ///< fem.ramp: smooth-start duration [s]
+  int periods = 2;        ///< fem.periods: load periods fitted
   /// fem.samples_per_period; 0 = automatic: max(32, 16 per element crossing).
   /// Samples must not be synchronous with node crossing (period h/v): if they
   /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
@@ -86,6 +90,7 @@ struct SteadyPoint {
 
 struct FemStats {
   std::string integrator;
+  std::string ida_linear_solver;  ///< IDA only
   int dofs = 0;
   long steps = 0, residual_evals = 0, jacobian_evals = 0, linear_setups = 0, nonlinear_iters = 0,
        nonlinear_conv_fails = 0, error_test_fails = 0;
