@@ -2,7 +2,7 @@
 // and time-to-accuracy against the closed form on the paper's rail
 // (v = 200 m/s, ω = ω_r, ξ = 0.1, Φ on |x1| ≤ 5 m). Runs take seconds, so this is
 // a plain timing program (each configuration once), not a Google Benchmark loop.
-//   build/bench/bench_fem            (about two minutes on 2 cores)
+//   build/bench/bench_fem [all|steps|accuracy]   (about nine minutes for all)
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -29,7 +29,12 @@ double phi_error(const fem::FemResult& r, const compare::Series& exact) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const std::string part = argc > 1 ? argv[1] : "all";
+  if (part != "all" && part != "steps" && part != "accuracy") {
+    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy]\n");
+    return 2;
+  }
   const Model m = rail();
   Model und = m;
   und.cd = 0;
@@ -41,38 +46,60 @@ int main() {
   for (int i = 0; i <= 100; ++i) window.push_back(-5.0 + 0.1 * i);
   const auto exact = compare::closed_form(m, L, analytic::Formulation::corrected, window);
 
-  std::printf("Per-step cost per DOF (short run: 5 m of travel, h = 0.08 m, IDA rtol = 1e-4)\n");
-  std::printf("%8s %14s %14s %14s %10s\n", "DOFs", "newmark [ns]", "ida [ns]", "ida steps",
-              "ida/newmark");
-  for (int dofs : {4000, 8000, 16000, 32000, 64000}) {
-    double cost[2];
-    long ida_steps = 0;
-    for (int k = 0; k < 2; ++k) {
-      fem::FemOptions o;
-      o.integrator = k == 0 ? "newmark" : "ida";
-      o.rtol = 1e-4;
-      o.h = 0.08;
-      o.travel = 5.0;
-      o.x1_min = -5;
-      o.x1_max = 5;
-      o.length = 0.08 * (dofs / 2 - 1);
-      const auto r = fem::run_moving_load(m, L, o);
-      cost[k] = r.stats.wall_seconds / (static_cast<double>(r.stats.steps) * r.stats.dofs) * 1e9;
-      if (k == 1) ida_steps = r.stats.steps;
+  if (part != "accuracy") {
+    // 64 outputs in all, so that neither integrator's cost is dominated by
+    // sampling (IDA interpolates at each output; Newmark observes at its steps).
+    std::printf(
+        "Per-step cost per DOF [ns] (5 m of travel, h = 0.08 m, Newmark dt = h/16v, IDA rtol = "
+        "1e-4, 64 outputs)\n"
+        "  ida        = reduced n x n Newton solve (KLU), tbeam's vector kernels (the default)\n"
+        "  ida full   = SUNLinSol_KLU on the 2n x 2n Jacobian\n"
+        "  ida libvec = reduced, SUNDIALS' own serial vector kernels (Debian: built -O0)\n");
+    std::printf("%8s %10s %10s %10s %10s %10s %12s\n", "DOFs", "newmark", "ida", "ida full",
+                "ida libvec", "ida steps", "ida/newmark");
+    for (int dofs : {4000, 8000, 16000, 32000, 64000}) {
+      double cost[4];
+      long ida_steps = 0;
+      for (int k = 0; k < 4; ++k) {
+        fem::FemOptions o;
+        o.integrator = k == 0 ? "newmark" : "ida";
+        o.ida_linear_solver = k == 2 ? "full" : "reduced";
+        o.ida_fast_vector_ops = k != 3;
+        o.rtol = 1e-4;
+        o.h = 0.08;
+        o.travel = 5.0;
+        o.x1_min = -5;
+        o.x1_max = 5;
+        o.length = 0.08 * (dofs / 2 - 1);
+        o.dt = o.h / (16 * L.v);
+        o.periods = 1;
+        o.samples_per_period = 64;
+        const auto r = fem::run_moving_load(m, L, o);
+        cost[k] = r.stats.wall_seconds / (static_cast<double>(r.stats.steps) * r.stats.dofs) * 1e9;
+        if (k == 1) ida_steps = r.stats.steps;
+      }
+      std::printf("%8d %10.1f %10.1f %10.1f %10.1f %10ld %12.2f\n", dofs, cost[0], cost[1], cost[2],
+                  cost[3], ida_steps, cost[1] / cost[0]);
     }
-    std::printf("%8d %14.1f %14.1f %14ld %10.2f\n", dofs, cost[0], cost[1], ida_steps,
-                cost[1] / cost[0]);
+    std::printf("(target: IDA per-step cost per DOF <= 2x Newmark's; flat columns = O(n))\n\n");
   }
-  std::printf("(target: IDA per-step cost per DOF <= 2x Newmark's; flat columns = O(n))\n\n");
+  if (part == "steps") return 0;
 
+  // Each integrator gets a grid of its own settings; "fastest to" is the
+  // quickest run under the bar. Newmark's step cannot exceed h/(16 v): the
+  // sample spacing of the period fit (16 per element crossing), which IDA
+  // meets by interpolation instead.
   std::printf("Time to accuracy (full run, default layout per h)\n");
-  std::printf("%10s %8s %10s %10s %12s %10s\n", "integrator", "h [m]", "setting", "wall [s]",
+  std::printf("%10s %8s %14s %10s %12s %10s\n", "integrator", "h [m]", "setting", "wall [s]",
               "Phi error", "steps");
   struct Best {
     double t1 = 1e300, t01 = 1e300;
   } best[2];
-  for (double h : {0.08, 0.04}) {
-    for (double f : {1.0, 0.5, 0.25}) {
+  // IDA's cost at fixed rtol grows as 1/h (its steps follow the load's time
+  // scales, not the mesh), Newmark's as 1/h² (its step is tied to h): the
+  // grid goes one mesh finer than the coarsest one under 0.1 %.
+  for (double h : {0.08, 0.04, 0.03}) {
+    for (double f : {1.0, 0.5}) {
       fem::FemOptions o;
       o.integrator = "newmark";
       o.h = h;
@@ -81,13 +108,14 @@ int main() {
       o.dt = f * h / (16 * L.v);  // the default is h/(16 v): 16 samples per element crossing
       const auto r = fem::run_moving_load(m, L, o);
       const double e = phi_error(r, exact);
-      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "newmark", h,
-                  ("h/16v x" + std::to_string(f).substr(0, 4)).c_str(), r.stats.wall_seconds, e,
-                  r.stats.steps);
+      char setting[32];
+      std::snprintf(setting, sizeof setting, "dt h/16v x%.2f", f);
+      std::printf("%10s %8.3g %14s %10.3f %12.3e %10ld\n", "newmark", h, setting,
+                  r.stats.wall_seconds, e, r.stats.steps);
       if (e < 1e-2) best[0].t1 = std::min(best[0].t1, r.stats.wall_seconds);
       if (e < 1e-3) best[0].t01 = std::min(best[0].t01, r.stats.wall_seconds);
     }
-    for (double rtol : {1e-4, 1e-5, 1e-6}) {
+    for (double rtol : {1e-4, 3e-5, 1e-5, 5e-6, 2e-6}) {
       fem::FemOptions o;
       o.integrator = "ida";
       o.h = h;
@@ -98,7 +126,7 @@ int main() {
       const double e = phi_error(r, exact);
       char setting[32];
       std::snprintf(setting, sizeof setting, "rtol %.0e", rtol);
-      std::printf("%10s %8.3g %10s %10.3f %12.3e %10ld\n", "ida", h, setting, r.stats.wall_seconds,
+      std::printf("%10s %8.3g %14s %10.3f %12.3e %10ld\n", "ida", h, setting, r.stats.wall_seconds,
                   e, r.stats.steps);
       if (e < 1e-2) best[1].t1 = std::min(best[1].t1, r.stats.wall_seconds);
       if (e < 1e-3) best[1].t01 = std::min(best[1].t01, r.stats.wall_seconds);

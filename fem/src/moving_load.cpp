@@ -367,6 +367,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     };
     IdaOptions io;
     io.rtol = o.rtol;
+    io.fast_vector_ops = o.ida_fast_vector_ops;
     // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
     // not force small steps.
     std::unique_ptr<FirstOrderBeam::ReducedSolver> reduced;

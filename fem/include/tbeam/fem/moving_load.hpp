@@ -56,6 +56,9 @@ struct FemOptions {
   std::vector<double> history_x;                    ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;                   ///< moving-frame points whose w(t) is recorded
   bool progress = false;                            ///< progress line on stderr
+  /// Not a case key (bench only): false runs IDA on SUNDIALS' own serial vector
+  /// kernels instead of tbeam's compiled ones (nvector_kernels.hpp).
+  bool ida_fast_vector_ops = true;
   /// Test only (fem.defect): "linear_load_split" distributes the force linearly
   /// onto the deflection DOFs; "foundation_damping_sign" flips c_d in the FE
   /// model. Both exist to show that the comparison gate catches real errors.
