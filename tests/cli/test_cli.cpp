@@ -219,6 +219,7 @@ TEST(Cli, FemBadInputNamesTheKeyAndWritesNothing) {
   for (const auto& [set, field] : {std::pair<std::string, std::string>{"fem.h=5", "fem.h"},
                                    {"fem.length=10", "fem.length"},
                                    {"fem.integrator=rk4", "fem.integrator"},
+                                   {"fem.ida_linear_solver=lu", "fem.ida_linear_solver"},
                                    {"fem.periods=1.5", "fem.periods"},
                                    {"fem.rtol=2", "fem.rtol"}}) {
     const auto r = run("fem " + kCase + " --set " + set + " --csv " + out);
