@@ -136,12 +136,26 @@ struct IdaSolver::Impl {
       return -1;
     }
   }
-};
 
-namespace {
-// The context and the two state vectors, common to both modes.
-void make_vectors(IdaSolver::Impl& s, sunindextype n);
-}  // namespace
+  // The context and the two state vectors, common to both modes.
+  void make_vectors(sunindextype n) {
+    Impl& s = *this;
+    SUNContext ctx = nullptr;
+    check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+    s.ctx.reset(ctx);
+    s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+    s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+    // Fused vector operations (linear combinations in one pass) and compiled
+    // kernels: IDA's own vector work is a third of a step on the FE beam. IDA's
+    // internal vectors are cloned from y and inherit both.
+    check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+    check(N_VEnableFusedOps_Serial(s.yp.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
+    if (s.options.fast_vector_ops) {
+      install_fast_serial_ops(s.y.get());
+      install_fast_serial_ops(s.yp.get());
+    }
+  }
+};
 
 IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
                      IdaOptions options)
@@ -153,7 +167,7 @@ IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, W
   s.weights = std::move(weights);
   s.options = options;
   const auto n = static_cast<sunindextype>(s.pattern.n);
-  make_vectors(s, n);
+  s.make_vectors(n);
   SUNContext ctx = s.ctx.get();
   const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
   s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
@@ -169,7 +183,7 @@ IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weig
   s.linear = std::move(linear);
   s.weights = std::move(weights);
   s.options = options;
-  make_vectors(s, n);
+  s.make_vectors(n);
   SUNContext ctx = s.ctx.get();
   SUNMatrix A = check_ptr(SUNMatNewEmpty(ctx), "SUNMatNewEmpty");
   A->ops->getid = &Impl::matrix_id;
@@ -185,25 +199,6 @@ IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weig
   s.LS.reset(LS);
   s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
 }
-
-namespace {
-void make_vectors(IdaSolver::Impl& s, sunindextype n) {
-  SUNContext ctx = nullptr;
-  check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
-  s.ctx.reset(ctx);
-  s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
-  s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
-  // Fused vector operations (linear combinations in one pass): IDA's own vector
-  // work is most of a step on this problem; IDA's internal vectors are cloned
-  // from y and inherit the setting.
-  check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
-  check(N_VEnableFusedOps_Serial(s.yp.get(), SUNTRUE), "N_VEnableFusedOps_Serial");
-  if (s.options.fast_vector_ops) {
-    install_fast_serial_ops(s.y.get());
-    install_fast_serial_ops(s.yp.get());
-  }
-}
-}  // namespace
 
 IdaSolver::~IdaSolver() = default;
 
