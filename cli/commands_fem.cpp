@@ -35,6 +35,7 @@ fem::FemOptions fem_options(const Case& c) {
   num("rtol", o.rtol);
   num("atol", o.atol);
   num("dt", o.dt);
+  num("rho_inf", o.rho_inf);
   num("travel", o.travel);
   num("ramp", o.ramp);
   integer("periods", o.periods);

@@ -59,6 +59,8 @@ const KeySpec kSchema[] = {
     {"fem.rtol", Kind::number, nullptr, "IDA relative tolerance"},
     {"fem.atol", Kind::number, nullptr, "IDA absolute tolerance on deflection [m]"},
     {"fem.dt", Kind::number, nullptr, "Newmark time step [s]"},
+    {"fem.rho_inf", Kind::number, nullptr,
+     "Newmark generalized-alpha high-frequency spectral radius, [0, 1]; 1 = no numerical damping"},
     {"fem.travel", Kind::number, nullptr, "distance the load runs before sampling [m]"},
     {"fem.ramp", Kind::number, nullptr, "smooth-start duration [s]"},
     {"fem.periods", Kind::number, nullptr, "load periods fitted (integer)"},

@@ -57,6 +57,8 @@ void check(const FemOptions& o) {
     throw InputError("fem.ida_linear_solver",
                      fmt::format("'{}' is not allowed; allowed values: \"reduced\", \"full\"",
                                  o.ida_linear_solver));
+  if (!(o.rho_inf >= 0.0 && o.rho_inf <= 1.0))
+    throw InputError("fem.rho_inf", fmt::format("allowed range [0, 1]; got {}", o.rho_inf));
   if (!(o.rtol > 0.0 && o.rtol < 1.0))
     throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
@@ -337,7 +339,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     auto st = integrate_newmark(
         beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
         t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
-        progress);
+        progress, o.rho_inf);
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
   } else {

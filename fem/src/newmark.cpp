@@ -1,3 +1,5 @@
+// Newmark / generalized-α (Chung & Hulbert 1993) with constant step; the
+// scheme is stated in tbeam/fem/newmark.hpp.
 #include "tbeam/fem/newmark.hpp"
 
 #include <fmt/format.h>
@@ -5,69 +7,112 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::fem {
+namespace {
+
+bool same_pattern(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
+  return a.isCompressed() && b.isCompressed() && a.cols() == b.cols() &&
+         a.nonZeros() == b.nonZeros() &&
+         std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.cols() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+}  // namespace
+
+GeneralizedAlpha GeneralizedAlpha::from_rho_inf(double rho_inf) {
+  if (!(rho_inf >= 0.0 && rho_inf <= 1.0))
+    throw std::invalid_argument(fmt::format("rho_inf = {} outside [0, 1]", rho_inf));
+  GeneralizedAlpha g;
+  g.rho_inf = rho_inf;
+  if (rho_inf < 1.0) {
+    g.alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+    g.alpha_f = rho_inf / (rho_inf + 1.0);
+  }  // ρ∞ = 1: α_m = α_f = 0, the average-acceleration rule
+  g.gamma = 0.5 - g.alpha_m + g.alpha_f;
+  g.beta = 0.25 * (1.0 - g.alpha_m + g.alpha_f) * (1.0 - g.alpha_m + g.alpha_f);
+  return g;
+}
 
 NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
     const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
     double dt, double t_end, const std::vector<double>& outputs,
     const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
-    const std::function<void(double)>& progress) {
-  constexpr double gamma = 0.5, beta = 0.25;
+    const std::function<void(double)>& progress, double rho_inf) {
+  const GeneralizedAlpha g = GeneralizedAlpha::from_rho_inf(rho_inf);
+  const double am = g.alpha_m, af = g.alpha_f, gamma = g.gamma, beta = g.beta;
   const Eigen::Index n = M.rows();
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), a(n), f(n), rhs(n);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), a(n), f(n), f_old(n),
+                  rhs(n);
   NewmarkStats st;
   load(0.0, f);
   ++st.load_evals;
   {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass(M);
-    a = mass.solve(f);
+    a = mass.solve(f);  // consistent start: M a0 = f(0) − C v0 − K u0 with u0 = v0 = 0
   }
+  // Newmark coefficients: a_{n+1} = c0 (u_{n+1} − u_n) − c2 v_n − c3 a_n,
+  // v_{n+1} = c1 (u_{n+1} − u_n) − c4 v_n − c5 a_n.
+  const double c0 = 1.0 / (beta * dt * dt), c1 = gamma / (beta * dt), c2 = 1.0 / (beta * dt),
+               c3 = 0.5 / beta - 1.0, c4 = gamma / beta - 1.0, c5 = dt * (0.5 * gamma / beta - 1.0);
   const Eigen::SparseMatrix<double> Keff =
-      K + (gamma / (beta * dt)) * C + (1.0 / (beta * dt * dt)) * M;
+      (1.0 - af) * K + ((1.0 - af) * c1) * C + ((1.0 - am) * c0) * M;
   // The mesh numbers DOFs along the beam: K_eff is banded and the natural order
   // has no fill (AMD measured no better).
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>
       solver(Keff);
   if (solver.info() != Eigen::Success)
-    throw NumericalError(
-        fmt::format("Newmark: factorisation of K + 2C/dt + 4M/dt² failed (dt = {} s)", dt));
-  // M and C share one compressed pattern on the FE beam: both products in one
-  // pass (as the IDA residual does); otherwise two Eigen products.
-  const bool fused =
-      M.isCompressed() && C.isCompressed() && M.nonZeros() == C.nonZeros() &&
-      std::equal(M.outerIndexPtr(), M.outerIndexPtr() + n + 1, C.outerIndexPtr()) &&
-      std::equal(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros(), C.innerIndexPtr());
-  const double a0 = 1.0 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1.0 / (beta * dt),
-               a3 = 0.5 / beta - 1.0, a4 = gamma / beta - 1.0, a5 = dt * (0.5 * gamma / beta - 1.0);
+    throw NumericalError(fmt::format(
+        "Newmark: factorisation of the effective stiffness failed (dt = {} s, rho_inf = {})", dt,
+        rho_inf));
+  // M, C (and K) share one compressed pattern on the FE beam: the products in
+  // one pass (as the IDA residual does); otherwise Eigen's products.
+  const bool fused = same_pattern(M, C) && (af == 0.0 || same_pattern(M, K));
   Eigen::VectorXd p(n), q(n), un(n), an(n);
   const long nsteps = static_cast<long>(std::ceil(t_end / dt - 1e-9));
   const long progress_every = std::max(1L, nsteps / 100);
   std::size_t next = 0;
   for (long k = 1; k <= nsteps; ++k) {
     const double t = static_cast<double>(k) * dt;
+    if (af != 0.0) f_old = f;
     load(t, f);
     ++st.load_evals;
-    // rhs = f + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a)
-    p = a0 * u + a2 * v + a3 * a;
-    q = a1 * u + a4 * v + a5 * a;
-    if (fused) {
+    // Balance at n+1−α: M a_{n+1−αm} + C v_{n+1−αf} + K u_{n+1−αf} = (1−αf) f_{n+1} + αf f_n,
+    // x_{n+1−α} = (1−α) x_{n+1} + α x_n, solved for u_{n+1}:
+    //   K_eff u_{n+1} = f_α + M p + C q − αf K u_n,
+    //   p = (1−αm)(c0 u + c2 v + c3 a) − αm a,  q = (1−αf)(c1 u + c4 v + c5 a) − αf v.
+    p = (1.0 - am) * (c0 * u + c2 * v + c3 * a) - am * a;
+    q = (1.0 - af) * (c1 * u + c4 * v + c5 * a) - af * v;
+    if (af != 0.0)
+      rhs = (1.0 - af) * f + af * f_old;
+    else
       rhs = f;
+    if (fused) {
       const int* colptr = M.outerIndexPtr();
       const int* row = M.innerIndexPtr();
-      const double *mv = M.valuePtr(), *cv = C.valuePtr();
-      for (Eigen::Index j = 0; j < n; ++j) {
-        const double pj = p[j], qj = q[j];
-        for (int i = colptr[j]; i < colptr[j + 1]; ++i) rhs[row[i]] += mv[i] * pj + cv[i] * qj;
+      const double *mv = M.valuePtr(), *cv = C.valuePtr(), *kv = K.valuePtr();
+      if (af == 0.0) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+          const double pj = p[j], qj = q[j];
+          for (int i = colptr[j]; i < colptr[j + 1]; ++i) rhs[row[i]] += mv[i] * pj + cv[i] * qj;
+        }
+      } else {
+        for (Eigen::Index j = 0; j < n; ++j) {
+          const double pj = p[j], qj = q[j], rj = -af * u[j];
+          for (int i = colptr[j]; i < colptr[j + 1]; ++i)
+            rhs[row[i]] += mv[i] * pj + cv[i] * qj + kv[i] * rj;
+        }
       }
     } else {
-      rhs = f + M * p + C * q;
+      rhs += M * p + C * q;
+      if (af != 0.0) rhs -= af * (K * u);
     }
     un = solver.solve(rhs);
-    an = a0 * (un - u) - a2 * v - a3 * a;
+    an = c0 * (un - u) - c2 * v - c3 * a;
     v += dt * ((1.0 - gamma) * a + gamma * an);
     u.swap(un);
     a.swap(an);

@@ -220,6 +220,7 @@ TEST(Cli, FemBadInputNamesTheKeyAndWritesNothing) {
                                    {"fem.length=10", "fem.length"},
                                    {"fem.integrator=rk4", "fem.integrator"},
                                    {"fem.ida_linear_solver=lu", "fem.ida_linear_solver"},
+                                   {"fem.rho_inf=1.5", "fem.rho_inf"},
                                    {"fem.periods=1.5", "fem.periods"},
                                    {"fem.rtol=2", "fem.rtol"}}) {
     const auto r = run("fem " + kCase + " --set " + set + " --csv " + out);

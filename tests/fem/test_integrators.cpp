@@ -60,6 +60,113 @@ TEST(Newmark, ConservesEnergyToRoundOffWithoutDamping) {
   EXPECT_LT(drift, 1e-11);
 }
 
+/// A single-DOF oscillator m ü + k u = f as 1 × 1 sparse matrices.
+struct Oscillator {
+  SparseMatrix M, C, K;
+  explicit Oscillator(double omega) : M(1, 1), C(1, 1), K(1, 1) {
+    M.insert(0, 0) = 1.0;
+    C.insert(0, 0) = 0.0;
+    K.insert(0, 0) = omega * omega;
+    M.makeCompressed(), C.makeCompressed(), K.makeCompressed();
+  }
+};
+
+TEST(GeneralizedAlpha, ParametersAreChungHulberts) {
+  // Closed form (Chung & Hulbert 1993): αm = (2ρ−1)/(ρ+1), αf = ρ/(ρ+1),
+  // γ = ½ − αm + αf, β = ¼ (1 − αm + αf)²; ρ∞ = 1 is average acceleration.
+  const auto g1 = GeneralizedAlpha::from_rho_inf(1.0);
+  EXPECT_EQ(g1.alpha_m, 0.0);
+  EXPECT_EQ(g1.alpha_f, 0.0);
+  EXPECT_EQ(g1.gamma, 0.5);
+  EXPECT_EQ(g1.beta, 0.25);
+  const auto g = GeneralizedAlpha::from_rho_inf(0.5);
+  EXPECT_DOUBLE_EQ(g.alpha_m, 0.0);
+  EXPECT_DOUBLE_EQ(g.alpha_f, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(g.gamma, 5.0 / 6.0);
+  EXPECT_DOUBLE_EQ(g.beta, 4.0 / 9.0);
+  EXPECT_THROW(GeneralizedAlpha::from_rho_inf(1.1), std::invalid_argument);
+  EXPECT_THROW(GeneralizedAlpha::from_rho_inf(-0.1), std::invalid_argument);
+}
+
+TEST(GeneralizedAlpha, DampsUnresolvedFrequenciesByRhoInfPerStep) {
+  // ω dt = 1e6: far above resolution. The scheme's spectral radius tends to ρ∞
+  // there (its design property), so the free response shrinks by ρ∞ per step.
+  // At the limit the amplification matrix has the triple eigenvalue −ρ∞
+  // (Chung & Hulbert's choice), so |u_k| ∝ k² ρ∞^k: the rate measured over steps
+  // k0 … 2 k0 carries a bias 2^(2/k0) − 1, and the finite ω dt splits the triple
+  // eigenvalue by ~(ω dt)^(−2/3) = 1e-4. Tolerance: twice the bias plus 1e-3.
+  // k0 keeps ρ∞^(2 k0) far above the smallest double.
+  const double omega = 1e6, dt = 1.0;
+  const Oscillator o(omega);
+  auto kick = [](double t, Vector& f) {
+    f.setZero(1);
+    if (t == 0.0) f(0) = 1.0;  // a0 = 1, then free vibration
+  };
+  std::vector<double> outputs;
+  for (int k = 1; k <= 2000; ++k) outputs.push_back(k * dt);
+  for (auto [rho, k0] : {std::pair{0.3, 200}, {0.6, 500}, {0.9, 1000}}) {
+    std::vector<double> u;
+    integrate_newmark(
+        o.M, o.C, o.K, kick, dt, 2 * k0 * dt, outputs,
+        [&](double, const Vector& x, const Vector&) { u.push_back(std::abs(x(0))); }, {}, rho);
+    ASSERT_EQ(u.size(), static_cast<std::size_t>(2 * k0));
+    // u alternates in sign with (−ρ∞)^k: take the envelope over neighbouring pairs.
+    const double a = std::max(u[k0 - 2], u[k0 - 1]), b = std::max(u[2 * k0 - 2], u[2 * k0 - 1]);
+    ASSERT_GT(b, 0.0) << "rho_inf " << rho;
+    const double rate = std::pow(b / a, 1.0 / k0);
+    const double tol = 2.0 * (std::pow(2.0, 2.0 / k0) - 1.0) + 1e-3;
+    EXPECT_NEAR(rate / rho, 1.0, tol) << "rho_inf " << rho;
+  }
+  {
+    // ρ∞ = 1 keeps the energy however large ω dt is; ρ∞ = 0 annihilates the
+    // response within a few steps (measured against the undamped amplitude).
+    std::vector<double> e, undamped, annihilated;
+    integrate_newmark(
+        o.M, o.C, o.K, kick, dt, 400 * dt, outputs,
+        [&](double, const Vector& x, const Vector& v) {
+          e.push_back(0.5 * v(0) * v(0) + 0.5 * omega * omega * x(0) * x(0));
+          undamped.push_back(std::abs(x(0)));
+        },
+        {}, 1.0);
+    // Round-off only: measured 1.6e-11 relative over 400 steps at ω dt = 1e6; bound 1e-9.
+    EXPECT_NEAR(e.back(), e.front(), 1e-9 * e.front());
+    integrate_newmark(
+        o.M, o.C, o.K, kick, dt, 10 * dt, outputs,
+        [&](double, const Vector& x, const Vector&) { annihilated.push_back(std::abs(x(0))); }, {},
+        0.0);
+    const double scale = *std::max_element(undamped.begin(), undamped.end());
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT(annihilated.back(), 1e-12 * scale);
+  }
+}
+
+TEST(GeneralizedAlpha, IsSecondOrderAtResolvedFrequencies) {
+  // ü + u = sin 2t from rest: u = (2 sin t − sin 2t)/3 (closed form; a load
+  // that varies, so that where the load is evaluated matters). Error at t = 1
+  // for dt = 6.25e-3, 3.125e-3, 1.5625e-3. The observed order tends to 2 with a
+  // deviation that halves with dt (measured from dt = 0.05 down: ρ∞ = 0
+  // +0.18, +0.12, +0.068, +0.037, +0.019; ρ∞ = 0.5 −0.071, −0.036, −0.018,
+  // −0.009, −0.004); on this range it is below 0.04: band 2 ± 0.05. Evaluating
+  // the load at t_{n+1} instead of interpolating it drops the order to 1.
+  const Oscillator o(1.0);
+  auto load = [](double t, Vector& f) { f.setConstant(1, std::sin(2.0 * t)); };
+  for (double rho : {1.0, 0.8, 0.5, 0.0}) {
+    double err[3];
+    int i = 0;
+    for (double dt : {6.25e-3, 3.125e-3, 1.5625e-3}) {
+      double u1 = 0;
+      integrate_newmark(
+          o.M, o.C, o.K, load, dt, 1.0, {1.0},
+          [&](double, const Vector& x, const Vector&) { u1 = x(0); }, {}, rho);
+      err[i++] = std::abs(u1 - (2.0 * std::sin(1.0) - std::sin(2.0)) / 3.0);
+    }
+    for (int k = 0; k < 2; ++k) {
+      const double order = std::log2(err[k] / err[k + 1]);
+      EXPECT_NEAR(order, 2.0, 0.05) << "rho_inf " << rho << ", refinement " << k;
+    }
+  }
+}
+
 TEST(Ida, ConservesEnergyToItsTolerance) {
   // BDF2 is dissipative: the energy lost over the run must shrink with rtol
   // (measured: drift = 0.13 × rtol at rtol = 1e-6 and 1e-7 on this beam); the bound is rtol.

@@ -9,7 +9,7 @@
 //   [analytic]   formulation = "corrected" (default) | "paper"
 //   [fem]        length, h, absorb_length, absorb_strength, integrator,
 //                ida_linear_solver, rtol, atol,
-//                dt, travel, ramp, periods, samples_per_period, x1_min, x1_max, dx1
+//                dt, rho_inf, travel, ramp, periods, samples_per_period, x1_min, x1_max, dx1
 //                defect (test only) — all optional; the FE module checks their ranges
 //   [compare]    tol_Phi, tol_Psi, tol_M, tol_V, norm, window, exclude_elements,
 //                x_start, periods — all optional; the comparison module checks them

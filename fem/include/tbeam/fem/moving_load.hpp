@@ -41,9 +41,12 @@ struct FemOptions {
   /// eliminated: KLU on cj² M + cj C + K, n × n) or "full" (SUNLinSol_KLU on the
   /// 2n × 2n Jacobian). Same answer to round-off; "reduced" is faster.
   std::string ida_linear_solver = "reduced";
-  double rtol = 1e-5;     ///< fem.rtol (IDA)
-  double atol = kAuto;    ///< fem.atol (IDA) [m]; default rtol × deflection scale
-  double dt = kAuto;      ///< fem.dt (Newmark) [s]
+  double rtol = 1e-5;   ///< fem.rtol (IDA)
+  double atol = kAuto;  ///< fem.atol (IDA) [m]; default rtol × deflection scale
+  double dt = kAuto;    ///< fem.dt (Newmark) [s]
+  /// fem.rho_inf (Newmark): generalized-α spectral radius at ω dt → ∞, in [0, 1];
+  /// 1 = average acceleration, no numerical damping.
+  double rho_inf = 1.0;
   double travel = kAuto;  ///< fem.travel: distance run before sampling [m]
   double ramp = kAuto;    ///< fem.ramp: smooth-start duration [s]
   int periods = 2;        ///< fem.periods: load periods fitted

@@ -1,9 +1,20 @@
-// tbeam/fem/newmark.hpp — Newmark average-acceleration (γ = 1/2, β = 1/4) for
-//   M ü + C u̇ + K u = f(t)
-// with constant step: K_eff = K + (γ/(β dt)) C + M/(β dt²) is factored once
-// (sparse LDLᵀ); each step is two sparse products and one solve. Unconditionally
-// stable, second order, no numerical damping; for C = 0 and f = 0 it conserves
-// ½u̇ᵀMu̇ + ½uᵀKu to round-off.
+// tbeam/fem/newmark.hpp — Newmark's method in the generalized-α form of
+// Chung & Hulbert (J. Appl. Mech. 60, 1993) for
+//   M ü + C u̇ + K u = f(t),
+// constant step dt. Balance at n+1−α:
+//   M a_{n+1−αm} + C v_{n+1−αf} + K u_{n+1−αf} = (1−αf) f_{n+1} + αf f_n,
+//   x_{n+1−α} = (1−α) x_{n+1} + α x_n,
+//   u_{n+1} = u_n + dt v_n + dt² ((½ − β) a_n + β a_{n+1}),
+//   v_{n+1} = v_n + dt ((1 − γ) a_n + γ a_{n+1}),
+// with αm = (2ρ∞ − 1)/(ρ∞ + 1), αf = ρ∞/(ρ∞ + 1), γ = ½ − αm + αf,
+// β = ¼ (1 − αm + αf)²: second order, unconditionally stable, and the spectral
+// radius of one step tends to ρ∞ as ω dt → ∞ (high-frequency damping) while it
+// is 1 − O((ω dt)³) for resolved frequencies. ρ∞ = 1 is the average-acceleration
+// rule (αm = αf = 0, γ = ½, β = ¼; the Chung–Hulbert formulas at ρ∞ = 1 give
+// the same steps): no numerical damping, and for C = 0, f = 0 it conserves
+// ½u̇ᵀMu̇ + ½uᵀKu to round-off. The effective matrix
+//   K_eff = (1−αf) K + (1−αf) γ/(β dt) C + (1−αm)/(β dt²) M
+// is factored once (sparse LDLᵀ); a step is one fused product pass and one solve.
 #pragma once
 
 #include <Eigen/Sparse>
@@ -11,6 +22,12 @@
 #include <vector>
 
 namespace tbeam::fem {
+
+/// The scheme's parameters for a given ρ∞ ∈ [0, 1] (std::invalid_argument outside).
+struct GeneralizedAlpha {
+  double rho_inf = 1.0, alpha_m = 0.0, alpha_f = 0.0, gamma = 0.5, beta = 0.25;
+  static GeneralizedAlpha from_rho_inf(double rho_inf);
+};
 
 struct NewmarkStats {
   long steps = 0;
@@ -26,6 +43,6 @@ NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
     double dt, double t_end, const std::vector<double>& outputs,
     const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
-    const std::function<void(double)>& progress = {});
+    const std::function<void(double)>& progress = {}, double rho_inf = 1.0);
 
 }  // namespace tbeam::fem
