@@ -86,9 +86,9 @@ int main(int argc, char** argv) {
   if (part == "steps") return 0;
 
   // Each integrator gets a grid of its own settings; "fastest to" is the
-  // quickest run under the bar. Newmark's step cannot exceed h/(16 v): the
-  // sample spacing of the period fit (16 per element crossing), which IDA
-  // meets by interpolation instead.
+  // quickest run under the bar. Newmark's default step is the sample spacing of
+  // the period fit, h/(16 v) (16 per element crossing); coarser steps
+  // interpolate the samples (cubic Hermite), as IDA does with its own.
   std::printf("Time to accuracy (full run, default layout per h)\n");
   std::printf("%10s %8s %14s %10s %12s %10s\n", "integrator", "h [m]", "setting", "wall [s]",
               "Phi error", "steps");
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   // scales, not the mesh), Newmark's as 1/h² (its step is tied to h): the
   // grid goes one mesh finer than the coarsest one under 0.1 %.
   for (double h : {0.08, 0.04, 0.03}) {
-    for (double f : {1.0, 0.5}) {
+    for (double f : {4.0, 2.0, 1.0}) {
       fem::FemOptions o;
       o.integrator = "newmark";
       o.h = h;

@@ -215,7 +215,17 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   // finer step only while sampling is not enough: measured at ω = 0, Φ's
   // h-convergence order drops from 2.0 to 1.7 with a coarser travel step.)
   // The travel is rounded up to whole steps so that samples lie on the grid.
-  if (s.sample_dt > 0) dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
+  // A fem.dt coarser than the sample spacing is kept: Newmark then interpolates
+  // the samples (cubic Hermite, newmark.hpp). The automatic step is not made
+  // coarser than the samples (unmeasured territory for the defaults).
+  const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
+  if (interpolated)
+    s.notes.push_back(fmt::format(
+        "fem.dt = {:.4g} s is coarser than the sample spacing {:.4g} s: Newmark interpolates "
+        "the samples (cubic Hermite)",
+        dt, s.sample_dt));
+  else if (s.sample_dt > 0)
+    dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
   s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;
@@ -287,7 +297,8 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   }
   const double dt = s.dt;
   for (int k = 0; k < nsamples; ++k) {
-    // On the Newmark grid: plan() makes t_sample and sample_dt whole numbers of steps.
+    // On the Newmark grid when dt ≤ sample_dt (plan() makes t_sample and sample_dt
+    // whole numbers of steps); interpolated by Newmark otherwise.
     outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
     if (s.sample_dt == 0) break;
   }

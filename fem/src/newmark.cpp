@@ -72,7 +72,7 @@ NewmarkStats integrate_newmark(
   // M, C (and K) share one compressed pattern on the FE beam: the products in
   // one pass (as the IDA residual does); otherwise Eigen's products.
   const bool fused = same_pattern(M, C) && (af == 0.0 || same_pattern(M, K));
-  Eigen::VectorXd p(n), q(n), un(n), an(n);
+  Eigen::VectorXd p(n), q(n), un(n), vn(n), an(n), ui(n), vi(n);
   const long nsteps = static_cast<long>(std::ceil(t_end / dt - 1e-9));
   const long progress_every = std::max(1L, nsteps / 100);
   std::size_t next = 0;
@@ -113,11 +113,24 @@ NewmarkStats integrate_newmark(
     }
     un = solver.solve(rhs);
     an = c0 * (un - u) - c2 * v - c3 * a;
-    v += dt * ((1.0 - gamma) * a + gamma * an);
+    vn = v + dt * ((1.0 - gamma) * a + gamma * an);
+    // Outputs inside (t − dt, t): cubic Hermite on (u, v) at both ends, O(dt⁴)
+    // locally, below the scheme's O(dt²); outputs on the step are the step.
+    while (next < outputs.size() && outputs[next] < t - 1e-9 * dt) {
+      const double s = (outputs[next] - (t - dt)) / dt;
+      if (s > 1e-9) {  // (an output at or before the previous step was passed already)
+        const double s2 = s * s, s3 = s2 * s;
+        ui = (2 * s3 - 3 * s2 + 1) * u + (dt * (s3 - 2 * s2 + s)) * v + (3 * s2 - 2 * s3) * un +
+             (dt * (s3 - s2)) * vn;
+        vi = ((6 * s2 - 6 * s) / dt) * (u - un) + (3 * s2 - 4 * s + 1) * v + (3 * s2 - 2 * s) * vn;
+        observer(outputs[next], ui, vi);
+      }
+      ++next;
+    }
     u.swap(un);
+    v.swap(vn);
     a.swap(an);
     ++st.steps;
-    while (next < outputs.size() && outputs[next] < t - 1e-9 * dt) ++next;
     if (next < outputs.size() && std::abs(outputs[next] - t) <= 1e-9 * dt) {
       observer(t, u, v);
       ++next;

@@ -167,6 +167,47 @@ TEST(GeneralizedAlpha, IsSecondOrderAtResolvedFrequencies) {
   }
 }
 
+TEST(Newmark, InterpolatesOutputsBetweenStepsToTheSchemesAccuracy) {
+  // ü + u = sin 2t from rest, u = (2 sin t − sin 2t)/3 (closed form). Outputs
+  // off the step grid come from the cubic Hermite interpolant of (u, u̇), whose
+  // own error for the exact solution is O(dt⁴) (≤ dt⁴/384 max |d⁴u/dt⁴| ≈ 1e-10
+  // here), far below the scheme's O(dt²) error (~1e-5). So an off-grid u must be
+  // as accurate as the steps around it (within 10 %: the step error varies
+  // slowly), and off-grid u and u̇ errors must fall at order 2 (2 ± 0.1) as dt
+  // halves (u̇ inherits the scheme's O(dt²) mismatch between its u and u̇).
+  const Oscillator o(1.0);
+  auto load = [](double t, Vector& f) { f.setConstant(1, std::sin(2.0 * t)); };
+  auto exact = [](double t) { return (2.0 * std::sin(t) - std::sin(2.0 * t)) / 3.0; };
+  auto exact_v = [](double t) { return (2.0 * std::cos(t) - 2.0 * std::cos(2.0 * t)) / 3.0; };
+  double max_off[2][2] = {{0, 0}, {0, 0}};  // [dt][u, u̇]
+  int level = 0;
+  for (double dt : {0.01, 0.005}) {
+    std::vector<double> outputs;
+    for (int k = 50; k <= 150; ++k) {
+      outputs.push_back(k * 0.01);
+      outputs.push_back(k * 0.01 + 0.37 * dt);
+    }
+    std::vector<double> t_out, err, err_v;
+    integrate_newmark(o.M, o.C, o.K, load, dt, 2.0, outputs,
+                      [&](double t, const Vector& x, const Vector& v) {
+                        t_out.push_back(t);
+                        err.push_back(std::abs(x(0) - exact(t)));
+                        err_v.push_back(std::abs(v(0) - exact_v(t)));
+                      });
+    ASSERT_EQ(t_out.size(), outputs.size());
+    for (std::size_t i = 1; i + 1 < t_out.size(); i += 2) {
+      EXPECT_DOUBLE_EQ(t_out[i], outputs[i]);
+      if (level == 0)
+        EXPECT_LT(err[i], 1.1 * std::max(err[i - 1], err[i + 1])) << "t = " << t_out[i];
+      max_off[level][0] = std::max(max_off[level][0], err[i]);
+      max_off[level][1] = std::max(max_off[level][1], err_v[i]);
+    }
+    ++level;
+  }
+  EXPECT_NEAR(std::log2(max_off[0][0] / max_off[1][0]), 2.0, 0.1);
+  EXPECT_NEAR(std::log2(max_off[0][1] / max_off[1][1]), 2.0, 0.1);
+}
+
 TEST(Ida, ConservesEnergyToItsTolerance) {
   // BDF2 is dissipative: the energy lost over the run must shrink with rtol
   // (measured: drift = 0.13 × rtol at rtol = 1e-6 and 1e-7 on this beam); the bound is rtol.

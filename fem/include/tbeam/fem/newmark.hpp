@@ -35,9 +35,10 @@ struct NewmarkStats {
 };
 
 /// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)) with step dt up
-/// to t_end. `load(t, f)` writes f(t); `observer(t, u, u̇)` is called after every
-/// step whose time is within 1e-9 dt of one of `outputs` (which must lie on the
-/// step grid).
+/// to t_end. `load(t, f)` writes f(t); `observer(t, u, u̇)` is called for each of
+/// the ascending `outputs` in (0, t_end]: at a step when the output is within
+/// 1e-9 dt of it, otherwise from the cubic Hermite interpolant of (u, u̇) over
+/// the step that contains it.
 NewmarkStats integrate_newmark(
     const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
     const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
