@@ -56,6 +56,7 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   const auto& s = r.stats;
   j["integrator"] = s.integrator;
   if (s.integrator == "ida") j["ida_linear_solver"] = s.ida_linear_solver;
+  if (s.integrator == "newmark") j["rho_inf"] = s.rho_inf;
   j["dofs"] = s.dofs;
   j["steps"] = s.steps;
   j["residual_evals"] = s.residual_evals;

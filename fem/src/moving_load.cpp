@@ -351,6 +351,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
         beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
         t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
         progress, o.rho_inf);
+    res.stats.rho_inf = o.rho_inf;
     res.stats.steps = st.steps;
     res.stats.residual_evals = st.load_evals;
   } else {

@@ -205,8 +205,8 @@ TEST(Cli, FemCsvJsonAndHistoryContracts) {
   ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(cs.str().substr(0, cs.str().find('\n')),
             "x1,Phi_re,Phi_im,Psi_re,Psi_im,M_re,M_im,V_re,V_im");
-  for (const char* key :
-       {"\"steps\"", "\"dofs\"", "\"wall_seconds\"", "\"layout\"", "\"integrator\": \"newmark\""})
+  for (const char* key : {"\"steps\"", "\"dofs\"", "\"wall_seconds\"", "\"layout\"",
+                          "\"integrator\": \"newmark\"", "\"rho_inf\": 1,"})
     EXPECT_NE(js.str().find(key), std::string::npos) << key;
   EXPECT_EQ(hs.str().substr(0, hs.str().find('\n')), "t,w_x_70,w_x1_0,w_x1_1");
   EXPECT_GT(csv(hs.str()).size(), 100u);

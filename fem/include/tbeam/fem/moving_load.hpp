@@ -97,6 +97,7 @@ struct SteadyPoint {
 struct FemStats {
   std::string integrator;
   std::string ida_linear_solver;  ///< IDA only
+  double rho_inf = 1.0;           ///< Newmark only
   int dofs = 0;
   long steps = 0, residual_evals = 0, jacobian_evals = 0, linear_setups = 0, nonlinear_iters = 0,
        nonlinear_conv_fails = 0, error_test_fails = 0;
