@@ -140,11 +140,11 @@ struct IdaSolver::Impl {
   // The context and the two state vectors, common to both modes.
   void make_vectors(sunindextype n) {
     Impl& s = *this;
-    SUNContext ctx = nullptr;
-    check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
-    s.ctx.reset(ctx);
-    s.y.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
-    s.yp.reset(check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial"));
+    SUNContext context = nullptr;
+    check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+    s.ctx.reset(context);
+    s.y.reset(check_ptr(N_VNew_Serial(n, context), "N_VNew_Serial"));
+    s.yp.reset(check_ptr(N_VNew_Serial(n, context), "N_VNew_Serial"));
     // Fused vector operations (linear combinations in one pass) and compiled
     // kernels: IDA's own vector work is a third of a step on the FE beam. IDA's
     // internal vectors are cloned from y and inherit both.

@@ -197,8 +197,9 @@ TEST(Newmark, InterpolatesOutputsBetweenStepsToTheSchemesAccuracy) {
     ASSERT_EQ(t_out.size(), outputs.size());
     for (std::size_t i = 1; i + 1 < t_out.size(); i += 2) {
       EXPECT_DOUBLE_EQ(t_out[i], outputs[i]);
-      if (level == 0)
+      if (level == 0) {
         EXPECT_LT(err[i], 1.1 * std::max(err[i - 1], err[i + 1])) << "t = " << t_out[i];
+      }
       max_off[level][0] = std::max(max_off[level][0], err[i]);
       max_off[level][1] = std::max(max_off[level][1], err_v[i]);
     }
