@@ -1,0 +1,40 @@
+// Long studies (CTest label `long`, outside the default run): the shear force's
+// convergence with and without numerical damping of the mesh's own radiation
+// (README, "Convergence studies"). Constant load, paper rail, Newmark.
+#include <gtest/gtest.h>
+
+#include "tbeam/compare/convergence.hpp"
+#include "tbeam/compare/verify.hpp"
+#include "tbeam/core/reference_data.hpp"
+
+using namespace tbeam;
+using namespace tbeam::compare;
+
+namespace {
+
+/// V's rel_max away from the load (gate window) for element size h.
+double v_away(double h, double rho_inf) {
+  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
+  MovingLoad L;
+  L.F0 = -1e4;
+  L.v = 200;
+  fem::FemOptions o;
+  o.integrator = "newmark";
+  o.h = h;
+  o.rho_inf = rho_inf;
+  const auto r = fem::run_moving_load(m, L, o);
+  return verify(m, L, from_fem(r), r.setup.layout.h, GateOptions{}).away.q[3].rel_max;
+}
+
+}  // namespace
+
+TEST(StudyLong, DampingTheMeshRadiationKeepsTheShearConverging) {
+  // Measured: ρ∞ = 1 gives V away 1.22e-3, 1.10e-3 at h = 0.04, 0.02 (order
+  // 0.14: the radiation floor); ρ∞ = 0 gives 9.99e-4, 5.47e-4 (order 0.87).
+  // Asserted: with ρ∞ = 0 the order is 0.87 ± 0.25, and at h = 0.02 m the
+  // damped run is at least 1.5× closer (measured 2.0×).
+  const double damped[2] = {v_away(0.04, 0.0), v_away(0.02, 0.0)};
+  const double undamped_fine = v_away(0.02, 1.0);
+  EXPECT_NEAR(std::log2(damped[0] / damped[1]), 0.87, 0.25);
+  EXPECT_GT(undamped_fine / damped[1], 1.5);
+}
