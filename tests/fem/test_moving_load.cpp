@@ -128,3 +128,45 @@ TEST(FemInput, TooCoarseOrTooShortIsRefusedWithTheKeyNamed) {
   o = window5("rk4");
   EXPECT_THROW(fem::plan(m, L, o), InputError);
 }
+
+TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
+  // A fem.dt coarser than the sample spacing is kept (Newmark interpolates the
+  // samples), with a note; the automatic step and finer user steps still divide
+  // the sample spacing.
+  const Model m = rail(0.1);
+  const MovingLoad L = load(omega_r());
+  auto o = window5("newmark");
+  const auto base = fem::plan(m, L, o);
+  ASSERT_GT(base.sample_dt, 0.0);
+  EXPECT_NEAR(base.sample_dt / base.dt, std::round(base.sample_dt / base.dt), 1e-9);
+  o.dt = 4.0 * base.sample_dt;
+  const auto coarse = fem::plan(m, L, o);
+  EXPECT_DOUBLE_EQ(coarse.dt, o.dt);
+  bool noted = false;
+  for (const auto& n : coarse.notes) noted = noted || n.find("interpolates") != std::string::npos;
+  EXPECT_TRUE(noted);
+  o.dt = 0.3 * base.sample_dt;  // rounded down to a whole number of steps per sample
+  const auto fine = fem::plan(m, L, o);
+  EXPECT_NEAR(fine.sample_dt / fine.dt, 4.0, 1e-9);
+}
+
+TEST(FemInput, BadIntegratorSettingsNameTheirKeys) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(0.0);
+  auto o = window5("newmark");
+  o.rho_inf = 1.5;
+  try {
+    fem::plan(m, L, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "fem.rho_inf");
+  }
+  o = window5("ida");
+  o.ida_linear_solver = "lu";
+  try {
+    fem::plan(m, L, o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "fem.ida_linear_solver");
+  }
+}
