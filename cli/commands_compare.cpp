@@ -265,6 +265,8 @@ struct StudyRow {
   std::array<bool, kQuantities> present;
   double functional_fe = 0, functional_exact = 0;
   double wall = 0;
+  std::string integrator;  ///< "" for results not from tbeam fem
+  double rho_inf = 1.0;    ///< Newmark only
 };
 
 StudyRow row_from_json(const nlohmann::json& j, const std::string& param) {
@@ -288,6 +290,10 @@ StudyRow row_from_json(const nlohmann::json& j, const std::string& param) {
   }
   if (j.contains("fem") && j["fem"].contains("wall_seconds"))
     r.wall = j["fem"]["wall_seconds"].get<double>();
+  if (j.contains("fem") && j["fem"].contains("integrator"))
+    r.integrator = j["fem"]["integrator"].get<std::string>();
+  if (j.contains("fem") && j["fem"].contains("rho_inf"))
+    r.rho_inf = j["fem"]["rho_inf"].get<double>();
   return r;
 }
 
@@ -330,21 +336,42 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
     fmt::print(" {:>11} {:>6.2f}", "", compare::fitted_order(p, ea[k]));
   fmt::print(" {:>11} {:>6.2f}\n", "", compare::fitted_order(p, ef));
 
-  // A study where an error grows under refinement is dominated by another error
-  // source (e.g. IDA's time error at fixed rtol in an --h study, or a floor).
+  // A study where an error grows, or stalls, under refinement is dominated by
+  // another error source: IDA's time error at fixed rtol in an --h study, or,
+  // for M and V with undamped Newmark, the mesh's own radiation (README,
+  // "Convergence studies").
   std::vector<std::string> diagnostics;
+  const bool ida = !rows.empty() && rows.front().integrator == "ida";
+  const bool undamped_newmark =
+      !rows.empty() && rows.front().integrator == "newmark" && rows.front().rho_inf == 1.0;
   for (int k = 0; k < kQuantities; ++k)
     for (std::size_t i = 0; i + 1 < rows.size(); ++i)
       if (rows[i].present[k] && orders[k][i] < 0) {
+        std::string why;
+        if (param == "h" && ida)
+          why =
+              " (with IDA at fixed rtol the time error does not shrink with h: use "
+              "fem.integrator = \"newmark\", whose default dt follows h, or tighten fem.rtol "
+              "with h)";
         diagnostics.push_back(fmt::format(
             "{} (away) grows from {} = {:.4g} to {:.4g}: another error dominates there{}",
-            kQuantityNames[k], param, rows[i].param, rows[i + 1].param,
-            param == "h" ? " (with IDA at fixed rtol the time error does not shrink with h: use "
-                           "fem.integrator = "
-                           "\"newmark\", whose default dt follows h, or tighten fem.rtol with h)"
-                         : ""));
+            kQuantityNames[k], param, rows[i].param, rows[i + 1].param, why));
         break;
       }
+  if (param == "h" && undamped_newmark && rows.size() >= 3) {
+    // M (k = 2) or V (k = 3) stalling at the finest pair: order below a quarter.
+    for (int k = 2; k < kQuantities; ++k) {
+      const std::size_t i = rows.size() - 2;
+      if (rows[i].present[k] && orders[k][i] >= 0 && orders[k][i] < 0.25) {
+        diagnostics.push_back(fmt::format(
+            "{} (away) stalls from h = {:.4g} to {:.4g} (order {:.2f}): with undamped Newmark "
+            "(fem.rho_inf = 1) the mesh's own radiation floors M and V; --set fem.rho_inf=0 "
+            "damps it (README, convergence studies)",
+            kQuantityNames[k], rows[i].param, rows[i + 1].param, orders[k][i]));
+        break;
+      }
+    }
+  }
   for (const auto& d : diagnostics) fmt::print("  note: {}\n", d);
   std::vector<double> f;
   for (const auto& r : rows) f.push_back(r.functional_fe);

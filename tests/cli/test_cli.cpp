@@ -290,6 +290,44 @@ TEST(Cli, ConvergeEmitAndCollect) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, StudyNotesNameTheErrorThatDominates) {
+  // Synthetic verify results (only the fields a study reads), so the
+  // diagnostics are tested without the runs: V stalls at the finest pair
+  // (order log2(1.10/1.05) = 0.07); Φ grows in the IDA variant.
+  auto write = [](const fs::path& dir, const std::string& integrator, double rho_inf,
+                  const std::vector<std::array<double, 3>>& rows) {  // h, Φ away, V away
+    fs::create_directories(dir);
+    int i = 0;
+    for (const auto& [h, phi, v] : rows) {
+      std::ofstream o(dir / ("run_0" + std::to_string(i++) + ".json"));
+      o << "{\"h\": " << h << ", \"quantities\": {"
+        << "\"Phi\": {\"away\": {\"rel_max\": " << phi << "}, \"full\": {\"rel_max\": " << phi
+        << "}}, \"V\": {\"away\": {\"rel_max\": " << v << "}, \"full\": {\"rel_max\": " << v
+        << "}}}, \"fem\": {\"integrator\": \"" << integrator << "\", \"rho_inf\": " << rho_inf
+        << ", \"wall_seconds\": 1}}";
+    }
+  };
+  const fs::path dir = scratch_dir();
+  const std::vector<std::array<double, 3>> stall = {
+      {0.08, 8e-5, 1.8e-3}, {0.04, 2e-5, 1.10e-3}, {0.02, 5e-6, 1.05e-3}};
+  write(dir / "undamped", "newmark", 1.0, stall);
+  write(dir / "damped", "newmark", 0.0, stall);
+  write(dir / "ida", "ida", 1.0, {{0.08, 3e-4, 1e-3}, {0.04, 6e-4, 8e-4}, {0.02, 1e-3, 7e-4}});
+  const auto u = run("collect " + (dir / "undamped").string());
+  ASSERT_EQ(u.code, 0) << u.err;
+  EXPECT_NE(u.out.find("V (away) stalls"), std::string::npos) << u.out;
+  EXPECT_NE(u.out.find("fem.rho_inf=0"), std::string::npos) << u.out;
+  const auto d = run("collect " + (dir / "damped").string());
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_EQ(d.out.find("stalls"), std::string::npos) << d.out;  // already damped: no advice
+  const auto i = run("collect " + (dir / "ida").string());
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_NE(i.out.find("Phi (away) grows"), std::string::npos) << i.out;
+  EXPECT_NE(i.out.find("with IDA at fixed rtol"), std::string::npos) << i.out;
+  EXPECT_EQ(u.out.find("with IDA at fixed rtol"), std::string::npos) << u.out;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
   const fs::path dir = scratch_dir();
   const auto r = run("figures " + kCase + " --out " + dir.string() + " --no-plots");
