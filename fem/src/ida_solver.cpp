@@ -137,8 +137,9 @@ struct IdaSolver::Impl {
     }
   }
 
-  // The context and the two state vectors, common to both modes.
-  void make_vectors(sunindextype n) {
+  // The context, the two state vectors and IDA's memory, common to both modes.
+  Impl(Residual r, Weights w, IdaOptions o, sunindextype n)
+      : residual(std::move(r)), weights(std::move(w)), options(o) {
     Impl& s = *this;
     SUNContext context = nullptr;
     check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
@@ -154,36 +155,28 @@ struct IdaSolver::Impl {
       install_fast_serial_ops(s.y.get());
       install_fast_serial_ops(s.yp.get());
     }
+    s.mem.reset(check_ptr(IDACreate(context), "IDACreate"));
   }
 };
 
 IdaSolver::IdaSolver(CscPattern pattern, Residual residual, Jacobian jacobian, Weights weights,
                      IdaOptions options)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(std::move(residual), std::move(weights), options, pattern.n)) {
   Impl& s = *impl_;
   s.pattern = std::move(pattern);
-  s.residual = std::move(residual);
   s.jacobian = std::move(jacobian);
-  s.weights = std::move(weights);
-  s.options = options;
   const auto n = static_cast<sunindextype>(s.pattern.n);
-  s.make_vectors(n);
-  SUNContext ctx = s.ctx.get();
   const auto nnz = static_cast<sunindextype>(s.pattern.rowind.size());
+  SUNContext ctx = s.ctx.get();
   s.A.reset(check_ptr(SUNSparseMatrix(n, n, nnz, CSC_MAT, ctx), "SUNSparseMatrix"));
   s.LS.reset(check_ptr(SUNLinSol_KLU(s.y.get(), s.A.get(), ctx), "SUNLinSol_KLU"));
-  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
 }
 
 IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weights,
                      IdaOptions options)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(std::move(residual), std::move(weights), options, n)) {
   Impl& s = *impl_;
-  s.residual = std::move(residual);
   s.linear = std::move(linear);
-  s.weights = std::move(weights);
-  s.options = options;
-  s.make_vectors(n);
   SUNContext ctx = s.ctx.get();
   SUNMatrix A = check_ptr(SUNMatNewEmpty(ctx), "SUNMatNewEmpty");
   A->ops->getid = &Impl::matrix_id;
@@ -197,7 +190,6 @@ IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weig
   LS->ops->solve = &Impl::solver_solve;
   LS->ops->free = &Impl::solver_free;
   s.LS.reset(LS);
-  s.mem.reset(check_ptr(IDACreate(ctx), "IDACreate"));
 }
 
 IdaSolver::~IdaSolver() = default;
