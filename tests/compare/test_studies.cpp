@@ -2,18 +2,16 @@
 // asserted in bands around the measured rates (constant load, paper rail).
 #include <gtest/gtest.h>
 
+#include "study_rail.hpp"
 #include "tbeam/compare/convergence.hpp"
 #include "tbeam/compare/verify.hpp"
-#include "tbeam/core/reference_data.hpp"
 
 using namespace tbeam;
 using namespace tbeam::compare;
 
 TEST(Study, ElementSizeConvergence) {
-  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
-  MovingLoad L;
-  L.F0 = -1e4;
-  L.v = 200;
+  const Model m = test::study_rail();
+  const MovingLoad L = test::constant_load();
   const std::vector<double> h = {0.16, 0.08, 0.04};
   std::vector<double> away, full, f;
   double exact = 0;
@@ -45,10 +43,8 @@ TEST(Study, ElementSizeConvergence) {
 
 TEST(Study, GateCatchesAWrongDampingSign) {
   // The deliberately broken FE variant (fem.defect) must fail the gate.
-  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
-  MovingLoad L;
-  L.F0 = -1e4;
-  L.v = 200;
+  const Model m = test::study_rail();
+  const MovingLoad L = test::constant_load();
   fem::FemOptions o;
   o.integrator = "newmark";
   o.defect = "foundation_damping_sign";

@@ -3,9 +3,9 @@
 // (README, "Convergence studies"). Constant load, paper rail, Newmark.
 #include <gtest/gtest.h>
 
+#include "study_rail.hpp"
 #include "tbeam/compare/convergence.hpp"
 #include "tbeam/compare/verify.hpp"
-#include "tbeam/core/reference_data.hpp"
 
 using namespace tbeam;
 using namespace tbeam::compare;
@@ -14,10 +14,8 @@ namespace {
 
 /// V's rel_max away from the load (gate window) for element size h.
 double v_away(double h, double rho_inf) {
-  const Model m = uic60_rail(Moduli::printed, 1.6e7, 0.1);
-  MovingLoad L;
-  L.F0 = -1e4;
-  L.v = 200;
+  const Model m = test::study_rail();
+  const MovingLoad L = test::constant_load();
   fem::FemOptions o;
   o.integrator = "newmark";
   o.h = h;

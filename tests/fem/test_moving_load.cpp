@@ -45,6 +45,17 @@ double phi_error(const fem::FemResult& r, const Model& m, const MovingLoad& L,
   return num / den;
 }
 
+/// `f` must throw InputError naming `field`.
+template <class F>
+void expect_input_error(F&& f, const std::string& field) {
+  try {
+    f();
+    ADD_FAILURE() << "no InputError for " << field;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), field);
+  }
+}
+
 fem::FemOptions window5(const std::string& integrator) {
   fem::FemOptions o;
   o.integrator = integrator;
@@ -111,20 +122,10 @@ TEST(FemInput, TooCoarseOrTooShortIsRefusedWithTheKeyNamed) {
   const MovingLoad L = load(0.0);
   auto o = window5("newmark");
   o.h = 6.0;
-  try {
-    fem::plan(m, L, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "fem.h");
-  }
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.h");
   o = window5("newmark");
   o.length = 50.0;
-  try {
-    fem::plan(m, L, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "fem.length");
-  }
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.length");
   o = window5("rk4");
   EXPECT_THROW(fem::plan(m, L, o), InputError);
 }
@@ -155,18 +156,8 @@ TEST(FemInput, BadIntegratorSettingsNameTheirKeys) {
   const MovingLoad L = load(0.0);
   auto o = window5("newmark");
   o.rho_inf = 1.5;
-  try {
-    fem::plan(m, L, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "fem.rho_inf");
-  }
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.rho_inf");
   o = window5("ida");
   o.ida_linear_solver = "lu";
-  try {
-    fem::plan(m, L, o);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), "fem.ida_linear_solver");
-  }
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.ida_linear_solver");
 }
