@@ -219,12 +219,12 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   // the samples (cubic Hermite, newmark.hpp). The automatic step is not made
   // coarser than the samples (unmeasured territory for the defaults).
   const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
-  if (interpolated)
+  if (interpolated && o.integrator == "newmark")
     s.notes.push_back(fmt::format(
         "fem.dt = {:.4g} s is coarser than the sample spacing {:.4g} s: Newmark interpolates "
         "the samples (cubic Hermite)",
         dt, s.sample_dt));
-  else if (s.sample_dt > 0)
+  else if (!interpolated && s.sample_dt > 0)
     dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
   s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
