@@ -117,17 +117,23 @@ TEST(AbsorbingEnds, ReflectionIsSmallAgainstAMuchLongerBeam) {
   EXPECT_LT(num / den, 1e-3);  // well below the 0.5 % accuracy bar
 }
 
-TEST(FemInput, TooCoarseOrTooShortIsRefusedWithTheKeyNamed) {
+TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
   const Model m = rail(0.1);
   const MovingLoad L = load(0.0);
   auto o = window5("newmark");
-  o.h = 6.0;
+  o.h = 6.0;  // too coarse for the shortest wave
   expect_input_error([&] { fem::plan(m, L, o); }, "fem.h");
   o = window5("newmark");
-  o.length = 50.0;
+  o.length = 50.0;  // too short for the travel
   expect_input_error([&] { fem::plan(m, L, o); }, "fem.length");
   o = window5("rk4");
-  EXPECT_THROW(fem::plan(m, L, o), InputError);
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.integrator");
+  o = window5("newmark");
+  o.rho_inf = 1.5;
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.rho_inf");
+  o = window5("ida");
+  o.ida_linear_solver = "lu";
+  expect_input_error([&] { fem::plan(m, L, o); }, "fem.ida_linear_solver");
 }
 
 TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
@@ -149,15 +155,4 @@ TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
   o.dt = 0.3 * base.sample_dt;  // rounded down to a whole number of steps per sample
   const auto fine = fem::plan(m, L, o);
   EXPECT_NEAR(fine.sample_dt / fine.dt, 4.0, 1e-9);
-}
-
-TEST(FemInput, BadIntegratorSettingsNameTheirKeys) {
-  const Model m = rail(0.1);
-  const MovingLoad L = load(0.0);
-  auto o = window5("newmark");
-  o.rho_inf = 1.5;
-  expect_input_error([&] { fem::plan(m, L, o); }, "fem.rho_inf");
-  o = window5("ida");
-  o.ida_linear_solver = "lu";
-  expect_input_error([&] { fem::plan(m, L, o); }, "fem.ida_linear_solver");
 }
