@@ -64,6 +64,7 @@ void check_speeds(const Model& m, const std::vector<double>& v, const char* fiel
 
 int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_output_file(a.csv, "--csv");
   const auto x = parse_range(x1_range, "--x1");
   std::vector<analytic::ResponsePoint> pts;
   if (method == "wavenumber")
@@ -78,6 +79,7 @@ int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::stri
 
 int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::string& part) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_output_file(a.csv, "--csv");
   const auto vs = parse_range(v_range, "--v");
   check_speeds(rc.c.model, vs, "--v");
   CsvTable t({"v", "K11_re", "K11_im", "K12_re", "K12_im", "K21_re", "K21_im", "K22_re", "K22_im",
@@ -104,6 +106,7 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
 
 int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_output_file(a.csv, "--csv");
   const auto ws = parse_range(omega_range, "--omega");
   CsvTable t({"omega", "vcr"});
   const analytic::DispersionCurves curves(rc.c.model);
@@ -115,6 +118,7 @@ int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
 
 int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_output_file(a.csv, "--csv");
   if (!(omega_max >= 0.0)) throw InputError("--omega-max", "allowed range [0, inf)");
   const auto vs = parse_range(v_range, "--v");
   check_speeds(rc.c.model, vs, "--v");
@@ -147,109 +151,144 @@ std::string c2s(cplx z) {
 
 }  // namespace
 
+namespace {
+
+/// The summary's independent check: closed form against the wavenumber
+/// integral, within the integral's work budget ("not checked" past it).
+std::string independent_check(const Model& m, const MovingLoad& L, const std::vector<double>& x,
+                              const std::vector<analytic::ResponsePoint>& rcorr,
+                              const std::vector<analytic::ResponsePoint>& rpap) {
+  if (!(m.cd > 0.0))
+    return "Independent check skipped: the wavenumber integral needs damping > 0.\n";
+  analytic::WavenumberIntegralResult wi;
+  try {
+    wi = analytic::wavenumber_integral(m, L, x);
+  } catch (const NumericalError& e) {  // NotChecked (budget) or a quadrature that failed
+    return fmt::format("Independent check: NOT CHECKED — {}\n", e.what());
+  }
+  // max |closed form − integral| / max |integral|, per quantity
+  const auto wref = compare::from_points(wi.points);
+  const auto errs_c = compare::errors(compare::from_points(rcorr), wref, 0.0);
+  const auto errs_p = compare::errors(compare::from_points(rpap), wref, 0.0);
+  std::array<double, 4> ec{}, ep{};
+  for (int k = 0; k < 4; ++k) ec[k] = errs_c.q[k].rel_max, ep[k] = errs_p.q[k].rel_max;
+  std::string out = fmt::format(
+      "Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n",
+      wi.evaluations);
+  out += fmt::format(
+      "  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n", "Phi",
+      "Psi", "M", "V");
+  out += fmt::format(
+      "  corrected                                       {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n",
+      ec[0], ec[1], ec[2], ec[3]);
+  out += fmt::format(
+      "  paper (as printed)                              {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n",
+      ep[0], ep[1], ep[2], ep[3]);
+  // NaN-aware: a zero response (no load) or a non-finite value decides nothing.
+  double wc = 0, wp = 0;
+  bool judged = true;
+  for (int k = 0; k < 4; ++k) {
+    judged = judged && std::isfinite(ec[k]) && std::isfinite(ep[k]);
+    wc = std::max(wc, ec[k]);
+    wp = std::max(wp, ep[k]);
+  }
+  if (!judged)
+    out += "  => cannot tell the formulations apart: a relative error is undefined here (zero "
+           "response, i.e. no load, or a non-finite value)\n";
+  else if (wc < wp)
+    out += "  => the independent method supports the corrected formulation\n";
+  else if (wp < wc)
+    out += "  => the independent method supports the paper formulation\n";
+  else
+    out += "  => the two formulations agree here\n";
+  return out;
+}
+
+}  // namespace
+
 int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   const Model& m = rc.c.model;
   const MovingLoad& L = rc.load;
   Model undamped = m;
   undamped.cd = 0.0;
   const auto x = parse_range(x1_range, "--x1");
+  // Everything is printed at the end: a numerical error part-way leaves no partial summary.
+  std::string out;
+  auto say = [&out](auto&&... args) {
+    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
+  };
 
-  fmt::print("tbeam {} — case '{}' ({})\n", TBEAM_VERSION, rc.c.name, rc.c.source);
-  if (!rc.c.description.empty()) fmt::print("  {}\n", rc.c.description);
-  fmt::print(
+  say("tbeam {} — case '{}' ({})\n", TBEAM_VERSION, rc.c.name, rc.c.source);
+  if (!rc.c.description.empty()) say("  {}\n", rc.c.description);
+  say(
       "\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n",
       m.E, m.G, m.A, m.I, m.kappa);
-  fmt::print("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m,
+  say("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m,
              m.J, m.N);
-  fmt::print("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd,
+  say("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd,
              m.xi());
-  fmt::print("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s",
+  say("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s",
              L.F0, L.M0, L.v, L.omega);
-  if (std::isfinite(rc.omega_r)) fmt::print(" (= {:.4g} omega_r)", L.omega / rc.omega_r);
-  fmt::print("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n",
+  if (std::isfinite(rc.omega_r)) say(" (= {:.4g} omega_r)", L.omega / rc.omega_r);
+  say("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n",
              analytic::to_string(rc.formulation));
 
-  fmt::print("Undamped characteristic speeds and frequencies\n");
-  fmt::print(
+  say("Undamped characteristic speeds and frequencies\n");
+  say(
       "  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
       m.shear_wave_speed(), m.bar_speed());
-  fmt::print("  sqrt(k_s/m) = {:.2f} rad/s (v = 0 resonance)\n", m.omega0());
+  say("  sqrt(k_s/m) = {:.2f} rad/s (v = 0 resonance)\n", m.omega0());
   auto list = [](const std::vector<analytic::CriticalPoint>& pts, bool v) {
     std::string s;
     for (const auto& p : pts)
       s += fmt::format("{}{:.2f}", s.empty() ? "" : ", ", v ? p.v : p.omega);
     return s.empty() ? std::string("none") : s;
   };
-  fmt::print("  critical velocity, constant load (omega = 0): {} m/s\n",
+  say("  critical velocity, constant load (omega = 0): {} m/s\n",
              list(analytic::critical_velocities(undamped, 0.0), true));
-  fmt::print("  critical velocities at omega = {:.2f} rad/s: {} m/s\n", L.omega,
+  say("  critical velocities at omega = {:.2f} rad/s: {} m/s\n", L.omega,
              list(analytic::critical_velocities(undamped, L.omega), true));
-  fmt::print("  resonant frequencies at v = {:.2f} m/s (< 1e4 rad/s): {} rad/s\n\n", L.v,
+  say("  resonant frequencies at v = {:.2f} m/s (< 1e4 rad/s): {} rad/s\n\n", L.v,
              list(analytic::resonant_frequencies(undamped, L.v, 1e4), false));
 
   const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
   const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
   const auto& w = corr.wave_numbers();
-  fmt::print("Wave numbers (eq 13) [1/m]{}\n",
+  say("Wave numbers (eq 13) [1/m]{}\n",
              w.limiting_absorption
                  ? fmt::format(" ({} placed by limiting absorption)", w.limiting_absorption)
                  : "");
-  fmt::print("  rear  (x1 <= 0)  p1 = {}   p3 = {}\n", c2s(w.p1), c2s(w.p3));
-  fmt::print("  front (x1 >= 0)  p2 = {}   p4 = {}\n\n", c2s(w.p2), c2s(w.p4));
+  say("  rear  (x1 <= 0)  p1 = {}   p3 = {}\n", c2s(w.p1), c2s(w.p3));
+  say("  front (x1 >= 0)  p2 = {}   p4 = {}\n\n", c2s(w.p2), c2s(w.p4));
 
-  fmt::print("Dynamic stiffness K = K+ + K- (eq 23)\n");
-  fmt::print("  {:<6} {:>32} {:>32}\n", "", "corrected", "paper (as printed)");
+  say("Dynamic stiffness K = K+ + K- (eq 23)\n");
+  say("  {:<6} {:>32} {:>32}\n", "", "corrected", "paper (as printed)");
   const char* names[4] = {"K11", "K12", "K21", "K22"};
   for (int i = 0; i < 4; ++i)
-    fmt::print("  {:<6} {:>32} {:>32}\n", names[i], c2s(corr.stiffness().total(i / 2, i % 2)),
+    say("  {:<6} {:>32} {:>32}\n", names[i], c2s(corr.stiffness().total(i / 2, i % 2)),
                c2s(pap.stiffness().total(i / 2, i % 2)));
-  fmt::print("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det),
+  say("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det),
              c2s(pap.stiffness().det));
 
   const auto rcorr = corr.sample(x), rpap = pap.sample(x);
   const auto pc = peaks(rcorr), pp = peaks(rpap);
-  fmt::print("Response peaks on x1 in [{}, {}] m\n", x.front(), x.back());
-  fmt::print("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper",
+  say("Response peaks on x1 in [{}, {}] m\n", x.front(), x.back());
+  say("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper",
              "at x1 [m]", "paper/corrected");
   const char* q[4] = {"|Phi| [m]", "|Psi| [-]", "|M| [N m]", "|V| [N]"};
   for (int i = 0; i < 4; ++i)
-    fmt::print("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16.6f}\n", q[i], pc[i].value,
-               pc[i].x1, pp[i].value, pp[i].x1, pp[i].value / pc[i].value);
+    say("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16}\n", q[i], pc[i].value,
+               pc[i].x1, pp[i].value, pp[i].x1,
+        pc[i].value > 0 ? fmt::format("{:.6f}", pp[i].value / pc[i].value) : "-");
   const double factor = 1.0 - m.m * L.v * L.v / (m.kAG() - m.N);
-  fmt::print(
+  say(
       "  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = "
-      "{:.6f}; NOTES trap 1)\n\n",
+      "{:.6f}; docs/theory.md, load jump conditions)\n\n",
       factor);
 
-  if (m.cd > 0.0) {
-    const auto wi = analytic::wavenumber_integral(m, L, x);
-    // max |closed form − integral| / max |integral|, per quantity
-    const auto wref = compare::from_points(wi.points);
-    const auto errs_c = compare::errors(compare::from_points(rcorr), wref, 0.0);
-    const auto errs_p = compare::errors(compare::from_points(rpap), wref, 0.0);
-    std::array<double, 4> ec{}, ep{};
-    for (int k = 0; k < 4; ++k) ec[k] = errs_c.q[k].rel_max, ep[k] = errs_p.q[k].rel_max;
-    fmt::print(
-        "Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n",
-        wi.evaluations);
-    fmt::print("  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n",
-               "Phi", "Psi", "M", "V");
-    fmt::print(
-        "  corrected                                       {:>12.2e} {:>12.2e} {:>12.2e} "
-        "{:>12.2e}\n",
-        ec[0], ec[1], ec[2], ec[3]);
-    fmt::print(
-        "  paper (as printed)                              {:>12.2e} {:>12.2e} {:>12.2e} "
-        "{:>12.2e}\n",
-        ep[0], ep[1], ep[2], ep[3]);
-    const bool corrected_wins =
-        *std::max_element(ec.begin(), ec.end()) < *std::max_element(ep.begin(), ep.end());
-    fmt::print("  => the independent method supports the {} formulation\n",
-               corrected_wins ? "corrected" : "paper");
-  } else {
-    fmt::print("Independent check skipped: the wavenumber integral needs damping > 0.\n");
-  }
+  say("{}", independent_check(m, L, x, rcorr, rpap));
 
   if (!out_dir.empty()) {
     std::filesystem::create_directories(out_dir);
@@ -264,9 +303,10 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
     }
     const auto figs = write_paper_figures(rc, out_dir, true);
     files.insert(files.end(), figs.begin(), figs.end());
-    fmt::print("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
+    say("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
                files.size(), out_dir);
   }
+  std::cout << out;
   return 0;
 }
 

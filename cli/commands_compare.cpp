@@ -42,13 +42,6 @@ compare::GateOptions gate_options(const Case& c) {
   return g;
 }
 
-std::vector<double> window_of(const fem::FemOptions& o) {
-  std::vector<double> x;
-  const long n = std::lround(std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9)) + 1;
-  for (long i = 0; i < n; ++i) x.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
-  return x;
-}
-
 nlohmann::json errors_json(const compare::QuantityError& e) {
   return {{"rel_l2", e.rel_l2}, {"rel_max", e.rel_max}, {"re_max", e.re_max},
           {"im_max", e.im_max}, {"amp_max", e.amp_max}, {"phase_max_deg", e.phase_max_deg}};
@@ -75,9 +68,16 @@ struct VerifyRun {
   std::string source;  ///< "tbeam fem (ida)" or the external file
 };
 
+const char* formulation_word(analytic::Formulation f) {
+  return f == analytic::Formulation::paper ? "printed" : "corrected";
+}
+
 nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   nlohmann::json j;
   j["pass"] = r.v.gate.pass;
+  j["verdict"] = compare::to_string(r.v.gate.verdict);
+  if (!r.v.gate.reason.empty()) j["cannot_judge"] = r.v.gate.reason;
+  j["reference"] = analytic::to_string(r.v.reference);
   j["case"] = {{"name", rc.c.name},
                {"file", rc.c.source},
                {"resolved", rc.c.resolved},
@@ -98,7 +98,9 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
                             {"away", errors_json(a)},
                             {"full", errors_json(r.v.full.q[k])},
                             {"vs_paper_away", errors_json(r.v.paper_away.q[k])},
-                            {"vs_paper_full", errors_json(r.v.paper_full.q[k])}};
+                            {"vs_paper_full", errors_json(r.v.paper_full.q[k])},
+                            {"vs_corrected_away", errors_json(r.v.corrected_away.q[k])},
+                            {"vs_corrected_full", errors_json(r.v.corrected_full.q[k])}};
   }
   j["quantities"] = q;
   // the deflection under the load: a scalar for convergence studies
@@ -107,10 +109,39 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
     const auto idx = static_cast<std::size_t>(it - r.v.fe.x1.begin());
     j["functional"] = {{"name", "Re Phi(0)"},
                        {"fe", r.v.fe.q[0][idx].real()},
-                       {"exact", r.v.corrected.q[0][idx].real()}};
+                       {"exact", compare::reference_series(r.v).q[0][idx].real()}};
   }
   j["fem"] = r.fem;
   return j;
+}
+
+/// The one-line verdict after RESULT:, with what the two formulations say.
+std::string result_line(const VerifyRun& r) {
+  const auto& v = r.v;
+  if (v.gate.verdict == compare::Verdict::cannot_judge)
+    return "CANNOT JUDGE — " + v.gate.reason;
+  std::string failed;
+  for (int k = 0; k < kQuantities; ++k)
+    if (v.fe.present[k] && !v.gate.quantity_pass[k])
+      failed += (failed.empty() ? "" : ", ") + std::string(kQuantityNames[k]);
+  const double e_corr = v.corrected_away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
+  std::string which;
+  if (e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
+    which = fmt::format("the FE result is far from both closed forms (Phi: {:.2e} corrected, "
+                        "{:.2e} printed K)",
+                        e_corr, e_paper);
+  else if (e_paper > 2 * e_corr)
+    which = fmt::format(
+        "the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed K)",
+        e_corr, e_paper);
+  else if (e_corr > 2 * e_paper)
+    which = fmt::format("the FE model is closer to the printed K (Phi: {:.2e} vs {:.2e} corrected)",
+                        e_paper, e_corr);
+  else
+    which = "here the two formulations are within the FE accuracy of each other";
+  if (v.gate.pass) return "PASS — " + which;
+  return fmt::format("FAIL — {} above tolerance against the {} closed form; {}", failed,
+                     formulation_word(v.reference), which);
 }
 
 void print_table(const ResolvedCase& rc, const VerifyRun& r) {
@@ -118,17 +149,22 @@ void print_table(const ResolvedCase& rc, const VerifyRun& r) {
   fmt::print("tbeam verify — case '{}' ({})\n", rc.c.name, rc.c.source);
   fmt::print("  FE: {}\n", r.source);
   fmt::print(
-      "  closed form: corrected (reference) and paper (eqs 21-22 as printed); v = {} m/s, omega = "
-      "{:.6g} rad/s\n",
+      "  closed form: {} (reference) and {}; v = {} m/s, omega = {:.6g} rad/s\n",
+      v.reference == analytic::Formulation::paper ? "paper (eqs 21-22 as printed)" : "corrected",
+      v.reference == analytic::Formulation::paper ? "corrected" : "paper (eqs 21-22 as printed)",
       rc.load.v, rc.load.omega);
-  fmt::print(
-      "  window x1 in [{}, {}] m, {} points; away = |x1| >= {:.4g} m ({} elements of h = {:.4g} "
-      "m)\n",
-      v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
-      v.h);
+  if (v.fe.x1.empty())
+    fmt::print("  window: no point\n");
+  else
+    fmt::print(
+        "  window x1 in [{}, {}] m, {} points; away = |x1| >= {:.4g} m ({} elements of h = {:.4g} "
+        "m)\n",
+        v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
+        v.h);
   fmt::print("  gate: {} on the {} window\n\n", r.gate.norm, r.gate.window);
   fmt::print("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "", "rel_max",
-             "rel_l2", "rel_max", "phase [deg]", "", "", "", "vs printed K");
+             "rel_l2", "rel_max", "phase [deg]", "", "", "",
+             v.reference == analytic::Formulation::paper ? "vs corrected K" : "vs printed K");
   fmt::print("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "q", "(away)",
              "(away)", "(full)", "(away)", "gated", "tol", "result", "rel_max (away)");
   for (int k = 0; k < kQuantities; ++k) {
@@ -140,25 +176,12 @@ void print_table(const ResolvedCase& rc, const VerifyRun& r) {
         "  {:<5} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3f} {:>10.3e} {:>10.3e}  {:<6} {:>14.3e}\n",
         kQuantityNames[k], v.away.q[k].rel_max, v.away.q[k].rel_l2, v.full.q[k].rel_max,
         v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k],
-        v.gate.quantity_pass[k] ? "pass" : "FAIL", v.paper_away.q[k].rel_max);
+        v.gate.verdict == compare::Verdict::cannot_judge ? "-"
+        : v.gate.quantity_pass[k]                         ? "pass"
+                                                          : "FAIL",
+        v.other_away.q[k].rel_max);
   }
-  fmt::print("\n  RESULT: {}", v.gate.pass ? "PASS" : "FAIL");
-  const double e_corr = v.away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
-  if (!v.gate.pass && e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
-    fmt::print(
-        " — the FE result is far from both closed forms (Phi: {:.2e} corrected, {:.2e} printed K)",
-        e_corr, e_paper);
-  else if (e_paper > 2 * e_corr)
-    fmt::print(
-        " — the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed "
-        "K)",
-        e_corr, e_paper);
-  else if (e_corr > 2 * e_paper)
-    fmt::print(" — the FE model is closer to the printed K (Phi: {:.2e} vs {:.2e} corrected)",
-               e_paper, e_corr);
-  else
-    fmt::print(" — here the two formulations are within the FE accuracy of each other");
-  fmt::print("\n");
+  fmt::print("\n  RESULT: {}\n", result_line(r));
 }
 
 void write_report(const ResolvedCase& rc, const VerifyRun& r, const std::string& dir) {
@@ -170,20 +193,24 @@ void write_report(const ResolvedCase& rc, const VerifyRun& r, const std::string&
   write_json(dir + "/verify.json", verify_json(rc, r));
   std::ostringstream md;
   md << "# tbeam verify: " << rc.c.name << "\n\n";
-  md << "Result: **" << (r.v.gate.pass ? "PASS" : "FAIL") << "**. FE source: " << r.source
-     << ".\n\n";
+  md << "Result: **" << result_line(r) << "**. FE source: " << r.source << ".\n\n";
+  md << "Reference: the " << formulation_word(r.v.reference) << " closed form; the last column is "
+     << "the FE error against the other formulation.\n\n";
   md << fmt::format(
       "Gate: `{}` on the `{}` window (away: |x1| ≥ {:.4g} m = {} × h, h = {:.4g} m).\n\n",
       r.gate.norm, r.gate.window, r.v.away.exclude, r.gate.exclude_elements, r.v.h);
   md << "| quantity | rel_max (away) | rel_l2 (away) | rel_max (full) | phase (away) [deg] | tol | "
-        "result | vs printed K, rel_max (away) |\n";
+        "result | vs other formulation, rel_max (away) |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (int k = 0; k < kQuantities; ++k) {
     if (!r.v.fe.present[k]) continue;
     md << fmt::format("| {} | {:.3e} | {:.3e} | {:.3e} | {:.3f} | {:.3e} | {} | {:.3e} |\n",
                       kQuantityNames[k], r.v.away.q[k].rel_max, r.v.away.q[k].rel_l2,
                       r.v.full.q[k].rel_max, r.v.away.q[k].phase_max_deg, r.gate.tol[k],
-                      r.v.gate.quantity_pass[k] ? "pass" : "**FAIL**", r.v.paper_away.q[k].rel_max);
+                      r.v.gate.verdict == compare::Verdict::cannot_judge ? "-"
+                      : r.v.gate.quantity_pass[k]                         ? "pass"
+                                                                          : "**FAIL**",
+                      r.v.other_away.q[k].rel_max);
   }
   md << "\n![Re/Im](response.png)\n\n![amplitude/"
         "phase](amplitude_phase.png)\n\n![error](error.png)\n\n";
@@ -191,7 +218,7 @@ void write_report(const ResolvedCase& rc, const VerifyRun& r, const std::string&
   for (const auto& line : rc.c.resolved) md << line << "\n";
   md << "```\n\n## FE run\n\n```json\n" << dump_exact(r.fem) << "```\n";
   const std::string text = md.str();
-  write_atomically(dir + "/report.md", [&](std::ostream& o) { o << text; });
+  write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
   const char* env = std::getenv("TBEAM_PYTHON");
   const std::string python = env ? env : TBEAM_PYTHON;
   const std::string cmd = fmt::format("'{}' '{}' '{}'", python, TBEAM_VERIFY_PLOT_SCRIPT, dir);
@@ -205,7 +232,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const std::string& fe_results,
   VerifyRun r;
   r.gate = gate_options(rc.c);
   fem::FemOptions o = override_options ? *override_options : fem_options(rc.c);
-  const auto x1 = window_of(o);
+  const auto x1 = fem::window_points(o);
   if (fe_results.empty()) {
     o.progress = std::getenv("CI") == nullptr && !override_options;
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o);
@@ -214,7 +241,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const std::string& fe_results,
     r.fem["rtol"] = o.rtol;
     r.source = fmt::format("tbeam fem ({}, {} DOFs, {} steps, {:.2f} s)", res.stats.integrator,
                            res.stats.dofs, res.stats.steps, res.stats.wall_seconds);
-    r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate);
+    r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
+                          rc.formulation);
   } else {
     auto h = compare::read_external_history(fe_results);
     if (auto it = rc.c.compare_numbers.find("x_start"); it != rc.c.compare_numbers.end())
@@ -237,7 +265,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const std::string& fe_results,
              {"node_spacing", spacing}};
     r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                            h.x.back().size());
-    r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate);
+    r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation);
   }
   return r;
 }
@@ -247,6 +275,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const std::string& fe_results,
 int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
                const std::string& fe_results) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  if (!json_path.empty()) check_output_file(json_path, "--json");
+  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   const VerifyRun r = run_verify(rc, fe_results, nullptr);
   print_table(rc, r);
   if (!json_path.empty()) write_json(json_path, verify_json(rc, r));
@@ -254,10 +284,29 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
     write_report(rc, r, out_dir);
     fmt::print("  report: {}/report.md\n", out_dir);
   }
-  return r.v.gate.pass ? 0 : 1;
+  switch (r.v.gate.verdict) {
+    case compare::Verdict::pass:
+      return 0;
+    case compare::Verdict::fail:
+      return 1;
+    case compare::Verdict::cannot_judge:
+      break;
+  }
+  std::cerr << "tbeam: cannot judge: " << r.v.gate.reason << '\n';
+  return 3;
 }
 
 namespace {
+
+/// Orders need two different parameter values: equal ones give ln(1) = 0 in a denominator.
+void require_distinct(std::vector<double> values, const std::string& field) {
+  std::sort(values.begin(), values.end());
+  for (std::size_t i = 1; i < values.size(); ++i)
+    if (values[i] == values[i - 1])
+      throw InputError(field, fmt::format("the value {} appears twice: a study needs distinct "
+                                          "values (observed orders divide by ln of their ratio)",
+                                          format_exact(values[i])));
+}
 
 struct StudyRow {
   double param;
@@ -269,7 +318,7 @@ struct StudyRow {
   double rho_inf = 1.0;    ///< Newmark only
 };
 
-StudyRow row_from_json(const nlohmann::json& j, const std::string& param) {
+StudyRow row_from_json_unchecked(const nlohmann::json& j, const std::string& param) {
   StudyRow r{};
   if (param == "h")
     r.param = j.at("h").get<double>();
@@ -295,6 +344,19 @@ StudyRow row_from_json(const nlohmann::json& j, const std::string& param) {
   if (j.contains("fem") && j["fem"].contains("rho_inf"))
     r.rho_inf = j["fem"]["rho_inf"].get<double>();
   return r;
+}
+
+/// One study row from a verify JSON; `origin` names the file in errors.
+StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
+                       const std::string& origin) {
+  try {
+    return row_from_json_unchecked(j, param);
+  } catch (const nlohmann::json::exception& e) {
+    const char* where = param == "h" ? "\"h\"" : param == "rtol" ? "\"fem\".\"rtol\"" : "\"fem\".\"time\".\"newmark_dt\"";
+    throw InputError(origin, fmt::format("not a usable tbeam verify JSON for a study in {} (needs "
+                                         "{} and \"quantities\"): {}",
+                                         param, where, e.what()));
+  }
 }
 
 int report_study(std::vector<StudyRow> rows, const std::string& param, const std::string& csv_path,
@@ -460,6 +522,10 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
                  const std::string& dt_list, int jobs, const std::string& emit_dir,
                  const std::string& json_path, const std::string& out_dir) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  if (a.csv != "-") check_output_file(a.csv, "--csv");
+  if (!json_path.empty()) check_output_file(json_path, "--json");
+  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
+  if (!emit_dir.empty()) check_output_dir(emit_dir, "--emit");
   const int given = !h_list.empty() + !rtol_list.empty() + !dt_list.empty();
   if (given != 1)
     throw InputError("--h", "give exactly one of --h, --rtol, --dt (comma-separated values)");
@@ -474,6 +540,7 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
   if (values.size() < 2) throw InputError("--" + param, "a study needs at least two values");
   for (double v : values)
     if (!(v > 0)) throw InputError("--" + param, fmt::format("values must be > 0; got {}", v));
+  require_distinct(values, "--" + param);
   const std::string key = "fem." + param;
   if (!emit_dir.empty()) {
     std::filesystem::create_directories(emit_dir);
@@ -481,10 +548,10 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
     for (std::size_t i = 0; i < values.size(); ++i) {
       const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
       const std::string text = emit_case(rc, key, values[i]);
-      write_atomically(stem + ".toml", [&](std::ostream& o) { o << text; });
+      write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
       jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", stem);
     }
-    write_atomically(emit_dir + "/jobs.txt", [&](std::ostream& o) { o << jobs_txt; });
+    write_output(emit_dir + "/jobs.txt", [&](std::ostream& o) { o << jobs_txt; });
     fmt::print(
         "wrote {} case files and {}/jobs.txt (one command per line, e.g. `parallel < "
         "{}/jobs.txt`); then "
@@ -513,13 +580,18 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
         return verify_json(rc, r);
       }));
     for (std::size_t b = 0; b < batch.size(); ++b)
-      rows[start + b] = row_from_json(batch[b].get(), param);
+      rows[start + b] = row_from_json(batch[b].get(), param, "converge");
   }
   return report_study(rows, param, a.csv == "-" ? "" : a.csv, json_path, out_dir);
 }
 
 int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
                 const std::string& out_dir) {
+  if (!json_path.empty()) check_output_file(json_path, "--json");
+  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec))
+    throw InputError("DIR", fmt::format("'{}' is not a directory", dir));
   std::vector<StudyRow> rows;
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     if (e.path().extension() != ".json" || e.path().filename().string().rfind("run_", 0) != 0)
@@ -532,8 +604,11 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
       throw InputError(
           "DIR", fmt::format("{}: not a tbeam verify JSON ({})", e.path().string(), ex.what()));
     }
-    rows.push_back(row_from_json(j, param));
+    rows.push_back(row_from_json(j, param, e.path().string()));
   }
+  std::vector<double> params;
+  for (const auto& r : rows) params.push_back(r.param);
+  if (rows.size() >= 2) require_distinct(params, "--param " + param);
   if (rows.size() < 2)
     throw InputError("DIR", fmt::format("{} has fewer than two run_*.json results", dir));
   return report_study(rows, param, "", json_path, out_dir);

@@ -83,10 +83,35 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   return j;
 }
 
+namespace {
+
+/// History points must lie on the planned beam for the whole run.
+void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o) {
+  if (o.history_x.empty() && o.history_x1.empty()) return;
+  const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
+  const double L = s.layout.length, x0 = s.layout.x_start, run = rc.load.v * s.t_end;
+  for (double x : o.history_x)
+    if (!(x >= 0.0 && x <= L))
+      throw InputError("--history-x",
+                       fmt::format("x = {} m is off the beam; allowed range [0, {}] m", x, L));
+  for (double x1 : o.history_x1)
+    if (!(x1 >= -x0 && x1 <= L - x0 - run))
+      throw InputError("--history-x1",
+                       fmt::format("x1 = {} m leaves the beam during the run; allowed range "
+                                   "[{:.6g}, {:.6g}] m",
+                                   x1, -x0, L - x0 - run));
+}
+
+}  // namespace
+
 int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
             const std::string& history_path, const std::string& history_x,
             const std::string& history_x1, const std::string& export_path) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_output_file(a.csv, "--csv");
+  if (!json_path.empty()) check_output_file(json_path, "--json");
+  if (!history_path.empty()) check_output_file(history_path, "--history");
+  if (!export_path.empty()) check_output_file(export_path, "--export-history");
   fem::FemOptions o = fem_options(rc.c);
   if (!x1_range.empty()) {
     const auto x = parse_range(x1_range, "--x1");
@@ -113,6 +138,7 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   o.history_x1 = list(history_x1, "--history-x1");
   if (!history_path.empty() && o.history_x.empty() && o.history_x1.empty())
     throw InputError("--history", "give --history-x and/or --history-x1 points");
+  check_history_points(rc, o);
   o.progress = std::getenv("CI") == nullptr;
   o.export_history = !export_path.empty();
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
@@ -139,7 +165,7 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   }
   if (!export_path.empty()) {
     // The external-results format of compare/external.hpp (README "Checking another FE code").
-    write_atomically(export_path, [&](std::ostream& out) {
+    write_output(export_path, [&](std::ostream& out) {
       out << "# tbeam-fe-history 1\n";
       out << "# written by tbeam fem from " << rc.c.source << "\n";
       out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";

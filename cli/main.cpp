@@ -2,11 +2,13 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <iostream>
 #include <thread>
 
 #include "commands.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/output.hpp"
 
 namespace {
 
@@ -18,6 +20,12 @@ void add_case_args(CLI::App* sub, tbeam::cli::CaseArgs& a, bool csv = true) {
     sub->add_option("--csv", a.csv, "CSV output file, '-' for stdout")->capture_default_str();
 }
 
+constexpr const char* kExitCodes =
+    "Exit codes: 0 ok (verify: every quantity passed), 1 verify: the gate failed, 2 bad input\n"
+    "(the message names the key or flag and its allowed range; nothing is written), 3 numerical\n"
+    "trouble or cannot judge (singular K, an FE run that failed or is not finite, a check over\n"
+    "its budget), 4 I/O failure (the message names the path) or an internal error.";
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -27,6 +35,10 @@ int main(int argc, char** argv) {
       "closed-form dynamic stiffness (corrected and as printed), critical speeds, and checks."};
   app.set_version_flag("--version", std::string("tbeam ") + TBEAM_VERSION);
   app.require_subcommand(1);
+  app.footer(kExitCodes);
+  // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported with
+  // the path, instead of killing the process half-way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   tbeam::cli::CaseArgs a;
   std::string x1 = "-20:20:0.1", vrange = "0:1000:5", wrange = "0:1000:10", out_dir,
@@ -148,7 +160,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
 
-  try {
+  auto dispatch = [&]() -> int {
     if (*summary) return tbeam::cli::cmd_summary(a, out_dir, x1);
     if (*response) return tbeam::cli::cmd_response(a, x1, method);
     if (*stiffness) return tbeam::cli::cmd_stiffness(a, vrange, part);
@@ -163,15 +175,26 @@ int main(int argc, char** argv) {
                                       out_dir);
     if (*collect) return tbeam::cli::cmd_collect(collect_dir, param, json_path, out_dir);
     if (*figures) return tbeam::cli::cmd_figures(a, out_dir, !no_plots);
+    return 2;
+  };
+  try {
+    const int code = dispatch();
+    tbeam::finish_stdout();
+    return code;
   } catch (const tbeam::InputError& e) {
     std::cerr << "tbeam: error: " << e.what() << '\n';
     return 2;
   } catch (const tbeam::NumericalError& e) {
     std::cerr << "tbeam: numerical error: " << e.what() << '\n';
     return 3;
+  } catch (const tbeam::IoError& e) {
+    std::cerr << "tbeam: I/O error: " << e.what() << '\n';
+    return 4;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "tbeam: internal error: out of memory\n";
+    return 4;
   } catch (const std::exception& e) {
-    std::cerr << "tbeam: error: " << e.what() << '\n';
+    std::cerr << "tbeam: internal error: " << e.what() << '\n';
     return 4;
   }
-  return 2;
 }

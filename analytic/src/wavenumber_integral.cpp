@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
@@ -235,6 +236,20 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
   for (int i = n0 - 1; i >= 0; --i)
     stack.push_back({-K + 2.0 * K * i / n0, -K + 2.0 * K * (i + 1) / n0, 0});
   const double budget_per_length = opt.rel_tol / (2.0 * K);
+  const auto start = std::chrono::steady_clock::now();
+  auto over_budget = [&](long evaluations) {
+    const double work = static_cast<double>(evaluations) * static_cast<double>(nx);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (evaluations > opt.max_evaluations || work > opt.max_work || seconds > opt.max_seconds)
+      throw NotChecked(fmt::format(
+          "the wavenumber integral stopped at its budget after {} evaluations × {} points in "
+          "{:.1f} s (limits {} evaluations, {:g} evaluation-points, {:g} s) at v = {} m/s, "
+          "omega = {} rad/s, xi = {:.3g}: the integrand's peaks are too sharp or too many for "
+          "this x1 window (fewer --x1 points or more damping make it cheaper)",
+          evaluations, nx, seconds, opt.max_evaluations, opt.max_work, opt.max_seconds, load.v,
+          load.omega, model.xi()));
+  };
   while (!stack.empty()) {
     const Interval iv = stack.back();
     stack.pop_back();
@@ -277,12 +292,7 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
       stack.push_back({c, iv.b, iv.depth + 1});
       stack.push_back({iv.a, c, iv.depth + 1});
     }
-    if (res.evaluations > opt.max_evaluations)
-      throw NumericalError(
-          fmt::format("wavenumber integral did not converge within {} evaluations (v = {} m/s, "
-                      "omega = {} rad/s, "
-                      "xi = {}); lower the damping less or raise max_evaluations",
-                      opt.max_evaluations, load.v, load.omega, model.xi()));
+    if ((res.evaluations & 1023) < 15) over_budget(res.evaluations);
   }
   res.points.resize(nx);
   for (std::size_t j = 0; j < nx; ++j) {

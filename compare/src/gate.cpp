@@ -25,17 +25,73 @@ void check(const GateOptions& g) {
     throw InputError("compare.exclude_elements", "allowed range [0, 1e4]");
 }
 
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::pass:
+      return "pass";
+    case Verdict::fail:
+      return "fail";
+    case Verdict::cannot_judge:
+      break;
+  }
+  return "cannot_judge";
+}
+
+namespace {
+
+/// The first non-finite value of `s`'s quantity k, as "<source> <q> is <v> at x1 = <x>".
+std::string first_non_finite(const Series& s, int k, const char* source) {
+  for (std::size_t j = 0; j < s.x1.size(); ++j) {
+    const auto z = j < s.q[k].size() ? s.q[k][j] : std::complex<double>(std::nan(""));
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || !std::isfinite(s.x1[j]))
+      return fmt::format("{} {} is not finite ({}{:+}i) at x1 = {} m", source, kQuantityNames[k],
+                         z.real(), z.imag(), s.x1[j]);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string cannot_judge_reason(const Series& test, const Series& reference,
+                                const WindowErrors& gated) {
+  bool any = false;
+  for (int k = 0; k < kQuantities; ++k) any = any || test.present[k];
+  if (!any) return "the FE results provide none of Phi, Psi, M, V";
+  if (test.x1.empty()) return "the x1 window holds no point";
+  if (gated.points == 0)
+    return fmt::format(
+        "the gated window holds no point (every x1 lies within the excluded |x1| < {} m)",
+        gated.exclude);
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!test.present[k]) continue;
+    if (!reference.present[k])
+      return fmt::format("the reference does not provide {}", kQuantityNames[k]);
+    if (auto r = first_non_finite(test, k, "FE"); !r.empty()) return r;
+    if (auto r = first_non_finite(reference, k, "the closed-form"); !r.empty()) return r;
+    if (!(gated.q[k].rel_max >= 0.0))  // NaN: the reference is zero on the gated window
+      return fmt::format(
+          "the closed-form {} is zero on the gated window (no load?): a relative error against "
+          "nothing cannot be judged",
+          kQuantityNames[k]);
+  }
+  return "";
+}
+
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
-                      const GateOptions& g) {
+                      const Series& reference, const GateOptions& g) {
   GateResult r;
   const WindowErrors& w = g.window == "away" ? away : full;
+  r.reason = cannot_judge_reason(test, reference, w);
+  bool all = true;
   for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k]) continue;
     const double v = g.norm == "rel_max" ? w.q[k].rel_max : w.q[k].rel_l2;
     r.value[k] = v;
     r.quantity_pass[k] = std::isfinite(v) && v <= g.tol[k];  // NaN fails
-    r.pass = r.pass && r.quantity_pass[k];
+    all = all && r.quantity_pass[k];
   }
+  r.verdict = !r.reason.empty() ? Verdict::cannot_judge : all ? Verdict::pass : Verdict::fail;
+  r.pass = r.verdict == Verdict::pass;
   return r;
 }
 

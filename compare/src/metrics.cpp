@@ -8,6 +8,14 @@
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::compare {
+namespace {
+
+/// max that keeps a NaN: std::max(a, NaN) silently drops it.
+double nan_max(double a, double b) {
+  return (std::isnan(a) || std::isnan(b)) ? std::nan("") : std::max(a, b);
+}
+
+}  // namespace
 
 WindowErrors errors(const Series& test, const Series& ref, double exclude) {
   if (test.x1.size() != ref.x1.size())
@@ -32,19 +40,21 @@ WindowErrors errors(const Series& test, const Series& ref, double exclude) {
       const auto d = a[j] - r[j];
       num2 += std::norm(d);
       den2 += std::norm(r[j]);
-      maxerr = std::max(maxerr, std::abs(d));
-      maxref = std::max(maxref, std::abs(r[j]));
-      re = std::max(re, std::abs(d.real()));
-      im = std::max(im, std::abs(d.imag()));
-      amp = std::max(amp, std::abs(std::abs(a[j]) - std::abs(r[j])));
+      maxerr = nan_max(maxerr, std::abs(d));
+      maxref = nan_max(maxref, std::abs(r[j]));
+      re = nan_max(re, std::abs(d.real()));
+      im = nan_max(im, std::abs(d.imag()));
+      amp = nan_max(amp, std::abs(std::abs(a[j]) - std::abs(r[j])));
     }
     double phase = 0;
     for (std::size_t j : idx)
-      if (std::abs(r[j]) >= 0.1 * maxref && std::abs(a[j]) > 0)
-        phase = std::max(phase, std::abs(std::arg(a[j] / r[j])) * 180.0 / M_PI);
+      if (!(std::abs(r[j]) < 0.1 * maxref) && std::abs(a[j]) > 0)
+        phase = nan_max(phase, std::abs(std::arg(a[j] / r[j])) * 180.0 / M_PI);
     QuantityError& e = w.q[k];
-    const double m = maxref > 0 ? maxref : 1.0;
-    e.rel_l2 = den2 > 0 ? std::sqrt(num2 / den2) : std::sqrt(num2);
+    // A relative error needs a reference: against an all-zero (or empty)
+    // reference every norm is NaN, which the gate reports as "cannot judge".
+    const double m = maxref > 0 ? maxref : std::nan("");
+    e.rel_l2 = den2 > 0 ? std::sqrt(num2 / den2) : std::nan("");
     e.rel_max = maxerr / m;
     e.re_max = re / m;
     e.im_max = im / m;

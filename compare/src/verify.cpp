@@ -34,20 +34,30 @@ Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
   return from_points(analytic::MovingLoadSolution(m, L, f).sample(x1));
 }
 
+const Series& reference_series(const Verification& v) {
+  return v.reference == analytic::Formulation::paper ? v.paper : v.corrected;
+}
+
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
-                    const GateOptions& g) {
+                    const GateOptions& g, analytic::Formulation reference) {
   check(g);
   Verification v;
+  v.reference = reference;
   v.h = h;
   v.fe = fe;
   v.corrected = closed_form(m, L, analytic::Formulation::corrected, fe.x1);
   v.paper = closed_form(m, L, analytic::Formulation::paper, fe.x1);
   const double exclude = g.exclude_elements * h;
-  v.full = errors(fe, v.corrected, 0.0);
-  v.away = errors(fe, v.corrected, exclude);
+  v.corrected_full = errors(fe, v.corrected, 0.0);
+  v.corrected_away = errors(fe, v.corrected, exclude);
   v.paper_full = errors(fe, v.paper, 0.0);
   v.paper_away = errors(fe, v.paper, exclude);
-  v.gate = apply_gate(v.away, v.full, fe, g);
+  const bool paper = reference == analytic::Formulation::paper;
+  v.full = paper ? v.paper_full : v.corrected_full;
+  v.away = paper ? v.paper_away : v.corrected_away;
+  v.other_full = paper ? v.corrected_full : v.paper_full;
+  v.other_away = paper ? v.corrected_away : v.paper_away;
+  v.gate = apply_gate(v.away, v.full, fe, reference_series(v), g);
   return v;
 }
 

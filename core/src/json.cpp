@@ -63,7 +63,7 @@ std::string dump_exact(const nlohmann::json& j, int indent) {
 
 void write_json(const std::string& path, const nlohmann::json& j) {
   const std::string text = dump_exact(j);
-  write_atomically(path, [&](std::ostream& o) { o << text; });
+  write_output(path, [&](std::ostream& o) { o << text; });
 }
 
 }  // namespace tbeam

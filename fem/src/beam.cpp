@@ -11,6 +11,10 @@ namespace tbeam::fem {
 FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout)
     : model_(model), load_(load), layout_(layout), element_(model, layout.h) {
   const double ne_real = layout.length / layout.h;
+  if (!(ne_real >= 1.0 && ne_real < 1e9))
+    throw InputError("fem.h", fmt::format("fem.length = {} m over fem.h = {} m is {} elements; "
+                                          "allowed range [1, 1e9)",
+                                          layout.length, layout.h, ne_real));
   const auto ne = static_cast<int>(std::llround(ne_real));
   if (ne < 1 || std::abs(ne_real - ne) > 1e-9 * ne_real)
     throw InputError(
@@ -22,9 +26,10 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   const Matrix4 Me = element_.mass();
   const Matrix4 Wm = model.m * element_.winkler() + model.J * element_.rotary();  // m, J weighted
   std::vector<Eigen::Triplet<double>> tm, tc, tk;
-  tm.reserve(16 * ne);
-  tc.reserve(16 * ne);
-  tk.reserve(16 * ne);
+  const auto entries = 16 * static_cast<std::size_t>(ne);
+  tm.reserve(entries);
+  tc.reserve(entries);
+  tk.reserve(entries);
   for (int e = 0; e < ne; ++e) {
     const double a = absorbing_rate((e + 0.5) * layout.h);
     const Matrix4 Ce = model.cd * element_.winkler() + a * Wm;

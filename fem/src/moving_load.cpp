@@ -31,6 +31,60 @@ void positive_or_auto(const char* field, double x) {
 // and transients at the start of sampling: 1e-4 ≪ the 0.5 % accuracy target.
 constexpr double kDecayLevel = 1e-4;
 
+// A given fem.absorb_strength may be at most this multiple of the automatic one.
+constexpr double kMaxAbsorbFactor = 1e3;
+
+/// A given fem.dt must take at least 10 steps before sampling and resolve the
+/// load period (≥ 2 steps, Nyquist); any step (given or automatic, for Newmark)
+/// must keep the step count under kMaxSteps. Counts are compared in floating
+/// point, before anything is allocated.
+void check_time_step(const FemOptions& o, const Model& md, double dt, double t_travel,
+                     double t_window, double T) {
+  if (!std::isnan(o.dt)) {
+    double dt_max = t_travel / 10.0;
+    if (T > 0) dt_max = std::min(dt_max, T / 2.0);
+    if (!(o.dt <= dt_max))
+      throw InputError("fem.dt",
+                       fmt::format("{} s is too coarse; allowed range [{:.6g}, {:.6g}] s (at "
+                                   "least 10 steps before sampling and 2 per load period)",
+                                   o.dt, t_travel / kMaxSteps, dt_max));
+  }
+  const double steps = (t_travel + t_window) / dt;
+  const bool counts = !std::isnan(o.dt) || o.integrator == "newmark";
+  if (counts && !(steps <= kMaxSteps))
+    throw InputError(
+        "fem.dt",
+        fmt::format("{:.6g} s would take {:.3g} steps, more than the cap {:g}; allowed range "
+                    "[{:.6g}, ...] s{}",
+                    dt, steps, kMaxSteps, (t_travel + t_window) / kMaxSteps,
+                    std::isnan(o.dt) ? fmt::format(" (the automatic step follows fem.h and the "
+                                                   "damping ratio {:.3g}: give fem.dt, or "
+                                                   "shorten fem.travel)",
+                                                   md.xi())
+                                     : ""));
+}
+
+/// A run that took no step or whose steady state is not finite is numerical
+/// trouble, reported with context — never handed on as NaN.
+void check_result(const FemResult& r, const MovingLoad& L) {
+  const auto& st = r.stats;
+  if (st.steps <= 0)
+    throw NumericalError(fmt::format(
+        "the FE run ({}, {} DOFs) took no time step up to t = {} s: nothing was integrated",
+        st.integrator, st.dofs, r.setup.t_end));
+  static const char* names[4] = {"Phi", "Psi", "M", "V"};
+  for (const auto& p : r.points) {
+    const std::complex<double> q[4] = {p.Phi, p.Psi, p.M, p.V};
+    for (int k = 0; k < 4; ++k)
+      if (!std::isfinite(q[k].real()) || !std::isfinite(q[k].imag()))
+        throw NumericalError(fmt::format(
+            "the FE steady state is not finite ({} = {}{:+}i at x1 = {} m) after {} {} steps "
+            "(v = {} m/s, omega = {} rad/s, h = {} m, {} DOFs): the run overflowed",
+            names[k], q[k].real(), q[k].imag(), p.x1, st.steps, st.integrator, L.v, L.omega,
+            r.setup.layout.h, st.dofs));
+  }
+}
+
 }  // namespace
 
 void check(const FemOptions& o) {
@@ -64,11 +118,37 @@ void check(const FemOptions& o) {
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
   if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
     throw InputError("fem.samples_per_period", "allowed range [8, 4096], or 0 for automatic");
-  if (!(o.x1_min <= 0.0 && o.x1_max >= 0.0 && o.x1_max > o.x1_min))
+  if (!(o.x1_min <= 0.0 && std::isfinite(o.x1_min)))
     throw InputError("fem.x1_min",
-                     fmt::format("the x1 window [{}, {}] must contain 0 and have positive length",
-                                 o.x1_min, o.x1_max));
-  if (!(o.dx1 > 0.0)) throw InputError("fem.dx1", "allowed range (0, inf)");
+                     fmt::format("allowed range (-inf, 0] (the window must contain the load at "
+                                 "x1 = 0); got {}",
+                                 o.x1_min));
+  if (!(o.x1_max >= 0.0 && std::isfinite(o.x1_max)))
+    throw InputError("fem.x1_max",
+                     fmt::format("allowed range [0, inf) (the window must contain the load at "
+                                 "x1 = 0); got {}",
+                                 o.x1_max));
+  if (!(o.x1_max > o.x1_min))
+    throw InputError("fem.x1_max", "the x1 window [x1_min, x1_max] must have positive length");
+  if (!(o.dx1 > 0.0 && std::isfinite(o.dx1)))
+    throw InputError("fem.dx1", fmt::format("allowed range (0, inf); got {}", o.dx1));
+  const double points = std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9) + 1.0;
+  if (!(points <= kMaxWindowPoints))
+    throw InputError(
+        "fem.dx1",
+        fmt::format("{} m gives {:.3g} window points, more than {:g} (every sample evaluates every "
+                    "point): allowed range [{:.6g}, inf) m for the window [{}, {}] m",
+                    o.dx1, points, kMaxWindowPoints,
+                    (o.x1_max - o.x1_min) / (kMaxWindowPoints - 1), o.x1_min, o.x1_max));
+}
+
+std::vector<double> window_points(const FemOptions& o) {
+  check(o);
+  std::vector<double> x;
+  const auto n = static_cast<long>(std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9)) + 1;
+  x.reserve(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) x.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
+  return x;
 }
 
 std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
@@ -137,12 +217,20 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     s.notes.push_back(fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m",
                                   La, lambda_max));
   }
+  // Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
+  // speed: with a = a_max s³, ∫ = a_max La/4; ask e^{−a_max La/(8c)} ≤ 1e-6.
+  const double a_auto = 8.0 * std::log(1e6) * md.shear_wave_speed() / La;
   double a_max = o.absorb_strength;
   if (std::isnan(a_max)) {
-    // Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
-    // speed: with a = a_max s³, ∫ = a_max La/4; ask e^{−a_max La/(8c)} ≤ 1e-6.
-    a_max = 8.0 * std::log(1e6) * md.shear_wave_speed() / La;
+    a_max = a_auto;
     s.notes.push_back(fmt::format("fem.absorb_strength = {:.4g} 1/s", a_max));
+  } else if (!(a_max <= kMaxAbsorbFactor * a_auto)) {
+    // Far stronger than needed, a layer reflects instead of absorbing (its
+    // impedance jumps) and the damping matrix swamps the stiffness in round-off.
+    throw InputError("fem.absorb_strength",
+                     fmt::format("{} 1/s is out of range; allowed range (0, {:.6g}] 1/s ({:g} × "
+                                 "the automatic {:.6g} 1/s, which already attenuates by 1e-6)",
+                                 a_max, kMaxAbsorbFactor * a_auto, kMaxAbsorbFactor, a_auto));
   }
   // Travel: transients decay like e^{−σt}, σ = c_d/2m.
   double travel = o.travel;
@@ -226,9 +314,24 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
         dt, s.sample_dt));
   else if (!interpolated && s.sample_dt > 0)
     dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
+  check_time_step(o, md, dt, t_travel, window_time, T);
   s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;
+  if (!std::isnan(o.ramp) && !(o.ramp <= s.t_sample))
+    throw InputError("fem.ramp",
+                     fmt::format("{} s is out of range: the ramp must end before sampling starts; "
+                                 "allowed range (0, {:.6g}] s",
+                                 o.ramp, s.t_sample));
+  if (o.export_history) {
+    const double rows = nsamples * ((o.x1_max - o.x1_min) / h + 9.0);
+    if (!(rows <= kMaxExportRows))
+      throw InputError("fem.periods",
+                       fmt::format("the exported history would have {:.3g} rows (periods × "
+                                   "samples_per_period × window nodes), more than {:g}: lower "
+                                   "fem.periods or fem.samples_per_period, or narrow the window",
+                                   rows, kMaxExportRows));
+  }
 
   BeamLayout& b = s.layout;
   b.h = h;
@@ -248,6 +351,19 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     length = o.length;
   }
   const double ne = std::ceil(length / h - 1e-9);
+  if (!(ne <= kMaxElements)) {
+    const char* key = !std::isnan(o.h) ? "fem.h" : !std::isnan(o.length) ? "fem.length"
+                                                  : !std::isnan(o.travel) ? "fem.travel"
+                                                                          : "fem.h";
+    throw InputError(
+        key, fmt::format("the planned beam has {:.4g} elements ({:.6g} m of h = {:.4g} m), more "
+                         "than the cap {:g} (~{:.0f} GB): coarsen fem.h, shorten fem.travel or "
+                         "fem.length{}",
+                         ne, length, h, kMaxElements, kMaxElements * 2 * 0.5e-6,
+                         std::isnan(o.h) ? " (the automatic h and travel follow the case's wave "
+                                           "numbers and damping)"
+                                         : ""));
+  }
   b.length = ne * h;
   b.x_start = La + rear;
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
@@ -280,9 +396,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   res.stats.dofs = n;
   res.stats.integrator = o.integrator;
 
-  std::vector<double> x1;
-  const long nx = std::lround(std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9)) + 1;
-  for (long i = 0; i < nx; ++i) x1.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
+  const std::vector<double> x1 = window_points(o);
 
   // Output times: the sampling window, plus the whole run when histories are asked for.
   const int nsamples = o.periods * s.samples_per_period;
@@ -416,6 +530,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
     const auto q = fit.result(j);
     res.points.push_back({x1[j], q[0], q[1], q[2], q[3]});
   }
+  check_result(res, L);
   return res;
 }
 

@@ -50,18 +50,80 @@ TEST(Gate, PassFailNaNAndAbsentQuantities) {
   GateOptions g;
   Series s = series(x, 1.005, 0.0);
   auto e = errors(s, ref, 0.0);
-  EXPECT_TRUE(apply_gate(e, e, s, g).pass);
+  EXPECT_TRUE(apply_gate(e, e, s, ref, g).pass);
   s = series(x, 1.02, 0.0);
   e = errors(s, ref, 0.0);
-  EXPECT_FALSE(apply_gate(e, e, s, g).pass);
+  EXPECT_FALSE(apply_gate(e, e, s, ref, g).pass);
   s.q[0][0] = cplx(std::nan(""), 0);
   e = errors(s, ref, 0.0);
-  EXPECT_FALSE(apply_gate(e, e, s, g).quantity_pass[0]);  // NaN never passes
+  EXPECT_FALSE(apply_gate(e, e, s, ref, g).quantity_pass[0]);  // NaN never passes
   s = series(x, 1.0, 0.0);
   s.present = {true, true, false, false};
   s.q[2].assign(3, cplx(1e9, 0));  // garbage in an absent quantity is ignored
   e = errors(s, ref, 0.0);
-  EXPECT_TRUE(apply_gate(e, e, s, g).pass);
+  EXPECT_TRUE(apply_gate(e, e, s, ref, g).pass);
   g.norm = "linf";
   EXPECT_THROW(check(g), tbeam::InputError);
+}
+
+// A verdict only from evidence: each way of having nothing to judge gives
+// cannot_judge with a reason, never pass (issue reproducers: fem.dt = 1e-300
+// gave all-NaN metrics that std::max dropped, and the table showed 0 and PASS).
+TEST(Gate, CannotJudgeWithoutEvidence) {
+  std::vector<double> x = {-1, -0.5, 0, 0.5, 1};
+  const Series ref = series(x, 1.0, 0.0);
+  const GateOptions g;
+  auto verdict = [&](const Series& test, const Series& reference, double exclude) {
+    const auto away = errors(test, reference, exclude), full = errors(test, reference, 0.0);
+    return apply_gate(away, full, test, reference, g);
+  };
+  EXPECT_EQ(verdict(series(x, 1.0, 0.0), ref, 0.0).verdict, Verdict::pass);
+
+  Series nan_mid = series(x, 1.0, 0.0);
+  nan_mid.q[1][3] = cplx(std::nan(""), 0.0);  // not the first point: std::max would drop it
+  const auto e = errors(nan_mid, ref, 0.0);
+  EXPECT_TRUE(std::isnan(e.q[1].rel_max));
+  EXPECT_TRUE(std::isnan(e.q[1].rel_l2));
+  auto r = verdict(nan_mid, ref, 0.0);
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_FALSE(r.pass);
+  EXPECT_NE(r.reason.find("FE Psi is not finite"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("x1 = 0.5"), std::string::npos) << r.reason;
+
+  Series all_nan = series(x, 1.0, 0.0);
+  for (auto& q : all_nan.q) q.assign(x.size(), cplx(std::nan(""), std::nan("")));
+  EXPECT_EQ(verdict(all_nan, ref, 0.0).verdict, Verdict::cannot_judge);
+
+  Series inf_im = series(x, 1.0, 0.0);
+  inf_im.q[3][0] = cplx(0.0, INFINITY);
+  EXPECT_EQ(verdict(inf_im, ref, 0.0).verdict, Verdict::cannot_judge);
+
+  Series bad_ref = ref;
+  bad_ref.q[0][4] = cplx(std::nan(""), 0.0);
+  r = verdict(series(x, 1.0, 0.0), bad_ref, 0.0);
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_NE(r.reason.find("closed-form Phi"), std::string::npos) << r.reason;
+
+  // the excluded zone covers every point
+  r = verdict(series(x, 1.0, 0.0), ref, 5.0);
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_NE(r.reason.find("no point"), std::string::npos) << r.reason;
+
+  // zero load: reference and FE all zero
+  Series zero = series(x, 0.0, 0.0);
+  r = verdict(zero, zero, 0.0);
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_NE(r.reason.find("zero"), std::string::npos) << r.reason;
+
+  Series none = series(x, 1.0, 0.0);
+  none.present = {false, false, false, false};
+  EXPECT_EQ(verdict(none, ref, 0.0).verdict, Verdict::cannot_judge);
+
+  Series empty;
+  EXPECT_EQ(verdict(empty, Series{}, 0.0).verdict, Verdict::cannot_judge);
+
+  // a real failure stays a failure, not "cannot judge"
+  r = verdict(series(x, 1.05, 0.0), ref, 0.0);
+  EXPECT_EQ(r.verdict, Verdict::fail);
+  EXPECT_TRUE(r.reason.empty());
 }

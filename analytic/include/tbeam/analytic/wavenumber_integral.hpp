@@ -20,13 +20,28 @@
 #include <vector>
 
 #include "tbeam/analytic/response.hpp"
+#include "tbeam/core/error.hpp"
 
 namespace tbeam::analytic {
 
+/// Work is bounded twice: by a deterministic budget of integrand evaluations
+/// times output points (the cost of the quadrature: measured ~20 ns each on
+/// the 2-core CI machine, so 2.5e8 is ~6 s; the paper case needs 3.2e6, the
+/// hardest tested case well under 1e8), and by wall-clock seconds as a backstop. Past either the
+/// integral throws NotChecked, which callers report as "not checked: …".
 struct WavenumberIntegralOptions {
   double rel_tol = 1e-11;             ///< target error relative to the response scale
   int series_terms = 8;               ///< T, terms of the tail subtracted in closed form
   long max_evaluations = 20'000'000;  ///< integrand evaluations before giving up
+  double max_work = 2.5e8;            ///< evaluations × x1 points before giving up
+  double max_seconds = 6.0;           ///< wall-clock budget [s]
+};
+
+/// The integral stopped at its work or time budget: the check was not made.
+/// A NumericalError (exit 3 where the numbers themselves were asked for).
+class NotChecked : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
 };
 
 struct WavenumberIntegralResult {

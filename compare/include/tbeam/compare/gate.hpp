@@ -1,4 +1,5 @@
-// tbeam/compare/gate.hpp — the pass/fail gate of a cross-validation.
+// tbeam/compare/gate.hpp — the pass/fail gate of a cross-validation, and the
+// one rule that decides whether there is anything to judge.
 //
 // A quantity passes when its `norm` ("rel_max" or "rel_l2") on the gated
 // window ("away" from the load, or "full") is ≤ its tolerance. Defaults
@@ -6,8 +7,13 @@
 // exclude = 3 element lengths. Where the 1 % comes from: the FE model's
 // default-mesh error on the away window, measured over the bundled cases, is
 // ≤ 0.084 % for Φ and ≤ 0.51 % for V (v = 400 m/s), and ≤ 0.44 % for Φ over
-// --set variations of the paper case, load point included (README); the
+// --set variations of the paper case, load point included (docs); the
 // printed K is 2 % off at 200 m/s, so 1 % still separates right from wrong.
+//
+// A verdict only from evidence (judge()): the gate says "cannot judge" —
+// never pass — when the test provides no quantity, the gated window holds no
+// point, or a provided quantity of the test or the reference is non-finite
+// anywhere on the window or identically zero on the gated window (no load).
 #pragma once
 
 #include <array>
@@ -28,13 +34,25 @@ struct GateOptions {
 /// Throws InputError naming the bad compare.* field.
 void check(const GateOptions& g);
 
+enum class Verdict { pass, fail, cannot_judge };
+/// "pass", "fail", "cannot_judge" (the JSON values).
+const char* to_string(Verdict v);
+
 struct GateResult {
-  bool pass = true;
-  std::array<bool, kQuantities> quantity_pass = {true, true, true, true};
+  Verdict verdict = Verdict::cannot_judge;
+  bool pass = false;   ///< verdict == pass
+  std::string reason;  ///< why the gate cannot judge (empty otherwise)
+  std::array<bool, kQuantities> quantity_pass = {false, false, false, false};
   std::array<double, kQuantities> value = {0, 0, 0, 0};  ///< the gated norm
 };
 
+/// The evidence rule alone: empty when there is something to judge, else the reason.
+std::string cannot_judge_reason(const Series& test, const Series& reference,
+                                const WindowErrors& gated);
+
+/// The gate: the evidence rule, then the tolerances. `test` and `reference`
+/// are the series the window errors were computed from.
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
-                      const GateOptions& g);
+                      const Series& reference, const GateOptions& g);
 
 }  // namespace tbeam::compare

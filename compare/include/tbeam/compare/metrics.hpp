@@ -8,6 +8,8 @@
 //   phase_max_deg = max |arg(q/r)| over points where |r| ≥ 10 % of max|r|
 // "full" uses every point; "away" drops |x1| < exclude, the few elements where
 // the shear kink under the load limits any C⁰/C¹ element to O(h).
+// NaN-aware: a non-finite value anywhere in the window makes the norms NaN
+// (never dropped, as std::max would), and so does an all-zero reference.
 #pragma once
 
 #include <array>

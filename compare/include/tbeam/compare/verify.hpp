@@ -1,5 +1,9 @@
 // tbeam/compare/verify.hpp — one cross-validation: closed form (corrected and
 // as printed) against an FE steady state, on the case's x1 window.
+//
+// The gate judges the FE result against the `reference` formulation (the
+// case's analytic.formulation, "corrected" by default); the other formulation
+// is reported beside it as the comparison column, never gated.
 #pragma once
 
 #include "tbeam/analytic/response.hpp"
@@ -11,9 +15,12 @@
 namespace tbeam::compare {
 
 struct Verification {
+  analytic::Formulation reference = analytic::Formulation::corrected;  ///< what the gate used
   Series corrected, paper, fe;
-  WindowErrors full, away;              ///< FE against the corrected closed form
-  WindowErrors paper_full, paper_away;  ///< FE against the printed formulation
+  WindowErrors full, away;              ///< FE against the reference formulation
+  WindowErrors other_full, other_away;  ///< FE against the other formulation
+  WindowErrors paper_full, paper_away;  ///< FE against the printed formulation (always)
+  WindowErrors corrected_full, corrected_away;  ///< FE against the corrected one (always)
   GateResult gate;
   double h = 0.0;  ///< element size that set the excluded zone [m]
 };
@@ -26,8 +33,13 @@ Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
 /// tbeam's own FE result as a Series.
 Series from_fem(const fem::FemResult& r);
 
-/// Compares `fe` with the closed form; `h` is the FE element size (for the excluded zone).
+/// The series of the reference formulation.
+const Series& reference_series(const Verification& v);
+
+/// Compares `fe` with the closed form, gating against `reference`; `h` is the
+/// FE element size (for the excluded zone).
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
-                    const GateOptions& g);
+                    const GateOptions& g,
+                    analytic::Formulation reference = analytic::Formulation::corrected);
 
 }  // namespace tbeam::compare

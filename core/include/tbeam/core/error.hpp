@@ -1,4 +1,4 @@
-// tbeam/core/error.hpp — the two error kinds every module throws.
+// tbeam/core/error.hpp — the three error kinds every module throws.
 //
 //  * InputError: a user-supplied value is missing, of the wrong type or out of
 //    range. It names the field (e.g. "load.v") and its allowed range; the CLI
@@ -7,6 +7,10 @@
 //    point — a singular stiffness matrix at a critical speed, an integrator that
 //    gave up, confluent roots that cannot be resolved. It carries context
 //    (speed, frequency, what failed) and is never replaced by a silent NaN.
+//    The CLI maps it to exit code 3.
+//  * IoError: reading or writing a file or a stream failed (disk full, a
+//    closed standard output, a file-size limit). It names the path the user
+//    gave, never a temporary file; the CLI maps it to exit code 4.
 #pragma once
 
 #include <stdexcept>
@@ -27,6 +31,16 @@ class InputError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
  public:
   explicit NumericalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class IoError : public std::runtime_error {
+ public:
+  IoError(std::string path, const std::string& message)
+      : std::runtime_error(path + ": " + message), path_(std::move(path)) {}
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
 };
 
 }  // namespace tbeam

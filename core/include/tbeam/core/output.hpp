@@ -2,8 +2,18 @@
 //
 // Numbers are written round-trip exact: the shortest decimal string that reads
 // back to the same double (fmt's default "{}" for double, Ryu/Dragonbox based).
-// Files are written to "<path>.tmp.<pid>" and renamed into place, so a failed
-// run never leaves a half-written file behind. Path "-" means standard output.
+//
+// Where output goes (write_output):
+//  * "-" is standard output;
+//  * a regular file (or a path that does not exist yet) is written to a
+//    temporary file beside it and renamed into place, so a failed run never
+//    leaves a half-written file; a symbolic link to a regular file keeps the
+//    link and replaces its target;
+//  * anything else — a character device (/dev/null, /dev/stdout), a FIFO, a
+//    socket, or a link to one — is written in place: replacing it would damage
+//    the system or the pipe the user set up.
+// Every write, the flush and the close are checked; a failure throws IoError
+// naming the path the user gave.
 #pragma once
 
 #include <functional>
@@ -16,9 +26,21 @@ namespace tbeam {
 /// Shortest round-trip representation of a double ("nan"/"inf" for non-finite).
 std::string format_exact(double value);
 
-/// Writes the text produced by `writer` to `path` atomically (or to stdout for "-").
-/// If `writer` throws, nothing is left at `path` and the exception propagates.
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer);
+/// Writes the text produced by `writer` to `path` as described above.
+/// If `writer` throws, nothing is left at a regular-file `path` and the exception propagates.
+void write_output(const std::string& path, const std::function<void(std::ostream&)>& writer);
+
+/// Checks, before any computation, that `path` can be written as an output
+/// file: "-", an existing writable non-directory, or a new name in an existing
+/// writable directory. Throws InputError(flag, …) naming the path otherwise.
+void check_output_file(const std::string& path, const std::string& flag);
+/// Checks that `dir` is an existing writable directory or can be created
+/// (its nearest existing ancestor is a writable directory). InputError(flag, …).
+void check_output_dir(const std::string& dir, const std::string& flag);
+
+/// Flushes standard output and throws IoError("standard output", …) if any
+/// write to it failed (a full disk, a closed descriptor).
+void finish_stdout();
 
 /// A CSV table: one header row, then rows of doubles written round-trip exact.
 class CsvTable {

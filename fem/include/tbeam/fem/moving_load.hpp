@@ -71,8 +71,26 @@ struct FemOptions {
   bool export_history = false;
 };
 
+/// Work caps. Each bounds a count computed in floating point before anything
+/// is allocated, so no input can overflow an integer or exhaust memory; past a
+/// cap the key that caused it is named with its allowed range.
+///  * window points: every sample evaluates every point (default 401);
+///  * elements: memory ~0.5 kB per DOF for IDA (matrices, KLU factors, ~20
+///    2n-vectors), so 2e6 elements (4e6 DOFs) stay within ~2 GB; the largest
+///    bundled or swept case plans 0.7e6 DOFs;
+///  * time steps: the longest finished run measured took 2.8e5 Newmark steps
+///    (ξ = 0.005 at resonance), so 1e7 leaves a margin of 36;
+///  * exported history rows (t, x, w, θ): 2e7 rows, ~1.5 GB of CSV text.
+inline constexpr double kMaxWindowPoints = 1e5;
+inline constexpr double kMaxElements = 2e6;
+inline constexpr double kMaxSteps = 1e7;
+inline constexpr double kMaxExportRows = 2e7;
+
 /// Throws InputError naming the first bad field ("fem.h", …) and its range.
 void check(const FemOptions& o);
+
+/// The moving-frame window x1 = x1_min, x1_min + dx1, … ≤ x1_max (checked).
+std::vector<double> window_points(const FemOptions& o);
 
 /// The resolved run: every automatic choice made, with the reason for each.
 struct FemSetup {
