@@ -233,6 +233,16 @@ VerifyRun run_verify(const ResolvedCase& rc, const std::string& fe_results,
   r.gate = gate_options(rc.c);
   fem::FemOptions o = override_options ? *override_options : fem_options(rc.c);
   const auto x1 = fem::window_points(o);
+  // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
+  const auto reason = compare::reference_cannot_judge_reason(
+      compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
+  if (!reason.empty()) {
+    r.v.reference = rc.formulation;
+    r.v.fe.present = {false, false, false, false};
+    r.v.gate.reason = reason;
+    r.source = "not run: nothing to judge";
+    return r;
+  }
   if (fe_results.empty()) {
     o.progress = std::getenv("CI") == nullptr && !override_options;
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o);

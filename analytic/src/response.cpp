@@ -79,6 +79,10 @@ ShapeFunctions MovingLoadSolution::shape_functions(double x1) const {
   s.dphi1 = pa * ex.ea - ga * s.dphi2;
   s.dpsi1 = -ga * gb * s.dphi2;
   s.dpsi2 = pb * ex.eb + ga * s.dphi2;
+  // E'' = pb² E + (pa + pb) e^{pa x}, so φ2'' = pb² φ2 + (pa + pb) e^{pa x}/G
+  const cplx d2phi2 = pb * pb * s.phi2 + (pa + pb) * ex.ea / G;
+  s.d2psi1 = -ga * gb * d2phi2;
+  s.d2psi2 = pb * pb * ex.eb + ga * d2phi2;
   return s;
 }
 
@@ -91,8 +95,13 @@ ResponsePoint MovingLoadSolution::at(double x1) const {
   r.Psi = s.psi1 * d1 + s.psi2 * d2;
   const cplx dPhi = s.dphi1 * d1 + s.dphi2 * d2;
   const cplx dPsi = s.dpsi1 * d1 + s.dpsi2 * d2;
-  r.M = model_.EI() * dPsi;                               // M = EI Ψ'
-  r.V = model_.kAG() * (r.Psi - dPhi) + model_.N * dPhi;  // eq (16)
+  const cplx d2Psi = s.d2psi1 * d1 + s.d2psi2 * d2;
+  const Model& m = model_;
+  const double v = load_.v, w = load_.omega;
+  r.M = m.EI() * dPsi;  // M = EI Ψ'
+  // eq (16) through eq (6): k'AG(Ψ − Φ') = B Ψ'' + 2iJωv Ψ' + Jω² Ψ (header)
+  r.V = (m.EI() - v * v * m.J) * d2Psi + cplx(0.0, 2.0 * m.J * w * v) * dPsi + m.J * w * w * r.Psi +
+        m.N * dPhi;
   return r;
 }
 

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -140,6 +141,11 @@ void apply_override(const std::string& assignment, Flat& flat) {
   flat[key] = Entry{parse_value_text(key, text), "--set"};
 }
 
+std::string a_or_an(const std::string& noun) {
+  const bool vowel = !noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
+
 class Reader {
  public:
   explicit Reader(const Flat& flat) : flat_(flat) {}
@@ -154,8 +160,8 @@ class Reader {
     else if (v.is_integer())
       x = static_cast<double>(v.as_integer());
     else
-      throw InputError(key, fmt::format("must be a number (from {}); got a {}", it->second.origin,
-                                        toml::stringize(v.type())));
+      throw InputError(key, fmt::format("must be a number (from {}); got {}", it->second.origin,
+                                        a_or_an(toml::stringize(v.type()))));
     if (!std::isfinite(x)) throw InputError(key, fmt::format("must be finite; got {}", x));
     used(key, format_exact(x));
     return x;
@@ -165,8 +171,8 @@ class Reader {
     if (it == flat_.end()) return std::nullopt;
     const auto& v = it->second.value;
     if (!v.is_string())
-      throw InputError(key, fmt::format("must be a string (from {}); got a {}", it->second.origin,
-                                        toml::stringize(v.type())));
+      throw InputError(key, fmt::format("must be a string (from {}); got {}", it->second.origin,
+                                        a_or_an(toml::stringize(v.type()))));
     std::string s = v.as_string().str;
     used(key, fmt::format("\"{}\"", s));
     return s;
@@ -222,6 +228,8 @@ Case build(const Flat& flat, const std::string& origin) {
   } else {
     require_range("beam.nu", g_value, -1.0, 0.5, true, false);
     m.G = m.E / (2.0 * (1.0 + g_value));
+    require_finite_derived("G = E/(2(1+nu))", m.G, {{"beam.E", m.E}, {"beam.nu", 1.0 + g_value}},
+                           true);
     r.resolved.push_back(fmt::format("# beam.G = E/(2(1+nu)) = {}", format_exact(m.G)));
   }
   m.A = r.required("beam.A");
@@ -232,6 +240,7 @@ Case build(const Flat& flat, const std::string& origin) {
     m.J = *J;
   } else if (m.A > 0) {
     m.J = m.m * m.I / m.A;
+    require_finite_derived("J = m I/A", m.J, {{"beam.m", m.m}, {"beam.I", m.I}, {"beam.A", m.A}});
     r.resolved.push_back(fmt::format("# beam.J = m*I/A = {}", format_exact(m.J)));
   }
   m.N = r.number("beam.N").value_or(0.0);
@@ -240,6 +249,8 @@ Case build(const Flat& flat, const std::string& origin) {
   if (d_kind == 0) {
     require_range("foundation.xi", d_value, 0.0, INFINITY, false, true);
     m.cd = (m.m > 0 && m.ks > 0) ? m.cd_for_xi(d_value) : 0.0;
+    require_finite_derived("c_d = 2 xi sqrt(m k_s)", m.cd,
+                           {{"foundation.xi", d_value}, {"beam.m", m.m}, {"foundation.ks", m.ks}});
   } else {
     m.cd = d_value;
   }
@@ -307,11 +318,20 @@ Case parse_case(const std::string& toml_text, const std::vector<std::string>& ov
 }
 
 Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("CASE", fmt::format("'{}' is a directory, not a case file (TOML)", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("CASE", fmt::format("cannot open case file '{}'", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_case(text.str(), overrides, path);
+  // A case file is a few kB; the cap keeps a wrong path (a device, a huge file) bounded.
+  constexpr std::streamsize kMaxCaseBytes = 1 << 20;
+  std::string text(static_cast<std::size_t>(kMaxCaseBytes) + 1, '\0');
+  in.read(text.data(), kMaxCaseBytes + 1);
+  if (in.bad()) throw InputError("CASE", fmt::format("cannot read case file '{}'", path));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (static_cast<std::streamsize>(text.size()) > kMaxCaseBytes)
+    throw InputError("CASE", fmt::format("'{}' is larger than 1 MiB: not a case file", path));
+  return parse_case(text, overrides, path);
 }
 
 }  // namespace tbeam

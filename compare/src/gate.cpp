@@ -52,6 +52,20 @@ std::string first_non_finite(const Series& s, int k, const char* source) {
 
 }  // namespace
 
+std::string reference_cannot_judge_reason(const Series& reference) {
+  if (reference.x1.empty()) return "the x1 window holds no point";
+  bool any_nonzero = false;
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!reference.present[k]) continue;
+    if (auto r = first_non_finite(reference, k, "the closed-form"); !r.empty()) return r;
+    for (const auto& z : reference.q[k]) any_nonzero = any_nonzero || z != 0.0;
+  }
+  if (!any_nonzero)
+    return "the closed-form response is zero everywhere (load.F0 = load.M0 = 0?): a relative "
+           "error against nothing cannot be judged";
+  return "";
+}
+
 std::string cannot_judge_reason(const Series& test, const Series& reference,
                                 const WindowErrors& gated) {
   bool any = false;

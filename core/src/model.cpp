@@ -24,6 +24,35 @@ void require_finite(const char* field, double value) {
 
 }  // namespace
 
+double Model::limit_speed() const {
+  // S = k'AG − N − m v² ≥ kDegenerateBand (k'AG − N)  ⇔  v ≤ v_s √(1 − band); likewise for B.
+  return degenerate_speed() * std::sqrt(1.0 - kDegenerateBand);
+}
+
+double Model::buckling_load() const {
+  const double S = kAG(), root = std::sqrt(ks * EI());
+  if (!(S > root)) return S;
+  return 2.0 * root - ks * EI() / S;
+}
+
+void require_finite_derived(const char* what, double value,
+                            std::initializer_list<std::pair<const char*, double>> inputs,
+                            bool must_be_positive) {
+  if (std::isfinite(value) && (!must_be_positive || value > 0.0)) return;
+  const std::pair<const char*, double>* worst = inputs.begin();
+  for (const auto& in : inputs) {
+    auto extremity = [](double x) { return x == 0.0 ? 0.0 : std::abs(std::log10(std::abs(x))); };
+    if (extremity(in.second) > extremity(worst->second)) worst = &in;
+  }
+  std::string names;
+  for (const auto& in : inputs) names += (names.empty() ? "" : ", ") + std::string(in.first);
+  throw InputError(worst->first,
+                   fmt::format("{} makes {} = {} ({} in double precision; it is formed from {}): "
+                               "give magnitudes whose products stay within 1e-300 … 1e300",
+                               worst->second, what, value,
+                               std::isfinite(value) ? "underflows" : "overflows", names));
+}
+
 void validate(const Model& model) {
   require_positive("beam.E", model.E);
   require_positive("beam.G", model.G);
@@ -33,14 +62,42 @@ void validate(const Model& model) {
   require_positive("beam.m", model.m);
   require_nonnegative("beam.J", model.J);
   require_finite("beam.N", model.N);
+  require_positive("foundation.ks", model.ks);
+  require_nonnegative("foundation.cd", model.cd);
+  const Model& m = model;
+  require_finite_derived("E I", m.EI(), {{"beam.E", m.E}, {"beam.I", m.I}}, true);
+  require_finite_derived("k'AG", m.kAG(), {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}},
+                         true);
+  // The dispersion polynomial (eq 13) and the FE matrices multiply these pairwise.
+  require_finite_derived("k'AG E I", m.kAG() * m.EI(),
+                         {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}, {"beam.E", m.E},
+                          {"beam.I", m.I}});
+  require_finite_derived("(k'AG)^2", m.kAG() * m.kAG(),
+                         {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
+  require_finite_derived("k_s E I", m.ks * m.EI(),
+                         {{"foundation.ks", m.ks}, {"beam.E", m.E}, {"beam.I", m.I}}, true);
+  require_finite_derived("k_s k'AG", m.ks * m.kAG(),
+                         {{"foundation.ks", m.ks}, {"beam.kappa", m.kappa}, {"beam.A", m.A},
+                          {"beam.G", m.G}});
+  require_finite_derived("m k_s", m.m * m.ks, {{"beam.m", m.m}, {"foundation.ks", m.ks}}, true);
+  require_finite_derived("m E I", m.m * m.EI(), {{"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
+  require_finite_derived("J k'AG", m.J * m.kAG(),
+                         {{"beam.J", m.J}, {"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
+  require_finite_derived("c_d^2", m.cd * m.cd, {{"foundation.cd", m.cd}});
   if (!(model.N < model.kAG()))
     throw InputError(
         "beam.N",
         fmt::format(
             "must be below the shear capacity k'AG = {} N (allowed range (-inf, {})); got {}",
             model.kAG(), model.kAG(), model.N));
-  require_positive("foundation.ks", model.ks);
-  require_nonnegative("foundation.cd", model.cd);
+  const double Ncr = model.buckling_load();
+  if (!(model.N < Ncr))
+    throw InputError(
+        "beam.N",
+        fmt::format("{} N is at or above the buckling load of the beam on its foundation, N_cr = "
+                    "2 sqrt(k_s EI) - k_s EI/(k'AG) = {} N: the beam buckles and no steady state "
+                    "exists at any speed (allowed range (-inf, {}))",
+                    model.N, Ncr, Ncr));
 }
 
 void validate(const Model& model, const MovingLoad& load) {
@@ -56,11 +113,27 @@ void validate(const Model& model, const MovingLoad& load) {
     throw InputError(
         "load.v",
         fmt::format(
-            "{} m/s is at or above the {} speed {} = {} m/s, where the moving-frame equations "
-            "(5)-(6) degenerate (allowed range [0, {}))",
-            load.v, shear ? "shear-wave" : "bar", shear ? "sqrt((k'AG - N)/m)" : "sqrt(EI/J)",
-            model.limit_speed(), model.limit_speed()));
+            "{} m/s is {} the {} speed {} = {} m/s, where the moving-frame equations (5)-(6) "
+            "degenerate: the slope jump under the load grows without bound there and, within a "
+            "relative {:g} of {} = 0, the closed form has lost its digits (allowed range [0, {}))",
+            load.v, load.v >= model.degenerate_speed() ? "at or above" : "just below",
+            shear ? "shear-wave" : "bar", shear ? "sqrt((k'AG - N)/m)" : "sqrt(EI/J)",
+            model.degenerate_speed(), kDegenerateBand, shear ? "k'AG - N - m v^2" : "EI - v^2 J",
+            model.limit_speed()));
   }
+  const Model& m = model;
+  const double w2 = load.omega * load.omega, v2 = load.v * load.v;
+  require_finite_derived("m omega^2 E I", m.m * w2 * m.EI(),
+                         {{"load.omega", load.omega}, {"beam.m", m.m}, {"beam.E", m.E},
+                          {"beam.I", m.I}});
+  require_finite_derived("J omega^2 k'AG", m.J * w2 * m.kAG(),
+                         {{"load.omega", load.omega}, {"beam.J", m.J}, {"beam.kappa", m.kappa},
+                          {"beam.A", m.A}, {"beam.G", m.G}});
+  require_finite_derived("c_d omega v", m.cd * load.omega * load.v * m.m,
+                         {{"load.omega", load.omega}, {"load.v", load.v}, {"foundation.cd", m.cd},
+                          {"beam.m", m.m}});
+  require_finite_derived("m v^2 E I", m.m * v2 * m.EI(),
+                         {{"load.v", load.v}, {"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
 }
 
 }  // namespace tbeam

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -17,6 +18,16 @@ double parse_number(const std::string& s, const std::string& field, const std::s
     throw InputError(field,
                      fmt::format("'{}' is not of the form FROM:TO:STEP with finite numbers", text));
   return value;
+}
+
+/// Decimal places of the shortest decimal that reads back as `x` ("0.05" → 2,
+/// "1e-4" → 4, "20" → 0); 99 when it needs more than 15.
+int decimals(double x) {
+  for (int d = 0; d <= 15; ++d) {
+    const double scale = std::pow(10.0, d);
+    if (std::abs(x * scale) < 0x1p52 && std::round(x * scale) / scale == x) return d;
+  }
+  return 99;
 }
 
 }  // namespace
@@ -39,10 +50,24 @@ std::vector<double> parse_range(const std::string& text, const std::string& fiel
   constexpr double kMaxPoints = 1e7;
   if (count + 1 > kMaxPoints)
     throw InputError(field, fmt::format("'{}' has more than {} points", text, kMaxPoints));
+  return decimal_grid(from, to, step);
+}
+
+std::vector<double> decimal_grid(double from, double to, double step) {
+  const auto n = static_cast<std::size_t>(std::floor((to - from) / step + 1e-9)) + 1;
   std::vector<double> out;
-  const auto n = static_cast<std::size_t>(count) + 1;
   out.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) out.push_back(from + static_cast<double>(k) * step);
+  // from + k·step carries the binary error of step (−20 + 323·0.1 = 12.300000000000004):
+  // snap each value to the decimals of from, to and step, when that is exact enough.
+  const int d = std::max({decimals(from), decimals(to), decimals(step)});
+  const double scale = std::pow(10.0, d);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = from + static_cast<double>(k) * step;
+    const double snapped = std::round(x * scale) / scale;
+    const bool usable =
+        d <= 15 && std::abs(x * scale) < 0x1p52 && std::abs(snapped - x) <= 1e-9 * step;
+    out.push_back(usable ? snapped : x);
+  }
   return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/period_fit.hpp"
+#include "tbeam/core/range.hpp"
 #include "tbeam/fem/first_order.hpp"
 #include "tbeam/fem/ida_solver.hpp"
 #include "tbeam/fem/newmark.hpp"
@@ -40,23 +41,22 @@ constexpr double kMaxAbsorbFactor = 1e3;
 /// point, before anything is allocated.
 void check_time_step(const FemOptions& o, const Model& md, double dt, double t_travel,
                      double t_window, double T) {
-  if (!std::isnan(o.dt)) {
-    double dt_max = t_travel / 10.0;
-    if (T > 0) dt_max = std::min(dt_max, T / 2.0);
-    if (!(o.dt <= dt_max))
-      throw InputError("fem.dt",
-                       fmt::format("{} s is too coarse; allowed range [{:.6g}, {:.6g}] s (at "
-                                   "least 10 steps before sampling and 2 per load period)",
-                                   o.dt, t_travel / kMaxSteps, dt_max));
-  }
+  double dt_max = t_travel / 10.0;
+  if (T > 0) dt_max = std::min(dt_max, T / 2.0);
+  const double dt_min = (t_travel + t_window) / kMaxSteps;
+  if (!std::isnan(o.dt) && !(o.dt <= dt_max))
+    throw InputError("fem.dt",
+                     fmt::format("{} s is too coarse; allowed range [{:.6g}, {:.6g}] s (at "
+                                 "least 10 steps before sampling and 2 per load period)",
+                                 o.dt, dt_min, dt_max));
   const double steps = (t_travel + t_window) / dt;
   const bool counts = !std::isnan(o.dt) || o.integrator == "newmark";
   if (counts && !(steps <= kMaxSteps))
     throw InputError(
         "fem.dt",
         fmt::format("{:.6g} s would take {:.3g} steps, more than the cap {:g}; allowed range "
-                    "[{:.6g}, ...] s{}",
-                    dt, steps, kMaxSteps, (t_travel + t_window) / kMaxSteps,
+                    "[{:.6g}, {:.6g}] s{}",
+                    dt, steps, kMaxSteps, dt_min, dt_max,
                     std::isnan(o.dt) ? fmt::format(" (the automatic step follows fem.h and the "
                                                    "damping ratio {:.3g}: give fem.dt, or "
                                                    "shorten fem.travel)",
@@ -144,11 +144,7 @@ void check(const FemOptions& o) {
 
 std::vector<double> window_points(const FemOptions& o) {
   check(o);
-  std::vector<double> x;
-  const auto n = static_cast<long>(std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9)) + 1;
-  x.reserve(static_cast<std::size_t>(n));
-  for (long i = 0; i < n; ++i) x.push_back(o.x1_min + static_cast<double>(i) * o.dx1);
-  return x;
+  return decimal_grid(o.x1_min, o.x1_max, o.dx1);
 }
 
 std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
@@ -186,6 +182,11 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   }
   const double beta = std::pow(md.ks / (4 * md.EI()), 0.25);
   s.deflection_scale = std::abs(L.F0) * beta / (2 * md.ks) + std::abs(L.M0) * beta * beta / md.ks;
+  if (!(s.deflection_scale > 0.0 && std::isfinite(s.deflection_scale)))
+    throw InputError("load.F0",
+                     fmt::format("the FE run needs a load to scale its tolerances: |F0| + |M0| "
+                                 "must be > 0 (got F0 = {} N, M0 = {} N m; deflection scale {} m)",
+                                 L.F0, L.M0, s.deflection_scale));
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
 
   // Element size: 60 elements per shortest wavelength/decay length 2π/|p|max
@@ -298,6 +299,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     target *= damping_factor;
     dt = target;
   }
+  check_time_step(o, md, dt, t_travel, window_time, T);
   // One step for the whole run, a whole number of steps per sample. (The steady
   // state inherits the time error of the last decay time of the travel, so a
   // finer step only while sampling is not enough: measured at ω = 0, Φ's
@@ -314,7 +316,6 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
         dt, s.sample_dt));
   else if (!interpolated && s.sample_dt > 0)
     dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
-  check_time_step(o, md, dt, t_travel, window_time, T);
   s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;

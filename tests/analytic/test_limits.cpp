@@ -132,3 +132,80 @@ TEST(Limits, ShapeFunctionsInterpolateTheNodalDisplacements) {
     EXPECT_NEAR(std::abs(sf.psi1), 0.0, 1e-15);
   }
 }
+
+TEST(Limits, ShearForceStaysRightAsKappaGrows) {
+  // A large k' is how users approach the Euler–Bernoulli limit. Closed-form
+  // limit: V = EI w''' = (P/2) e^{−β|x|} cos βx · sign(x) (static EB beam on
+  // Winkler, V = k'AG(Ψ − Φ') → EI Φ'''). Eq (16) evaluated literally loses
+  // digits like k'AG |Φ'|/|V|: measured 20 % off at k' = 1e12 and 3.2e13 N
+  // (against 5e3 N) at 1e24 before V was taken from eq (6).
+  for (double kappa : {1e6, 1e12, 1e24}) {
+    Model m = test::rail(true);
+    m.kappa = kappa;
+    const double P = 1e4, beta = std::pow(m.ks / (4.0 * m.EI()), 0.25);
+    const MovingLoadSolution s(m, load(P, 0.0, 0.0), Formulation::corrected);
+    for (double x : {0.0, 0.3, 1.0, 2.5, -1.0, -2.5}) {
+      const double ax = std::abs(x);
+      const double ref = (x < 0 ? -1.0 : 1.0) * 0.5 * P * std::exp(-beta * ax) * std::cos(beta * ax);
+      EXPECT_NEAR(s.at(x).V.real(), ref, kEulerBernoulliLimitTolerance * P) << kappa << " " << x;
+      EXPECT_NEAR(s.at(x).V.imag(), 0.0, kEulerBernoulliLimitTolerance * P) << kappa << " " << x;
+    }
+  }
+}
+
+TEST(Limits, BucklingLoadOnTheFoundation) {
+  // N_cr = 2√(k_s EI) − k_s EI/(k'AG) (core/model.hpp): the Euler–Bernoulli
+  // limit 2√(k_s EI) for k'AG → ∞, and refused at and above it.
+  const Model t = test::rail(true), eb = test::euler_bernoulli_rail();
+  const double eb_limit = 2.0 * std::sqrt(eb.ks * eb.EI());
+  EXPECT_NEAR(eb.buckling_load() / eb_limit, 1.0, 1e-6);
+  EXPECT_LT(t.buckling_load(), 2.0 * std::sqrt(t.ks * t.EI()));  // shear makes it softer
+  // Independent check through the dispersion branches: the constant-load
+  // critical velocity goes to zero like √(N_cr − N) as N → N_cr (a static
+  // neutral equilibrium), measured from the undamped critical speeds.
+  auto vcr = [&](double eps) {
+    Model m = t;
+    m.N = t.buckling_load() * (1.0 - eps);
+    const auto c = critical_velocities(m, 0.0);
+    return c.empty() ? std::nan("") : c.front().v;
+  };
+  const double v0 = critical_velocities(t, 0.0).front().v;
+  const double v4 = vcr(1e-4), v6 = vcr(1e-6);
+  EXPECT_LT(v4, 0.05 * v0);
+  EXPECT_NEAR(v4 / v6, 10.0, 0.5);  // √(1e-4/1e-6)
+  Model over = t;
+  over.N = t.buckling_load() * (1.0 + 1e-9);
+  try {
+    validate(over);
+    FAIL() << "N above buckling accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "beam.N");
+  }
+}
+
+TEST(Limits, DegenerateBandBelowTheShearWaveSpeed) {
+  // With S = k'AG − N − m v², S/(k'AG − N) below kDegenerateBand is refused
+  // (measured: eq 26 breaks down below 1e-8, e.g. Φ(0) ×1200 with imaginary
+  // parts at ω = 0). Inside the accepted band Φ(0) must follow its smooth
+  // (linear in S) approach to the limit: three points collinear to 1e-9.
+  const Model m = test::rail(true, 1.6e7, 0.1);
+  const double vs = m.shear_wave_speed();
+  auto phi0 = [&](double s_rel) {
+    return MovingLoadSolution(m, load(-1e4, vs * std::sqrt(1.0 - s_rel), 0.0),
+                              Formulation::corrected)
+        .at(0.0)
+        .Phi;
+  };
+  const double s1 = 4e-6, s2 = 2e-6, s3 = 1.001 * kDegenerateBand;
+  const auto p1 = phi0(s1), p2 = phi0(s2), p3 = phi0(s3);
+  const auto predicted = p2 + (p2 - p1) * (s3 - s2) / (s2 - s1);
+  EXPECT_LT(std::abs(p3 - predicted), 1e-9 * std::abs(p3));
+  EXPECT_LT(std::abs(p3.imag()), 1e-12 * std::abs(p3));  // real at ω = 0
+  try {
+    validate(m, load(-1e4, vs * std::sqrt(1.0 - 0.5 * kDegenerateBand), 0.0));
+    FAIL() << "a speed inside the degenerate band accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "load.v");
+    EXPECT_NE(std::string(e.what()).find("just below"), std::string::npos) << e.what();
+  }
+}

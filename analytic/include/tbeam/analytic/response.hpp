@@ -4,6 +4,11 @@
 //   K Δ = (F0, M0)                                   (eq 23 with the load vector)
 //   Φ(x1) = φ1 Δ1 + φ2 Δ2,  Ψ(x1) = ψ1 Δ1 + ψ2 Δ2     (eq 26)
 //   M = EI Ψ',  V = k'AG (Ψ − Φ') + N Φ'              (eq 16)
+// V is evaluated through the rotation equation (eq 6 in the moving frame,
+// each homogeneous term e^{p x1} obeys k'AG(ψ − pφ) = (B p² + 2iJωv p + Jω²)ψ):
+//   V = B Ψ'' + 2iJωv Ψ' + Jω² Ψ + N Φ',   B = EI − v² J,
+// algebraically eq (16) but free of its cancellation: k'AG(Ψ − Φ') is a small
+// difference of large terms when k' is large (the Euler–Bernoulli limit).
 //
 // The shape functions of a side with roots (pa, pb) are written with the
 // divided difference E(x) = (e^{pb x} − e^{pa x})/(pb − pa) and
@@ -24,6 +29,7 @@ namespace tbeam::analytic {
 struct ShapeFunctions {
   cplx phi1, phi2, psi1, psi2;      ///< eq (27)
   cplx dphi1, dphi2, dpsi1, dpsi2;  ///< their x1-derivatives
+  cplx d2psi1, d2psi2;              ///< second x1-derivatives of ψ1, ψ2
 };
 
 struct ResponsePoint {

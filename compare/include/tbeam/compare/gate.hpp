@@ -46,6 +46,10 @@ struct GateResult {
   std::array<double, kQuantities> value = {0, 0, 0, 0};  ///< the gated norm
 };
 
+/// The part of the evidence rule that needs only the reference (checked
+/// before an FE run is spent on it): empty, or why nothing can be judged.
+std::string reference_cannot_judge_reason(const Series& reference);
+
 /// The evidence rule alone: empty when there is something to judge, else the reason.
 std::string cannot_judge_reason(const Series& test, const Series& reference,
                                 const WindowErrors& gated);

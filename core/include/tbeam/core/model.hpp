@@ -8,8 +8,10 @@
 #pragma once
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace tbeam {
 
@@ -40,8 +42,18 @@ struct Model {
   double bar_speed() const {
     return J > 0.0 ? std::sqrt(EI() / J) : std::numeric_limits<double>::infinity();
   }
-  /// The smaller of the two degenerate speeds: the analytic solver accepts v below it.
-  double limit_speed() const { return std::fmin(shear_wave_speed(), bar_speed()); }
+  /// The smaller of the two degenerate speeds.
+  double degenerate_speed() const { return std::fmin(shear_wave_speed(), bar_speed()); }
+  /// The speeds accepted lie below this: the degenerate speed less a band of
+  /// relative width kDegenerateBand in k'AG − N − m v² (or EI − v² J), where
+  /// the closed form has lost its digits (docs/theory.md, "Degenerate speeds").
+  double limit_speed() const;
+  /// Static buckling load of the beam on its foundation (compression), from
+  /// N k² = k_s + k'AG EI k⁴/(k'AG + EI k²) minimised over k²:
+  ///   N_cr = 2√(k_s EI) − k_s EI/(k'AG)  if k'AG > √(k_s EI), else k'AG
+  /// (→ 2√(k_s EI) in the Euler–Bernoulli limit k'AG → ∞). Above it the beam
+  /// buckles on its foundation: there is no steady state at any speed.
+  double buckling_load() const;
 };
 
 /// A harmonic point load F0 e^{iωt} (and couple M0 e^{iωt}) moving at speed v.
@@ -51,6 +63,19 @@ struct MovingLoad {
   double v = 0.0;      ///< speed, rightward [m/s]
   double omega = 0.0;  ///< circular frequency [rad/s]
 };
+
+/// Relative width of the refused band below a degenerate speed: with
+/// S = k'AG − N − m v², the closed form follows its smooth trend in S to ≤ 1e-9
+/// down to S/(k'AG − N) = 1e-7 and breaks down below 1e-8 (measured on the
+/// paper's rail, docs/theory.md); 1e-6 leaves a margin of 10.
+inline constexpr double kDegenerateBand = 1e-6;
+
+/// Throws InputError naming `inputs`' most extreme member (largest |log10|x||)
+/// when `value`, a quantity derived from them, is not finite or (if
+/// `must_be_positive`) not > 0: an overflow or underflow of the inputs' product.
+void require_finite_derived(const char* what, double value,
+                            std::initializer_list<std::pair<const char*, double>> inputs,
+                            bool must_be_positive = false);
 
 /// Throws InputError naming the first field of `model` outside its range.
 void validate(const Model& model);

@@ -8,7 +8,12 @@ namespace tbeam {
 
 /// Parses "FROM:TO:STEP" (inclusive of TO when it falls on the grid, within a
 /// relative 1e-9 of STEP) or a single number. Errors name `field`.
-/// Points are FROM + k*STEP (no accumulation of round-off).
+/// Points are FROM + k*STEP (no accumulation of round-off), at most 1e7.
 std::vector<double> parse_range(const std::string& text, const std::string& field);
+
+/// from, from + step, … ≤ to (within 1e-9 step), each snapped to the decimal
+/// places of from, to and step (−20:20:0.1 gives 12.3, not 12.300000000000004).
+/// The caller bounds the count.
+std::vector<double> decimal_grid(double from, double to, double step);
 
 }  // namespace tbeam
