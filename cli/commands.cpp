@@ -21,9 +21,11 @@ namespace tbeam::cli {
 
 using analytic::cplx;
 
-ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets) {
+namespace {
+
+ResolvedCase resolve_case(Case c) {
   ResolvedCase rc;
-  rc.c = load_case(path, sets);
+  rc.c = std::move(c);
   rc.load = rc.c.load;
   rc.formulation = analytic::parse_formulation(rc.c.formulation);
   Model undamped = rc.c.model;
@@ -40,6 +42,17 @@ ResolvedCase resolve(const std::string& path, const std::vector<std::string>& se
   }
   validate(rc.c.model, rc.load);
   return rc;
+}
+
+}  // namespace
+
+ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets) {
+  return resolve_case(load_case(path, sets));
+}
+
+ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
+                          const std::string& origin) {
+  return resolve_case(parse_case(toml, sets, origin));
 }
 
 namespace {
@@ -98,6 +111,10 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
                 << '\n';
     }
   }
+  if (skipped == static_cast<int>(vs.size()))
+    throw NumericalError(fmt::format("every one of the {} rows was skipped (K singular at each "
+                                     "v; see the warnings above): nothing written",
+                                     vs.size()));
   t.write(a.csv);
   if (skipped)
     std::cerr << "tbeam: warning: " << skipped << " of " << vs.size() << " rows skipped\n";
@@ -178,12 +195,13 @@ std::string independent_check(const Model& m, const MovingLoad& L, const std::ve
   out += fmt::format(
       "  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n", "Phi",
       "Psi", "M", "V");
+  auto cell = [](double e) { return std::isfinite(e) ? fmt::format("{:.2e}", e) : "-"; };
   out += fmt::format(
-      "  corrected                                       {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n",
-      ec[0], ec[1], ec[2], ec[3]);
+      "  corrected                                       {:>12} {:>12} {:>12} {:>12}\n",
+      cell(ec[0]), cell(ec[1]), cell(ec[2]), cell(ec[3]));
   out += fmt::format(
-      "  paper (as printed)                              {:>12.2e} {:>12.2e} {:>12.2e} {:>12.2e}\n",
-      ep[0], ep[1], ep[2], ep[3]);
+      "  paper (as printed)                              {:>12} {:>12} {:>12} {:>12}\n",
+      cell(ep[0]), cell(ep[1]), cell(ep[2]), cell(ep[3]));
   // NaN-aware: a zero response (no load) or a non-finite value decides nothing.
   double wc = 0, wp = 0;
   bool judged = true;

@@ -20,6 +20,9 @@ struct ResolvedCase {
   double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
 };
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
+/// The same from TOML text (`origin` names it in messages).
+ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
+                          const std::string& origin);
 
 /// The case's [fem] section as FE options (range-checked; commands_fem.cpp).
 fem::FemOptions fem_options(const Case& c);

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "plot_runner.hpp"
 #include "tbeam/compare/convergence.hpp"
 #include "tbeam/compare/external.hpp"
 #include "tbeam/compare/verify.hpp"
@@ -219,10 +220,7 @@ void write_report(const ResolvedCase& rc, const VerifyRun& r, const std::string&
   md << "```\n\n## FE run\n\n```json\n" << dump_exact(r.fem) << "```\n";
   const std::string text = md.str();
   write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
-  const char* env = std::getenv("TBEAM_PYTHON");
-  const std::string python = env ? env : TBEAM_PYTHON;
-  const std::string cmd = fmt::format("'{}' '{}' '{}'", python, TBEAM_VERIFY_PLOT_SCRIPT, dir);
-  if (python.empty() || std::system(cmd.c_str()) != 0)
+  if (!run_plot_script(TBEAM_VERIFY_PLOT_SCRIPT, {dir}))
     std::cerr << "tbeam: warning: report plots not rendered (python3 + matplotlib needed); the "
                  "tables are complete\n";
 }
@@ -494,11 +492,7 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
       t.add_row({rows[i].param, ea[0][i], ea[1][i], ea[2][i], ea[3][i], ef[i]});
     t.write(out_dir + "/convergence.csv");
     write_json(out_dir + "/convergence.json", j);
-    const char* env = std::getenv("TBEAM_PYTHON");
-    const std::string python = env ? env : TBEAM_PYTHON;
-    const std::string cmd =
-        fmt::format("'{}' '{}' '{}' --convergence", python, TBEAM_VERIFY_PLOT_SCRIPT, out_dir);
-    if (python.empty() || std::system(cmd.c_str()) != 0)
+    if (!run_plot_script(TBEAM_VERIFY_PLOT_SCRIPT, {out_dir, "--convergence"}))
       std::cerr << "tbeam: warning: convergence plot not rendered\n";
     else
       fmt::print("  plot: {}/convergence.png\n", out_dir);

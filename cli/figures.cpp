@@ -7,6 +7,8 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "plot_runner.hpp"
+#include "builtin_case.hpp"
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
@@ -20,12 +22,6 @@ std::vector<double> logspace(double a, double b, int n) {
   std::vector<double> out;
   for (int i = 0; i < n; ++i) out.push_back(a * std::pow(b / a, static_cast<double>(i) / (n - 1)));
   return out;
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 }  // namespace
@@ -129,14 +125,13 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
     t.write(path(fmt::format("fig10_12_response_{}.csv", analytic::to_string(f))));
   }
   if (plots) {
-    const char* env = std::getenv("TBEAM_PYTHON");
-    const std::string python = env ? env : TBEAM_PYTHON;
-    const std::string cmd = fmt::format(
-        "{} {} {} --omega-r {} --v {} --xi {} --ks {}", shell_quote(python),
-        shell_quote(TBEAM_PLOT_SCRIPT), shell_quote(out_dir), format_exact(rc.omega_r),
-        format_exact(rc.load.v), format_exact(rc.c.model.xi()), format_exact(rc.c.model.ks));
-    const int status = python.empty() ? -1 : std::system(cmd.c_str());
-    if (status != 0)
+    std::string cmd;
+    const bool ok = run_plot_script(TBEAM_PLOT_SCRIPT,
+                                    {out_dir, "--omega-r", format_exact(rc.omega_r), "--v",
+                                     format_exact(rc.load.v), "--xi", format_exact(rc.c.model.xi()),
+                                     "--ks", format_exact(rc.c.model.ks)},
+                                    &cmd);
+    if (!ok)
       std::cerr << "tbeam: warning: PNG figures not rendered (python3 with matplotlib needed; ran: "
                 << cmd << "); the CSV files are complete\n";
     else
@@ -147,7 +142,12 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
 }
 
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots) {
-  const ResolvedCase rc = resolve(a.case_path, a.sets);
+  // Without CASE: the paper's rail as bundled (cases/uic60_paper.toml, built
+  // into the binary), so the command does not depend on the working directory.
+  const ResolvedCase rc = a.case_path.empty()
+                              ? resolve_text(kBuiltinPaperCase, a.sets, "built-in uic60_paper")
+                              : resolve(a.case_path, a.sets);
+  check_output_dir(out_dir, "--out");
   const auto files = write_paper_figures(rc, out_dir, plots);
   for (const auto& f : files) std::cout << f << '\n';
   return 0;

@@ -147,8 +147,9 @@ int main(int argc, char** argv) {
   collect->add_option("--out", out_dir, "write convergence.csv/json and a log-log plot here");
 
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");
-  figures->add_option("CASE", a.case_path, "case with the rail data")->capture_default_str();
-  a.case_path = "cases/uic60_paper.toml";
+  figures->add_option("CASE", a.case_path,
+                      "case with the rail data (default: the bundled cases/uic60_paper.toml, "
+                      "built in)");
   figures->add_option("--set", a.sets, "override a case value, SECTION.KEY=VALUE (repeatable)");
   figures->add_option("--out", out_dir, "output directory")->required();
   figures->add_flag("--no-plots", no_plots, "write the CSV files only");

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <istream>
 #include <map>
 #include <sstream>
 
@@ -39,22 +41,47 @@ double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, d
 }  // namespace
 
 ExternalHistory read_external_history(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError("--fe-results", fmt::format("'{}' is a directory", path));
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("--fe-results", fmt::format("cannot open '{}'", path));
+  return read_external_history(in, path);
+}
+
+namespace {
+
+/// A whole cell as a finite number, or InputError naming file and line.
+double finite_number(const std::string& cell, const std::string& where) {
+  std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
+  const std::string c = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
+  char* end = nullptr;
+  const double v = std::strtod(c.c_str(), &end);
+  if (c.empty() || end != c.c_str() + c.size() || !std::isfinite(v))
+    throw InputError("--fe-results", fmt::format("{}: '{}' is not a finite number", where, cell));
+  return v;
+}
+
+}  // namespace
+
+ExternalHistory read_external_history(std::istream& in, const std::string& path) {
   ExternalHistory h;
   bool have_start = false, have_header = false;
   int col_t = -1, col_x = -1, col_w = -1, col_th = -1;
   std::map<double, std::vector<std::array<double, 3>>> rows;
   std::string line;
-  int lineno = 0;
+  long lineno = 0, count = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
+    if (!line.empty() && line.back() == '\r') line.pop_back();                  // CRLF
     if (line.empty()) continue;
+    const std::string where = fmt::format("{}:{}", path, lineno);
     if (line[0] == '#') {
       const auto eq = line.find('=');
-      if (eq != std::string::npos && line.find("x_start") != std::string::npos &&
-          line.find("x_start") < eq) {
-        h.x_start = std::strtod(line.c_str() + eq + 1, nullptr);
+      const auto key = line.find("x_start");
+      if (eq != std::string::npos && key != std::string::npos && key < eq) {
+        h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
         have_start = true;
       }
       continue;
@@ -71,31 +98,34 @@ ExternalHistory read_external_history(const std::string& path) {
         if (cells[c] == "theta") col_th = c;
       }
       if (col_t < 0 || col_x < 0 || col_w < 0)
-        throw InputError(
-            "--fe-results",
-            fmt::format("{}:{}: header must name columns t, x, w (theta optional)", path, lineno));
+        throw InputError("--fe-results",
+                         fmt::format("{}: header must name columns t, x, w (theta optional)", where));
       h.has_theta = col_th >= 0;
       have_header = true;
       continue;
     }
     auto num = [&](int c) {
       if (c >= static_cast<int>(cells.size()))
-        throw InputError("--fe-results", fmt::format("{}:{}: too few columns", path, lineno));
-      char* end = nullptr;
-      const double v = std::strtod(cells[c].c_str(), &end);
-      if (end == cells[c].c_str() || !std::isfinite(v))
-        throw InputError("--fe-results",
-                         fmt::format("{}:{}: '{}' is not a finite number", path, lineno, cells[c]));
-      return v;
+        throw InputError("--fe-results", fmt::format("{}: too few columns", where));
+      return finite_number(cells[c], where);
     };
+    if (++count > kMaxExternalRows)
+      throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
+                                                   static_cast<double>(kMaxExternalRows)));
     rows[num(col_t)].push_back({num(col_x), num(col_w), h.has_theta ? num(col_th) : 0.0});
   }
+  if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
   if (!have_start)
     throw InputError("--fe-results",
                      fmt::format("{}: the header comment '# x_start = <m>' is missing", path));
   if (rows.empty()) throw InputError("--fe-results", fmt::format("{}: no data rows", path));
   for (auto& [t, r] : rows) {
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+    for (std::size_t i = 1; i < r.size(); ++i)
+      if (r[i][0] == r[i - 1][0])
+        throw InputError("--fe-results",
+                         fmt::format("{}: node x = {} m appears twice at t = {} s", path, r[i][0],
+                                     t));
     h.times.push_back(t);
     std::vector<double> x, w, th;
     for (const auto& e : r) x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]);

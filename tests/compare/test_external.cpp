@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "tbeam/compare/external.hpp"
 #include "tbeam/core/error.hpp"
@@ -71,4 +72,36 @@ TEST(External, FormatErrorsNameTheProblem) {
   const fs::path p = fs::temp_directory_path() / "tbeam_ext_bad.csv";
   std::ofstream(p) << "# x_start = 0\nt,x,w\n0.1,1,abc\n";
   expect(p.string(), ":3:");
+}
+
+// Issue reproducers: a non-number or NaN x_start was read as 0 or passed; CRLF
+// line ends silently dropped theta; a node given twice at one time gave an
+// infinite interpolation weight; a UTF-8 BOM was refused.
+TEST(External, StrictHeaderAndRowsLenientLineEnds) {
+  auto parse = [](const std::string& text) {
+    std::istringstream in(text);
+    return read_external_history(in, "mem.csv");
+  };
+  auto expect = [&](const std::string& text, const std::string& needle) {
+    try {
+      parse(text);
+      FAIL() << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::string rows = "t,x,w,theta\n0,0,1,2\n0,1,1,2\n";
+  expect("# x_start = abc\n" + rows, "x_start");
+  expect("# x_start = nan\n" + rows, "x_start");
+  expect("# x_start = 1.5 m\n" + rows, "x_start");
+  expect("# x_start = 0\nt,x,w\n0,1,1\n0,1,2\n", "appears twice");
+  expect("# x_start = 0\nt,x,w\n0,1,1e999\n", "not a finite number");
+  expect("# x_start = 0\nt,x,w\n0,1,1x\n", "not a finite number");
+  const auto crlf = parse("# x_start = 2\r\nt,x,w,theta\r\n0,0,1,2\r\n0,1,3,4\r\n");
+  EXPECT_TRUE(crlf.has_theta);
+  EXPECT_EQ(crlf.x_start, 2.0);
+  ASSERT_EQ(crlf.theta.size(), 1u);
+  EXPECT_EQ(crlf.theta[0][1], 4.0);
+  const auto bom = parse("\xEF\xBB\xBF# x_start = 3\nt,x,w\n0,0,1\n");
+  EXPECT_EQ(bom.x_start, 3.0);
 }

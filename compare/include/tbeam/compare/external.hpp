@@ -13,6 +13,7 @@
 // interpolation over the nodes (O(h⁴) for smooth fields).
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,16 @@ struct ExternalHistory {
   bool has_theta = false;
 };
 
-/// Reads the file; InputError (naming the file and line) on any format problem.
+/// At most this many data rows are read (~1.2 GB in memory; a 143 MB ccx
+/// result reduced to this format has ~2e6).
+inline constexpr long kMaxExternalRows = 50'000'000;
+
+/// Reads the file; InputError (naming the file and line) on any format problem:
+/// a missing or non-finite x_start, a cell that is not wholly a finite number,
+/// a node given twice at one time. A UTF-8 BOM and CRLF line ends are accepted.
 ExternalHistory read_external_history(const std::string& path);
+/// The same from a stream; `path` names it in errors.
+ExternalHistory read_external_history(std::istream& in, const std::string& path);
 
 /// Moving-frame Φ (and Ψ if present) on `x1`. M and V are marked absent.
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& load,

@@ -1,0 +1,19 @@
+// cli/plot_runner.hpp — the one way tbeam runs its matplotlib scripts.
+//
+// The script runs as a child process (fork + exec, no shell, so no quoting)
+// that dies with tbeam: PR_SET_PDEATHSIG sends it SIGTERM when tbeam ends,
+// even by kill -9, so no PNG is written after tbeam has gone. The interpreter
+// is $TBEAM_PYTHON, else the python3 found at configure time.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tbeam::cli {
+
+/// Runs `python script args…`; true when it exited 0. `shown` receives the
+/// command line for messages.
+bool run_plot_script(const std::string& script, const std::vector<std::string>& args,
+                     std::string* shown = nullptr);
+
+}  // namespace tbeam::cli

@@ -1,0 +1,244 @@
+// Regression tests of the gate-integrity findings: every reproducer gives a
+// clear message naming the key or path, the documented exit code (0 ok,
+// 1 gate failed, 2 bad input, 3 numerical trouble / cannot judge, 4 I/O), no
+// crash, no hang, and nothing written or damaged.
+#include <sys/stat.h>
+
+#include <chrono>
+
+#include "cli_run.hpp"
+
+using namespace tbeam_test;
+
+namespace {
+
+const std::string kConstant = "cases/uic60_constant_load.toml";
+
+/// Exit code 2 with the message naming `key`, and nothing on stdout.
+void expect_bad_input(const std::string& args, const std::string& key) {
+  const auto r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find("tbeam: error: " + key + ":"), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(r.out.find("PASS"), std::string::npos) << args;
+}
+
+double seconds_of(const std::string& args, Run* out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  *out = run(args);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A reproducer may take at most this long (the issue's bar for "no hang").
+constexpr double kNoHangSeconds = 10.0;
+
+}  // namespace
+
+TEST(GateIntegrity, TheGateNeverPassesGarbage) {
+  // Each of these used to end in all-NaN metrics, a table of zeros and PASS.
+  expect_bad_input("verify " + kConstant + " --set fem.dt=1e-300", "fem.dt");
+  expect_bad_input("verify " + kConstant + " --set fem.dt=1e308", "fem.dt");
+  expect_bad_input("verify " + kConstant + " --set fem.absorb_strength=1e308",
+                   "fem.absorb_strength");
+  const fs::path d = scratch_dir();
+  auto history = [&](const std::string& name, const std::string& start, bool duplicate) {
+    std::ofstream out(d / name);
+    out << "# x_start = " << start << "\nt,x,w\n";
+    for (int k = 0; k < 10; ++k)
+      for (int i = 0; i < 20; ++i) {
+        out << 0.001 * k << ',' << i << ",1e-6\n";
+        if (duplicate && i == 5) out << 0.001 * k << ',' << i << ",2e-6\n";
+      }
+    return (d / name).string();
+  };
+  expect_bad_input("verify " + kCase + " --fe-results " + history("nan.csv", "nan", false),
+                   "--fe-results");
+  expect_bad_input("verify " + kCase + " --fe-results " + history("dup.csv", "0", true),
+                   "--fe-results");
+  expect_bad_input("verify " + kCase + " --fe-results " + history("abc.csv", "abc", false),
+                   "--fe-results");
+  const auto csv_path = d / "fe.csv";
+  expect_bad_input("fem " + kCase + " --set fem.dt=1e-20 --csv " + csv_path.string(), "fem.dt");
+  EXPECT_FALSE(fs::exists(csv_path));
+}
+
+TEST(GateIntegrity, ZeroLoadCannotBeJudged) {
+  const fs::path d = scratch_dir();
+  const auto json = (d / "v.json").string();
+  const auto r = run("verify " + kCase + " --set load.F0=0 --set load.M0=0 --json " + json);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("cannot judge"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("CANNOT JUDGE"), std::string::npos) << r.out;
+  std::ifstream in(json);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("\"verdict\": \"cannot_judge\""), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("\"pass\": false"), std::string::npos);
+  const auto s = run("summary " + kCase + " --set load.F0=0 --set load.M0=0");
+  EXPECT_EQ(s.code, 0);
+  EXPECT_EQ(s.out.find(" nan"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("-nan"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("supports the"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("cannot tell"), std::string::npos) << s.out;
+  expect_bad_input("fem " + kCase + " --set load.F0=0 --set load.M0=0", "load.F0");
+}
+
+TEST(GateIntegrity, ThePrintedFormulationAsReferenceIsGatedAgainst) {
+  // v = 450 m/s, omega = 300 rad/s: the printed K is ~11 % off; the FE model
+  // follows the corrected one, so a gate against the printed one must fail.
+  const std::string at = " --set load.v=450 --set load.omega=300";
+  const auto paper = run("verify " + kCase + at + " --set analytic.formulation=paper");
+  EXPECT_EQ(paper.code, 1) << paper.out << paper.err;
+  EXPECT_NE(paper.out.find("against the printed closed form"), std::string::npos) << paper.out;
+  EXPECT_NE(paper.out.find("vs corrected K"), std::string::npos) << paper.out;
+  const auto corrected = run("verify " + kCase + at);
+  EXPECT_EQ(corrected.code, 0) << corrected.out << corrected.err;
+}
+
+TEST(GateIntegrity, NoCrashNoRunawayFromCountKeys) {
+  expect_bad_input("verify " + kCase + " --set fem.dx1=1e-300", "fem.dx1");
+  expect_bad_input("verify " + kCase + " --set fem.dx1=1e-17", "fem.dx1");
+  expect_bad_input("fem " + kCase + " --set fem.dt=100000", "fem.dt");
+  expect_bad_input("fem " + kCase + " --set fem.dt=1000", "fem.dt");
+  expect_bad_input("fem " + kCase + " --set fem.dt=0.5 --set fem.integrator=newmark", "fem.dt");
+  expect_bad_input("fem " + kCase + " --set fem.dt=5e-324", "fem.dt");
+  expect_bad_input("fem " + kCase + " --set fem.h=1e-7", "fem.h");
+  expect_bad_input("fem " + kCase + " --set fem.ramp=100", "fem.ramp");
+  expect_bad_input("fem " + kCase + " --history-x 1e9 --history " +
+                       (scratch_dir() / "h.csv").string(),
+                   "--history-x");
+  expect_bad_input("fem " + kCase + " --history-x1 -1e9 --history " +
+                       (scratch_dir() / "h.csv").string(),
+                   "--history-x1");
+}
+
+TEST(GateIntegrity, TheIndependentCheckIsBounded) {
+  // 60 of 60 fuzz hangs: the wavenumber integral ran for minutes. Now it stops
+  // at its work budget and says "not checked", never silently.
+  for (const char* set : {"load.omega=3e4", "foundation.xi=1000", "foundation.ks=1.6e13",
+                          "load.omega_ratio=1000", "beam.kappa=3e4"}) {
+    tbeam_test::Run r;
+    const double t = seconds_of("summary " + kCase + " --set " + set, &r);
+    EXPECT_LE(t, kNoHangSeconds) << set;
+    EXPECT_EQ(r.code, 0) << set << r.err;
+    EXPECT_TRUE(r.out.find("NOT CHECKED") != std::string::npos ||
+                r.out.find("supports the corrected") != std::string::npos)
+        << set << r.out;
+  }
+  tbeam_test::Run r;
+  const double t = seconds_of(
+      "response " + kCase + " --set load.omega=3e4 --method wavenumber --x1 -20:20:0.1", &r);
+  EXPECT_LE(t, kNoHangSeconds);
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("budget"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "a partial CSV on stdout";
+}
+
+TEST(GateIntegrity, SpecialFilesAreWrittenInPlaceAndWriteErrorsReported) {
+  const auto null = run("response " + kCase + " --x1 0:1:0.5 --csv /dev/null");
+  EXPECT_EQ(null.code, 0) << null.err;
+  struct stat st {};
+  ASSERT_EQ(::lstat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null was replaced";
+  const auto out = run("response " + kCase + " --x1 0:1:0.5 --csv /dev/stdout");
+  EXPECT_EQ(out.code, 0);
+  EXPECT_EQ(csv(out.out).size(), 4u) << out.out;
+  const auto full = run("response " + kCase + " --x1 0:1:0.5 > /dev/full");
+  EXPECT_EQ(full.code, 4);
+  EXPECT_NE(full.err.find("standard output"), std::string::npos) << full.err;
+  const auto closed = run("summary " + kCase + " >&-");
+  EXPECT_EQ(closed.code, 4) << closed.err;
+  // a file-size limit: the message names the user's path, not a temporary file
+  const fs::path d = scratch_dir();
+  const auto big = (d / "big.csv").string();
+  const auto ulimit =
+      run("--version >/dev/null; (ulimit -f 1; exec " + std::string(TBEAM_BINARY) + " response " +
+          kCase + " --x1 -20:20:0.001 --csv " + big + ")");
+  EXPECT_EQ(ulimit.code, 4) << ulimit.err;
+  EXPECT_NE(ulimit.err.find(big), std::string::npos) << ulimit.err;
+  EXPECT_EQ(ulimit.err.find(".tmp"), std::string::npos) << ulimit.err;
+  EXPECT_FALSE(fs::exists(big));
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(GateIntegrity, PhysicsWithoutASteadyStateIsRefused) {
+  expect_bad_input("summary " + kCase + " --set beam.N=2e7", "beam.N");
+  expect_bad_input("response " + kCase + " --set beam.N=1.9e7", "beam.N");  // N_cr = 1.896e7
+  expect_bad_input("response " + kCase + " --set load.v=1399.67016333 --set load.omega=0",
+                   "load.v");
+  const auto below = run("response " + kCase + " --set load.v=1399.6 --set load.omega=0 --x1 0:1:1");
+  EXPECT_EQ(below.code, 0) << below.err;
+}
+
+TEST(GateIntegrity, MessagesNameTheRightKeyOrPath) {
+  expect_bad_input("summary " + kCase + " --set beam.E=1e308", "beam.E");
+  expect_bad_input("summary " + kCase + " --set beam.m=1e308", "beam.m");
+  expect_bad_input("summary " + kCase + " --set foundation.ks=1e308", "foundation.ks");
+  expect_bad_input("summary " + kCase + " --set foundation.xi=1e308", "foundation.xi");
+  expect_bad_input("summary " + kCase + " --set beam.G=5e-324", "beam.G");
+  expect_bad_input("fem " + kCase + " --set fem.x1_max=-1", "fem.x1_max");
+  expect_bad_input("summary cases", "CASE");
+  expect_bad_input("summary " + kCase + " --set analytic.formulation=1", "analytic.formulation");
+  EXPECT_NE(run("summary " + kCase + " --set analytic.formulation=1").err.find("got an integer"),
+            std::string::npos);
+  const fs::path d = scratch_dir();
+  // output paths are checked before any computation: nothing is written
+  tbeam_test::Run r;
+  const double t = seconds_of("fem " + kCase + " --csv " + (d / "fe.csv").string() +
+                                  " --json " + (d / "nodir/x.json").string(),
+                              &r);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "fe.csv"));
+  EXPECT_LT(t, 1.0) << "the FE run started before the output path was checked";
+  { std::ofstream(d / "file") << "x"; }
+  expect_bad_input("summary " + kCase + " --out " + (d / "file").string(), "--out");
+  expect_bad_input("response " + kCase + " --csv " + d.string(), "--csv");
+  expect_bad_input("collect /nonexistent", "DIR");
+  expect_bad_input("converge " + kCase + " --h 0.1,0.1", "--h");
+}
+
+TEST(GateIntegrity, CollectRefusesJsonItCannotUse) {
+  const fs::path d = scratch_dir();
+  { std::ofstream(d / "run_00.json") << R"({"quantities": {}})"; }
+  { std::ofstream(d / "run_01.json") << R"({"quantities": {}})"; }
+  const auto r = run("collect " + d.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("run_0"), std::string::npos) << r.err;  // names the file
+  // an h-study read as an rtol study: every rtol equal
+  for (int i = 0; i < 2; ++i)
+    std::ofstream(d / ("run_0" + std::to_string(i) + ".json"))
+        << R"({"h": )" << 0.1 / (i + 1)
+        << R"(, "fem": {"rtol": 1e-5}, "quantities": {"Phi": {"away": {"rel_max": 1e-3},
+           "full": {"rel_max": 2e-3}}}})";
+  const auto rt = run("collect " + d.string() + " --param rtol");
+  EXPECT_EQ(rt.code, 2) << rt.out << rt.err;
+  EXPECT_EQ(run("collect " + d.string() + " --param h").code, 0);
+}
+
+TEST(GateIntegrity, NoPartialOutputAndHonestEmptyResults) {
+  // at a critical point: exit 3 and nothing on stdout
+  const auto c = run("critical cases/uic60_exact.toml --omega 0:0:1");
+  ASSERT_EQ(c.code, 0);
+  const auto rows = csv(c.out);
+  ASSERT_GE(rows.size(), 2u);
+  const std::string vcr = rows[1][1];
+  const std::string at = " --set load.omega=0 --set foundation.xi=0 --set load.v=" + vcr;
+  const auto s = run("summary cases/uic60_exact.toml" + at);
+  EXPECT_EQ(s.code, 3) << s.err;
+  EXPECT_TRUE(s.out.empty()) << s.out;
+  const auto k = run("stiffness cases/uic60_exact.toml --set load.omega=0 --set foundation.xi=0 --v " +
+                     vcr + ":" + vcr + ":1");
+  EXPECT_EQ(k.code, 3) << k.out << k.err;
+  EXPECT_TRUE(k.out.empty()) << k.out;
+  // x1 labels are the decimals the user wrote
+  const auto x = run("response " + kCase + " --x1 -20:20:0.1");
+  EXPECT_NE(x.out.find("\n12.3,"), std::string::npos);
+  EXPECT_EQ(x.out.find("12.300000000000004"), std::string::npos);
+  // figures without CASE does not depend on the working directory
+  const fs::path d = scratch_dir();
+  const auto f = run("figures --no-plots --out " + (d / "figs").string() + " && cd / && " +
+                     TBEAM_BINARY + " figures --no-plots --out " + (d / "figs2").string());
+  EXPECT_EQ(f.code, 0) << f.err;
+  EXPECT_TRUE(fs::exists(d / "figs2" / "fig6_vcr_vs_omega.csv"));
+}
