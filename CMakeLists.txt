@@ -14,6 +14,20 @@ endif()
 option(TBEAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TBEAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TBEAM_BUILD_BENCH "Build the Google Benchmark programs under bench/" ON)
+option(TBEAM_FUZZ "Build only the libFuzzer targets (tests/fuzz), with ASan + UBSan; needs clang" OFF)
+
+if(TBEAM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TBEAM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Every library instrumented for coverage and checked by the sanitizers;
+  # float-cast-overflow catches a double too large for the integer it is cast to.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  set(TBEAM_BUILD_TESTS OFF)
+  set(TBEAM_BUILD_BENCH OFF)
+endif()
 
 include(cmake/warnings.cmake)
 
@@ -35,6 +49,11 @@ add_subdirectory(casefile)
 add_subdirectory(analytic)
 add_subdirectory(fem)
 add_subdirectory(compare)
+if(TBEAM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(cli)
 
 if(TBEAM_BUILD_TESTS)

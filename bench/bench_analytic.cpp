@@ -1,4 +1,4 @@
-// Speed of the closed-form solver against the targets, and against the
+// Speed of the closed-form solver against its speed targets, and against the
 // independent wavenumber integral at equal accuracy. Run:
 //   build/bench/bench_analytic            (all, then a targets table)
 // Numbers are machine-dependent; the table prints measured / target side by side.

@@ -117,7 +117,38 @@ void flatten(const toml::value& root, const std::string& origin, Flat& flat) {
   }
 }
 
+/// 0 when `s` is valid UTF-8 (RFC 3629: no overlongs, no surrogates, ≤ U+10FFFF),
+/// else the 1-based line of the first bad byte. toml11 3.7's own check reads
+/// out of bounds on some invalid sequences (found by tests/fuzz/fuzz_case), so
+/// the text is checked before it reaches the parser.
+std::size_t invalid_utf8_line(const std::string& s) {
+  std::size_t line = 1;
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = p[i];
+    if (c == '\n') ++line;
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + len > n) return line;
+    unsigned cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((p[i + k] & 0xC0) != 0x80) return line;
+      cp = (cp << 6) | (p[i + k] & 0x3F);
+    }
+    const unsigned min[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < min[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return line;
+    i += len;
+  }
+  return 0;
+}
+
+void require_utf8(const std::string& text, const std::string& field) {
+  if (const auto line = invalid_utf8_line(text))
+    throw InputError(field, fmt::format("line {}: not valid UTF-8 (a case file is UTF-8 TOML)", line));
+}
+
 toml::value parse_value_text(const std::string& key, const std::string& text) {
+  require_utf8(text, key);
   // A TOML value ("1e7", "\"paper\"", "true"); bare words are taken as strings.
   try {
     std::istringstream in("x = " + text);
@@ -307,6 +338,7 @@ Case parse_flat(const toml::value& root, const std::vector<std::string>& overrid
 
 Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides,
                 const std::string& origin) {
+  require_utf8(toml_text, origin);
   toml::value root;
   try {
     std::istringstream in(toml_text);

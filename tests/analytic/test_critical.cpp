@@ -41,7 +41,7 @@ TEST(Critical, EachCriticalVelocityIsAModeCountChangeWithin1e9) {
 
 TEST(Critical, BranchCountFollowsTheFoundationFrequency) {
   // One critical velocity at ω = 0, two for 0 < ω < √(k_s/m), one above it
-  // (the lower branch reaches v = 0 at ω = √(k_s/m): NOTES, "407.10").
+  // (the lower branch reaches v = 0 at ω = √(k_s/m): the paper's "407.10", docs/theory.md).
   const Model m = test::rail(true, 1e7);
   EXPECT_EQ(critical_velocities(m, 0.0).size(), 1u);
   EXPECT_EQ(critical_velocities(m, 200.0).size(), 2u);

@@ -44,7 +44,8 @@ TEST(Limits, StaticEulerBernoulliOnWinkler) {
 }
 
 TEST(Limits, TimoshenkoRailIsSofterThanEulerBernoulli) {
-  // NOTES: about 6 % for UIC60 with k' = 0.2 (measured 5.9 %); a fact of the data.
+  // About 6 % for UIC60 with k' = 0.2 (measured 5.9 %): a measured fact of the data
+  // (Timoshenko shear flexibility), bounded here to [5 %, 7 %].
   const Model t = test::rail(true), eb = test::euler_bernoulli_rail();
   const double wt = MovingLoadSolution(t, load(1e4, 0, 0), Formulation::corrected).at(0).Phi.real();
   const double we =

@@ -12,7 +12,8 @@ using namespace tbeam::analytic;
 
 namespace {
 
-// The bar for damped cases. The integral runs at rel_tol 1e-11 and the
+// The acceptance bar for damped cases (set when the check was specified). The
+// integral runs at rel_tol 1e-11 and the
 // closed form is at round-off, so 1e-8 holds with three decades to spare
 // (measured: ≤ 1e-11 on every case below).
 constexpr double kAgreement = 1e-8;

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "tbeam/casefile/case.hpp"
 #include "tbeam/core/error.hpp"
@@ -120,4 +123,24 @@ TEST(Case, BundledCasesParse) {
     EXPECT_TRUE(c.has_omega_ratio()) << name;
     EXPECT_EQ(c.model.E, 2e11);
   }
+}
+
+TEST(CaseFile, InvalidUtf8IsAnInputErrorNotACrash) {
+  // Found by tests/fuzz/fuzz_case: toml11 3.7.1 reads out of bounds on some
+  // invalid UTF-8 inside a literal string; the case text is checked first.
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TBEAM_SOURCE_DIR) +
+                                                           "/tests/fuzz/regressions/case")) {
+    std::ifstream in(e.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    EXPECT_THROW(tbeam::parse_case(ss.str()), tbeam::InputError) << e.path();
+  }
+  try {
+    tbeam::parse_case("[beam]\nE = 2e11\n[case]\nname = 'a\xC0\xAF'\n");
+    FAIL();
+  } catch (const tbeam::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 4: not valid UTF-8"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(tbeam::parse_case("[beam]\nE = 2e11\n", {"case.name='\xED\xA0\x80'"}),
+               tbeam::InputError);  // a surrogate in an override
 }

@@ -28,7 +28,7 @@ double seconds_of(const std::string& args, Run* out) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// A reproducer may take at most this long (the bar for "no hang").
+// A reproducer may take at most this long: the project's bound for "no hang".
 constexpr double kNoHangSeconds = 10.0;
 
 }  // namespace

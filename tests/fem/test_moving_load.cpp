@@ -13,7 +13,8 @@ using namespace tbeam;
 
 namespace {
 
-// The bar for the paper's rail, relative to max |Φ| on |x1| ≤ 5 m.
+// The acceptance bar set for the paper's rail (0.5 %), relative to max |Φ| on
+// |x1| ≤ 5 m; measured 0.18–0.36 % (README, FE section).
 constexpr double kPhiTolerance = 5e-3;
 
 Model rail(double xi) {

@@ -9,7 +9,7 @@
 // and b = c h. Both Φ and Ψ satisfy the quartic ODE (8) whose characteristic
 // polynomial is (eq 13)
 //   D(p) = p⁴ + A1 p³ + a p² + A2 p + b = (p² + f p + c)(p² + g p + h) + d e p².
-// h = b/c is computed directly, never as b divided by c (NOTES trap 4: c = 0 at
+// h = b/c is computed directly, never as b divided by c (docs/theory.md trap 4: c = 0 at
 // v = 0, ω = √(k_s/m)).
 #pragma once
 

@@ -2,7 +2,7 @@
 // of the undamped system (eq 28), located by the double-root condition.
 //
 // |K(v, ω)| = 0 exactly where a front and a rear root of eq (13) coalesce on the
-// imaginary axis p = iκ (NOTES trap 6), i.e. where the real quartic
+// imaginary axis p = iκ (docs/theory.md, trap 6), i.e. where the real quartic
 //   P(κ) = D(iκ) · S B = (k_a − m Ω²)(k_b − J Ω²) − (k'AG)² κ²,
 //   k_a = (k'AG − N) κ² + k_s,  k_b = EI κ² + k'AG,  Ω = ω − v κ,
 // has a double real root: P = 0 and dP/dκ = P_κ − v P_Ω = 0. Here Ω is the

@@ -10,7 +10,7 @@
 //
 // The corrected coefficients are what integrating eqs (5)–(6) across x1 = 0
 // gives: −(k'AG − N − m v²)[Φ'] = F0 and −(EI − v²J)[Ψ'] = M0, the convective
-// terms m v² Φ'' and J v² Ψ'' of the moving frame included (NOTES trap 1). With
+// terms m v² Φ'' and J v² Ψ'' of the moving frame included (docs/theory.md, trap 1). With
 // α, β printed, a transverse load's response is off by (1 − m v²/(k'AG − N)).
 //
 // Computation. Eq (21) divides by g4 − g2, which vanishes (0/0) when p2 → p4

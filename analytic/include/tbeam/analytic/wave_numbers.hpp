@@ -5,7 +5,7 @@
 // front (x1 ≥ 0) the two that decay as x1 → +∞ (p2, p4: Re p < 0).
 //
 // Without damping roots can sit exactly on the imaginary axis, where the sign
-// rule says nothing (NOTES trap 2). Such a root is given the side it moves to
+// rule says nothing (docs/theory.md, trap 2). Such a root is given the side it moves to
 // for a vanishing positive damping (limiting absorption):
 //   dp/dc_d = −(∂D/∂c_d)/(∂D/∂p),  side = sign Re(dp/dc_d).
 // The same rule decides roots whose real part is lost in round-off at tiny
