@@ -65,6 +65,10 @@ void add_response_row(CsvTable& t, const analytic::ResponsePoint& p) {
              p.V.real(), p.V.imag()});
 }
 
+// critical/resonance walk the dispersion branches at each point: ~135 µs a
+// point measured (1e4 points in 1.35 s), so 5e4 points stay within ~7 s.
+constexpr double kMaxDispersionPoints = 5e4;
+
 void check_speeds(const Model& m, const std::vector<double>& v, const char* field) {
   for (double x : v)
     if (!(x >= 0.0 && x < m.limit_speed()))
@@ -124,7 +128,7 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
 int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
-  const auto ws = parse_range(omega_range, "--omega");
+  const auto ws = parse_range(omega_range, "--omega", kMaxDispersionPoints);
   CsvTable t({"omega", "vcr"});
   const analytic::DispersionCurves curves(rc.c.model);
   for (double w : ws)
@@ -137,7 +141,7 @@ int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_ma
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
   if (!(omega_max >= 0.0)) throw InputError("--omega-max", "allowed range [0, inf)");
-  const auto vs = parse_range(v_range, "--v");
+  const auto vs = parse_range(v_range, "--v", kMaxDispersionPoints);
   check_speeds(rc.c.model, vs, "--v");
   CsvTable t({"v", "omega_r"});
   const analytic::DispersionCurves curves(rc.c.model);

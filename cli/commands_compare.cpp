@@ -538,10 +538,16 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
   std::vector<double> values;
   std::stringstream ss(list);
   for (std::string item; std::getline(ss, item, ',');) {
-    const auto r = parse_range(item, "--" + param);
+    const auto r = parse_range(item, "--" + param, 1e3);
     values.insert(values.end(), r.begin(), r.end());
   }
   if (values.size() < 2) throw InputError("--" + param, "a study needs at least two values");
+  // each value is a full FE run (seconds to minutes)
+  constexpr std::size_t kMaxStudyRuns = 64;
+  if (values.size() > kMaxStudyRuns)
+    throw InputError("--" + param, fmt::format("{} values; a study allows at most {} runs (each "
+                                               "is a full FE run)",
+                                               values.size(), kMaxStudyRuns));
   for (double v : values)
     if (!(v > 0)) throw InputError("--" + param, fmt::format("values must be > 0; got {}", v));
   require_distinct(values, "--" + param);

@@ -88,6 +88,13 @@ namespace {
 /// History points must lie on the planned beam for the whole run.
 void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o) {
   if (o.history_x.empty() && o.history_x1.empty()) return;
+  // every output time records every point: a few hundred points is a lot
+  constexpr std::size_t kMaxHistoryPoints = 1000;
+  if (o.history_x.size() + o.history_x1.size() > kMaxHistoryPoints)
+    throw InputError("--history-x",
+                     fmt::format("{} history points; allowed at most {} (each is recorded at "
+                                 "every output time of the run)",
+                                 o.history_x.size() + o.history_x1.size(), kMaxHistoryPoints));
   const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
   const double L = s.layout.length, x0 = s.layout.x_start, run = rc.load.v * s.t_end;
   for (double x : o.history_x)

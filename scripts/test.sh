@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The test command: set up, build, and run the default CTest suite.
-# Long studies carry their own labels and are excluded here (see README).
+# The test command: set up, build, run the fuzz targets briefly, then the
+# default CTest suite. Long studies carry their own labels and are excluded
+# here (see README).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
+# The fuzz targets (clang, ASan + UBSan), each for a short bounded time from a
+# fixed seed; long campaigns: TBEAM_FUZZ_SECONDS=600 bash scripts/fuzz.sh
+TBEAM_FUZZ_SECONDS="${TBEAM_FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 ctest --test-dir build -j"$(nproc)" --output-on-failure -LE "long"

@@ -32,7 +32,8 @@ int decimals(double x) {
 
 }  // namespace
 
-std::vector<double> parse_range(const std::string& text, const std::string& field) {
+std::vector<double> parse_range(const std::string& text, const std::string& field,
+                                double max_points) {
   std::vector<std::string> parts;
   std::size_t start = 0;
   for (std::size_t pos; (pos = text.find(':', start)) != std::string::npos; start = pos + 1)
@@ -47,9 +48,11 @@ std::vector<double> parse_range(const std::string& text, const std::string& fiel
   if (!(step > 0.0)) throw InputError(field, fmt::format("STEP must be > 0 in '{}'", text));
   if (to < from) throw InputError(field, fmt::format("TO must be >= FROM in '{}'", text));
   const double count = std::floor((to - from) / step + 1e-9);
-  constexpr double kMaxPoints = 1e7;
-  if (count + 1 > kMaxPoints)
-    throw InputError(field, fmt::format("'{}' has more than {} points", text, kMaxPoints));
+  if (!(count + 1 <= max_points))
+    throw InputError(field, fmt::format("'{}' has {:.3g} points, more than the {:g} this command "
+                                        "allows (allowed STEP >= {:.6g})",
+                                        text, count + 1, max_points,
+                                        (to - from) / std::max(max_points - 1, 1.0)));
   return decimal_grid(from, to, step);
 }
 

@@ -103,6 +103,13 @@ TEST(GateIntegrity, NoCrashNoRunawayFromCountKeys) {
   expect_bad_input("fem " + kCase + " --set fem.dt=5e-324", "fem.dt");
   expect_bad_input("fem " + kCase + " --set fem.h=1e-7", "fem.h");
   expect_bad_input("fem " + kCase + " --set fem.ramp=100", "fem.ramp");
+  // counts of whole computations are bounded too (each bound says why)
+  expect_bad_input("critical " + kCase + " --omega 0:1e7:1", "--omega");
+  expect_bad_input("resonance " + kCase + " --v 0:1000:0.001", "--v");
+  expect_bad_input("converge " + kCase + " --h 0.01:1:0.001", "--h");
+  expect_bad_input("fem " + kCase + " --history-x 0:100:0.01 --history " +
+                       (scratch_dir() / "h.csv").string(),
+                   "--history-x");
   expect_bad_input("fem " + kCase + " --history-x 1e9 --history " +
                        (scratch_dir() / "h.csv").string(),
                    "--history-x");

@@ -6,6 +6,7 @@
 # input), a leak or a sanitizer report fails the test. scripts/fuzz.sh builds
 # and runs them; docs/verification.md gives the measured input counts.
 set(TBEAM_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz target runs under ctest -L fuzz")
+set(TBEAM_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed (fixed, so a CI run is repeatable)")
 
 foreach(target fuzz_case fuzz_fe_results fuzz_range)
   add_executable(${target} ${target}.cpp)
@@ -40,7 +41,7 @@ foreach(target fuzz_case fuzz_fe_results fuzz_range)
   endif()
   add_test(NAME ${target}
            COMMAND ${target} -max_total_time=${TBEAM_FUZZ_SECONDS} -timeout=10
-                   -rss_limit_mb=2048 -print_final_stats=1
+                   -rss_limit_mb=2048 -print_final_stats=1 -seed=${TBEAM_FUZZ_SEED}
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/findings/${target}- ${corpus} ${seeds})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 600)
 endforeach()

@@ -8,8 +8,10 @@ namespace tbeam {
 
 /// Parses "FROM:TO:STEP" (inclusive of TO when it falls on the grid, within a
 /// relative 1e-9 of STEP) or a single number. Errors name `field`.
-/// Points are FROM + k*STEP (no accumulation of round-off), at most 1e7.
-std::vector<double> parse_range(const std::string& text, const std::string& field);
+/// Points are FROM + k*STEP (no accumulation of round-off), at most
+/// `max_points` (the command's work bound; default 1e7 cheap points).
+std::vector<double> parse_range(const std::string& text, const std::string& field,
+                                double max_points = 1e7);
 
 /// from, from + step, … ≤ to (within 1e-9 step), each snapped to the decimal
 /// places of from, to and step (−20:20:0.1 gives 12.3, not 12.300000000000004).
