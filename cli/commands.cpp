@@ -116,9 +116,10 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
     }
   }
   if (skipped == static_cast<int>(vs.size()))
-    throw NumericalError(fmt::format("every one of the {} rows was skipped (K singular at each "
-                                     "v; see the warnings above): nothing written",
-                                     vs.size()));
+    throw NumericalError(
+        fmt::format("every one of the {} rows was skipped (K singular at each "
+                    "v; see the warnings above): nothing written",
+                    vs.size()));
   t.write(a.csv);
   if (skipped)
     std::cerr << "tbeam: warning: " << skipped << " of " << vs.size() << " rows skipped\n";
@@ -196,16 +197,16 @@ std::string independent_check(const Model& m, const MovingLoad& L, const std::ve
   std::string out = fmt::format(
       "Independent check: wavenumber integral of eqs (5)-(6), no roots, no K ({} evaluations)\n",
       wi.evaluations);
-  out += fmt::format(
-      "  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n", "Phi",
-      "Psi", "M", "V");
+  out +=
+      fmt::format("  max |closed form - integral| / max |integral|   {:>12} {:>12} {:>12} {:>12}\n",
+                  "Phi", "Psi", "M", "V");
   auto cell = [](double e) { return std::isfinite(e) ? fmt::format("{:.2e}", e) : "-"; };
-  out += fmt::format(
-      "  corrected                                       {:>12} {:>12} {:>12} {:>12}\n",
-      cell(ec[0]), cell(ec[1]), cell(ec[2]), cell(ec[3]));
-  out += fmt::format(
-      "  paper (as printed)                              {:>12} {:>12} {:>12} {:>12}\n",
-      cell(ep[0]), cell(ep[1]), cell(ep[2]), cell(ep[3]));
+  out +=
+      fmt::format("  corrected                                       {:>12} {:>12} {:>12} {:>12}\n",
+                  cell(ec[0]), cell(ec[1]), cell(ec[2]), cell(ec[3]));
+  out +=
+      fmt::format("  paper (as printed)                              {:>12} {:>12} {:>12} {:>12}\n",
+                  cell(ep[0]), cell(ep[1]), cell(ep[2]), cell(ep[3]));
   // NaN-aware: a zero response (no load) or a non-finite value decides nothing.
   double wc = 0, wp = 0;
   bool judged = true;
@@ -215,8 +216,9 @@ std::string independent_check(const Model& m, const MovingLoad& L, const std::ve
     wp = std::max(wp, ep[k]);
   }
   if (!judged)
-    out += "  => cannot tell the formulations apart: a relative error is undefined here (zero "
-           "response, i.e. no load, or a non-finite value)\n";
+    out +=
+        "  => cannot tell the formulations apart: a relative error is undefined here (zero "
+        "response, i.e. no load, or a non-finite value)\n";
   else if (wc < wp)
     out += "  => the independent method supports the corrected formulation\n";
   else if (wp < wc)
@@ -244,22 +246,19 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
 
   say("tbeam {} — case '{}' ({})\n", TBEAM_VERSION, rc.c.name, rc.c.source);
   if (!rc.c.description.empty()) say("  {}\n", rc.c.description);
-  say(
-      "\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n",
+  say("\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n",
       m.E, m.G, m.A, m.I, m.kappa);
-  say("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m,
-             m.J, m.N);
-  say("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd,
-             m.xi());
-  say("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s",
-             L.F0, L.M0, L.v, L.omega);
+  say("            m = {:.6g} kg/m, J = {:.6g} kg m, N = {:.6g} N (compression > 0)\n", m.m, m.J,
+      m.N);
+  say("Foundation  k_s = {:.6g} N/m², c_d = {:.6g} N s/m² (xi = {:.4g})\n", m.ks, m.cd, m.xi());
+  say("Load        F0 = {:.6g} N, M0 = {:.6g} N m, v = {:.6g} m/s, omega = {:.6g} rad/s", L.F0,
+      L.M0, L.v, L.omega);
   if (std::isfinite(rc.omega_r)) say(" (= {:.4g} omega_r)", L.omega / rc.omega_r);
   say("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n",
-             analytic::to_string(rc.formulation));
+      analytic::to_string(rc.formulation));
 
   say("Undamped characteristic speeds and frequencies\n");
-  say(
-      "  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
+  say("  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
       m.shear_wave_speed(), m.bar_speed());
   say("  sqrt(k_s/m) = {:.2f} rad/s (v = 0 resonance)\n", m.omega0());
   auto list = [](const std::vector<analytic::CriticalPoint>& pts, bool v) {
@@ -269,19 +268,19 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
     return s.empty() ? std::string("none") : s;
   };
   say("  critical velocity, constant load (omega = 0): {} m/s\n",
-             list(analytic::critical_velocities(undamped, 0.0), true));
+      list(analytic::critical_velocities(undamped, 0.0), true));
   say("  critical velocities at omega = {:.2f} rad/s: {} m/s\n", L.omega,
-             list(analytic::critical_velocities(undamped, L.omega), true));
+      list(analytic::critical_velocities(undamped, L.omega), true));
   say("  resonant frequencies at v = {:.2f} m/s (< 1e4 rad/s): {} rad/s\n\n", L.v,
-             list(analytic::resonant_frequencies(undamped, L.v, 1e4), false));
+      list(analytic::resonant_frequencies(undamped, L.v, 1e4), false));
 
   const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
   const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
   const auto& w = corr.wave_numbers();
   say("Wave numbers (eq 13) [1/m]{}\n",
-             w.limiting_absorption
-                 ? fmt::format(" ({} placed by limiting absorption)", w.limiting_absorption)
-                 : "");
+      w.limiting_absorption
+          ? fmt::format(" ({} placed by limiting absorption)", w.limiting_absorption)
+          : "");
   say("  rear  (x1 <= 0)  p1 = {}   p3 = {}\n", c2s(w.p1), c2s(w.p3));
   say("  front (x1 >= 0)  p2 = {}   p4 = {}\n\n", c2s(w.p2), c2s(w.p4));
 
@@ -290,23 +289,21 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
   const char* names[4] = {"K11", "K12", "K21", "K22"};
   for (int i = 0; i < 4; ++i)
     say("  {:<6} {:>32} {:>32}\n", names[i], c2s(corr.stiffness().total(i / 2, i % 2)),
-               c2s(pap.stiffness().total(i / 2, i % 2)));
-  say("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det),
-             c2s(pap.stiffness().det));
+        c2s(pap.stiffness().total(i / 2, i % 2)));
+  say("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det), c2s(pap.stiffness().det));
 
   const auto rcorr = corr.sample(x), rpap = pap.sample(x);
   const auto pc = peaks(rcorr), pp = peaks(rpap);
   say("Response peaks on x1 in [{}, {}] m\n", x.front(), x.back());
   say("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper",
-             "at x1 [m]", "paper/corrected");
+      "at x1 [m]", "paper/corrected");
   const char* q[4] = {"|Phi| [m]", "|Psi| [-]", "|M| [N m]", "|V| [N]"};
   for (int i = 0; i < 4; ++i)
-    say("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16}\n", q[i], pc[i].value,
-               pc[i].x1, pp[i].value, pp[i].x1,
+    say("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>16}\n", q[i], pc[i].value, pc[i].x1,
+        pp[i].value, pp[i].x1,
         pc[i].value > 0 ? fmt::format("{:.6f}", pp[i].value / pc[i].value) : "-");
   const double factor = 1.0 - m.m * L.v * L.v / (m.kAG() - m.N);
-  say(
-      "  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = "
+  say("  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = "
       "{:.6f}; docs/theory.md, load jump conditions)\n\n",
       factor);
 
@@ -326,7 +323,7 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
     const auto figs = write_paper_figures(rc, out_dir, true);
     files.insert(files.end(), figs.begin(), figs.end());
     say("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
-               files.size(), out_dir);
+        files.size(), out_dir);
   }
   std::cout << out;
   return 0;

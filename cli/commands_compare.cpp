@@ -119,8 +119,7 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
 /// The one-line verdict after RESULT:, with what the two formulations say.
 std::string result_line(const VerifyRun& r) {
   const auto& v = r.v;
-  if (v.gate.verdict == compare::Verdict::cannot_judge)
-    return "CANNOT JUDGE — " + v.gate.reason;
+  if (v.gate.verdict == compare::Verdict::cannot_judge) return "CANNOT JUDGE — " + v.gate.reason;
   std::string failed;
   for (int k = 0; k < kQuantities; ++k)
     if (v.fe.present[k] && !v.gate.quantity_pass[k])
@@ -128,9 +127,10 @@ std::string result_line(const VerifyRun& r) {
   const double e_corr = v.corrected_away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
   std::string which;
   if (e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
-    which = fmt::format("the FE result is far from both closed forms (Phi: {:.2e} corrected, "
-                        "{:.2e} printed K)",
-                        e_corr, e_paper);
+    which = fmt::format(
+        "the FE result is far from both closed forms (Phi: {:.2e} corrected, "
+        "{:.2e} printed K)",
+        e_corr, e_paper);
   else if (e_paper > 2 * e_corr)
     which = fmt::format(
         "the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed K)",
@@ -178,8 +178,8 @@ void print_table(const ResolvedCase& rc, const VerifyRun& r) {
         kQuantityNames[k], v.away.q[k].rel_max, v.away.q[k].rel_l2, v.full.q[k].rel_max,
         v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k],
         v.gate.verdict == compare::Verdict::cannot_judge ? "-"
-        : v.gate.quantity_pass[k]                         ? "pass"
-                                                          : "FAIL",
+        : v.gate.quantity_pass[k]                        ? "pass"
+                                                         : "FAIL",
         v.other_away.q[k].rel_max);
   }
   fmt::print("\n  RESULT: {}\n", result_line(r));
@@ -209,8 +209,8 @@ void write_report(const ResolvedCase& rc, const VerifyRun& r, const std::string&
                       kQuantityNames[k], r.v.away.q[k].rel_max, r.v.away.q[k].rel_l2,
                       r.v.full.q[k].rel_max, r.v.away.q[k].phase_max_deg, r.gate.tol[k],
                       r.v.gate.verdict == compare::Verdict::cannot_judge ? "-"
-                      : r.v.gate.quantity_pass[k]                         ? "pass"
-                                                                          : "**FAIL**",
+                      : r.v.gate.quantity_pass[k]                        ? "pass"
+                                                                         : "**FAIL**",
                       r.v.other_away.q[k].rel_max);
   }
   md << "\n![Re/Im](response.png)\n\n![amplitude/"
@@ -360,7 +360,9 @@ StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
   try {
     return row_from_json_unchecked(j, param);
   } catch (const nlohmann::json::exception& e) {
-    const char* where = param == "h" ? "\"h\"" : param == "rtol" ? "\"fem\".\"rtol\"" : "\"fem\".\"time\".\"newmark_dt\"";
+    const char* where = param == "h"      ? "\"h\""
+                        : param == "rtol" ? "\"fem\".\"rtol\""
+                                          : "\"fem\".\"time\".\"newmark_dt\"";
     throw InputError(origin, fmt::format("not a usable tbeam verify JSON for a study in {} (needs "
                                          "{} and \"quantities\"): {}",
                                          param, where, e.what()));

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "builtin_case.hpp"
 #include "commands.hpp"
 #include "plot_runner.hpp"
-#include "builtin_case.hpp"
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
@@ -126,11 +126,11 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
   }
   if (plots) {
     std::string cmd;
-    const bool ok = run_plot_script(TBEAM_PLOT_SCRIPT,
-                                    {out_dir, "--omega-r", format_exact(rc.omega_r), "--v",
-                                     format_exact(rc.load.v), "--xi", format_exact(rc.c.model.xi()),
-                                     "--ks", format_exact(rc.c.model.ks)},
-                                    &cmd);
+    const bool ok = run_plot_script(
+        TBEAM_PLOT_SCRIPT,
+        {out_dir, "--omega-r", format_exact(rc.omega_r), "--v", format_exact(rc.load.v), "--xi",
+         format_exact(rc.c.model.xi()), "--ks", format_exact(rc.c.model.ks)},
+        &cmd);
     if (!ok)
       std::cerr << "tbeam: warning: PNG figures not rendered (python3 with matplotlib needed; ran: "
                 << cmd << "); the CSV files are complete\n";

@@ -83,7 +83,8 @@ WaveNumbers wave_numbers(const Coefficients& coef) {
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = i + 1; j < 4; ++j) {
       if (is_rear[i] == is_rear[j] ||
-          std::norm(q.roots[i] - q.roots[j]) > kCoalescenceCandidate * kCoalescenceCandidate * scale * scale)
+          std::norm(q.roots[i] - q.roots[j]) >
+              kCoalescenceCandidate * kCoalescenceCandidate * scale * scale)
         continue;
       const cplx mid = 0.5 * (q.roots[i] + q.roots[j]);
       if (std::abs(coef.characteristic(mid)) <=

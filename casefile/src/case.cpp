@@ -128,7 +128,11 @@ std::size_t invalid_utf8_line(const std::string& s) {
   for (std::size_t i = 0; i < n;) {
     const unsigned c = p[i];
     if (c == '\n') ++line;
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    std::size_t len = c < 0x80           ? 1
+                      : (c >> 5) == 0x6  ? 2
+                      : (c >> 4) == 0xE  ? 3
+                      : (c >> 3) == 0x1E ? 4
+                                         : 0;
     if (len == 0 || i + len > n) return line;
     unsigned cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
     for (std::size_t k = 1; k < len; ++k) {
@@ -144,7 +148,8 @@ std::size_t invalid_utf8_line(const std::string& s) {
 
 void require_utf8(const std::string& text, const std::string& field) {
   if (const auto line = invalid_utf8_line(text))
-    throw InputError(field, fmt::format("line {}: not valid UTF-8 (a case file is UTF-8 TOML)", line));
+    throw InputError(field,
+                     fmt::format("line {}: not valid UTF-8 (a case file is UTF-8 TOML)", line));
 }
 
 toml::value parse_value_text(const std::string& key, const std::string& text) {

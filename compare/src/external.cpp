@@ -74,7 +74,7 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
   while (std::getline(in, line)) {
     ++lineno;
     if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
-    if (!line.empty() && line.back() == '\r') line.pop_back();                  // CRLF
+    if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
     if (line.empty()) continue;
     const std::string where = fmt::format("{}:{}", path, lineno);
     if (line[0] == '#') {
@@ -98,8 +98,9 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
         if (cells[c] == "theta") col_th = c;
       }
       if (col_t < 0 || col_x < 0 || col_w < 0)
-        throw InputError("--fe-results",
-                         fmt::format("{}: header must name columns t, x, w (theta optional)", where));
+        throw InputError(
+            "--fe-results",
+            fmt::format("{}: header must name columns t, x, w (theta optional)", where));
       h.has_theta = col_th >= 0;
       have_header = true;
       continue;
@@ -123,9 +124,8 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
     for (std::size_t i = 1; i < r.size(); ++i)
       if (r[i][0] == r[i - 1][0])
-        throw InputError("--fe-results",
-                         fmt::format("{}: node x = {} m appears twice at t = {} s", path, r[i][0],
-                                     t));
+        throw InputError("--fe-results", fmt::format("{}: node x = {} m appears twice at t = {} s",
+                                                     path, r[i][0], t));
     h.times.push_back(t);
     std::vector<double> x, w, th;
     for (const auto& e : r) x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]);

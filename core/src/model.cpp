@@ -66,23 +66,28 @@ void validate(const Model& model) {
   require_nonnegative("foundation.cd", model.cd);
   const Model& m = model;
   require_finite_derived("E I", m.EI(), {{"beam.E", m.E}, {"beam.I", m.I}}, true);
-  require_finite_derived("k'AG", m.kAG(), {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}},
-                         true);
+  require_finite_derived("k'AG", m.kAG(),
+                         {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}}, true);
   // The dispersion polynomial (eq 13) and the FE matrices multiply these pairwise.
   require_finite_derived("k'AG E I", m.kAG() * m.EI(),
-                         {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}, {"beam.E", m.E},
+                         {{"beam.kappa", m.kappa},
+                          {"beam.A", m.A},
+                          {"beam.G", m.G},
+                          {"beam.E", m.E},
                           {"beam.I", m.I}});
   require_finite_derived("(k'AG)^2", m.kAG() * m.kAG(),
                          {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
   require_finite_derived("k_s E I", m.ks * m.EI(),
                          {{"foundation.ks", m.ks}, {"beam.E", m.E}, {"beam.I", m.I}}, true);
-  require_finite_derived("k_s k'AG", m.ks * m.kAG(),
-                         {{"foundation.ks", m.ks}, {"beam.kappa", m.kappa}, {"beam.A", m.A},
-                          {"beam.G", m.G}});
+  require_finite_derived(
+      "k_s k'AG", m.ks * m.kAG(),
+      {{"foundation.ks", m.ks}, {"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
   require_finite_derived("m k_s", m.m * m.ks, {{"beam.m", m.m}, {"foundation.ks", m.ks}}, true);
-  require_finite_derived("m E I", m.m * m.EI(), {{"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
-  require_finite_derived("J k'AG", m.J * m.kAG(),
-                         {{"beam.J", m.J}, {"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
+  require_finite_derived("m E I", m.m * m.EI(),
+                         {{"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
+  require_finite_derived(
+      "J k'AG", m.J * m.kAG(),
+      {{"beam.J", m.J}, {"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}});
   require_finite_derived("c_d^2", m.cd * m.cd, {{"foundation.cd", m.cd}});
   if (!(model.N < model.kAG()))
     throw InputError(
@@ -123,15 +128,18 @@ void validate(const Model& model, const MovingLoad& load) {
   }
   const Model& m = model;
   const double w2 = load.omega * load.omega, v2 = load.v * load.v;
-  require_finite_derived("m omega^2 E I", m.m * w2 * m.EI(),
-                         {{"load.omega", load.omega}, {"beam.m", m.m}, {"beam.E", m.E},
-                          {"beam.I", m.I}});
+  require_finite_derived(
+      "m omega^2 E I", m.m * w2 * m.EI(),
+      {{"load.omega", load.omega}, {"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
   require_finite_derived("J omega^2 k'AG", m.J * w2 * m.kAG(),
-                         {{"load.omega", load.omega}, {"beam.J", m.J}, {"beam.kappa", m.kappa},
-                          {"beam.A", m.A}, {"beam.G", m.G}});
-  require_finite_derived("c_d omega v", m.cd * load.omega * load.v * m.m,
-                         {{"load.omega", load.omega}, {"load.v", load.v}, {"foundation.cd", m.cd},
-                          {"beam.m", m.m}});
+                         {{"load.omega", load.omega},
+                          {"beam.J", m.J},
+                          {"beam.kappa", m.kappa},
+                          {"beam.A", m.A},
+                          {"beam.G", m.G}});
+  require_finite_derived(
+      "c_d omega v", m.cd * load.omega * load.v * m.m,
+      {{"load.omega", load.omega}, {"load.v", load.v}, {"foundation.cd", m.cd}, {"beam.m", m.m}});
   require_finite_derived("m v^2 E I", m.m * v2 * m.EI(),
                          {{"load.v", load.v}, {"beam.m", m.m}, {"beam.E", m.E}, {"beam.I", m.I}});
 }

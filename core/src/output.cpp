@@ -94,8 +94,8 @@ void check_output_file(const std::string& path, const std::string& flag) {
   if (parent.empty()) parent = ".";
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
-    throw InputError(flag, fmt::format("'{}': directory '{}' does not exist", path,
-                                       parent.string()));
+    throw InputError(flag,
+                     fmt::format("'{}': directory '{}' does not exist", path, parent.string()));
   if (::access(parent.c_str(), W_OK) != 0)
     throw InputError(flag, fmt::format("'{}': directory '{}' is not writable ({})", path,
                                        parent.string(), errno_text()));
@@ -116,8 +116,8 @@ void check_output_dir(const std::string& dir, const std::string& flag) {
   fs::path a = fs::absolute(p, ec).parent_path();
   while (!a.empty() && !fs::exists(a, ec) && a != a.root_path()) a = a.parent_path();
   if (!fs::is_directory(a, ec))
-    throw InputError(flag, fmt::format("cannot create '{}': '{}' is not a directory", dir,
-                                       a.string()));
+    throw InputError(flag,
+                     fmt::format("cannot create '{}': '{}' is not a directory", dir, a.string()));
   if (::access(a.c_str(), W_OK) != 0)
     throw InputError(flag, fmt::format("cannot create '{}': '{}' is not writable ({})", dir,
                                        a.string(), errno_text()));

@@ -138,8 +138,8 @@ void check(const FemOptions& o) {
         "fem.dx1",
         fmt::format("{} m gives {:.3g} window points, more than {:g} (every sample evaluates every "
                     "point): allowed range [{:.6g}, inf) m for the window [{}, {}] m",
-                    o.dx1, points, kMaxWindowPoints,
-                    (o.x1_max - o.x1_min) / (kMaxWindowPoints - 1), o.x1_min, o.x1_max));
+                    o.dx1, points, kMaxWindowPoints, (o.x1_max - o.x1_min) / (kMaxWindowPoints - 1),
+                    o.x1_min, o.x1_max));
 }
 
 std::vector<double> window_points(const FemOptions& o) {
@@ -353,9 +353,10 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   }
   const double ne = std::ceil(length / h - 1e-9);
   if (!(ne <= kMaxElements)) {
-    const char* key = !std::isnan(o.h) ? "fem.h" : !std::isnan(o.length) ? "fem.length"
-                                                  : !std::isnan(o.travel) ? "fem.travel"
-                                                                          : "fem.h";
+    const char* key = !std::isnan(o.h)        ? "fem.h"
+                      : !std::isnan(o.length) ? "fem.length"
+                      : !std::isnan(o.travel) ? "fem.travel"
+                                              : "fem.h";
     throw InputError(
         key, fmt::format("the planned beam has {:.4g} elements ({:.6g} m of h = {:.4g} m), more "
                          "than the cap {:g} (~{:.0f} GB): coarsen fem.h, shorten fem.travel or "

@@ -147,7 +147,8 @@ TEST(Limits, ShearForceStaysRightAsKappaGrows) {
     const MovingLoadSolution s(m, load(P, 0.0, 0.0), Formulation::corrected);
     for (double x : {0.0, 0.3, 1.0, 2.5, -1.0, -2.5}) {
       const double ax = std::abs(x);
-      const double ref = (x < 0 ? -1.0 : 1.0) * 0.5 * P * std::exp(-beta * ax) * std::cos(beta * ax);
+      const double ref =
+          (x < 0 ? -1.0 : 1.0) * 0.5 * P * std::exp(-beta * ax) * std::cos(beta * ax);
       EXPECT_NEAR(s.at(x).V.real(), ref, kEulerBernoulliLimitTolerance * P) << kappa << " " << x;
       EXPECT_NEAR(s.at(x).V.imag(), 0.0, kEulerBernoulliLimitTolerance * P) << kappa << " " << x;
     }

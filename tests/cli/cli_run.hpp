@@ -68,5 +68,4 @@ inline fs::path scratch_dir() {
 
 inline const std::string kCase = "cases/uic60_paper.toml";
 
-
 }  // namespace tbeam_test

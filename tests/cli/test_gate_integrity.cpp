@@ -107,15 +107,15 @@ TEST(GateIntegrity, NoCrashNoRunawayFromCountKeys) {
   expect_bad_input("critical " + kCase + " --omega 0:1e7:1", "--omega");
   expect_bad_input("resonance " + kCase + " --v 0:1000:0.001", "--v");
   expect_bad_input("converge " + kCase + " --h 0.01:1:0.001", "--h");
-  expect_bad_input("fem " + kCase + " --history-x 0:100:0.01 --history " +
-                       (scratch_dir() / "h.csv").string(),
-                   "--history-x");
-  expect_bad_input("fem " + kCase + " --history-x 1e9 --history " +
-                       (scratch_dir() / "h.csv").string(),
-                   "--history-x");
-  expect_bad_input("fem " + kCase + " --history-x1 -1e9 --history " +
-                       (scratch_dir() / "h.csv").string(),
-                   "--history-x1");
+  expect_bad_input(
+      "fem " + kCase + " --history-x 0:100:0.01 --history " + (scratch_dir() / "h.csv").string(),
+      "--history-x");
+  expect_bad_input(
+      "fem " + kCase + " --history-x 1e9 --history " + (scratch_dir() / "h.csv").string(),
+      "--history-x");
+  expect_bad_input(
+      "fem " + kCase + " --history-x1 -1e9 --history " + (scratch_dir() / "h.csv").string(),
+      "--history-x1");
 }
 
 TEST(GateIntegrity, TheIndependentCheckIsBounded) {
@@ -157,9 +157,8 @@ TEST(GateIntegrity, SpecialFilesAreWrittenInPlaceAndWriteErrorsReported) {
   // a file-size limit: the message names the user's path, not a temporary file
   const fs::path d = scratch_dir();
   const auto big = (d / "big.csv").string();
-  const auto ulimit =
-      run("--version >/dev/null; (ulimit -f 1; exec " + std::string(TBEAM_BINARY) + " response " +
-          kCase + " --x1 -20:20:0.001 --csv " + big + ")");
+  const auto ulimit = run("--version >/dev/null; (ulimit -f 1; exec " + std::string(TBEAM_BINARY) +
+                          " response " + kCase + " --x1 -20:20:0.001 --csv " + big + ")");
   EXPECT_EQ(ulimit.code, 4) << ulimit.err;
   EXPECT_NE(ulimit.err.find(big), std::string::npos) << ulimit.err;
   EXPECT_EQ(ulimit.err.find(".tmp"), std::string::npos) << ulimit.err;
@@ -173,7 +172,8 @@ TEST(GateIntegrity, PhysicsWithoutASteadyStateIsRefused) {
   expect_bad_input("response " + kCase + " --set beam.N=1.9e7", "beam.N");  // N_cr = 1.896e7
   expect_bad_input("response " + kCase + " --set load.v=1399.67016333 --set load.omega=0",
                    "load.v");
-  const auto below = run("response " + kCase + " --set load.v=1399.6 --set load.omega=0 --x1 0:1:1");
+  const auto below =
+      run("response " + kCase + " --set load.v=1399.6 --set load.omega=0 --x1 0:1:1");
   EXPECT_EQ(below.code, 0) << below.err;
 }
 
@@ -191,8 +191,8 @@ TEST(GateIntegrity, MessagesNameTheRightKeyOrPath) {
   const fs::path d = scratch_dir();
   // output paths are checked before any computation: nothing is written
   tbeam_test::Run r;
-  const double t = seconds_of("fem " + kCase + " --csv " + (d / "fe.csv").string() +
-                                  " --json " + (d / "nodir/x.json").string(),
+  const double t = seconds_of("fem " + kCase + " --csv " + (d / "fe.csv").string() + " --json " +
+                                  (d / "nodir/x.json").string(),
                               &r);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--json"), std::string::npos) << r.err;
@@ -234,8 +234,9 @@ TEST(GateIntegrity, NoPartialOutputAndHonestEmptyResults) {
   const auto s = run("summary cases/uic60_exact.toml" + at);
   EXPECT_EQ(s.code, 3) << s.err;
   EXPECT_TRUE(s.out.empty()) << s.out;
-  const auto k = run("stiffness cases/uic60_exact.toml --set load.omega=0 --set foundation.xi=0 --v " +
-                     vcr + ":" + vcr + ":1");
+  const auto k =
+      run("stiffness cases/uic60_exact.toml --set load.omega=0 --set foundation.xi=0 --v " + vcr +
+          ":" + vcr + ":1");
   EXPECT_EQ(k.code, 3) << k.out << k.err;
   EXPECT_TRUE(k.out.empty()) << k.out;
   // x1 labels are the decimals the user wrote

@@ -50,10 +50,10 @@ TEST(WriteOutput, LeavesNothingWhenTheWriterFails) {
   fs::create_directories(dir);
   const std::string path = (dir / "out.csv").string();
   EXPECT_THROW(tbeam::write_output(path,
-                                       [](std::ostream& o) {
-                                         o << "partial";
-                                         throw std::runtime_error("boom");
-                                       }),
+                                   [](std::ostream& o) {
+                                     o << "partial";
+                                     throw std::runtime_error("boom");
+                                   }),
                std::runtime_error);
   EXPECT_TRUE(fs::is_empty(dir)) << "temp or partial file left behind";
   tbeam::write_output(path, [](std::ostream& o) { o << "ok\n"; });
@@ -161,8 +161,7 @@ TEST(WriteOutput, AFailedWriteNamesTheUsersPath) {
     EXPECT_EQ(std::string(e.what()).find(".tmp"), std::string::npos) << e.what();
   }
   const fs::path d = fresh_dir("tbeam_dir_target");
-  EXPECT_THROW(tbeam::write_output(d.string(), [](std::ostream& o) { o << "x"; }),
-               tbeam::IoError);
+  EXPECT_THROW(tbeam::write_output(d.string(), [](std::ostream& o) { o << "x"; }), tbeam::IoError);
   fs::remove_all(d);
 }
 
@@ -181,17 +180,18 @@ TEST(CheckOutput, NamesTheFlagAndThePath) {
   EXPECT_NO_THROW(tbeam::check_output_file("/dev/null", "--csv"));
   EXPECT_NE(message([&] { tbeam::check_output_file(d.string(), "--csv"); }).find("--csv: "),
             std::string::npos);
-  EXPECT_NE(message([&] { tbeam::check_output_file((d / "no/x.json").string(), "--json"); })
-                .find("does not exist"),
+  EXPECT_NE(message([&] {
+              tbeam::check_output_file((d / "no/x.json").string(), "--json");
+            }).find("does not exist"),
             std::string::npos);
   const fs::path file = d / "f";
   { std::ofstream(file) << "x"; }
-  EXPECT_NE(message([&] { tbeam::check_output_dir(file.string(), "--out"); })
-                .find("is not a directory"),
-            std::string::npos);
-  EXPECT_NE(message([&] { tbeam::check_output_dir((file / "sub").string(), "--out"); })
-                .find("--out: "),
-            std::string::npos);
+  EXPECT_NE(
+      message([&] { tbeam::check_output_dir(file.string(), "--out"); }).find("is not a directory"),
+      std::string::npos);
+  EXPECT_NE(
+      message([&] { tbeam::check_output_dir((file / "sub").string(), "--out"); }).find("--out: "),
+      std::string::npos);
   EXPECT_NO_THROW(tbeam::check_output_dir((d / "a/b/c").string(), "--out"));
   EXPECT_FALSE(fs::exists(d / "a")) << "a check must not create anything";
   fs::remove_all(d);

@@ -33,8 +33,8 @@ namespace tbeam {
 
 struct Case {
   std::string name;
-    std::string description;
-  std::string tags;  ///< case.tags, e.g. "long"
+  std::string description;
+  std::string tags;    ///< case.tags, e.g. "long"
   std::string source;  ///< file the case was read from
   Model model;
   MovingLoad load;  ///< load.omega is NaN when omega_ratio was given instead
@@ -61,6 +61,5 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
 /// Same, from TOML text (for tests and generated cases); `origin` names it in errors.
 Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides = {},
                 const std::string& origin = "<string>");
-
 
 }  // namespace tbeam

@@ -17,9 +17,9 @@ namespace tbeam::compare {
 struct Verification {
   analytic::Formulation reference = analytic::Formulation::corrected;  ///< what the gate used
   Series corrected, paper, fe;
-  WindowErrors full, away;              ///< FE against the reference formulation
-  WindowErrors other_full, other_away;  ///< FE against the other formulation
-  WindowErrors paper_full, paper_away;  ///< FE against the printed formulation (always)
+  WindowErrors full, away;                      ///< FE against the reference formulation
+  WindowErrors other_full, other_away;          ///< FE against the other formulation
+  WindowErrors paper_full, paper_away;          ///< FE against the printed formulation (always)
   WindowErrors corrected_full, corrected_away;  ///< FE against the corrected one (always)
   GateResult gate;
   double h = 0.0;  ///< element size that set the excluded zone [m]
