@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+bash scripts/check-format.sh
 bash scripts/build.sh
 # The fuzz targets (clang, ASan + UBSan), each for a short bounded time from a
 # fixed seed; long campaigns: TBEAM_FUZZ_SECONDS=600 bash scripts/fuzz.sh
