@@ -105,8 +105,9 @@ void flatten(const toml::value& root, const std::string& origin, Flat& flat) {
   if (!root.is_table()) throw InputError(origin, "a case file must be a TOML table");
   for (const auto& [section, table] : root.as_table()) {
     if (!table.is_table())
-      throw InputError(section, fmt::format("top-level key '{}' is not a section; known keys: {}",
-                                            section, known_keys_list()));
+      throw InputError(section.empty() ? std::string("\"\"") : section,
+                       fmt::format("top-level key '{}' is not a section; known keys: {}", section,
+                                   known_keys_list()));
     for (const auto& [key, value] : table.as_table()) {
       const std::string full = section + "." + key;
       if (!find_spec(full))

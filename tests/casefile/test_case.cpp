@@ -125,15 +125,16 @@ TEST(Case, BundledCasesParse) {
   }
 }
 
-TEST(CaseFile, InvalidUtf8IsAnInputErrorNotACrash) {
-  // Found by tests/fuzz/fuzz_case: toml11 3.7.1 reads out of bounds on some
-  // invalid UTF-8 inside a literal string; the case text is checked first.
+TEST(CaseFile, FuzzFindingsAreInputErrorsNotCrashes) {
+  // Found by tests/fuzz/fuzz_case (all of tests/fuzz/regressions/case is replayed here):
+  // toml11 3.7.1 reads out of bounds on some invalid UTF-8 inside a literal string; the case text
+  // is checked first.
   for (const auto& e : std::filesystem::directory_iterator(std::string(TBEAM_SOURCE_DIR) +
                                                            "/tests/fuzz/regressions/case")) {
     std::ifstream in(e.path(), std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    EXPECT_THROW(tbeam::parse_case(ss.str()), tbeam::InputError) << e.path();
+    EXPECT_THROW(tbeam::parse_case(ss.str()), tbeam::InputError) << e.path();  // every finding
   }
   try {
     tbeam::parse_case("[beam]\nE = 2e11\n[case]\nname = 'a\xC0\xAF'\n");
@@ -143,4 +144,14 @@ TEST(CaseFile, InvalidUtf8IsAnInputErrorNotACrash) {
   }
   EXPECT_THROW(tbeam::parse_case("[beam]\nE = 2e11\n", {"case.name='\xED\xA0\x80'"}),
                tbeam::InputError);  // a surrogate in an override
+}
+
+TEST(CaseFile, AnEmptyTopLevelKeyIsNamed) {
+  // Found by tests/fuzz/fuzz_case: `""=1` gave an InputError naming no field.
+  try {
+    tbeam::parse_case("\"\"=1\n");
+    FAIL();
+  } catch (const tbeam::InputError& e) {
+    EXPECT_EQ(e.field(), "\"\"");
+  }
 }
