@@ -410,7 +410,7 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
 
   // A study where an error grows, or stalls, under refinement is dominated by
   // another error source: IDA's time error at fixed rtol in an --h study, or,
-  // for M and V with undamped Newmark, the mesh's own radiation (README,
+  // for M and V with undamped Newmark, the mesh's own radiation (docs/verification.md,
   // "Convergence studies").
   std::vector<std::string> diagnostics;
   const bool ida = !rows.empty() && rows.front().integrator == "ida";
@@ -438,7 +438,7 @@ int report_study(std::vector<StudyRow> rows, const std::string& param, const std
         diagnostics.push_back(fmt::format(
             "{} (away) stalls from h = {:.4g} to {:.4g} (order {:.2f}): with undamped Newmark "
             "(fem.rho_inf = 1) the mesh's own radiation floors M and V; --set fem.rho_inf=0 "
-            "damps it (README, convergence studies)",
+            "damps it (docs/verification.md, convergence studies)",
             kQuantityNames[k], rows[i].param, rows[i + 1].param, orders[k][i]));
         break;
       }

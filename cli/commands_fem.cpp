@@ -171,7 +171,7 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     h.write(history_path);
   }
   if (!export_path.empty()) {
-    // The external-results format of compare/external.hpp (README "Checking another FE code").
+    // The external-results format of compare/external.hpp (docs/verification.md, "Checking another FE code").
     write_output(export_path, [&](std::ostream& out) {
       out << "# tbeam-fe-history 1\n";
       out << "# written by tbeam fem from " << rc.c.source << "\n";

@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
                      "results as JSON ({\"pass\", \"quantities\": {...}, \"fem\": {...}})");
   verify->add_option("--out", out_dir, "write a report (Markdown, CSV, PNG) into this directory");
   verify->add_option("--fe-results", fe_results,
-                     "another FE code's time history (CSV t,x,w[,theta]; README)");
+                     "another FE code's time history (CSV t,x,w[,theta]; docs/verification.md)");
 
   std::string h_list, rtol_list, dt_list, emit_dir, param = "h";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test command: set up, build, run the fuzz targets briefly, then the
 # default CTest suite. Long studies carry their own labels and are excluded
-# here (see README).
+# here (docs/verification.md, "Tests").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh

@@ -1,6 +1,6 @@
 // Long studies (CTest label `long`, outside the default run): the shear force's
 // convergence with and without numerical damping of the mesh's own radiation
-// (README, "Convergence studies"). Constant load, paper rail, Newmark.
+// (docs/verification.md, "Convergence studies"). Constant load, paper rail, Newmark.
 #include <gtest/gtest.h>
 
 #include "study_rail.hpp"

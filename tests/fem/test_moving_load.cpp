@@ -14,7 +14,7 @@ using namespace tbeam;
 namespace {
 
 // The acceptance bar set for the paper's rail (0.5 %), relative to max |Φ| on
-// |x1| ≤ 5 m; measured 0.18–0.36 % (README, FE section).
+// |x1| ≤ 5 m; measured 0.18–0.36 % (docs/fem.md).
 constexpr double kPhiTolerance = 5e-3;
 
 Model rail(double xi) {

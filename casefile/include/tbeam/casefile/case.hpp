@@ -1,6 +1,6 @@
 // tbeam/casefile/case.hpp — TOML case files and their command-line overrides.
 //
-// A case is a TOML file (see cases/ and README "Case files"). Key names are a
+// A case is a TOML file (see cases/ and docs/case-files.md). Key names are a
 // contract shared with other tools: they may be added to, never renamed.
 //
 //   [beam]       E, G | nu, A, I, kappa, m, J (default m*I/A), N (default 0)

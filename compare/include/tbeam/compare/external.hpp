@@ -1,7 +1,7 @@
 // tbeam/compare/external.hpp — another FE code's time history, read and reduced
 // to the moving-frame steady state the same way as tbeam's own FE model.
 //
-// File format ("tbeam FE history", CSV, documented in README):
+// File format ("tbeam FE history", CSV, documented in docs/verification.md):
 //   # tbeam-fe-history 1
 //   # x_start = 61.55            load position at t = 0 [m] (fixed frame); required
 //   t,x,w[,theta]                one header row
