@@ -54,6 +54,7 @@ if(TBEAM_FUZZ)
   add_subdirectory(tests/fuzz)
   return()
 endif()
+add_subdirectory(verify)
 add_subdirectory(cli)
 
 if(TBEAM_BUILD_TESTS)

@@ -1,11 +1,7 @@
-add_executable(tbeam main.cpp commands.cpp commands_fem.cpp commands_compare.cpp figures.cpp
-  plot_runner.cpp)
-target_link_libraries(tbeam PRIVATE tbeam_compare tbeam_analytic tbeam_fem tbeam_casefile tbeam_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json tbeam_options)
+add_executable(tbeam main.cpp commands.cpp commands_fem.cpp commands_compare.cpp figures.cpp)
+target_link_libraries(tbeam PRIVATE tbeam_verify tbeam_compare tbeam_analytic tbeam_fem tbeam_casefile tbeam_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json tbeam_options)
 target_compile_definitions(tbeam PRIVATE
-  TBEAM_VERSION="${PROJECT_VERSION}"
-  TBEAM_PYTHON="${TBEAM_PYTHON}"
-  TBEAM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/paper_figures.py"
-  TBEAM_VERIFY_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/verify_report.py")
+  TBEAM_VERSION="${PROJECT_VERSION}")
 
 # The paper's case built into the binary (`tbeam figures` without CASE).
 file(READ ${PROJECT_SOURCE_DIR}/cases/uic60_paper.toml TBEAM_PAPER_CASE_TEXT)

@@ -23,40 +23,6 @@ using analytic::cplx;
 
 namespace {
 
-ResolvedCase resolve_case(Case c) {
-  ResolvedCase rc;
-  rc.c = std::move(c);
-  rc.load = rc.c.load;
-  rc.formulation = analytic::parse_formulation(rc.c.formulation);
-  Model undamped = rc.c.model;
-  undamped.cd = 0.0;
-  const auto res = analytic::resonant_frequencies(undamped, rc.load.v);
-  rc.omega_r = res.empty() ? std::nan("") : res.front().omega;
-  if (rc.c.has_omega_ratio()) {
-    if (res.empty())
-      throw InputError(
-          "load.omega_ratio",
-          fmt::format("no resonant frequency exists at v = {} m/s; give load.omega instead",
-                      rc.load.v));
-    rc.load.omega = rc.c.omega_ratio * rc.omega_r;
-  }
-  validate(rc.c.model, rc.load);
-  return rc;
-}
-
-}  // namespace
-
-ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets) {
-  return resolve_case(load_case(path, sets));
-}
-
-ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
-                          const std::string& origin) {
-  return resolve_case(parse_case(toml, sets, origin));
-}
-
-namespace {
-
 const std::vector<std::string> kResponseColumns = {"x1",   "Phi_re", "Phi_im", "Psi_re", "Psi_im",
                                                    "M_re", "M_im",   "V_re",   "V_im"};
 

@@ -1,33 +1,21 @@
 // cli/commands.hpp — the tbeam subcommands. Each returns a process exit code:
-// 0 success, 2 bad input (InputError), 3 numerical trouble (NumericalError).
+// 0 success, 1 gate failed, 2 bad input (InputError), 3 numerical trouble or
+// cannot judge (NumericalError), 4 I/O (IoError); main() maps the exceptions.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "tbeam/analytic/stiffness.hpp"
-#include "tbeam/casefile/case.hpp"
-#include "tbeam/fem/moving_load.hpp"
+#include "tbeam/verify/resolved_case.hpp"
 
 namespace tbeam::cli {
 
-/// A case with its load frequency resolved (omega_ratio → omega).
-struct ResolvedCase {
-  Case c;
-  MovingLoad load;
-  analytic::Formulation formulation;
-  double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
-};
-ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
-/// The same from TOML text (`origin` names it in messages).
-ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
-                          const std::string& origin);
-
-/// The case's [fem] section as FE options (range-checked; commands_fem.cpp).
-fem::FemOptions fem_options(const Case& c);
-/// Run statistics and the resolved layout of an FE run, for JSON outputs.
-nlohmann::json fem_json(const fem::FemResult& r);
+using verify::fem_json;
+using verify::fem_options;
+using verify::resolve;
+using verify::resolve_text;
+using verify::ResolvedCase;
 
 struct CaseArgs {
   std::string case_path;

@@ -14,75 +14,6 @@
 
 namespace tbeam::cli {
 
-fem::FemOptions fem_options(const Case& c) {
-  fem::FemOptions o;
-  auto num = [&](const char* key, double& target) {
-    auto it = c.fem_numbers.find(key);
-    if (it != c.fem_numbers.end()) target = it->second;
-  };
-  auto integer = [&](const char* key, int& target) {
-    auto it = c.fem_numbers.find(key);
-    if (it == c.fem_numbers.end()) return;
-    if (it->second != std::floor(it->second) || std::abs(it->second) > 1e6)
-      throw InputError(std::string("fem.") + key,
-                       fmt::format("must be an integer; got {}", it->second));
-    target = static_cast<int>(it->second);
-  };
-  num("length", o.length);
-  num("h", o.h);
-  num("absorb_length", o.absorb_length);
-  num("absorb_strength", o.absorb_strength);
-  num("rtol", o.rtol);
-  num("atol", o.atol);
-  num("dt", o.dt);
-  num("rho_inf", o.rho_inf);
-  num("travel", o.travel);
-  num("ramp", o.ramp);
-  integer("periods", o.periods);
-  integer("samples_per_period", o.samples_per_period);
-  num("x1_min", o.x1_min);
-  num("x1_max", o.x1_max);
-  num("dx1", o.dx1);
-  if (auto it = c.fem_texts.find("integrator"); it != c.fem_texts.end()) o.integrator = it->second;
-  if (auto it = c.fem_texts.find("ida_linear_solver"); it != c.fem_texts.end())
-    o.ida_linear_solver = it->second;
-  if (auto it = c.fem_texts.find("defect"); it != c.fem_texts.end()) o.defect = it->second;
-  fem::check(o);
-  return o;
-}
-
-nlohmann::json fem_json(const fem::FemResult& r) {
-  nlohmann::json j;
-  const auto& s = r.stats;
-  j["integrator"] = s.integrator;
-  if (s.integrator == "ida") j["ida_linear_solver"] = s.ida_linear_solver;
-  if (s.integrator == "newmark") j["rho_inf"] = s.rho_inf;
-  j["dofs"] = s.dofs;
-  j["steps"] = s.steps;
-  j["residual_evals"] = s.residual_evals;
-  j["jacobian_evals"] = s.jacobian_evals;
-  j["linear_setups"] = s.linear_setups;
-  j["nonlinear_iters"] = s.nonlinear_iters;
-  j["nonlinear_conv_fails"] = s.nonlinear_conv_fails;
-  j["error_test_fails"] = s.error_test_fails;
-  j["wall_seconds"] = s.wall_seconds;
-  const auto& L = r.setup.layout;
-  j["layout"] = {{"length", L.length},
-                 {"h", L.h},
-                 {"absorb_length", L.absorb_length},
-                 {"absorb_strength", L.absorb_strength},
-                 {"x_start", L.x_start},
-                 {"ramp", L.ramp}};
-  j["time"] = {{"t_sample", r.setup.t_sample},
-               {"t_end", r.setup.t_end},
-               {"sample_dt", r.setup.sample_dt},
-               {"newmark_dt", r.setup.dt},
-               {"samples_per_period", r.setup.samples_per_period}};
-  j["notes"] = r.setup.notes;
-  j["warnings"] = r.setup.warnings;
-  return j;
-}
-
 namespace {
 
 /// History points must lie on the planned beam for the whole run.
@@ -171,7 +102,8 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     h.write(history_path);
   }
   if (!export_path.empty()) {
-    // The external-results format of compare/external.hpp (docs/verification.md, "Checking another FE code").
+    // The external-results format of compare/external.hpp (docs/verification.md, "Checking another
+    // FE code").
     write_output(export_path, [&](std::ostream& out) {
       out << "# tbeam-fe-history 1\n";
       out << "# written by tbeam fem from " << rc.c.source << "\n";

@@ -8,12 +8,12 @@
 
 #include "builtin_case.hpp"
 #include "commands.hpp"
-#include "plot_runner.hpp"
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
+#include "tbeam/verify/plots.hpp"
 
 namespace tbeam::cli {
 namespace {
@@ -126,8 +126,8 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
   }
   if (plots) {
     std::string cmd;
-    const bool ok = run_plot_script(
-        TBEAM_PLOT_SCRIPT,
+    const bool ok = verify::run_plot_script(
+        verify::paper_figures_script(),
         {out_dir, "--omega-r", format_exact(rc.omega_r), "--v", format_exact(rc.load.v), "--xi",
          format_exact(rc.c.model.xi()), "--ks", format_exact(rc.c.model.ks)},
         &cmd);

@@ -1,4 +1,4 @@
-#include "plot_runner.hpp"
+#include "tbeam/verify/plots.hpp"
 
 #include <signal.h>
 #include <sys/prctl.h>
@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace tbeam::cli {
+namespace tbeam::verify {
 
 bool run_plot_script(const std::string& script, const std::vector<std::string>& args,
                      std::string* shown) {
@@ -41,4 +41,12 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-}  // namespace tbeam::cli
+const char* verify_plot_script() {
+  return TBEAM_VERIFY_PLOT_SCRIPT;
+}
+
+const char* paper_figures_script() {
+  return TBEAM_PLOT_SCRIPT;
+}
+
+}  // namespace tbeam::verify

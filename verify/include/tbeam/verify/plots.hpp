@@ -1,4 +1,4 @@
-// cli/plot_runner.hpp — the one way tbeam runs its matplotlib scripts.
+// tbeam/verify/plots.hpp — the one way tbeam runs its matplotlib scripts.
 //
 // The script runs as a child process (fork + exec, no shell, so no quoting)
 // that dies with tbeam: PR_SET_PDEATHSIG sends it SIGTERM when tbeam ends,
@@ -9,11 +9,16 @@
 #include <string>
 #include <vector>
 
-namespace tbeam::cli {
+namespace tbeam::verify {
 
 /// Runs `python script args…`; true when it exited 0. `shown` receives the
 /// command line for messages.
 bool run_plot_script(const std::string& script, const std::vector<std::string>& args,
                      std::string* shown = nullptr);
 
-}  // namespace tbeam::cli
+/// The report/convergence plot script (plots/verify_report.py).
+const char* verify_plot_script();
+/// The paper-figures script (plots/paper_figures.py).
+const char* paper_figures_script();
+
+}  // namespace tbeam::verify

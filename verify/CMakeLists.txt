@@ -1,0 +1,11 @@
+add_library(tbeam_verify src/resolved_case.cpp src/verification.cpp src/report.cpp src/study.cpp
+                         src/plots.cpp)
+add_library(tbeam::verify ALIAS tbeam_verify)
+target_include_directories(tbeam_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tbeam_verify PUBLIC tbeam_compare tbeam_fem tbeam_analytic tbeam_casefile
+                                          tbeam_core nlohmann_json::nlohmann_json
+                                   PRIVATE fmt::fmt tbeam_options)
+target_compile_definitions(tbeam_verify PRIVATE
+  TBEAM_PYTHON="${TBEAM_PYTHON}"
+  TBEAM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/paper_figures.py"
+  TBEAM_VERIFY_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/verify_report.py")

@@ -1,0 +1,38 @@
+// tbeam/verify/resolved_case.hpp — a case made ready for the solvers: the load
+// frequency resolved (omega_ratio → omega), the formulation parsed, and the
+// [fem] / [compare] sections turned into the modules' options structs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tbeam/analytic/stiffness.hpp"
+#include "tbeam/casefile/case.hpp"
+#include "tbeam/compare/gate.hpp"
+#include "tbeam/fem/moving_load.hpp"
+
+namespace tbeam::verify {
+
+/// A case with its load frequency resolved (omega_ratio → omega).
+struct ResolvedCase {
+  Case c;
+  MovingLoad load;
+  analytic::Formulation formulation;
+  double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
+};
+
+/// Reads `path` with the `sets` overrides and resolves it (InputError on bad input).
+ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
+/// The same from TOML text (`origin` names it in messages).
+ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
+                          const std::string& origin);
+
+/// The case's [fem] section as FE options (range-checked).
+fem::FemOptions fem_options(const Case& c);
+/// The case's [compare] section as gate options (range-checked).
+compare::GateOptions gate_options(const Case& c);
+/// Run statistics and the resolved layout of an FE run, for JSON outputs.
+nlohmann::json fem_json(const fem::FemResult& r);
+
+}  // namespace tbeam::verify

@@ -1,0 +1,61 @@
+// tbeam/verify/study.hpp — convergence studies: a sequence of verify runs in
+// one parameter (h, rtol or dt), their observed orders, least-squares slopes,
+// Richardson extrapolation / GCI of Re Φ(0), and notes naming the error source
+// that dominates where a quantity stops converging (docs/verification.md,
+// "Convergence studies").
+#pragma once
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tbeam/compare/convergence.hpp"
+#include "tbeam/compare/metrics.hpp"
+#include "tbeam/verify/resolved_case.hpp"
+
+namespace tbeam::verify {
+
+struct StudyRow {
+  double param;
+  std::array<double, compare::kQuantities> away, full;
+  std::array<bool, compare::kQuantities> present;
+  double functional_fe = 0, functional_exact = 0;
+  double wall = 0;
+  std::string integrator;  ///< "" for results not from tbeam fem
+  double rho_inf = 1.0;    ///< Newmark only
+};
+
+/// Orders need distinct parameter values; InputError(field) names a repeated one.
+void require_distinct(std::vector<double> values, const std::string& field);
+/// A study row from a verify run in `param` (h, rtol or dt).
+StudyRow study_row(const struct VerifyRun& run, const std::string& param);
+/// A study row from a verify JSON; InputError naming `origin` if a key is missing.
+StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
+                       const std::string& origin);
+
+struct Study {
+  std::string param;
+  std::vector<StudyRow> rows;  ///< coarsest first
+  std::vector<double> p;       ///< the parameter values
+  std::array<std::vector<double>, compare::kQuantities> away, orders;
+  std::vector<double> full, full_orders;  ///< Φ on the full window
+  std::vector<std::string> notes;
+  std::optional<compare::Richardson> richardson;
+  double exact = 0;  ///< the closed-form Re Φ(0)
+};
+
+Study analyse_study(std::vector<StudyRow> rows, const std::string& param);
+/// The table, the notes and the Richardson line, as `tbeam converge` prints them.
+std::string study_table(const Study& s);
+nlohmann::json study_json(const Study& s);
+/// The --csv contract: param,Phi_away,Psi_away,M_away,V_away,Phi_full,functional_fe,wall_seconds.
+void write_study_csv(const Study& s, const std::string& path);
+/// convergence.csv, convergence.json and the log-log plot in `dir`; the warnings.
+std::vector<std::string> write_study_dir(const Study& s, const std::string& dir);
+
+/// A case file for one run of a study: the resolved case with `key` = value.
+std::string emit_case(const ResolvedCase& rc, const std::string& key, double value);
+
+}  // namespace tbeam::verify

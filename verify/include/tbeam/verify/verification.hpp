@@ -1,0 +1,48 @@
+// tbeam/verify/verification.hpp — "verify this case": the FE steady state
+// (tbeam's own run, or another code's history file) against the closed form,
+// judged by the gate, and the reports of it (JSON, text table, Markdown).
+//
+// Nothing here prints: warnings are returned, tables are returned as text;
+// the CLI prints and maps the verdict to an exit code.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tbeam/compare/verify.hpp"
+#include "tbeam/verify/resolved_case.hpp"
+
+namespace tbeam::verify {
+
+struct VerifyRequest {
+  std::string fe_results;  ///< another code's history file; empty: run tbeam's FE model
+  std::optional<fem::FemOptions> options;  ///< replaces the case's [fem] section (studies)
+  bool progress = false;                   ///< FE progress line on stderr (a terminal only)
+};
+
+struct VerifyRun {
+  compare::Verification v;
+  compare::GateOptions gate;
+  nlohmann::json fem;                 ///< run statistics (ours) or the external file's description
+  std::string source;                 ///< "tbeam fem (ida, …)" or the external file
+  std::vector<std::string> warnings;  ///< from planning the FE run
+};
+
+/// One cross-validation. With nothing to judge (e.g. no load) the FE run is
+/// not made and the verdict is cannot_judge with the reason.
+VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request = {});
+
+/// The JSON of `tbeam verify --json` (keys are a contract: add, never rename).
+nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r);
+/// The text after "RESULT: ".
+std::string result_line(const VerifyRun& r);
+/// The table `tbeam verify` prints.
+std::string verify_table(const ResolvedCase& rc, const VerifyRun& r);
+/// report.md, fe.csv, corrected.csv, paper.csv, verify.json and the plots in
+/// `dir`; returns the warnings (e.g. plots not rendered).
+std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r,
+                                      const std::string& dir);
+
+}  // namespace tbeam::verify

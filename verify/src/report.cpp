@@ -1,0 +1,198 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "tbeam/core/json.hpp"
+#include "tbeam/core/output.hpp"
+#include "tbeam/verify/plots.hpp"
+#include "tbeam/verify/verification.hpp"
+
+namespace tbeam::verify {
+namespace {
+
+using compare::kQuantities;
+using compare::kQuantityNames;
+
+nlohmann::json errors_json(const compare::QuantityError& e) {
+  return {{"rel_l2", e.rel_l2}, {"rel_max", e.rel_max}, {"re_max", e.re_max},
+          {"im_max", e.im_max}, {"amp_max", e.amp_max}, {"phase_max_deg", e.phase_max_deg}};
+}
+
+void write_series(const compare::Series& s, const std::string& path) {
+  CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
+  const double nan = std::nan("");
+  for (std::size_t j = 0; j < s.x1.size(); ++j) {
+    std::vector<double> row = {s.x1[j]};
+    for (int k = 0; k < kQuantities; ++k) {
+      row.push_back(s.present[k] ? s.q[k][j].real() : nan);
+      row.push_back(s.present[k] ? s.q[k][j].imag() : nan);
+    }
+    t.add_row(row);
+  }
+  t.write(path);
+}
+
+const char* formulation_word(analytic::Formulation f) {
+  return f == analytic::Formulation::paper ? "printed" : "corrected";
+}
+
+}  // namespace
+
+nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
+  nlohmann::json j;
+  j["pass"] = r.v.gate.pass;
+  j["verdict"] = compare::to_string(r.v.gate.verdict);
+  if (!r.v.gate.reason.empty()) j["cannot_judge"] = r.v.gate.reason;
+  j["reference"] = analytic::to_string(r.v.reference);
+  j["case"] = {{"name", rc.c.name},
+               {"file", rc.c.source},
+               {"resolved", rc.c.resolved},
+               {"omega", rc.load.omega},
+               {"v", rc.load.v}};
+  j["source"] = r.source;
+  j["h"] = r.v.h;
+  j["gate"] = {{"norm", r.gate.norm}, {"window", r.gate.window}, {"exclude", r.v.away.exclude}};
+  nlohmann::json q;
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!r.v.fe.present[k]) continue;
+    const auto& a = r.v.away.q[k];
+    const auto& w = r.gate.window == "away" ? r.v.away.q[k] : r.v.full.q[k];
+    q[kQuantityNames[k]] = {{"rel_l2", w.rel_l2},
+                            {"rel_max", w.rel_max},
+                            {"tol", r.gate.tol[k]},
+                            {"pass", r.v.gate.quantity_pass[k]},
+                            {"away", errors_json(a)},
+                            {"full", errors_json(r.v.full.q[k])},
+                            {"vs_paper_away", errors_json(r.v.paper_away.q[k])},
+                            {"vs_paper_full", errors_json(r.v.paper_full.q[k])},
+                            {"vs_corrected_away", errors_json(r.v.corrected_away.q[k])},
+                            {"vs_corrected_full", errors_json(r.v.corrected_full.q[k])}};
+  }
+  j["quantities"] = q;
+  // the deflection under the load: a scalar for convergence studies
+  const auto it = std::find(r.v.fe.x1.begin(), r.v.fe.x1.end(), 0.0);
+  if (it != r.v.fe.x1.end()) {
+    const auto idx = static_cast<std::size_t>(it - r.v.fe.x1.begin());
+    j["functional"] = {{"name", "Re Phi(0)"},
+                       {"fe", r.v.fe.q[0][idx].real()},
+                       {"exact", compare::reference_series(r.v).q[0][idx].real()}};
+  }
+  j["fem"] = r.fem;
+  return j;
+}
+
+std::string result_line(const VerifyRun& r) {
+  const auto& v = r.v;
+  if (v.gate.verdict == compare::Verdict::cannot_judge) return "CANNOT JUDGE — " + v.gate.reason;
+  std::string failed;
+  for (int k = 0; k < kQuantities; ++k)
+    if (v.fe.present[k] && !v.gate.quantity_pass[k])
+      failed += (failed.empty() ? "" : ", ") + std::string(kQuantityNames[k]);
+  const double e_corr = v.corrected_away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
+  std::string which;
+  if (e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
+    which = fmt::format(
+        "the FE result is far from both closed forms (Phi: {:.2e} corrected, "
+        "{:.2e} printed K)",
+        e_corr, e_paper);
+  else if (e_paper > 2 * e_corr)
+    which = fmt::format(
+        "the FE model supports the corrected formulation (Phi: {:.2e} vs {:.2e} for the printed K)",
+        e_corr, e_paper);
+  else if (e_corr > 2 * e_paper)
+    which = fmt::format("the FE model is closer to the printed K (Phi: {:.2e} vs {:.2e} corrected)",
+                        e_paper, e_corr);
+  else
+    which = "here the two formulations are within the FE accuracy of each other";
+  if (v.gate.pass) return "PASS — " + which;
+  return fmt::format("FAIL — {} above tolerance against the {} closed form; {}", failed,
+                     formulation_word(v.reference), which);
+}
+
+std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
+  const auto& v = r.v;
+  std::string out;
+  auto say = [&out](auto&&... args) {
+    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
+  };
+  say("tbeam verify — case '{}' ({})\n", rc.c.name, rc.c.source);
+  say("  FE: {}\n", r.source);
+  say("  closed form: {} (reference) and {}; v = {} m/s, omega = {:.6g} rad/s\n",
+      v.reference == analytic::Formulation::paper ? "paper (eqs 21-22 as printed)" : "corrected",
+      v.reference == analytic::Formulation::paper ? "corrected" : "paper (eqs 21-22 as printed)",
+      rc.load.v, rc.load.omega);
+  if (v.fe.x1.empty())
+    say("  window: no point\n");
+  else
+    say("  window x1 in [{}, {}] m, {} points; away = |x1| >= {:.4g} m ({} elements of h = {:.4g} "
+        "m)\n",
+        v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
+        v.h);
+  say("  gate: {} on the {} window\n\n", r.gate.norm, r.gate.window);
+  say("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "", "rel_max", "rel_l2",
+      "rel_max", "phase [deg]", "", "", "",
+      v.reference == analytic::Formulation::paper ? "vs corrected K" : "vs printed K");
+  say("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "q", "(away)", "(away)",
+      "(full)", "(away)", "gated", "tol", "result", "rel_max (away)");
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!v.fe.present[k]) {
+      say("  {:<5} {:>12}\n", kQuantityNames[k], "not given");
+      continue;
+    }
+    say("  {:<5} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3f} {:>10.3e} {:>10.3e}  {:<6} {:>14.3e}\n",
+        kQuantityNames[k], v.away.q[k].rel_max, v.away.q[k].rel_l2, v.full.q[k].rel_max,
+        v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k],
+        v.gate.verdict == compare::Verdict::cannot_judge ? "-"
+        : v.gate.quantity_pass[k]                        ? "pass"
+                                                         : "FAIL",
+        v.other_away.q[k].rel_max);
+  }
+  say("\n  RESULT: {}\n", result_line(r));
+  return out;
+}
+
+std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r,
+                                      const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  write_series(r.v.fe, dir + "/fe.csv");
+  write_series(r.v.corrected, dir + "/corrected.csv");
+  write_series(r.v.paper, dir + "/paper.csv");
+  write_json(dir + "/verify.json", verify_json(rc, r));
+  std::ostringstream md;
+  md << "# tbeam verify: " << rc.c.name << "\n\n";
+  md << "Result: **" << result_line(r) << "**. FE source: " << r.source << ".\n\n";
+  md << "Reference: the " << formulation_word(r.v.reference) << " closed form; the last column is "
+     << "the FE error against the other formulation.\n\n";
+  md << fmt::format(
+      "Gate: `{}` on the `{}` window (away: |x1| ≥ {:.4g} m = {} × h, h = {:.4g} m).\n\n",
+      r.gate.norm, r.gate.window, r.v.away.exclude, r.gate.exclude_elements, r.v.h);
+  md << "| quantity | rel_max (away) | rel_l2 (away) | rel_max (full) | phase (away) [deg] | tol | "
+        "result | vs other formulation, rel_max (away) |\n";
+  md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (int k = 0; k < kQuantities; ++k) {
+    if (!r.v.fe.present[k]) continue;
+    md << fmt::format("| {} | {:.3e} | {:.3e} | {:.3e} | {:.3f} | {:.3e} | {} | {:.3e} |\n",
+                      kQuantityNames[k], r.v.away.q[k].rel_max, r.v.away.q[k].rel_l2,
+                      r.v.full.q[k].rel_max, r.v.away.q[k].phase_max_deg, r.gate.tol[k],
+                      r.v.gate.verdict == compare::Verdict::cannot_judge ? "-"
+                      : r.v.gate.quantity_pass[k]                        ? "pass"
+                                                                         : "**FAIL**",
+                      r.v.other_away.q[k].rel_max);
+  }
+  md << "\n![Re/Im](response.png)\n\n![amplitude/"
+        "phase](amplitude_phase.png)\n\n![error](error.png)\n\n";
+  md << "## Case (as resolved)\n\n```toml\n";
+  for (const auto& line : rc.c.resolved) md << line << "\n";
+  md << "```\n\n## FE run\n\n```json\n" << dump_exact(r.fem) << "```\n";
+  const std::string text = md.str();
+  write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
+  if (!run_plot_script(verify_plot_script(), {dir}))
+    return {"report plots not rendered (python3 + matplotlib needed); the tables are complete"};
+  return {};
+}
+
+}  // namespace tbeam::verify

@@ -1,0 +1,70 @@
+#include "tbeam/verify/verification.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "tbeam/compare/external.hpp"
+
+namespace tbeam::verify {
+namespace {
+
+/// Another code's history, reduced the same way as ours and judged.
+void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
+                    const std::string& fe_results, VerifyRun& r) {
+  auto h = compare::read_external_history(fe_results);
+  if (auto it = rc.c.compare_numbers.find("x_start"); it != rc.c.compare_numbers.end())
+    h.x_start = it->second;
+  int periods = o.periods;
+  if (auto it = rc.c.compare_numbers.find("periods"); it != rc.c.compare_numbers.end())
+    periods = static_cast<int>(it->second);
+  const auto s = compare::extract_steady_state(h, rc.load, x1, periods);
+  // excluded zone from the node spacing of the external mesh
+  std::vector<double> dx;
+  for (std::size_t i = 1; i < h.x.back().size(); ++i)
+    dx.push_back(h.x.back()[i] - h.x.back()[i - 1]);
+  std::nth_element(dx.begin(), dx.begin() + static_cast<long>(dx.size() / 2), dx.end());
+  const double spacing = dx.empty() ? o.dx1 : dx[dx.size() / 2];
+  r.fem = {
+      {"file", fe_results},       {"times", h.times.size()}, {"nodes_last_time", h.x.back().size()},
+      {"has_theta", h.has_theta}, {"x_start", h.x_start},    {"node_spacing", spacing}};
+  r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
+                         h.x.back().size());
+  r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation);
+}
+
+}  // namespace
+
+VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
+  const std::string& fe_results = request.fe_results;
+  VerifyRun r;
+  r.gate = gate_options(rc.c);
+  fem::FemOptions o = request.options ? *request.options : fem_options(rc.c);
+  const auto x1 = fem::window_points(o);
+  // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
+  const auto reason = compare::reference_cannot_judge_reason(
+      compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
+  if (!reason.empty()) {
+    r.v.reference = rc.formulation;
+    r.v.fe.present = {false, false, false, false};
+    r.v.gate.reason = reason;
+    r.source = "not run: nothing to judge";
+    return r;
+  }
+  if (fe_results.empty()) {
+    o.progress = request.progress;
+    const auto res = fem::run_moving_load(rc.c.model, rc.load, o);
+    r.warnings = res.setup.warnings;
+    r.fem = fem_json(res);
+    r.fem["rtol"] = o.rtol;
+    r.source = fmt::format("tbeam fem ({}, {} DOFs, {} steps, {:.2f} s)", res.stats.integrator,
+                           res.stats.dofs, res.stats.steps, res.stats.wall_seconds);
+    r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
+                          rc.formulation);
+  } else {
+    judge_external(rc, o, x1, fe_results, r);
+  }
+  return r;
+}
+
+}  // namespace tbeam::verify
