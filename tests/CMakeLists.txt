@@ -15,6 +15,7 @@ add_subdirectory(casefile)
 add_subdirectory(analytic)
 add_subdirectory(fem)
 add_subdirectory(compare)
+add_subdirectory(verify)
 add_subdirectory(cli)
 
 # Every bundled case is a cross-validation: `tbeam verify CASE` must exit 0.
