@@ -14,6 +14,17 @@
 #include "tbeam/core/error.hpp"
 #include "tbeam/fem/nvector_kernels.hpp"
 
+// SUNDIALS 6 and 7: 7 removed `realtype`, `SUNLS_SUCCESS` and
+// IDASetErrHandlerFn (errors go to a handler pushed on the context) and gave
+// SUNContext_Create a communicator. Everything else used here is common to both.
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define TBEAM_SUN_SUCCESS SUN_SUCCESS
+#define TBEAM_SUN_COMM_NULL SUN_COMM_NULL
+#else
+#define TBEAM_SUN_SUCCESS SUNLS_SUCCESS
+#define TBEAM_SUN_COMM_NULL nullptr
+#endif
+
 namespace tbeam::fem {
 namespace {
 
@@ -58,27 +69,44 @@ struct IdaSolver::Impl {
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> LS;
   std::unique_ptr<void, IdaDeleter> mem;
   std::exception_ptr error;  ///< first exception thrown inside a callback
+  bool initialized = false;  ///< IDAInit done: later solves re-initialise
   std::string last_message;  ///< IDA's own error text, kept for the exception
 
+#if SUNDIALS_VERSION_MAJOR >= 7
+  static void on_error(int, const char* function, const char* file, const char* msg, SUNErrCode,
+                       void* data, SUNContext) {
+    static_cast<Impl*>(data)->last_message = fmt::format("{} ({}): {}", function, file, msg);
+  }
+#else
   static void on_error(int, const char* module, const char* function, char* msg, void* data) {
     static_cast<Impl*>(data)->last_message = fmt::format("{} {}: {}", module, function, msg);
   }
+#endif
 
-  // C callbacks: never let an exception through.
-  static int res(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* data) {
-    auto* self = static_cast<Impl*>(data);
+  /// Every C callback runs its body through here: an exception never crosses
+  /// the C frames; the first one is kept and rethrown after IDASolve returns,
+  /// and SUNDIALS sees `failure`.
+  template <class Body>
+  static int guarded(Impl* self, int failure, Body&& body) {
     try {
-      self->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), N_VGetArrayPointer(rr));
+      body();
       return 0;
     } catch (...) {
       if (!self->error) self->error = std::current_exception();
-      return -1;
+      return failure;
     }
   }
-  static int jac(realtype t, realtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J,
+
+  static int res(sunrealtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* data) {
+    auto* self = static_cast<Impl*>(data);
+    return guarded(self, -1, [&] {
+      self->residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), N_VGetArrayPointer(rr));
+    });
+  }
+  static int jac(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J,
                  void* data, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<Impl*>(data);
-    try {
+    return guarded(self, -1, [&] {
       // IDA zeroes the matrix (indexptrs included) before each call: restore the pattern.
       auto* colptr = SUNSparseMatrix_IndexPointers(J);
       auto* rowind = SUNSparseMatrix_IndexValues(J);
@@ -86,39 +114,36 @@ struct IdaSolver::Impl {
       std::copy(self->pattern.rowind.begin(), self->pattern.rowind.end(), rowind);
       self->jacobian(t, cj, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv),
                      SUNSparseMatrix_Data(J));
-      return 0;
-    } catch (...) {
-      if (!self->error) self->error = std::current_exception();
-      return -1;
-    }
+    });
   }
   // Caller's-solver mode: an opaque SUNMatrix stands for J; its "Jacobian
   // evaluation" is linear.setup, and a direct SUNLinearSolver calls linear.solve.
-  static int setup_user(realtype t, realtype cj, N_Vector, N_Vector, N_Vector, SUNMatrix,
+  static int setup_user(sunrealtype t, sunrealtype cj, N_Vector, N_Vector, N_Vector, SUNMatrix,
                         void* data, N_Vector, N_Vector, N_Vector) {
     auto* self = static_cast<Impl*>(data);
-    try {
-      self->linear.setup(t, cj);
-      return 0;
-    } catch (...) {
-      if (!self->error) self->error = std::current_exception();
-      return -1;
-    }
+    return guarded(self, -1, [&] { self->linear.setup(t, cj); });
   }
-  static SUNMatrix_ID matrix_id(SUNMatrix) { return SUNMATRIX_CUSTOM; }
-  static int matrix_zero(SUNMatrix) { return 0; }  // nothing stored
-  static void matrix_destroy(SUNMatrix A) { SUNMatFreeEmpty(A); }
-  static SUNLinearSolver_Type solver_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-  static int solver_setup(SUNLinearSolver, SUNMatrix) { return 0; }  // done in setup_user
-  static int solver_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  static SUNMatrix_ID matrix_id(SUNMatrix) {
+    return SUNMATRIX_CUSTOM;
+  }
+  static int matrix_zero(SUNMatrix) {
+    return 0;
+  }  // nothing stored
+  static void matrix_destroy(SUNMatrix A) {
+    SUNMatFreeEmpty(A);
+  }
+  static SUNLinearSolver_Type solver_type(SUNLinearSolver) {
+    return SUNLINEARSOLVER_DIRECT;
+  }
+  static int solver_setup(SUNLinearSolver, SUNMatrix) {
+    return 0;
+  }  // done in setup_user
+  static int solver_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
     auto* self = static_cast<Impl*>(S->content);
-    try {
+    const int flag = guarded(self, SUNLS_PACKAGE_FAIL_UNREC, [&] {
       self->linear.solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
-      return SUNLS_SUCCESS;
-    } catch (...) {
-      if (!self->error) self->error = std::current_exception();
-      return SUNLS_PACKAGE_FAIL_UNREC;
-    }
+    });
+    return flag == 0 ? TBEAM_SUN_SUCCESS : flag;
   }
   static int solver_free(SUNLinearSolver S) {
     S->content = nullptr;  // the Impl, not owned
@@ -128,13 +153,7 @@ struct IdaSolver::Impl {
 
   static int ewt(N_Vector yy, N_Vector w, void* data) {
     auto* self = static_cast<Impl*>(data);
-    try {
-      self->weights(N_VGetArrayPointer(yy), N_VGetArrayPointer(w));
-      return 0;
-    } catch (...) {
-      if (!self->error) self->error = std::current_exception();
-      return -1;
-    }
+    return guarded(self, -1, [&] { self->weights(N_VGetArrayPointer(yy), N_VGetArrayPointer(w)); });
   }
 
   // The context, the two state vectors and IDA's memory, common to both modes.
@@ -142,7 +161,7 @@ struct IdaSolver::Impl {
       : residual(std::move(r)), weights(std::move(w)), options(o) {
     Impl& s = *this;
     SUNContext context = nullptr;
-    check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+    check(SUNContext_Create(TBEAM_SUN_COMM_NULL, &context), "SUNContext_Create");
     s.ctx.reset(context);
     s.y.reset(check_ptr(N_VNew_Serial(n, context), "N_VNew_Serial"));
     s.yp.reset(check_ptr(N_VNew_Serial(n, context), "N_VNew_Serial"));
@@ -200,9 +219,18 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   void* mem = s.mem.get();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
   std::copy(yp0.begin(), yp0.end(), N_VGetArrayPointer(s.yp.get()));
-  check(IDAInit(mem, &Impl::res, t0, s.y.get(), s.yp.get()), "IDAInit");
+  if (s.initialized) {  // a second solve starts afresh from (t0, y0, yp0)
+    check(IDAReInit(mem, t0, s.y.get(), s.yp.get()), "IDAReInit");
+  } else {
+    check(IDAInit(mem, &Impl::res, t0, s.y.get(), s.yp.get()), "IDAInit");
+    s.initialized = true;
+  }
   check(IDASetUserData(mem, &s), "IDASetUserData");
+#if SUNDIALS_VERSION_MAJOR >= 7
+  check(SUNContext_PushErrHandler(s.ctx.get(), &Impl::on_error, &s), "SUNContext_PushErrHandler");
+#else
   check(IDASetErrHandlerFn(mem, &Impl::on_error, &s), "IDASetErrHandlerFn");
+#endif
   check(IDAWFtolerances(mem, &Impl::ewt), "IDAWFtolerances");
   check(IDASetLinearSolver(mem, s.LS.get(), s.A.get()), "IDASetLinearSolver");
   check(IDASetJacFn(mem, s.linear.solve ? &Impl::setup_user : &Impl::jac), "IDASetJacFn");

@@ -204,7 +204,8 @@ TEST(Cli, VerifyExitCodesAndJsonContract) {
 }
 
 TEST(Cli, ExternalResultsWorkedExample) {
-  // The documented example (docs/verification.md): our own FE model exports a history, verify judges it.
+  // The documented example (docs/verification.md): our own FE model exports a history, verify
+  // judges it.
   const fs::path dir = scratch_dir();
   const std::string hist = (dir / "history.csv").string();
   const std::string fast = " --set fem.integrator=newmark --set fem.x1_min=-5 --set fem.x1_max=5";

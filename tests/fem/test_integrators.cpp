@@ -452,3 +452,38 @@ TEST(Ida, FailureIsANumericalErrorWithTheTimeReached) {
         << e.what();  // IDA's flag name
   }
 }
+
+TEST(Ida, ASecondSolveStartsAfreshAndRepeatsTheFirst) {
+  // The wrapper re-initialises IDA (IDAReInit) on a second call: same
+  // callbacks, same options, the same answer and step count to the bit.
+  const int N = 2;
+  auto residual = [](double, const double* y, const double* yp, double* r) {
+    r[0] = yp[0] - y[1];
+    r[1] = yp[1] + y[0];
+  };
+  auto jacobian = [](double, double cj, const double*, const double*, double* values) {
+    // CSC of [[cj, -1], [1, cj]]: column 0 rows {0, 1}, column 1 rows {0, 1}
+    values[0] = cj;
+    values[1] = 1.0;
+    values[2] = -1.0;
+    values[3] = cj;
+  };
+  auto weights = [](const double*, double* w) { w[0] = w[1] = 1e6; };
+  CscPattern pattern;
+  pattern.n = N;
+  pattern.colptr = {0, 2, 4};
+  pattern.rowind = {0, 1, 0, 1};
+  IdaOptions o;
+  o.rtol = 1e-6;
+  IdaSolver ida(pattern, residual, jacobian, weights, o);
+  auto run = [&] {
+    double last = 0;
+    const auto st = ida.solve(0.0, {1.0, 0.0}, {0.0, -1.0}, {1.0, 2.0},
+                              [&](double, const double* y, const double*) { last = y[0]; });
+    return std::make_pair(last, st.steps);
+  };
+  const auto first = run(), second = run();
+  EXPECT_EQ(first.first, second.first);
+  EXPECT_EQ(first.second, second.second);
+  EXPECT_NEAR(first.first, std::cos(2.0), 1e-3);  // a sanity bound, not the point of the test
+}

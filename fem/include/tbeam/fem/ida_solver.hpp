@@ -77,7 +77,9 @@ class IdaSolver {
 
   /// Integrates from t0 with consistent (y0, yp0), calling `observer` at each of
   /// the ascending `outputs` (> t0). Throws NumericalError on IDA failure, with
-  /// the time reached and IDA's flag.
+  /// the time reached and IDA's flag. May be called again: each call starts
+  /// afresh (IDAReInit) with the same callbacks and options; the statistics
+  /// returned are those of that call.
   IdaStats solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
                  const std::vector<double>& outputs, const Observer& observer);
 
