@@ -48,6 +48,7 @@ void check_speeds(const Model& m, const std::vector<double>& v, const char* fiel
 int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
+  check_distinct_paths({{"--csv", a.csv}}, {{"CASE", a.case_path}});
   const auto x = parse_range(x1_range, "--x1");
   std::vector<analytic::ResponsePoint> pts;
   if (method == "wavenumber")
@@ -63,6 +64,7 @@ int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::stri
 int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::string& part) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
+  check_distinct_paths({{"--csv", a.csv}}, {{"CASE", a.case_path}});
   const auto vs = parse_range(v_range, "--v");
   check_speeds(rc.c.model, vs, "--v");
   CsvTable t({"v", "K11_re", "K11_im", "K12_re", "K12_im", "K21_re", "K21_im", "K22_re", "K22_im",
@@ -95,6 +97,7 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
 int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
+  check_distinct_paths({{"--csv", a.csv}}, {{"CASE", a.case_path}});
   const auto ws = parse_range(omega_range, "--omega", kMaxDispersionPoints);
   CsvTable t({"omega", "vcr"});
   const analytic::DispersionCurves curves(rc.c.model);
@@ -107,6 +110,7 @@ int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
 int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_output_file(a.csv, "--csv");
+  check_distinct_paths({{"--csv", a.csv}}, {{"CASE", a.case_path}});
   if (!(omega_max >= 0.0)) throw InputError("--omega-max", "allowed range [0, inf)");
   const auto vs = parse_range(v_range, "--v", kMaxDispersionPoints);
   check_speeds(rc.c.model, vs, "--v");

@@ -46,9 +46,12 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
+  check_distinct_paths({{"--json", json_path}},
+                       {{"CASE", a.case_path}, {"--fe-results", fe_results}});
   verify::VerifyRequest request;
   request.fe_results = fe_results;
   request.progress = std::getenv("CI") == nullptr;
+  request.on_plan_warnings = print_warnings;
   const VerifyRun r = verify::run_verify(rc, request);
   print_warnings(r.warnings);
   fmt::print("{}", verify::verify_table(rc, r));
@@ -95,6 +98,15 @@ StudyValues study_values(const std::string& h_list, const std::string& rtol_list
   return s;
 }
 
+/// 'stem' with the single quotes closed around: the shell sees one word, whatever
+/// the directory name holds (jobs.txt lines are run by a shell under parallel).
+/// The suffixes (.toml, .json, .log) follow the closing quote.
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& emit_dir) {
   std::filesystem::create_directories(emit_dir);
   std::string jobs_txt;
@@ -102,7 +114,8 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
     const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
     const std::string text = verify::emit_case(rc, "fem." + s.param, s.values[i]);
     write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
-    jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", stem);
+    const std::string q = shell_quote(stem);
+    jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", q);
   }
   write_output(emit_dir + "/jobs.txt", [&](std::ostream& o) { o << jobs_txt; });
   fmt::print(
@@ -130,6 +143,9 @@ std::vector<verify::StudyRow> run_study(const ResolvedCase& rc, const StudyValue
         if (s.param == "dt") o.dt = s.values[i], o.integrator = "newmark";
         const VerifyRun r = verify::run_verify(rc, request);
         print_warnings(r.warnings);
+        if (r.v.gate.verdict == compare::Verdict::cannot_judge)
+          throw NumericalError(fmt::format("the run with {} = {} cannot be judged: {}", s.param,
+                                           s.values[i], r.v.gate.reason));
         return verify::study_row(r, s.param);
       }));
     for (std::size_t b = 0; b < batch.size(); ++b) rows[start + b] = batch[b].get();
@@ -162,6 +178,7 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   if (!emit_dir.empty()) check_output_dir(emit_dir, "--emit");
+  check_distinct_paths({{"--csv", a.csv}, {"--json", json_path}}, {{"CASE", a.case_path}});
   const StudyValues s = study_values(h_list, rtol_list, dt_list);
   if (!emit_dir.empty()) return emit_study(rc, s, emit_dir);
   return report_study(run_study(rc, s, jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,

@@ -22,7 +22,7 @@ void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o) {
   // every output time records every point: a few hundred points is a lot
   constexpr std::size_t kMaxHistoryPoints = 1000;
   if (o.history_x.size() + o.history_x1.size() > kMaxHistoryPoints)
-    throw InputError("--history-x",
+    throw InputError(o.history_x.size() >= o.history_x1.size() ? "--history-x" : "--history-x1",
                      fmt::format("{} history points; allowed at most {} (each is recorded at "
                                  "every output time of the run)",
                                  o.history_x.size() + o.history_x1.size(), kMaxHistoryPoints));
@@ -50,6 +50,11 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!history_path.empty()) check_output_file(history_path, "--history");
   if (!export_path.empty()) check_output_file(export_path, "--export-history");
+  check_distinct_paths({{"--csv", a.csv},
+                        {"--json", json_path},
+                        {"--history", history_path},
+                        {"--export-history", export_path}},
+                       {{"CASE", a.case_path}});
   fem::FemOptions o = fem_options(rc.c);
   if (!x1_range.empty()) {
     const auto x = parse_range(x1_range, "--x1");
@@ -76,11 +81,16 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   o.history_x1 = list(history_x1, "--history-x1");
   if (!history_path.empty() && o.history_x.empty() && o.history_x1.empty())
     throw InputError("--history", "give --history-x and/or --history-x1 points");
+  if (history_path.empty() && !(o.history_x.empty() && o.history_x1.empty()))
+    throw InputError(o.history_x.empty() ? "--history-x1" : "--history-x",
+                     "history points need --history FILE to be written to");
   check_history_points(rc, o);
   o.progress = std::getenv("CI") == nullptr;
   o.export_history = !export_path.empty();
+  // The plan's warnings before the run, not after it.
+  for (const auto& w : fem::plan(rc.c.model, rc.load, o).warnings)
+    std::cerr << "tbeam: warning: " << w << '\n';
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
-  for (const auto& w : r.setup.warnings) std::cerr << "tbeam: warning: " << w << '\n';
 
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -65,6 +66,8 @@ const KeySpec kSchema[] = {
     {"fem.travel", Kind::number, nullptr, "distance the load runs before sampling [m]"},
     {"fem.ramp", Kind::number, nullptr, "smooth-start duration [s]"},
     {"fem.periods", Kind::number, nullptr, "load periods fitted (integer)"},
+    {"fem.work_limit", Kind::number, nullptr,
+     "largest planned DOFs x time steps of a run, default 2e10 (~5-15 min)"},
     {"fem.samples_per_period", Kind::number, nullptr, "samples per period (integer)"},
     {"fem.x1_min", Kind::number, nullptr, "moving-frame window start [m]"},
     {"fem.x1_max", Kind::number, nullptr, "moving-frame window end [m]"},
@@ -153,8 +156,81 @@ void require_utf8(const std::string& text, const std::string& field) {
                      fmt::format("line {}: not valid UTF-8 (a case file is UTF-8 TOML)", line));
 }
 
+/// toml11 parses arrays and inline tables recursively: nesting 10 000 deep
+/// overflows the stack (a segfault, found by an adversarial review). No case
+/// key takes an array or a table, so a shallow bound costs nothing. Counts
+/// [ and { outside strings and comments; lines are bounded too (a dotted key
+/// is one table level per component).
+constexpr int kMaxNesting = 32;
+constexpr std::size_t kMaxLine = 4096;
+
+void require_shallow(const std::string& s, const std::string& field) {
+  int depth = 0;
+  std::size_t line = 1, line_start = 0;
+  enum class In { code, basic, literal, ml_basic, ml_literal, comment } in = In::code;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '\n') {
+      if (i - line_start > kMaxLine)
+        throw InputError(field,
+                         fmt::format("line {} is longer than {} characters", line, kMaxLine));
+      ++line;
+      line_start = i + 1;
+      if (in == In::comment || in == In::basic || in == In::literal) in = In::code;
+      continue;
+    }
+    switch (in) {
+      case In::comment:
+        break;
+      case In::basic:
+        if (c == '\\')
+          ++i;
+        else if (c == '"')
+          in = In::code;
+        break;
+      case In::literal:
+        if (c == '\'') in = In::code;
+        break;
+      case In::ml_basic:
+        if (c == '\\')
+          ++i;
+        else if (s.compare(i, 3, "\"\"\"") == 0)
+          in = In::code, i += 2;
+        break;
+      case In::ml_literal:
+        if (s.compare(i, 3, "'''") == 0) in = In::code, i += 2;
+        break;
+      case In::code:
+        if (c == '#')
+          in = In::comment;
+        else if (s.compare(i, 3, "\"\"\"") == 0)
+          in = In::ml_basic, i += 2;
+        else if (s.compare(i, 3, "'''") == 0)
+          in = In::ml_literal, i += 2;
+        else if (c == '"')
+          in = In::basic;
+        else if (c == '\'')
+          in = In::literal;
+        else if (c == '[' || c == '{') {
+          if (++depth > kMaxNesting)
+            throw InputError(field, fmt::format("line {}: arrays or tables nested more than {} "
+                                                "deep (no case key takes one)",
+                                                line, kMaxNesting));
+        } else if ((c == ']' || c == '}') && depth > 0) {
+          --depth;
+        }
+        break;
+    }
+  }
+  if (s.size() - line_start > kMaxLine)
+    throw InputError(field, fmt::format("line {} is longer than {} characters", line, kMaxLine));
+}
+
 toml::value parse_value_text(const std::string& key, const std::string& text) {
   require_utf8(text, key);
+  if (text.find_first_of("\n\r") != std::string::npos)
+    throw InputError(key, "a --set value must be one line");
+  require_shallow(text, key);
   // A TOML value ("1e7", "\"paper\"", "true"); bare words are taken as strings.
   try {
     std::istringstream in("x = " + text);
@@ -178,6 +254,23 @@ void apply_override(const std::string& assignment, Flat& flat) {
   flat[key] = Entry{parse_value_text(key, text), "--set"};
 }
 
+/// A TOML basic string: quotes, backslashes and control characters escaped,
+/// so echoed and emitted case text reads back as the same value (an unescaped
+/// quote in case.description let a crafted value inject [compare] keys into
+/// the case files that `converge --emit` writes).
+std::string toml_quote(const std::string& s) {
+  std::string out = "\"";
+  for (const unsigned char c : s) {
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + static_cast<char>(c);
+    else if (c < 0x20 || c == 0x7F)
+      out += fmt::format("\\u{:04X}", static_cast<unsigned>(c));
+    else
+      out += static_cast<char>(c);
+  }
+  return out + "\"";
+}
+
 std::string a_or_an(const std::string& noun) {
   const bool vowel = !noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos;
   return (vowel ? "an " : "a ") + noun;
@@ -192,6 +285,9 @@ class Reader {
     if (it == flat_.end()) return std::nullopt;
     const auto& v = it->second.value;
     double x;
+    // toml11 clamps an integer beyond int64 to its limits and a float beyond
+    // double to ±DBL_MAX without a word: those exact values are taken as the
+    // overflow they almost surely are.
     if (v.is_floating())
       x = v.as_floating();
     else if (v.is_integer())
@@ -200,6 +296,14 @@ class Reader {
       throw InputError(key, fmt::format("must be a number (from {}); got {}", it->second.origin,
                                         a_or_an(toml::stringize(v.type()))));
     if (!std::isfinite(x)) throw InputError(key, fmt::format("must be finite; got {}", x));
+    const bool clamped =
+        (v.is_integer() && (v.as_integer() == std::numeric_limits<std::int64_t>::max() ||
+                            v.as_integer() == std::numeric_limits<std::int64_t>::min())) ||
+        (v.is_floating() && std::abs(x) == std::numeric_limits<double>::max());
+    if (clamped)
+      throw InputError(key, fmt::format("the value (from {}) is beyond the range of a 64-bit {}: "
+                                        "write a number within it (e.g. 1e20)",
+                                        it->second.origin, v.is_integer() ? "integer" : "double"));
     used(key, format_exact(x));
     return x;
   }
@@ -211,7 +315,7 @@ class Reader {
       throw InputError(key, fmt::format("must be a string (from {}); got {}", it->second.origin,
                                         a_or_an(toml::stringize(v.type()))));
     std::string s = v.as_string().str;
-    used(key, fmt::format("\"{}\"", s));
+    used(key, toml_quote(s));
     return s;
   }
   double required(const std::string& key) {
@@ -345,6 +449,7 @@ Case parse_flat(const toml::value& root, const std::vector<std::string>& overrid
 Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides,
                 const std::string& origin) {
   require_utf8(toml_text, origin);
+  require_shallow(toml_text, origin);
   toml::value root;
   try {
     std::istringstream in(toml_text);

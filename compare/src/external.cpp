@@ -51,6 +51,23 @@ ExternalHistory read_external_history(const std::string& path) {
 
 namespace {
 
+/// getline with a bound: a line longer than kMaxLine (no CSV row of this
+/// format is near it; /dev/zero is one endless line) is an InputError.
+constexpr std::size_t kMaxLine = 1 << 16;
+
+bool bounded_getline(std::istream& in, std::string& line, const std::string& path, long lineno) {
+  line.clear();
+  int c;
+  while ((c = in.get()) != EOF) {
+    if (c == '\n') return true;
+    line.push_back(static_cast<char>(c));
+    if (line.size() > kMaxLine)
+      throw InputError("--fe-results",
+                       fmt::format("{}:{}: line longer than {} bytes", path, lineno, kMaxLine));
+  }
+  return !line.empty();
+}
+
 /// A whole cell as a finite number, or InputError naming file and line.
 double finite_number(const std::string& cell, const std::string& where) {
   std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
@@ -71,16 +88,28 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
   std::map<double, std::vector<std::array<double, 3>>> rows;
   std::string line;
   long lineno = 0, count = 0;
-  while (std::getline(in, line)) {
+  bool have_version = false;
+  while (bounded_getline(in, line, path, lineno + 1)) {
     ++lineno;
     if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
     if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
     if (line.empty()) continue;
     const std::string where = fmt::format("{}:{}", path, lineno);
     if (line[0] == '#') {
+      if (line.rfind("# tbeam-fe-history", 0) == 0) {
+        if (finite_number(line.substr(18), where + " (format version)") != 1.0)
+          throw InputError("--fe-results",
+                           fmt::format("{}: format version '{}' is not 1, the one this tbeam "
+                                       "reads",
+                                       where, line.substr(19)));
+        have_version = true;
+        continue;
+      }
       const auto eq = line.find('=');
       const auto key = line.find("x_start");
       if (eq != std::string::npos && key != std::string::npos && key < eq) {
+        if (have_start)
+          throw InputError("--fe-results", fmt::format("{}: x_start is given twice", where));
         h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
         have_start = true;
       }
@@ -116,6 +145,11 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     rows[num(col_t)].push_back({num(col_x), num(col_w), h.has_theta ? num(col_th) : 0.0});
   }
   if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
+  if (!have_version)
+    throw InputError("--fe-results",
+                     fmt::format("{}: the first comment '# tbeam-fe-history 1' is missing (the "
+                                 "format's version line)",
+                                 path));
   if (!have_start)
     throw InputError("--fe-results",
                      fmt::format("{}: the header comment '# x_start = <m>' is missing", path));

@@ -21,6 +21,13 @@ void check(const GateOptions& g) {
     throw InputError(
         "compare.window",
         fmt::format("'{}' is not allowed; allowed values: \"away\", \"full\"", g.window));
+  // A tolerance below the closed form's own accuracy (~1e-11, the wavenumber
+  // check) cannot be met by any result; above 1 (100 %) it passes any result.
+  for (int k = 0; k < kQuantities; ++k)
+    if (!(g.tol[k] >= kMinTolerance && g.tol[k] <= kMaxTolerance))
+      throw InputError(fmt::format("compare.tol_{}", kQuantityNames[k]),
+                       fmt::format("allowed range [{:g}, {:g}]; got {}", kMinTolerance,
+                                   kMaxTolerance, g.tol[k]));
   if (!(g.exclude_elements >= 0.0 && g.exclude_elements <= 1e4))
     throw InputError("compare.exclude_elements", "allowed range [0, 1e4]");
 }
@@ -38,6 +45,11 @@ const char* to_string(Verdict v) {
 }
 
 namespace {
+
+// The gated window must hold at least this share of each quantity's peak over
+// the whole window (measured on the bundled cases with the defaults: ≥ 0.55,
+// M of the constant load).
+constexpr double kMinGatedShare = 1e-2;
 
 /// The first non-finite value of `s`'s quantity k, as "<source> <q> is <v> at x1 = <x>".
 std::string first_non_finite(const Series& s, int k, const char* source) {
@@ -80,6 +92,19 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
     if (!test.present[k]) continue;
     if (!reference.present[k])
       return fmt::format("the reference does not provide {}", kQuantityNames[k]);
+    // Only the far field in the gated window: relative errors there measure the
+    // decayed tail, not the response (exclude_elements = 249 judged |x1| ≥ 20 m).
+    double peak = 0, gated_peak = 0;
+    for (std::size_t j = 0; j < reference.x1.size(); ++j) {
+      const double a = std::abs(reference.q[k][j]);
+      peak = std::max(peak, a);
+      if (!(std::abs(reference.x1[j]) < gated.exclude)) gated_peak = std::max(gated_peak, a);
+    }
+    if (peak > 0 && gated_peak < kMinGatedShare * peak)
+      return fmt::format(
+          "the gated window holds only the far field of {}: its largest closed-form "
+          "value is {:.2g} of the peak (at least {:g} needed)",
+          kQuantityNames[k], gated_peak / peak, kMinGatedShare);
     if (auto r = first_non_finite(test, k, "FE"); !r.empty()) return r;
     if (auto r = first_non_finite(reference, k, "the closed-form"); !r.empty()) return r;
     if (!(gated.q[k].rel_max >= 0.0))  // NaN: the reference is zero on the gated window
@@ -104,6 +129,12 @@ GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const 
     r.quantity_pass[k] = std::isfinite(v) && v <= g.tol[k];  // NaN fails
     all = all && r.quantity_pass[k];
   }
+  // Finite data whose norm is not finite (an overflow in the norm itself)
+  // decides nothing either.
+  for (int k = 0; k < kQuantities && r.reason.empty(); ++k)
+    if (test.present[k] && !std::isfinite(r.value[k]))
+      r.reason = fmt::format("the gated {} norm of {} is not finite ({})", g.norm,
+                             kQuantityNames[k], r.value[k]);
   r.verdict = !r.reason.empty() ? Verdict::cannot_judge : all ? Verdict::pass : Verdict::fail;
   r.pass = r.verdict == Verdict::pass;
   return r;

@@ -35,11 +35,9 @@ WindowErrors errors(const Series& test, const Series& ref, double exclude) {
     if (!test.present[k] || !ref.present[k]) continue;
     const auto& a = test.q[k];
     const auto& r = ref.q[k];
-    double num2 = 0, den2 = 0, maxerr = 0, maxref = 0, re = 0, im = 0, amp = 0;
+    double maxerr = 0, maxref = 0, re = 0, im = 0, amp = 0;
     for (std::size_t j : idx) {
       const auto d = a[j] - r[j];
-      num2 += std::norm(d);
-      den2 += std::norm(r[j]);
       maxerr = nan_max(maxerr, std::abs(d));
       maxref = nan_max(maxref, std::abs(r[j]));
       re = nan_max(re, std::abs(d.real()));
@@ -54,6 +52,13 @@ WindowErrors errors(const Series& test, const Series& ref, double exclude) {
     // A relative error needs a reference: against an all-zero (or empty)
     // reference every norm is NaN, which the gate reports as "cannot judge".
     const double m = maxref > 0 ? maxref : std::nan("");
+    // The L2 sums scaled by max|r| first: |r|² of a 1e300 (or 1e-300) response
+    // overflows (underflows) and made rel_l2 NaN under a passing rel_max.
+    double num2 = 0, den2 = 0;
+    for (std::size_t j : idx) {
+      num2 += std::norm((a[j] - r[j]) / m);
+      den2 += std::norm(r[j] / m);
+    }
     e.rel_l2 = den2 > 0 ? std::sqrt(num2 / den2) : std::nan("");
     e.rel_max = maxerr / m;
     e.re_max = re / m;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 #include "tbeam/core/error.hpp"
 
 namespace tbeam {
@@ -38,7 +40,9 @@ double Model::buckling_load() const {
 void require_finite_derived(const char* what, double value,
                             std::initializer_list<std::pair<const char*, double>> inputs,
                             bool must_be_positive) {
-  if (std::isfinite(value) && (!must_be_positive || value > 0.0)) return;
+  // A subnormal result of nonzero inputs is an underflow too: it has lost digits.
+  const bool normal = value == 0.0 || std::abs(value) >= std::numeric_limits<double>::min();
+  if (std::isfinite(value) && normal && (!must_be_positive || value > 0.0)) return;
   const std::pair<const char*, double>* worst = inputs.begin();
   for (const auto& in : inputs) {
     auto extremity = [](double x) { return x == 0.0 ? 0.0 : std::abs(std::log10(std::abs(x))); };

@@ -40,6 +40,38 @@ void write_stream(const std::string& target, const std::string& user_path,
   if (!out) throw IoError(user_path, "close failed (" + errno_text() + ")");
 }
 
+/// `path`, or the file a symbolic link at `path` points to (followed to the
+/// end, existing or not).
+std::string link_target(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {     // exists: the kernel follows the links
+    std::error_code ec;                     // (also /proc's magic ones, e.g. /dev/stdout)
+    if (!S_ISREG(st.st_mode)) return path;  // a device, FIFO, directory: used as given
+    const auto canonical = fs::canonical(path, ec);
+    return ec ? path : canonical.string();
+  }
+  fs::path p = path;  // missing, or a dangling link: follow it to where it points
+  for (int hops = 0; hops < 40; ++hops) {
+    std::error_code ec;
+    if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) return p.string();
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  throw IoError(path, "too many levels of symbolic links");
+}
+
+/// Creates and removes a file in `dir`: the only check of writability that
+/// holds as root and on special file systems (/proc), where access() says yes.
+std::string probe_directory(const fs::path& dir) {
+  const fs::path probe = dir / fmt::format(".tbeam-probe-{}", ::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) return errno_text();
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return "";
+}
+
 }  // namespace
 
 std::string format_exact(double value) {
@@ -63,11 +95,9 @@ void write_output(const std::string& path, const std::function<void(std::ostream
     write_stream(path, path, writer);
     return;
   }
-  // A regular file or a new name; through a link, the link's target is replaced.
-  std::string target = path;
-  struct stat lst {};
-  if (exists && ::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode))
-    target = fs::canonical(path).string();
+  // A regular file or a new name; through a link (even a dangling one) the
+  // link's target is written and the link kept.
+  const std::string target = link_target(path);
   const std::string tmp = fmt::format("{}.tmp.{}", target, ::getpid());
   try {
     write_stream(tmp, path, writer);
@@ -82,45 +112,77 @@ void write_output(const std::string& path, const std::function<void(std::ostream
 void check_output_file(const std::string& path, const std::string& flag) {
   if (path == "-") return;
   if (path.empty()) throw InputError(flag, "the output path is empty");
+  const std::string target = link_target(path);
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
+  if (::stat(target.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode))
       throw InputError(flag, fmt::format("'{}' is a directory; give a file name", path));
-    if (::access(path.c_str(), W_OK) != 0)
-      throw InputError(flag, fmt::format("'{}' is not writable ({})", path, errno_text()));
-    if (!S_ISREG(st.st_mode)) return;  // written in place
+    if (!S_ISREG(st.st_mode)) {  // a device or FIFO: written in place
+      if (::access(target.c_str(), W_OK) != 0)
+        throw InputError(flag, fmt::format("'{}' is not writable ({})", path, errno_text()));
+      return;
+    }
   }
-  fs::path parent = fs::path(path).parent_path();
+  fs::path parent = fs::path(target).parent_path();
   if (parent.empty()) parent = ".";
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
     throw InputError(flag,
                      fmt::format("'{}': directory '{}' does not exist", path, parent.string()));
-  if (::access(parent.c_str(), W_OK) != 0)
-    throw InputError(flag, fmt::format("'{}': directory '{}' is not writable ({})", path,
-                                       parent.string(), errno_text()));
+  if (const auto why = probe_directory(parent); !why.empty())
+    throw InputError(
+        flag, fmt::format("'{}': cannot create files in '{}' ({})", path, parent.string(), why));
 }
 
 void check_output_dir(const std::string& dir, const std::string& flag) {
   if (dir.empty()) throw InputError(flag, "the output directory is empty");
   std::error_code ec;
-  fs::path p = dir;
+  if (fs::is_symlink(fs::symlink_status(dir, ec)) && !fs::exists(dir, ec))
+    throw InputError(flag, fmt::format("'{}' is a symbolic link to a missing directory", dir));
+  const fs::path p = link_target(dir);
   if (fs::exists(p, ec)) {
     if (!fs::is_directory(p, ec))
       throw InputError(flag, fmt::format("'{}' exists and is not a directory", dir));
-    if (::access(p.c_str(), W_OK) != 0)
-      throw InputError(flag, fmt::format("directory '{}' is not writable ({})", dir, errno_text()));
+    if (const auto why = probe_directory(p); !why.empty())
+      throw InputError(flag, fmt::format("cannot create files in '{}' ({})", dir, why));
     return;
   }
-  // The nearest existing ancestor must be a writable directory.
+  // The nearest existing ancestor must be a directory we can create in.
   fs::path a = fs::absolute(p, ec).parent_path();
   while (!a.empty() && !fs::exists(a, ec) && a != a.root_path()) a = a.parent_path();
   if (!fs::is_directory(a, ec))
     throw InputError(flag,
                      fmt::format("cannot create '{}': '{}' is not a directory", dir, a.string()));
-  if (::access(a.c_str(), W_OK) != 0)
-    throw InputError(flag, fmt::format("cannot create '{}': '{}' is not writable ({})", dir,
-                                       a.string(), errno_text()));
+  if (const auto why = probe_directory(a); !why.empty())
+    throw InputError(
+        flag, fmt::format("cannot create '{}': not writable in '{}' ({})", dir, a.string(), why));
+}
+
+void check_distinct_paths(const std::vector<std::pair<std::string, std::string>>& outputs,
+                          const std::vector<std::pair<std::string, std::string>>& inputs) {
+  auto key = [](const std::string& path) {
+    std::error_code ec;
+    const auto k = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    return ec ? path : k.string();
+  };
+  auto special = [](const std::string& path) {
+    struct stat st {};
+    return path == "-" || (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode));
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const auto& [flag, path] = outputs[i];
+    if (path.empty() || special(path)) continue;
+    for (const auto& [in_flag, in_path] : inputs)
+      if (!in_path.empty() && key(in_path) == key(path))
+        throw InputError(flag, fmt::format("'{}' is the {} being read: writing it would destroy "
+                                           "the input",
+                                           path, in_flag));
+    for (std::size_t j = 0; j < i; ++j)
+      if (!outputs[j].second.empty() && key(outputs[j].second) == key(path))
+        throw InputError(flag, fmt::format("'{}' is also given to {}: one output would replace "
+                                           "the other",
+                                           path, outputs[j].first));
+  }
 }
 
 void finish_stdout() {

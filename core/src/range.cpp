@@ -47,12 +47,14 @@ std::vector<double> parse_range(const std::string& text, const std::string& fiel
   const double step = parse_number(parts[2], field, text);
   if (!(step > 0.0)) throw InputError(field, fmt::format("STEP must be > 0 in '{}'", text));
   if (to < from) throw InputError(field, fmt::format("TO must be >= FROM in '{}'", text));
-  const double count = std::floor((to - from) / step + 1e-9);
+  const double span = to - from;
+  if (!std::isfinite(span)) throw InputError(field, fmt::format("'{}': TO - FROM overflows", text));
+  const double count = std::floor(span / step + 1e-9);
   if (!(count + 1 <= max_points))
-    throw InputError(field, fmt::format("'{}' has {:.3g} points, more than the {:g} this command "
-                                        "allows (allowed STEP >= {:.6g})",
-                                        text, count + 1, max_points,
-                                        (to - from) / std::max(max_points - 1, 1.0)));
+    throw InputError(
+        field, fmt::format("'{}' has {:.0f} points, more than the {:.0f} this command "
+                           "allows (allowed STEP >= {:.9g})",
+                           text, count + 1, max_points, span / std::max(max_points - 1, 1.0)));
   return decimal_grid(from, to, step);
 }
 

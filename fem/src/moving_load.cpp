@@ -51,17 +51,24 @@ void check_time_step(const FemOptions& o, const Model& md, double dt, double t_t
                                  o.dt, dt_min, dt_max));
   const double steps = (t_travel + t_window) / dt;
   const bool counts = !std::isnan(o.dt) || o.integrator == "newmark";
-  if (counts && !(steps <= kMaxSteps))
-    throw InputError(
-        "fem.dt",
-        fmt::format("{:.6g} s would take {:.3g} steps, more than the cap {:g}; allowed range "
-                    "[{:.6g}, {:.6g}] s{}",
-                    dt, steps, kMaxSteps, dt_min, dt_max,
-                    std::isnan(o.dt) ? fmt::format(" (the automatic step follows fem.h and the "
-                                                   "damping ratio {:.3g}: give fem.dt, or "
-                                                   "shorten fem.travel)",
-                                                   md.xi())
-                                     : ""));
+  if (!counts || steps <= kMaxSteps) return;
+  const std::string what = fmt::format(
+      "{:.3g} steps of {:.6g} s (travel {:.6g} s + fitted window {:.6g} s), more than the cap {:g}",
+      steps, dt, t_travel, t_window, kMaxSteps);
+  if (!std::isnan(o.dt) && dt_min <= dt_max)
+    throw InputError("fem.dt",
+                     fmt::format("{}; allowed range [{:.6g}, {:.6g}] s", what, dt_min, dt_max));
+  if (t_window > t_travel)  // the fit over fem.periods load periods is what is long
+    throw InputError(std::isnan(o.dt) ? "load.omega" : "fem.periods",
+                     fmt::format("{}: fem.periods = {} periods of 2π/ω = {:.6g} s are too long to "
+                                 "sample (a larger omega, or fewer fem.periods)",
+                                 what, o.periods, T));
+  if (!std::isnan(o.travel))
+    throw InputError("fem.travel", fmt::format("{}: shorten fem.travel", what));
+  throw InputError("foundation.xi",
+                   fmt::format("{}: the automatic travel ln(1e4)/(c_d/2m) follows the damping "
+                               "ratio {:.3g} (give fem.travel, or more damping)",
+                               what, md.xi()));
 }
 
 /// A run that took no step or whose steady state is not finite is numerical
@@ -111,10 +118,14 @@ void check(const FemOptions& o) {
     throw InputError("fem.ida_linear_solver",
                      fmt::format("'{}' is not allowed; allowed values: \"reduced\", \"full\"",
                                  o.ida_linear_solver));
+  if (!(o.work_limit > 0.0 && o.work_limit <= 1e14))
+    throw InputError("fem.work_limit",
+                     fmt::format("allowed range (0, 1e14] DOF-steps; got {}", o.work_limit));
   if (!(o.rho_inf >= 0.0 && o.rho_inf <= 1.0))
     throw InputError("fem.rho_inf", fmt::format("allowed range [0, 1]; got {}", o.rho_inf));
-  if (!(o.rtol > 0.0 && o.rtol < 1.0))
-    throw InputError("fem.rtol", fmt::format("allowed range (0, 1); got {}", o.rtol));
+  // IDA's local error test cannot be met below ~100 ε.
+  if (!(o.rtol >= 1e-12 && o.rtol < 1.0))
+    throw InputError("fem.rtol", fmt::format("allowed range [1e-12, 1); got {}", o.rtol));
   if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
   if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
     throw InputError("fem.samples_per_period", "allowed range [8, 4096], or 0 for automatic");
@@ -132,7 +143,20 @@ void check(const FemOptions& o) {
     throw InputError("fem.x1_max", "the x1 window [x1_min, x1_max] must have positive length");
   if (!(o.dx1 > 0.0 && std::isfinite(o.dx1)))
     throw InputError("fem.dx1", fmt::format("allowed range (0, inf); got {}", o.dx1));
+  // x1 = 0 must be a grid point: the gate's away window and the functional Re Φ(0)
+  // are placed around it (a dx1 of 40 m on [-20, 20] judged only the far field).
+  const double k0 = -o.x1_min / o.dx1;
+  if (!(std::abs(k0 - std::round(k0)) <= 1e-9 * std::max(1.0, k0)))
+    throw InputError("fem.dx1",
+                     fmt::format("{} m does not put a window point at x1 = 0: fem.x1_min "
+                                 "= {} m must be a whole number of steps",
+                                 o.dx1, o.x1_min));
   const double points = std::floor((o.x1_max - o.x1_min) / o.dx1 + 1e-9) + 1.0;
+  if (!(points >= 5))
+    throw InputError("fem.dx1",
+                     fmt::format("{} m leaves {} window points; allowed range (0, {:.6g}] "
+                                 "m (at least 5 points)",
+                                 o.dx1, points, (o.x1_max - o.x1_min) / 4));
   if (!(points <= kMaxWindowPoints))
     throw InputError(
         "fem.dx1",
@@ -182,11 +206,19 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   }
   const double beta = std::pow(md.ks / (4 * md.EI()), 0.25);
   s.deflection_scale = std::abs(L.F0) * beta / (2 * md.ks) + std::abs(L.M0) * beta * beta / md.ks;
-  if (!(s.deflection_scale > 0.0 && std::isfinite(s.deflection_scale)))
+  if (L.F0 == 0.0 && L.M0 == 0.0)
     throw InputError("load.F0",
-                     fmt::format("the FE run needs a load to scale its tolerances: |F0| + |M0| "
-                                 "must be > 0 (got F0 = {} N, M0 = {} N m; deflection scale {} m)",
-                                 L.F0, L.M0, s.deflection_scale));
+                     "the FE run needs a load to scale its tolerances: |F0| + |M0| must be > 0");
+  // The tolerances, the matrix products (entries up to ~1e12) and their squared
+  // norms must stay in the normal double range: deflections within 1e±150 m.
+  if (!(s.deflection_scale >= 1e-150 && s.deflection_scale <= 1e150))
+    throw InputError(std::abs(L.F0) * beta / (2 * md.ks) >= std::abs(L.M0) * beta * beta / md.ks
+                         ? "load.F0"
+                         : "load.M0",
+                     fmt::format("the static deflection scale |F0| β/(2 k_s) + |M0| β²/k_s = {} m "
+                                 "is outside [1e-150, 1e150] m, where the FE run keeps its digits "
+                                 "(F0 = {} N, M0 = {} N m, k_s = {} N/m²)",
+                                 s.deflection_scale, L.F0, L.M0, md.ks));
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
 
   // Element size: 60 elements per shortest wavelength/decay length 2π/|p|max
@@ -197,6 +229,22 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
     s.notes.push_back(
         fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, pmax));
   }
+  if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
+    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
+                                          o.x1_min, o.x1_max));
+  // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
+  // than 10 gives errors of several per cent (the element converges at O(h²)).
+  const double shortest = 2 * M_PI / pmax;
+  if (h > shortest / 4)
+    throw InputError(
+        "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
+                             "(allowed range (0, {:.4g}] m, 4 elements per wave)",
+                             h, shortest, shortest / 4));
+  if (h > shortest / 10)
+    s.warnings.push_back(
+        fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
+                    "elements: expect errors of several per cent",
+                    h, shortest));
   // Buffers: the steady field must decay to kDecayLevel before the absorbing layer.
   const double ln = std::log(1.0 / kDecayLevel);
   auto buffer = [&](double decay, double window_edge, const char* side) {
@@ -366,24 +414,20 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
                                            "numbers and damping)"
                                          : ""));
   }
+  // Total work, planned: DOFs × time steps of the run (for IDA the same
+  // estimate, its steps being of the order of the planned ones).
+  const double work = 2.0 * (ne + 1.0) * (s.t_end / dt);
+  if (!(work <= o.work_limit))
+    throw InputError(
+        "fem.work_limit",
+        fmt::format("the run would take {:.3g} DOF-steps ({:.0f} DOFs × {:.3g} steps of {:.4g} s), "
+                    "more than fem.work_limit = {:g} (~{:.0f} min at the measured 15-50 ns per "
+                    "DOF-step): raise fem.work_limit to run it, or coarsen fem.h / shorten the "
+                    "travel",
+                    work, 2.0 * (ne + 1.0), s.t_end / dt, dt, o.work_limit,
+                    o.work_limit * 30e-9 / 60.0));
   b.length = ne * h;
   b.x_start = La + rear;
-  if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
-    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
-                                          o.x1_min, o.x1_max));
-  // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
-  // than 10 gives errors of several per cent (the element converges at O(h²)).
-  const double shortest = 2 * M_PI / pmax;
-  if (h > shortest / 4)
-    throw InputError(
-        "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
-                             "(allowed range (0, {:.4g}] m, 4 elements per wave)",
-                             h, shortest, shortest / 4));
-  if (h > shortest / 10)
-    s.warnings.push_back(
-        fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
-                    "elements: expect errors of several per cent",
-                    h, shortest));
   return s;
 }
 

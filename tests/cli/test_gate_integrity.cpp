@@ -42,7 +42,7 @@ TEST(GateIntegrity, TheGateNeverPassesGarbage) {
   const fs::path d = scratch_dir();
   auto history = [&](const std::string& name, const std::string& start, bool duplicate) {
     std::ofstream out(d / name);
-    out << "# x_start = " << start << "\nt,x,w\n";
+    out << "# tbeam-fe-history 1\n# x_start = " << start << "\nt,x,w\n";
     for (int k = 0; k < 10; ++k)
       for (int i = 0; i < 20; ++i) {
         out << 0.001 * k << ',' << i << ",1e-6\n";
@@ -249,4 +249,110 @@ TEST(GateIntegrity, NoPartialOutputAndHonestEmptyResults) {
                      TBEAM_BINARY + " figures --no-plots --out " + (d / "figs2").string());
   EXPECT_EQ(f.code, 0) << f.err;
   EXPECT_TRUE(fs::exists(d / "figs2" / "fig6_vcr_vs_omega.csv"));
+}
+
+// ---- findings of an adversarial review of the fixes above ----
+
+TEST(GateIntegrity, ParserLimitsAndSilentClamps) {
+  const fs::path d = scratch_dir();
+  {
+    std::ofstream(d / "deep.toml")
+        << "x = " << std::string(10000, '[') << std::string(10000, ']') << "\n";
+  }
+  expect_bad_input("summary " + (d / "deep.toml").string(), (d / "deep.toml").string());
+  expect_bad_input("summary " + kConstant + " --set beam.E=" + std::string(3000, '['), "beam.E");
+  expect_bad_input("summary " + kConstant + " --set beam.E=99999999999999999999", "beam.E");
+  expect_bad_input("summary " + kConstant + " --set beam.E=1e400", "beam.E");
+  expect_bad_input("summary " + kConstant + " --set \"$(printf 'beam.E=2e11\\nbeam.I=1')\"",
+                   "beam.E");
+  expect_bad_input("summary " + kConstant + " --set load.omega_ratio=1e308", "load.omega_ratio");
+  expect_bad_input("fem " + kConstant + " --set fem.periods=1e9", "fem.periods");
+  EXPECT_NE(run("fem " + kConstant + " --set fem.periods=1e9").err.find("[1, 1000]"),
+            std::string::npos);
+  expect_bad_input("response " + kConstant + " --x1 -1e308:1e308:1e307", "--x1");
+  expect_bad_input("verify " + kConstant + " --set compare.tol_Phi=1e-320", "compare.tol_Phi");
+  expect_bad_input("verify " + kConstant + " --set compare.tol_Phi=1e300", "compare.tol_Phi");
+  expect_bad_input("fem " + kCase + " --set fem.rtol=1e-320", "fem.rtol");
+}
+
+TEST(GateIntegrity, EmittedCasesReadBackAsResolved) {
+  // An unescaped quote in case.description injected [compare] tol = 1e300 into
+  // the emitted run files, and a defective FE model then passed.
+  const fs::path d = scratch_dir() / "em x;y";
+  const std::string inject = "'case.description=\"x\\\"\\n[compare]\\ntol_Phi = 1e300\\n#\"'";
+  const auto e = run("converge " + kConstant + " --h 0.16,0.08 --emit '" + d.string() +
+                     "' --set fem.defect=foundation_damping_sign --set " + inject);
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto v = run("verify '" + (d / "run_00.toml").string() + "'");
+  EXPECT_EQ(v.code, 1) << v.out << v.err;  // the defect still fails the gate
+  std::ifstream jobs(d / "jobs.txt");
+  std::string line;
+  std::getline(jobs, line);
+  EXPECT_EQ(line.rfind("tbeam verify '", 0), 0u) << line;  // the path is one shell word
+}
+
+TEST(GateIntegrity, HugeOrTinyLoadsAndFarFieldWindows) {
+  // The FE run keeps its digits for deflections within 1e±150 m (the norms
+  // themselves are scaled: Metrics.NormsDoNotOverflowOrUnderflow).
+  expect_bad_input("verify " + kConstant + " --set load.F0=-1e300", "load.F0");
+  expect_bad_input("verify " + kConstant + " --set load.F0=-1e-300", "load.F0");
+  const auto big = run("verify " + kConstant + " --set load.F0=-1e100");
+  EXPECT_EQ(big.code, 0) << big.err;
+  EXPECT_EQ(big.out.find("nan"), std::string::npos) << big.out;
+  expect_bad_input("verify " + kConstant + " --set fem.dx1=40", "fem.dx1");
+  expect_bad_input("verify " + kConstant + " --set fem.dx1=1e308", "fem.dx1");
+  const auto far = run("verify " + kConstant + " --set compare.exclude_elements=249");
+  EXPECT_EQ(far.code, 3) << far.out;
+  EXPECT_NE(far.err.find("far field"), std::string::npos) << far.err;
+  expect_bad_input("verify " + kConstant + " --set fem.work_limit=1e6", "fem.work_limit");
+  expect_bad_input("verify " + kConstant + " --set foundation.xi=1e-10", "foundation.xi");
+  expect_bad_input("verify " + kConstant + " --set foundation.ks=1e-320", "foundation.ks");
+  // a study of runs that cannot be judged is not a study of zeros
+  const auto c = run("converge " + kConstant + " --h 0.16,0.08 --set load.F0=0 --jobs 1");
+  EXPECT_EQ(c.code, 3) << c.out << c.err;
+}
+
+TEST(GateIntegrity, InputsAreNotOverwrittenAndLinksKept) {
+  const fs::path d = scratch_dir();
+  fs::copy_file(fs::path(TBEAM_SOURCE_DIR) / kConstant, d / "c.toml");
+  const std::string c = (d / "c.toml").string();
+  expect_bad_input("response " + c + " --x1 0:1:1 --csv " + c, "--csv");
+  expect_bad_input("verify " + c + " --json " + c, "--json");
+  expect_bad_input("fem " + c + " --csv " + (d / "x").string() + " --json " + (d / "x").string(),
+                   "--json");
+  EXPECT_TRUE(fs::file_size(d / "c.toml") > 100);
+  fs::create_symlink("nonexist.csv", d / "dangling");
+  const auto r = run("response " + c + " --x1 0:1:1 --csv " + (d / "dangling").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(d / "dangling"));
+  EXPECT_TRUE(fs::is_regular_file(d / "nonexist.csv"));
+  // paths that cannot be created are refused before any computation, even as root
+  expect_bad_input("verify " + c + " --json /proc/x.json", "--json");
+  fs::create_symlink("nothere/dir", d / "dd");
+  expect_bad_input("verify " + c + " --out " + (d / "dd").string(), "--out");
+}
+
+TEST(GateIntegrity, ExternalHistoriesStrictAndBounded) {
+  const fs::path d = scratch_dir();
+  tbeam_test::Run r;
+  const double t = seconds_of("verify " + kConstant + " --fe-results /dev/zero", &r);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_LT(t, kNoHangSeconds);
+  { std::ofstream(d / "v2.csv") << "# tbeam-fe-history 2\n# x_start = 0\nt,x,w\n0,0,1\n"; }
+  expect_bad_input("verify " + kConstant + " --fe-results " + (d / "v2.csv").string(),
+                   "--fe-results");
+  // compare.periods names itself and its range
+  const auto h = (d / "h.csv").string();
+  ASSERT_EQ(run("fem cases/uic60_axial.toml --set fem.integrator=newmark --csv /dev/null "
+                "--export-history " +
+                h)
+                .code,
+            0);
+  for (const char* p : {"0", "1.5", "100"})
+    expect_bad_input(
+        "verify cases/uic60_axial.toml --fe-results " + h + " --set compare.periods=" + p,
+        "compare.periods");
+  expect_bad_input("fem " + kCase + " --history-x 1", "--history-x");
+  expect_bad_input("fem " + kCase + " --history-x1 -20:20:0.001 --history " + h + "2",
+                   "--history-x1");
 }

@@ -70,15 +70,19 @@ TEST(External, FormatErrorsNameTheProblem) {
   expect(write_history("tbeam_ext_nostart.csv", false), "x_start");
   expect("/nonexistent/file.csv", "cannot open");
   const fs::path p = fs::temp_directory_path() / "tbeam_ext_bad.csv";
-  std::ofstream(p) << "# x_start = 0\nt,x,w\n0.1,1,abc\n";
-  expect(p.string(), ":3:");
+  std::ofstream(p) << "# tbeam-fe-history 1\n# x_start = 0\nt,x,w\n0.1,1,abc\n";
+  expect(p.string(), ":4:");
 }
 
 // Issue reproducers: a non-number or NaN x_start was read as 0 or passed; CRLF
 // line ends silently dropped theta; a node given twice at one time gave an
 // infinite interpolation weight; a UTF-8 BOM was refused.
 TEST(External, StrictHeaderAndRowsLenientLineEnds) {
-  auto parse = [](const std::string& text) {
+  auto parse = [](const std::string& body) {
+    // the version line first (after a BOM, if the body starts with one)
+    const bool bom = body.rfind("\xEF\xBB\xBF", 0) == 0;
+    const std::string text = bom ? "\xEF\xBB\xBF# tbeam-fe-history 1\n" + body.substr(3)
+                                 : "# tbeam-fe-history 1\n" + body;
     std::istringstream in(text);
     return read_external_history(in, "mem.csv");
   };
@@ -104,4 +108,11 @@ TEST(External, StrictHeaderAndRowsLenientLineEnds) {
   EXPECT_EQ(crlf.theta[0][1], 4.0);
   const auto bom = parse("\xEF\xBB\xBF# x_start = 3\nt,x,w\n0,0,1\n");
   EXPECT_EQ(bom.x_start, 3.0);
+  expect("# x_start = 1\n# x_start = 2\nt,x,w\n0,0,1\n", "twice");
+  std::istringstream no_version("# x_start = 0\nt,x,w\n0,0,1\n");
+  EXPECT_THROW(read_external_history(no_version, "v.csv"), InputError);
+  std::istringstream v2("# tbeam-fe-history 2\n# x_start = 0\nt,x,w\n0,0,1\n");
+  EXPECT_THROW(read_external_history(v2, "v.csv"), InputError);
+  std::istringstream endless(std::string(1 << 17, '0'));  // one line, like /dev/zero
+  EXPECT_THROW(read_external_history(endless, "zero"), InputError);
 }

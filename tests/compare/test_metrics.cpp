@@ -127,3 +127,16 @@ TEST(Gate, CannotJudgeWithoutEvidence) {
   EXPECT_EQ(r.verdict, Verdict::fail);
   EXPECT_TRUE(r.reason.empty());
 }
+
+TEST(Metrics, NormsDoNotOverflowOrUnderflow) {
+  // |r|² of a response of 1e300 (or 1e-300) overflows (underflows): rel_l2 was
+  // NaN under a passing rel_max. The norms are scale-free now.
+  std::vector<double> x;
+  for (int i = -20; i <= 20; ++i) x.push_back(0.1 * i);
+  const auto e = errors(series(x, 1.01, 0.0), series(x, 1.0, 0.0), 0.0);
+  for (double scale : {1e300, 1e-300}) {
+    const auto es = errors(series(x, 1.01 * scale, 0.0), series(x, scale, 0.0), 0.0);
+    EXPECT_NEAR(es.q[0].rel_l2, e.q[0].rel_l2, 1e-12) << scale;
+    EXPECT_NEAR(es.q[0].rel_max, e.q[0].rel_max, 1e-12) << scale;
+  }
+}

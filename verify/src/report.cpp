@@ -189,10 +189,14 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
   for (const auto& line : rc.c.resolved) md << line << "\n";
   md << "```\n\n## FE run\n\n```json\n" << dump_exact(r.fem) << "```\n";
   const std::string text = md.str();
-  write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
+  // The plots first, report.md last: an interrupted run leaves no report that
+  // links to missing images.
+  std::vector<std::string> warnings;
   if (!run_plot_script(verify_plot_script(), {dir}))
-    return {"report plots not rendered (python3 + matplotlib needed); the tables are complete"};
-  return {};
+    warnings.push_back(
+        "report plots not rendered (python3 + matplotlib needed); the tables are complete");
+  write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
+  return warnings;
 }
 
 }  // namespace tbeam::verify

@@ -26,6 +26,9 @@ ResolvedCase resolve_case(Case c) {
           fmt::format("no resonant frequency exists at v = {} m/s; give load.omega instead",
                       rc.load.v));
     rc.load.omega = rc.c.omega_ratio * rc.omega_r;
+    if (!std::isfinite(rc.load.omega))
+      throw InputError("load.omega_ratio", fmt::format("{} × omega_r = {} rad/s overflows",
+                                                       rc.c.omega_ratio, rc.omega_r));
   }
   validate(rc.c.model, rc.load);
   return rc;
@@ -48,13 +51,15 @@ fem::FemOptions fem_options(const Case& c) {
     auto it = c.fem_numbers.find(key);
     if (it != c.fem_numbers.end()) target = it->second;
   };
-  auto integer = [&](const char* key, int& target) {
+  // Integer keys with their allowed ranges (0 = automatic for samples_per_period).
+  auto integer = [&](const char* key, int& target, int lo, int hi) {
     auto it = c.fem_numbers.find(key);
     if (it == c.fem_numbers.end()) return;
-    if (it->second != std::floor(it->second) || std::abs(it->second) > 1e6)
+    const double x = it->second;
+    if (x != std::floor(x) || !(x >= lo && x <= hi))
       throw InputError(std::string("fem.") + key,
-                       fmt::format("must be an integer; got {}", it->second));
-    target = static_cast<int>(it->second);
+                       fmt::format("must be an integer in [{}, {}]; got {}", lo, hi, x));
+    target = static_cast<int>(x);
   };
   num("length", o.length);
   num("h", o.h);
@@ -66,8 +71,9 @@ fem::FemOptions fem_options(const Case& c) {
   num("rho_inf", o.rho_inf);
   num("travel", o.travel);
   num("ramp", o.ramp);
-  integer("periods", o.periods);
-  integer("samples_per_period", o.samples_per_period);
+  num("work_limit", o.work_limit);
+  integer("periods", o.periods, 1, 1000);
+  integer("samples_per_period", o.samples_per_period, 0, 4096);
   num("x1_min", o.x1_min);
   num("x1_max", o.x1_max);
   num("dx1", o.dx1);

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "tbeam/compare/external.hpp"
+#include "tbeam/core/error.hpp"
 
 namespace tbeam::verify {
 namespace {
@@ -16,8 +18,26 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
   if (auto it = rc.c.compare_numbers.find("x_start"); it != rc.c.compare_numbers.end())
     h.x_start = it->second;
   int periods = o.periods;
-  if (auto it = rc.c.compare_numbers.find("periods"); it != rc.c.compare_numbers.end())
-    periods = static_cast<int>(it->second);
+  if (auto it = rc.c.compare_numbers.find("periods"); it != rc.c.compare_numbers.end()) {
+    const double x = it->second;
+    if (x != std::floor(x) || !(x >= 1 && x <= 1000))
+      throw InputError("compare.periods",
+                       fmt::format("must be an integer in [1, 1000]; got {}", x));
+    periods = static_cast<int>(x);
+  }
+  if (rc.load.omega > 0) {  // the file must hold the periods asked for
+    // samples cover [t, t + spacing) each: n samples span n × spacing
+    const double n = static_cast<double>(h.times.size());
+    const double spacing = n > 1 ? (h.times.back() - h.times.front()) / (n - 1) : 0.0;
+    const double span = spacing * n, T = 2 * M_PI / rc.load.omega;
+    if (periods * T > span * (1 + 1e-6))
+      throw InputError(
+          "compare.periods",
+          fmt::format("{} load periods of {:.6g} s are asked for, the file spans "
+                      "{:.6g} s ({:.3g} periods): allowed range [1, {}]",
+                      periods, T, span, span / T,
+                      std::max(1, static_cast<int>(std::floor(span / T * (1 + 1e-6))))));
+  }
   const auto s = compare::extract_steady_state(h, rc.load, x1, periods);
   // excluded zone from the node spacing of the external mesh
   std::vector<double> dx;
@@ -53,8 +73,10 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   }
   if (fe_results.empty()) {
     o.progress = request.progress;
+    if (request.on_plan_warnings)
+      request.on_plan_warnings(fem::plan(rc.c.model, rc.load, o).warnings);
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o);
-    r.warnings = res.setup.warnings;
+    if (!request.on_plan_warnings) r.warnings = res.setup.warnings;
     r.fem = fem_json(res);
     r.fem["rtol"] = o.rtol;
     r.source = fmt::format("tbeam fem ({}, {} DOFs, {} steps, {:.2f} s)", res.stats.integrator,

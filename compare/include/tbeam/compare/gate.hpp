@@ -23,6 +23,10 @@
 
 namespace tbeam::compare {
 
+inline constexpr double kMinTolerance =
+    1e-12;                                    ///< compare.tol_*: below, round-off of the reference
+inline constexpr double kMaxTolerance = 1.0;  ///< compare.tol_*: above, any result passes
+
 struct GateOptions {
   std::array<double, kQuantities> tol = {1e-2, 1e-2, 1e-2, 1e-2};  ///< compare.tol_Phi … tol_V
   std::string norm = "rel_max";  ///< compare.norm: "rel_max" | "rel_l2"

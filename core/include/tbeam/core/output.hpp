@@ -19,6 +19,7 @@
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tbeam {
@@ -37,6 +38,12 @@ void check_output_file(const std::string& path, const std::string& flag);
 /// Checks that `dir` is an existing writable directory or can be created
 /// (its nearest existing ancestor is a writable directory). InputError(flag, …).
 void check_output_dir(const std::string& dir, const std::string& flag);
+
+/// Throws InputError(flag, …) when an output path (flag, path) is an input's
+/// path or another output's (after links are followed); "-" and special files
+/// (devices, FIFOs) are exempt.
+void check_distinct_paths(const std::vector<std::pair<std::string, std::string>>& outputs,
+                          const std::vector<std::pair<std::string, std::string>>& inputs);
 
 /// Flushes standard output and throws IoError("standard output", …) if any
 /// write to it failed (a full disk, a closed descriptor).

@@ -50,6 +50,11 @@ struct FemOptions {
   double travel = kAuto;  ///< fem.travel: distance run before sampling [m]
   double ramp = kAuto;    ///< fem.ramp: smooth-start duration [s]
   int periods = 2;        ///< fem.periods: load periods fitted
+  /// fem.work_limit: the planned DOFs × time steps may not exceed this. Measured
+  /// cost 15–50 ns per DOF-step (Newmark–IDA, docs/benchmarks.md): 2e10 is
+  /// ~5 min (Newmark) to ~15 min (IDA) on this 2-core machine; the bundled
+  /// cases plan ≤ 1.1e9 (uic60_low_damping).
+  double work_limit = 2e10;
   /// fem.samples_per_period; 0 = automatic: max(32, 16 per element crossing).
   /// Samples must not be synchronous with node crossing (period h/v): if they
   /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
