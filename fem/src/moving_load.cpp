@@ -192,49 +192,60 @@ std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
   return out;
 }
 
-FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
-  validate(md, L);
-  check(o);
-  FemSetup s;
-  const auto p = pde_wave_numbers(md, L);
+namespace {
+
+/// The moving-frame wave numbers' scales that size the run.
+struct Scales {
   double pmax = 0, kmin = 1e300, decay_front = 1e300, decay_rear = 1e300;
-  for (cplx q : p) {
-    pmax = std::max(pmax, std::abs(q));
-    if (std::abs(q.imag()) > 1e-12 * std::abs(q)) kmin = std::min(kmin, std::abs(q.imag()));
-    if (q.real() < 0) decay_front = std::min(decay_front, -q.real());
-    if (q.real() > 0) decay_rear = std::min(decay_rear, q.real());
+};
+
+Scales wave_scales(const Model& md, const MovingLoad& L) {
+  Scales c;
+  for (cplx q : pde_wave_numbers(md, L)) {
+    c.pmax = std::max(c.pmax, std::abs(q));
+    if (std::abs(q.imag()) > 1e-12 * std::abs(q)) c.kmin = std::min(c.kmin, std::abs(q.imag()));
+    if (q.real() < 0) c.decay_front = std::min(c.decay_front, -q.real());
+    if (q.real() > 0) c.decay_rear = std::min(c.decay_rear, q.real());
   }
+  return c;
+}
+
+/// |F0| β/(2k_s) + |M0| β²/k_s, the static deflection scale of the tolerances.
+double deflection_scale(const Model& md, const MovingLoad& L) {
   const double beta = std::pow(md.ks / (4 * md.EI()), 0.25);
-  s.deflection_scale = std::abs(L.F0) * beta / (2 * md.ks) + std::abs(L.M0) * beta * beta / md.ks;
+  const double from_force = std::abs(L.F0) * beta / (2 * md.ks);
+  const double from_couple = std::abs(L.M0) * beta * beta / md.ks;
   if (L.F0 == 0.0 && L.M0 == 0.0)
     throw InputError("load.F0",
                      "the FE run needs a load to scale its tolerances: |F0| + |M0| must be > 0");
   // The tolerances, the matrix products (entries up to ~1e12) and their squared
   // norms must stay in the normal double range: deflections within 1e±150 m.
-  if (!(s.deflection_scale >= 1e-150 && s.deflection_scale <= 1e150))
-    throw InputError(std::abs(L.F0) * beta / (2 * md.ks) >= std::abs(L.M0) * beta * beta / md.ks
-                         ? "load.F0"
-                         : "load.M0",
+  const double scale = from_force + from_couple;
+  if (!(scale >= 1e-150 && scale <= 1e150))
+    throw InputError(from_force >= from_couple ? "load.F0" : "load.M0",
                      fmt::format("the static deflection scale |F0| β/(2 k_s) + |M0| β²/k_s = {} m "
                                  "is outside [1e-150, 1e150] m, where the FE run keeps its digits "
                                  "(F0 = {} N, M0 = {} N m, k_s = {} N/m²)",
-                                 s.deflection_scale, L.F0, L.M0, md.ks));
-  const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
+                                 scale, L.F0, L.M0, md.ks));
+  return scale;
+}
 
-  // Element size: 60 elements per shortest wavelength/decay length 2π/|p|max
-  // (measured on the rail: 0.08 m gives < 0.1 % error in Φ away from the load).
+/// 60 elements per shortest wavelength/decay length 2π/|p|max (measured on the
+/// rail: 0.08 m gives < 0.1 % error in Φ away from the load), or fem.h; checked
+/// against the window and the shortest wave.
+double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
   double h = o.h;
   if (std::isnan(h)) {
-    h = std::min(0.1, 2 * M_PI / (60 * pmax));
+    h = std::min(0.1, 2 * M_PI / (60 * c.pmax));
     s.notes.push_back(
-        fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, pmax));
+        fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, c.pmax));
   }
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
     throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
                                           o.x1_min, o.x1_max));
   // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
   // than 10 gives errors of several per cent (the element converges at O(h²)).
-  const double shortest = 2 * M_PI / pmax;
+  const double shortest = 2 * M_PI / c.pmax;
   if (h > shortest / 4)
     throw InputError(
         "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
@@ -245,63 +256,79 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
         fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
                     "elements: expect errors of several per cent",
                     h, shortest));
-  // Buffers: the steady field must decay to kDecayLevel before the absorbing layer.
-  const double ln = std::log(1.0 / kDecayLevel);
-  auto buffer = [&](double decay, double window_edge, const char* side) {
-    if (!(decay > 1e-9)) {
-      s.warnings.push_back(
-          fmt::format("the {} field does not decay (undamped radiation): the absorbing layer alone "
-                      "keeps it out",
-                      side));
-      return window_edge + 10.0;
-    }
-    return std::max(window_edge + 2.0, ln / decay);
-  };
-  const double front = buffer(decay_front, o.x1_max, "front");
-  const double rear = buffer(decay_rear, -o.x1_min, "rear");
-  double La = o.absorb_length;
-  if (std::isnan(La)) {
-    const double lambda_max = kmin < 1e299 ? 2 * M_PI / kmin : 10.0;
-    La = std::clamp(3.0 * lambda_max, 10.0, 200.0);
-    s.notes.push_back(fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m",
-                                  La, lambda_max));
+  return h;
+}
+
+/// Buffer beyond the window edge: the steady field decays to kDecayLevel
+/// before the absorbing layer.
+double buffer_length(double decay, double window_edge, const char* side, FemSetup& s) {
+  if (!(decay > 1e-9)) {
+    s.warnings.push_back(
+        fmt::format("the {} field does not decay (undamped radiation): the absorbing layer alone "
+                    "keeps it out",
+                    side));
+    return window_edge + 10.0;
   }
-  // Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
-  // speed: with a = a_max s³, ∫ = a_max La/4; ask e^{−a_max La/(8c)} ≤ 1e-6.
+  return std::max(window_edge + 2.0, std::log(1.0 / kDecayLevel) / decay);
+}
+
+/// 3 × the longest wavelength, within [10, 200] m, or fem.absorb_length.
+double absorb_length(const FemOptions& o, const Scales& c, FemSetup& s) {
+  if (!std::isnan(o.absorb_length)) return o.absorb_length;
+  const double lambda_max = c.kmin < 1e299 ? 2 * M_PI / c.kmin : 10.0;
+  const double La = std::clamp(3.0 * lambda_max, 10.0, 200.0);
+  s.notes.push_back(
+      fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m", La, lambda_max));
+  return La;
+}
+
+/// Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
+/// speed: with a = a_max s³, ∫ = a_max La/4; e^{−a_max La/(8c)} ≤ 1e-6.
+double absorb_strength(const FemOptions& o, const Model& md, double La, FemSetup& s) {
   const double a_auto = 8.0 * std::log(1e6) * md.shear_wave_speed() / La;
-  double a_max = o.absorb_strength;
+  const double a_max = o.absorb_strength;
   if (std::isnan(a_max)) {
-    a_max = a_auto;
-    s.notes.push_back(fmt::format("fem.absorb_strength = {:.4g} 1/s", a_max));
-  } else if (!(a_max <= kMaxAbsorbFactor * a_auto)) {
-    // Far stronger than needed, a layer reflects instead of absorbing (its
-    // impedance jumps) and the damping matrix swamps the stiffness in round-off.
+    s.notes.push_back(fmt::format("fem.absorb_strength = {:.4g} 1/s", a_auto));
+    return a_auto;
+  }
+  // Far stronger than needed, a layer reflects instead of absorbing (its
+  // impedance jumps) and the damping matrix swamps the stiffness in round-off.
+  if (!(a_max <= kMaxAbsorbFactor * a_auto))
     throw InputError("fem.absorb_strength",
                      fmt::format("{} 1/s is out of range; allowed range (0, {:.6g}] 1/s ({:g} × "
                                  "the automatic {:.6g} 1/s, which already attenuates by 1e-6)",
                                  a_max, kMaxAbsorbFactor * a_auto, kMaxAbsorbFactor, a_auto));
-  }
-  // Travel: transients decay like e^{−σt}, σ = c_d/2m.
-  double travel = o.travel;
-  const double sigma = md.cd / (2 * md.m);
-  double t_travel;
-  if (std::isnan(travel)) {
-    if (sigma > 0) {
-      t_travel = ln / sigma;
-    } else {
-      t_travel = 2.0;
-      s.warnings.push_back(
-          "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
-    }
-    if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
-    s.notes.push_back(fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
-                                  L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
-  } else {
+  return a_max;
+}
+
+/// Time run before sampling: transients decay like e^{−σt}, σ = c_d/2m, to
+/// kDecayLevel; or fem.travel / v.
+double travel_time(const FemOptions& o, const Model& md, const MovingLoad& L, FemSetup& s) {
+  if (!std::isnan(o.travel)) {
     if (!(L.v > 0))
       throw InputError("fem.travel",
                        "needs load.v > 0 (give the time through fem.ramp and defaults)");
-    t_travel = travel / L.v;
+    return o.travel / L.v;
   }
+  const double sigma = md.cd / (2 * md.m);
+  double t_travel;
+  if (sigma > 0) {
+    t_travel = std::log(1.0 / kDecayLevel) / sigma;
+  } else {
+    t_travel = 2.0;
+    s.warnings.push_back(
+        "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
+  }
+  if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
+  s.notes.push_back(fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
+                                L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
+  return t_travel;
+}
+
+/// Samples per period (≥ 32, ≥ 16 per element crossing) and the fitted window:
+/// fem.periods load periods, or four element crossings at ω = 0. Returns the
+/// window's length [s]; sets samples_per_period and sample_dt.
+double sampling(const FemOptions& o, const MovingLoad& L, double h, double T, FemSetup& s) {
   int spp = o.samples_per_period;
   if (spp == 0) {
     spp = 32;
@@ -314,48 +341,43 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   }
   s.samples_per_period = spp;
   const int nsamples = o.periods * spp;
-  double window_time;
-  if (T > 0) {
-    window_time = o.periods * T;
-  } else {
-    window_time = L.v > 0 ? 4.0 * h / L.v : 0.0;  // ω = 0: average over four element crossings
-  }
+  const double window_time = T > 0 ? o.periods * T : (L.v > 0 ? 4.0 * h / L.v : 0.0);
   s.sample_dt = window_time > 0 ? window_time / nsamples : 0.0;
-  s.t_sample = t_travel;
-  s.t_end = t_travel + (nsamples - 1) * s.sample_dt;
+  return window_time;
+}
 
-  double dt = o.dt;
-  if (std::isnan(dt)) {
-    // Newmark: ≥ 64 steps per load period (phase error (ωdt)²/12 < 1e-3) and
-    // ≥ 4 steps per element crossing; a whole number of steps per sample.
-    double target = 1e300;
-    if (T > 0) target = std::min(target, T / 64);
-    if (L.v > 0) target = std::min(target, h / (4 * L.v));
-    if (target > 1e299) target = 1e-3;
-    // Near a resonance the response is sensitive to frequency errors by ~1/ξ, and
-    // Newmark's period error grows like (Ω dt)²: measured Φ error 1.2e-3 at
-    // ξ = 0.1 and 1.3e-2 at ξ = 0.01 with the same dt. Keep (Ω dt)²/ξ fixed below
-    // ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005).
-    const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
-    if (damping_factor < 1.0)
-      s.notes.push_back(fmt::format(
-          "Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping", damping_factor));
-    if (md.xi() < 0.005)
-      s.warnings.push_back(
-          "damping ratio below 0.005: the response near resonance is sensitive to the time step; "
-          "check convergence in fem.dt");
-    target *= damping_factor;
-    dt = target;
-  }
-  check_time_step(o, md, dt, t_travel, window_time, T);
-  // One step for the whole run, a whole number of steps per sample. (The steady
-  // state inherits the time error of the last decay time of the travel, so a
-  // finer step only while sampling is not enough: measured at ω = 0, Φ's
-  // h-convergence order drops from 2.0 to 1.7 with a coarser travel step.)
-  // The travel is rounded up to whole steps so that samples lie on the grid.
-  // A fem.dt coarser than the sample spacing is kept: Newmark then interpolates
-  // the samples (cubic Hermite, newmark.hpp). The automatic step is not made
-  // coarser than the samples (unmeasured territory for the defaults).
+/// Newmark's automatic step: ≥ 64 steps per load period (phase error
+/// (ωdt)²/12 < 1e-3) and ≥ 4 per element crossing, scaled down at low damping.
+double automatic_step(const Model& md, const MovingLoad& L, double h, double T, FemSetup& s) {
+  double target = 1e300;
+  if (T > 0) target = std::min(target, T / 64);
+  if (L.v > 0) target = std::min(target, h / (4 * L.v));
+  if (target > 1e299) target = 1e-3;
+  // Near a resonance the response is sensitive to frequency errors by ~1/ξ, and
+  // Newmark's period error grows like (Ω dt)²: measured Φ error 1.2e-3 at
+  // ξ = 0.1 and 1.3e-2 at ξ = 0.01 with the same dt. Keep (Ω dt)²/ξ fixed below
+  // ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005).
+  const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
+  if (damping_factor < 1.0)
+    s.notes.push_back(fmt::format("Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping",
+                                  damping_factor));
+  if (md.xi() < 0.005)
+    s.warnings.push_back(
+        "damping ratio below 0.005: the response near resonance is sensitive to the time step; "
+        "check convergence in fem.dt");
+  return target * damping_factor;
+}
+
+/// One step for the whole run, a whole number of steps per sample. (The steady
+/// state inherits the time error of the last decay time of the travel, so a
+/// finer step only while sampling is not enough: measured at ω = 0, Φ's
+/// h-convergence order drops from 2.0 to 1.7 with a coarser travel step.)
+/// The travel is rounded up to whole steps so that samples lie on the grid.
+/// A fem.dt coarser than the sample spacing is kept: Newmark then interpolates
+/// the samples (cubic Hermite, newmark.hpp). The automatic step is not made
+/// coarser than the samples (unmeasured territory for the defaults).
+/// Sets dt, t_sample and t_end.
+void time_grid(const FemOptions& o, double dt, double t_travel, int nsamples, FemSetup& s) {
   const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
   if (interpolated && o.integrator == "newmark")
     s.notes.push_back(fmt::format(
@@ -364,42 +386,45 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
         dt, s.sample_dt));
   else if (!interpolated && s.sample_dt > 0)
     dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
-  s.t_sample = std::ceil(s.t_sample / dt - 1e-9) * dt;
+  s.t_sample = std::ceil(t_travel / dt - 1e-9) * dt;
   s.t_end = s.t_sample + (nsamples - 1) * s.sample_dt;
   s.dt = dt;
+}
+
+/// A given fem.ramp must end before sampling; an exported history must fit.
+void check_ramp_and_export(const FemOptions& o, double h, int nsamples, const FemSetup& s) {
   if (!std::isnan(o.ramp) && !(o.ramp <= s.t_sample))
     throw InputError("fem.ramp",
                      fmt::format("{} s is out of range: the ramp must end before sampling starts; "
                                  "allowed range (0, {:.6g}] s",
                                  o.ramp, s.t_sample));
-  if (o.export_history) {
-    const double rows = nsamples * ((o.x1_max - o.x1_min) / h + 9.0);
-    if (!(rows <= kMaxExportRows))
-      throw InputError("fem.periods",
-                       fmt::format("the exported history would have {:.3g} rows (periods × "
-                                   "samples_per_period × window nodes), more than {:g}: lower "
-                                   "fem.periods or fem.samples_per_period, or narrow the window",
-                                   rows, kMaxExportRows));
-  }
+  if (!o.export_history) return;
+  const double rows = nsamples * ((o.x1_max - o.x1_min) / h + 9.0);
+  if (!(rows <= kMaxExportRows))
+    throw InputError("fem.periods",
+                     fmt::format("the exported history would have {:.3g} rows (periods × "
+                                 "samples_per_period × window nodes), more than {:g}: lower "
+                                 "fem.periods or fem.samples_per_period, or narrow the window",
+                                 rows, kMaxExportRows));
+}
 
-  BeamLayout& b = s.layout;
-  b.h = h;
-  b.absorb_length = La;
-  b.absorb_strength = a_max;
-  b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
-  b.linear_load_split = o.defect == "linear_load_split";
-  const double run_distance = L.v * s.t_end;
-  double length = La + rear + run_distance + front + La;
-  if (!std::isnan(o.length)) {
-    if (o.length < length)
-      throw InputError(
-          "fem.length",
-          fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
-                      "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
-                      o.length, length, La, rear, front, run_distance));
-    length = o.length;
-  }
-  const double ne = std::ceil(length / h - 1e-9);
+/// Layers, buffers and the run, or fem.length (at least that long).
+double beam_length(const FemOptions& o, double La, double rear, double front, double run) {
+  const double length = La + rear + run + front + La;
+  if (std::isnan(o.length)) return length;
+  if (o.length < length)
+    throw InputError(
+        "fem.length",
+        fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
+                    "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
+                    o.length, length, La, rear, front, run));
+  return o.length;
+}
+
+/// The element count and the planned work (DOFs × time steps; for IDA the same
+/// estimate, its steps being of the order of the planned ones) within their caps.
+void check_size_and_work(const FemOptions& o, double ne, double length, const FemSetup& s) {
+  const double h = s.layout.h;
   if (!(ne <= kMaxElements)) {
     const char* key = !std::isnan(o.h)        ? "fem.h"
                       : !std::isnan(o.length) ? "fem.length"
@@ -414,9 +439,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
                                            "numbers and damping)"
                                          : ""));
   }
-  // Total work, planned: DOFs × time steps of the run (for IDA the same
-  // estimate, its steps being of the order of the planned ones).
-  const double work = 2.0 * (ne + 1.0) * (s.t_end / dt);
+  const double work = 2.0 * (ne + 1.0) * (s.t_end / s.dt);
   if (!(work <= o.work_limit))
     throw InputError(
         "fem.work_limit",
@@ -424,8 +447,41 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
                     "more than fem.work_limit = {:g} (~{:.0f} min at the measured 15-50 ns per "
                     "DOF-step): raise fem.work_limit to run it, or coarsen fem.h / shorten the "
                     "travel",
-                    work, 2.0 * (ne + 1.0), s.t_end / dt, dt, o.work_limit,
+                    work, 2.0 * (ne + 1.0), s.t_end / s.dt, s.dt, o.work_limit,
                     o.work_limit * 30e-9 / 60.0));
+}
+
+}  // namespace
+
+FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  validate(md, L);
+  check(o);
+  FemSetup s;
+  const Scales c = wave_scales(md, L);
+  s.deflection_scale = deflection_scale(md, L);
+  const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
+  const double h = element_size(o, c, s);
+  const double front = buffer_length(c.decay_front, o.x1_max, "front", s);
+  const double rear = buffer_length(c.decay_rear, -o.x1_min, "rear", s);
+  const double La = absorb_length(o, c, s);
+  const double a_max = absorb_strength(o, md, La, s);
+  const double t_travel = travel_time(o, md, L, s);
+  const double window_time = sampling(o, L, h, T, s);
+  const int nsamples = o.periods * s.samples_per_period;
+  const double dt = std::isnan(o.dt) ? automatic_step(md, L, h, T, s) : o.dt;
+  check_time_step(o, md, dt, t_travel, window_time, T);
+  time_grid(o, dt, t_travel, nsamples, s);
+  check_ramp_and_export(o, h, nsamples, s);
+
+  BeamLayout& b = s.layout;
+  b.h = h;
+  b.absorb_length = La;
+  b.absorb_strength = a_max;
+  b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
+  b.linear_load_split = o.defect == "linear_load_split";
+  const double length = beam_length(o, La, rear, front, L.v * s.t_end);
+  const double ne = std::ceil(length / h - 1e-9);
+  check_size_and_work(o, ne, length, s);
   b.length = ne * h;
   b.x_start = La + rear;
   return s;
