@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <memory>
 
 #include "tbeam/core/error.hpp"
@@ -487,6 +488,178 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   return s;
 }
 
+namespace {
+
+/// Output times: the sampling window, plus the whole run when histories are asked for.
+std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
+  const int nsamples = o.periods * s.samples_per_period;
+  std::vector<double> outputs;
+  const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
+  if (!o.history_x.empty() || !o.history_x1.empty()) {
+    // on the travel step grid (Newmark observes only at its steps)
+    const long stride = std::max(1L, std::lround(step_out / s.dt));
+    for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
+      outputs.push_back(static_cast<double>(k) * s.dt);
+  }
+  for (int k = 0; k < nsamples; ++k) {
+    // On the Newmark grid when dt ≤ sample_dt (plan() makes t_sample and sample_dt
+    // whole numbers of steps); interpolated by Newmark otherwise.
+    outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
+    if (s.sample_dt == 0) break;
+  }
+  return outputs;
+}
+
+/// What the integrators call at each output time: histories, the exported
+/// nodal history, and the moving-frame fit of Φ, Ψ, M, V.
+class Observer {
+ public:
+  Observer(const Model& md, const MovingLoad& L, const FemOptions& o, const FemSetup& s,
+           const FeBeam& beam, History& history)
+      : md_(md),
+        o_(o),
+        s_(s),
+        beam_(beam),
+        history_(history),
+        x1_(window_points(o)),
+        fit_(x1_.size(), L.omega),
+        u_(beam.dofs()) {}
+
+  void operator()(double t, const double* u) {
+    std::copy(u, u + beam_.dofs(), u_.data());
+    record_histories(t);
+    if (t < s_.t_sample - 1e-9 * s_.dt) return;
+    const double xl = beam_.load_position(t);
+    if (o_.export_history) export_nodes(t, xl);
+    const double kAG = md_.kAG(), EI = md_.EI(), N = md_.N;
+    for (std::size_t j = 0; j < x1_.size(); ++j) {
+      // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
+      const double x = xl + x1_[j] + (x1_[j] == 0.0 ? 1e-9 * s_.layout.h : 0.0);
+      const auto f = beam_.field(u_, x);
+      // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
+      const double q[4] = {f.w, f.theta, EI * f.dtheta, -kAG * f.gamma + N * f.dw};
+      fit_.add(t, j, q);
+    }
+  }
+
+  std::vector<SteadyPoint> steady_state() const {
+    std::vector<SteadyPoint> points;
+    for (std::size_t j = 0; j < x1_.size(); ++j) {
+      const auto q = fit_.result(j);
+      points.push_back({x1_[j], q[0], q[1], q[2], q[3]});
+    }
+    return points;
+  }
+
+ private:
+  void record_histories(double t) {
+    if (o_.history_x.empty() && o_.history_x1.empty()) return;
+    history_.t.push_back(t);
+    history_.fixed.resize(o_.history_x.size());
+    history_.moving.resize(o_.history_x1.size());
+    for (std::size_t i = 0; i < o_.history_x.size(); ++i)
+      history_.fixed[i].push_back(beam_.field(u_, o_.history_x[i]).w);
+    for (std::size_t i = 0; i < o_.history_x1.size(); ++i)
+      history_.moving[i].push_back(beam_.field(u_, beam_.load_position(t) + o_.history_x1[i]).w);
+  }
+  void export_nodes(double t, double xl) {
+    const double h = s_.layout.h;
+    const int i0 = std::max(0, static_cast<int>(std::floor((xl + o_.x1_min) / h)) - 4);
+    const int i1 =
+        std::min(beam_.nodes() - 1, static_cast<int>(std::ceil((xl + o_.x1_max) / h)) + 4);
+    for (int i = i0; i <= i1; ++i) history_.nodes.push_back({t, i * h, u_(2 * i), u_(2 * i + 1)});
+  }
+
+  const Model& md_;
+  const FemOptions& o_;
+  const FemSetup& s_;
+  const FeBeam& beam_;
+  History& history_;
+  const std::vector<double> x1_;
+  PeriodFit<4> fit_;
+  Vector u_;
+};
+
+using Progress = std::function<void(double)>;
+
+void run_newmark(const FeBeam& beam, const FemOptions& o, const FemSetup& s,
+                 const std::vector<double>& outputs, Observer& observe, const Progress& progress,
+                 FemStats& stats) {
+  const auto st = integrate_newmark(
+      beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, s.dt,
+      outputs.back(), outputs,
+      [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress, o.rho_inf);
+  stats.rho_inf = o.rho_inf;
+  stats.steps = st.steps;
+  stats.residual_evals = st.load_evals;
+}
+
+/// IDA's error weights: constant global scales (not |y_i|), computed once;
+/// zero on the velocities (no error test there). WRMS over 2n components
+/// dilutes a local error by √(window DOFs/2n): the weights are scaled back so
+/// the norm is an RMS over the x1 window, whatever the beam length.
+std::vector<double> ida_weights(const Model& md, const FemOptions& o, const FemSetup& s, int n) {
+  const double atol = std::isnan(o.atol) ? o.rtol * s.deflection_scale : o.atol;
+  const double theta_scale = std::pow(md.ks / (4 * md.EI()), 0.25);  // rad per m of deflection
+  const double window_dofs = 2.0 * (o.x1_max - o.x1_min) / s.layout.h;
+  const double dilution = std::sqrt(2.0 * n / std::max(window_dofs, 1.0));
+  std::vector<double> ewt(2 * static_cast<std::size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double scale = (i % 2 == 0) ? s.deflection_scale : s.deflection_scale * theta_scale;
+    const double tol = (i % 2 == 0) ? atol : atol * theta_scale;
+    ewt[static_cast<std::size_t>(i)] = dilution / (o.rtol * scale + tol);
+  }
+  return ewt;
+}
+
+void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup& s,
+             const std::vector<double>& outputs, Observer& observe, const Progress& progress,
+             FemStats& stats) {
+  const FirstOrderBeam dae(beam);
+  const int n = beam.dofs();
+  auto residual = [&](double t, const double* y, const double* yp, double* r) {
+    dae.residual(t, y, yp, r);
+  };
+  auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
+    dae.jacobian(cj, values);
+  };
+  const std::vector<double> ewt_const = ida_weights(md, o, s, n);
+  auto weights = [&](const double*, double* ewt) {
+    std::copy(ewt_const.begin(), ewt_const.end(), ewt);
+  };
+  IdaOptions io;
+  io.rtol = o.rtol;
+  io.fast_vector_ops = o.ida_fast_vector_ops;
+  // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
+  // not force small steps.
+  std::unique_ptr<FirstOrderBeam::ReducedSolver> reduced;
+  std::unique_ptr<IdaSolver> solver;
+  if (o.ida_linear_solver == "reduced") {
+    reduced = std::make_unique<FirstOrderBeam::ReducedSolver>(dae);
+    IdaSolver::LinearSolver linear{[&](double, double cj) { reduced->setup(cj); },
+                                   [&](const double* b, double* x) { reduced->solve(b, x); }};
+    solver = std::make_unique<IdaSolver>(dae.size(), residual, linear, weights, io);
+  } else {
+    solver = std::make_unique<IdaSolver>(dae.pattern(), residual, jacobian, weights, io);
+  }
+  stats.ida_linear_solver = o.ida_linear_solver;
+  std::vector<double> zero(2 * n, 0.0);
+  const auto st =
+      solver->solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
+        observe(t, y);
+        progress(t);
+      });
+  stats.steps = st.steps;
+  stats.residual_evals = st.residual_evals;
+  stats.jacobian_evals = st.jacobian_evals;
+  stats.linear_setups = st.linear_setups;
+  stats.nonlinear_iters = st.nonlinear_iters;
+  stats.nonlinear_conv_fails = st.nonlinear_conv_fails;
+  stats.error_test_fails = st.error_test_fails;
+}
+
+}  // namespace
+
 FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o) {
   FemResult res;
   res.setup = plan(md, L, o);
@@ -494,144 +667,26 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   Model fe_model = md;
   if (o.defect == "foundation_damping_sign") fe_model.cd = -md.cd;  // test only: a wrong sign
   const FeBeam beam(fe_model, L, s.layout);
-  const int n = beam.dofs();
-  res.stats.dofs = n;
+  res.stats.dofs = beam.dofs();
   res.stats.integrator = o.integrator;
-
-  const std::vector<double> x1 = window_points(o);
-
-  // Output times: the sampling window, plus the whole run when histories are asked for.
-  const int nsamples = o.periods * s.samples_per_period;
-  std::vector<double> outputs;
-  const bool want_history = !o.history_x.empty() || !o.history_x1.empty();
-  const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
-  if (want_history) {
-    // on the travel step grid (Newmark observes only at its steps)
-    const long stride = std::max(1L, std::lround(step_out / s.dt));
-    for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
-      outputs.push_back(static_cast<double>(k) * s.dt);
-  }
-  const double dt = s.dt;
-  for (int k = 0; k < nsamples; ++k) {
-    // On the Newmark grid when dt ≤ sample_dt (plan() makes t_sample and sample_dt
-    // whole numbers of steps); interpolated by Newmark otherwise.
-    outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
-    if (s.sample_dt == 0) break;
-  }
+  const std::vector<double> outputs = output_times(o, s);
+  Observer observe(md, L, o, s, beam, res.history);
   const double t_end = outputs.back();
-
-  PeriodFit<4> fit(x1.size(), L.omega);
-  const double kAG = md.kAG(), EI = md.EI(), N = md.N;
-  Vector uvec(n);
-  auto observe = [&](double t, const double* u) {
-    std::copy(u, u + n, uvec.data());
-    if (want_history) {
-      res.history.t.push_back(t);
-      res.history.fixed.resize(o.history_x.size());
-      res.history.moving.resize(o.history_x1.size());
-      for (std::size_t i = 0; i < o.history_x.size(); ++i)
-        res.history.fixed[i].push_back(beam.field(uvec, o.history_x[i]).w);
-      for (std::size_t i = 0; i < o.history_x1.size(); ++i)
-        res.history.moving[i].push_back(
-            beam.field(uvec, beam.load_position(t) + o.history_x1[i]).w);
-    }
-    if (t < s.t_sample - 1e-9 * dt) return;
-    const double xl = beam.load_position(t);
-    if (o.export_history) {
-      const double h = s.layout.h;
-      const int i0 = std::max(0, static_cast<int>(std::floor((xl + o.x1_min) / h)) - 4);
-      const int i1 =
-          std::min(beam.nodes() - 1, static_cast<int>(std::ceil((xl + o.x1_max) / h)) + 4);
-      for (int i = i0; i <= i1; ++i)
-        res.history.nodes.push_back({t, i * h, uvec(2 * i), uvec(2 * i + 1)});
-    }
-    for (std::size_t j = 0; j < x1.size(); ++j) {
-      // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
-      const double x = xl + x1[j] + (x1[j] == 0.0 ? 1e-9 * s.layout.h : 0.0);
-      const auto f = beam.field(uvec, x);
-      // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
-      const double q[4] = {f.w, f.theta, EI * f.dtheta, -kAG * f.gamma + N * f.dw};
-      fit.add(t, j, q);
-    }
-  };
   const bool show = o.progress && ::isatty(2);
-  auto progress = [&](double t) {
+  const Progress progress = [&](double t) {
     if (show)
       std::fprintf(stderr, "\rtbeam fem: t = %.4f / %.4f s (%3.0f %%)", t, t_end,
                    100.0 * t / t_end);
   };
-
   const auto start = std::chrono::steady_clock::now();
-  if (o.integrator == "newmark") {
-    auto st = integrate_newmark(
-        beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, dt,
-        t_end, outputs, [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); },
-        progress, o.rho_inf);
-    res.stats.rho_inf = o.rho_inf;
-    res.stats.steps = st.steps;
-    res.stats.residual_evals = st.load_evals;
-  } else {
-    const FirstOrderBeam dae(beam);
-    const double atol = std::isnan(o.atol) ? o.rtol * s.deflection_scale : o.atol;
-    const double theta_scale = std::pow(md.ks / (4 * md.EI()), 0.25);  // rad per m of deflection
-    // WRMS over 2n components dilutes a local error by √(window DOFs/2n): scale
-    // the weights back so the norm is an RMS over the x1 window, whatever L is.
-    const double window_dofs = 2.0 * (o.x1_max - o.x1_min) / s.layout.h;
-    const double dilution = std::sqrt(2.0 * n / std::max(window_dofs, 1.0));
-    auto residual = [&](double t, const double* y, const double* yp, double* r) {
-      dae.residual(t, y, yp, r);
-    };
-    auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
-      dae.jacobian(cj, values);
-    };
-    // Constant weights (global scales, not |y_i|), computed once; IDA asks every step.
-    std::vector<double> ewt_const(2 * static_cast<std::size_t>(n),
-                                  0.0);  // velocities: 0, no error test
-    for (int i = 0; i < n; ++i) {
-      const double scale = (i % 2 == 0) ? s.deflection_scale : s.deflection_scale * theta_scale;
-      const double tol = (i % 2 == 0) ? atol : atol * theta_scale;
-      ewt_const[static_cast<std::size_t>(i)] = dilution / (o.rtol * scale + tol);
-    }
-    auto weights = [&](const double*, double* ewt) {
-      std::copy(ewt_const.begin(), ewt_const.end(), ewt);
-    };
-    IdaOptions io;
-    io.rtol = o.rtol;
-    io.fast_vector_ops = o.ida_fast_vector_ops;
-    // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
-    // not force small steps.
-    std::unique_ptr<FirstOrderBeam::ReducedSolver> reduced;
-    std::unique_ptr<IdaSolver> solver;
-    if (o.ida_linear_solver == "reduced") {
-      reduced = std::make_unique<FirstOrderBeam::ReducedSolver>(dae);
-      IdaSolver::LinearSolver linear{[&](double, double cj) { reduced->setup(cj); },
-                                     [&](const double* b, double* x) { reduced->solve(b, x); }};
-      solver = std::make_unique<IdaSolver>(dae.size(), residual, linear, weights, io);
-    } else {
-      solver = std::make_unique<IdaSolver>(dae.pattern(), residual, jacobian, weights, io);
-    }
-    IdaSolver& ida = *solver;
-    res.stats.ida_linear_solver = o.ida_linear_solver;
-    std::vector<double> zero(2 * n, 0.0);
-    auto st = ida.solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
-      observe(t, y);
-      progress(t);
-    });
-    res.stats.steps = st.steps;
-    res.stats.residual_evals = st.residual_evals;
-    res.stats.jacobian_evals = st.jacobian_evals;
-    res.stats.linear_setups = st.linear_setups;
-    res.stats.nonlinear_iters = st.nonlinear_iters;
-    res.stats.nonlinear_conv_fails = st.nonlinear_conv_fails;
-    res.stats.error_test_fails = st.error_test_fails;
-  }
+  if (o.integrator == "newmark")
+    run_newmark(beam, o, s, outputs, observe, progress, res.stats);
+  else
+    run_ida(beam, md, o, s, outputs, observe, progress, res.stats);
   if (show) std::fprintf(stderr, "\n");
   res.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (std::size_t j = 0; j < x1.size(); ++j) {
-    const auto q = fit.result(j);
-    res.points.push_back({x1[j], q[0], q[1], q[2], q[3]});
-  }
+  res.points = observe.steady_state();
   check_result(res, L);
   return res;
 }
