@@ -585,10 +585,11 @@ using Progress = std::function<void(double)>;
 void run_newmark(const FeBeam& beam, const FemOptions& o, const FemSetup& s,
                  const std::vector<double>& outputs, Observer& observe, const Progress& progress,
                  FemStats& stats) {
+  const NewmarkProblem problem{beam.M(), beam.C(), beam.K(),
+                               [&](double t, Vector& out) { beam.load_vector(t, out); }};
   const auto st = integrate_newmark(
-      beam.M(), beam.C(), beam.K(), [&](double t, Vector& out) { beam.load_vector(t, out); }, s.dt,
-      outputs.back(), outputs,
-      [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress, o.rho_inf);
+      problem, {s.dt, outputs.back(), o.rho_inf}, outputs,
+      [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);
   stats.rho_inf = o.rho_inf;
   stats.steps = st.steps;
   stats.residual_evals = st.load_evals;

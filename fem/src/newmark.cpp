@@ -37,13 +37,15 @@ GeneralizedAlpha GeneralizedAlpha::from_rho_inf(double rho_inf) {
   return g;
 }
 
-NewmarkStats integrate_newmark(
-    const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
-    const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
-    double dt, double t_end, const std::vector<double>& outputs,
-    const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
-    const std::function<void(double)>& progress, double rho_inf) {
-  const GeneralizedAlpha g = GeneralizedAlpha::from_rho_inf(rho_inf);
+NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptions& options,
+                               const std::vector<double>& outputs, const NewmarkObserver& observer,
+                               const std::function<void(double)>& progress) {
+  const auto& M = problem.M;
+  const auto& C = problem.C;
+  const auto& K = problem.K;
+  const auto& load = problem.load;
+  const double dt = options.dt, t_end = options.t_end;
+  const GeneralizedAlpha g = GeneralizedAlpha::from_rho_inf(options.rho_inf);
   const double am = g.alpha_m, af = g.alpha_f, gamma = g.gamma, beta = g.beta;
   const Eigen::Index n = M.rows();
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), a(n), f(n), f_old(n),
@@ -68,7 +70,7 @@ NewmarkStats integrate_newmark(
   if (solver.info() != Eigen::Success)
     throw NumericalError(fmt::format(
         "Newmark: factorisation of the effective stiffness failed (dt = {} s, rho_inf = {})", dt,
-        rho_inf));
+        options.rho_inf));
   // M, C (and K) share one compressed pattern on the FE beam: the products in
   // one pass (as the IDA residual does); otherwise Eigen's products.
   const bool fused = same_pattern(M, C) && (af == 0.0 || same_pattern(M, K));

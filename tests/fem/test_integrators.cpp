@@ -49,7 +49,7 @@ TEST(Newmark, ConservesEnergyToRoundOffWithoutDamping) {
   for (int k = 30; k <= 3000; k += 30) outputs.push_back(k * dt);
   std::vector<double> E;
   integrate_newmark(
-      beam.M(), beam.C(), beam.K(), load, dt, 0.3, outputs,
+      {beam.M(), beam.C(), beam.K(), load}, {dt, 0.3}, outputs,
       [&](double, const Vector& u, const Vector& v) { E.push_back(energy(beam, u, v)); });
   ASSERT_EQ(E.size(), outputs.size());
   const double E0 = E.front();
@@ -106,9 +106,8 @@ TEST(GeneralizedAlpha, DampsUnresolvedFrequenciesByRhoInfPerStep) {
   for (int k = 1; k <= 2000; ++k) outputs.push_back(k * dt);
   for (auto [rho, k0] : {std::pair{0.3, 200}, {0.6, 500}, {0.9, 1000}}) {
     std::vector<double> u;
-    integrate_newmark(
-        o.M, o.C, o.K, kick, dt, 2 * k0 * dt, outputs,
-        [&](double, const Vector& x, const Vector&) { u.push_back(std::abs(x(0))); }, {}, rho);
+    integrate_newmark({o.M, o.C, o.K, kick}, {dt, 2 * k0 * dt, rho}, outputs,
+                      [&](double, const Vector& x, const Vector&) { u.push_back(std::abs(x(0))); });
     ASSERT_EQ(u.size(), static_cast<std::size_t>(2 * k0));
     // u alternates in sign with (−ρ∞)^k: take the envelope over neighbouring pairs.
     const double a = std::max(u[k0 - 2], u[k0 - 1]), b = std::max(u[2 * k0 - 2], u[2 * k0 - 1]);
@@ -121,19 +120,16 @@ TEST(GeneralizedAlpha, DampsUnresolvedFrequenciesByRhoInfPerStep) {
     // ρ∞ = 1 keeps the energy however large ω dt is; ρ∞ = 0 annihilates the
     // response within a few steps (measured against the undamped amplitude).
     std::vector<double> e, undamped, annihilated;
-    integrate_newmark(
-        o.M, o.C, o.K, kick, dt, 400 * dt, outputs,
-        [&](double, const Vector& x, const Vector& v) {
-          e.push_back(0.5 * v(0) * v(0) + 0.5 * omega * omega * x(0) * x(0));
-          undamped.push_back(std::abs(x(0)));
-        },
-        {}, 1.0);
+    integrate_newmark({o.M, o.C, o.K, kick}, {dt, 400 * dt, 1.0}, outputs,
+                      [&](double, const Vector& x, const Vector& v) {
+                        e.push_back(0.5 * v(0) * v(0) + 0.5 * omega * omega * x(0) * x(0));
+                        undamped.push_back(std::abs(x(0)));
+                      });
     // Round-off only: measured 1.6e-11 relative over 400 steps at ω dt = 1e6; bound 1e-9.
     EXPECT_NEAR(e.back(), e.front(), 1e-9 * e.front());
     integrate_newmark(
-        o.M, o.C, o.K, kick, dt, 10 * dt, outputs,
-        [&](double, const Vector& x, const Vector&) { annihilated.push_back(std::abs(x(0))); }, {},
-        0.0);
+        {o.M, o.C, o.K, kick}, {dt, 10 * dt, 0.0}, outputs,
+        [&](double, const Vector& x, const Vector&) { annihilated.push_back(std::abs(x(0))); });
     const double scale = *std::max_element(undamped.begin(), undamped.end());
     ASSERT_GT(scale, 0.0);
     EXPECT_LT(annihilated.back(), 1e-12 * scale);
@@ -155,9 +151,8 @@ TEST(GeneralizedAlpha, IsSecondOrderAtResolvedFrequencies) {
     int i = 0;
     for (double dt : {6.25e-3, 3.125e-3, 1.5625e-3}) {
       double u1 = 0;
-      integrate_newmark(
-          o.M, o.C, o.K, load, dt, 1.0, {1.0},
-          [&](double, const Vector& x, const Vector&) { u1 = x(0); }, {}, rho);
+      integrate_newmark({o.M, o.C, o.K, load}, {dt, 1.0, rho}, {1.0},
+                        [&](double, const Vector& x, const Vector&) { u1 = x(0); });
       err[i++] = std::abs(u1 - (2.0 * std::sin(1.0) - std::sin(2.0)) / 3.0);
     }
     for (int k = 0; k < 2; ++k) {
@@ -188,7 +183,7 @@ TEST(Newmark, InterpolatesOutputsBetweenStepsToTheSchemesAccuracy) {
       outputs.push_back(k * 0.01 + 0.37 * dt);
     }
     std::vector<double> t_out, err, err_v;
-    integrate_newmark(o.M, o.C, o.K, load, dt, 2.0, outputs,
+    integrate_newmark({o.M, o.C, o.K, load}, {dt, 2.0}, outputs,
                       [&](double t, const Vector& x, const Vector& v) {
                         t_out.push_back(t);
                         err.push_back(std::abs(x(0) - exact(t)));

@@ -35,16 +35,29 @@ struct NewmarkStats {
   long load_evals = 0;
 };
 
+/// M ü + C u̇ + K u = f(t); `load(t, f)` writes f(t). The matrices are held
+/// by reference for the duration of the call.
+struct NewmarkProblem {
+  const Eigen::SparseMatrix<double>& M;
+  const Eigen::SparseMatrix<double>& C;
+  const Eigen::SparseMatrix<double>& K;
+  std::function<void(double, Eigen::VectorXd&)> load;
+};
+
+struct NewmarkOptions {
+  double dt = 0.0;       ///< step [s]
+  double t_end = 0.0;    ///< last time [s]
+  double rho_inf = 1.0;  ///< generalized-α spectral radius at ω dt → ∞, [0, 1]
+};
+
+using NewmarkObserver = std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>;
+
 /// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)) with step dt up
-/// to t_end. `load(t, f)` writes f(t); `observer(t, u, u̇)` is called for each of
-/// the ascending `outputs` in (0, t_end]: at a step when the output is within
-/// 1e-9 dt of it, otherwise from the cubic Hermite interpolant of (u, u̇) over
-/// the step that contains it.
-NewmarkStats integrate_newmark(
-    const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
-    const Eigen::SparseMatrix<double>& K, const std::function<void(double, Eigen::VectorXd&)>& load,
-    double dt, double t_end, const std::vector<double>& outputs,
-    const std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>& observer,
-    const std::function<void(double)>& progress = {}, double rho_inf = 1.0);
+/// to t_end. `observer(t, u, u̇)` is called for each of the ascending `outputs`
+/// in (0, t_end]: at a step when the output is within 1e-9 dt of it, otherwise
+/// from the cubic Hermite interpolant of (u, u̇) over the step that contains it.
+NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptions& options,
+                               const std::vector<double>& outputs, const NewmarkObserver& observer,
+                               const std::function<void(double)>& progress = {});
 
 }  // namespace tbeam::fem
