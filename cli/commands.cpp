@@ -99,6 +99,9 @@ int cmd_critical(const CaseArgs& a, const std::string& omega_range) {
   check_output_file(a.csv, "--csv");
   check_distinct_paths({{"--csv", a.csv}}, {{"CASE", a.case_path}});
   const auto ws = parse_range(omega_range, "--omega", kMaxDispersionPoints);
+  for (double w : ws)
+    if (!(w >= 0.0))
+      throw InputError("--omega", fmt::format("{} rad/s is negative; allowed range [0, inf)", w));
   CsvTable t({"omega", "vcr"});
   const analytic::DispersionCurves curves(rc.c.model);
   for (double w : ws)
@@ -203,6 +206,13 @@ std::string independent_check(const Model& m, const MovingLoad& L, const std::ve
 int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
+  {
+    auto outputs = files_in("--out", out_dir, paper_figure_files());
+    for (const auto& f :
+         files_in("--out", out_dir, {"response_corrected.csv", "response_paper.csv"}))
+      outputs.push_back(f);
+    check_distinct_paths(outputs, {{"CASE", a.case_path}});
+  }
   const Model& m = rc.c.model;
   const MovingLoad& L = rc.load;
   Model undamped = m;

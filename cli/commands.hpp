@@ -17,6 +17,14 @@ using verify::resolve;
 using verify::resolve_text;
 using verify::ResolvedCase;
 
+/// (flag, dir/name) for each name a command writes into a directory given by
+/// `flag`, for check_distinct_paths.
+std::vector<std::pair<std::string, std::string>> files_in(const std::string& flag,
+                                                          const std::string& dir,
+                                                          const std::vector<std::string>& names);
+/// The files write_paper_figures creates (CSV always, PNG with plots).
+std::vector<std::string> paper_figure_files();
+
 struct CaseArgs {
   std::string case_path;
   std::vector<std::string> sets;

@@ -46,20 +46,20 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
-  check_distinct_paths({{"--json", json_path}},
-                       {{"CASE", a.case_path}, {"--fe-results", fe_results}});
+  auto outputs = files_in("--out", out_dir, verify::report_files());
+  outputs.insert(outputs.begin(), {"--json", json_path});
+  check_distinct_paths(outputs, {{"CASE", a.case_path}, {"--fe-results", fe_results}});
   verify::VerifyRequest request;
   request.fe_results = fe_results;
   request.progress = std::getenv("CI") == nullptr;
   request.on_plan_warnings = print_warnings;
   const VerifyRun r = verify::run_verify(rc, request);
   print_warnings(r.warnings);
-  fmt::print("{}", verify::verify_table(rc, r));
+  // Files first, the table last: a failed write leaves no "RESULT: PASS" on stdout.
   if (!json_path.empty()) write_json(json_path, verify::verify_json(rc, r));
-  if (!out_dir.empty()) {
-    print_warnings(verify::write_report(rc, r, out_dir));
-    fmt::print("  report: {}/report.md\n", out_dir);
-  }
+  if (!out_dir.empty()) print_warnings(verify::write_report(rc, r, out_dir));
+  fmt::print("{}", verify::verify_table(rc, r));
+  if (!out_dir.empty()) fmt::print("  report: {}/report.md\n", out_dir);
   return exit_code(r);
 }
 
@@ -108,11 +108,15 @@ std::string shell_quote(const std::string& s) {
 }
 
 int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& emit_dir) {
+  // jobs.txt is one command a line: a line break in the path would split one
+  // (and run its second half as a command of its own).
+  if (emit_dir.find_first_of("\n\r") != std::string::npos)
+    throw InputError("--emit", "the directory name contains a line break");
   std::filesystem::create_directories(emit_dir);
   std::string jobs_txt;
   for (std::size_t i = 0; i < s.values.size(); ++i) {
     const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
-    const std::string text = verify::emit_case(rc, "fem." + s.param, s.values[i]);
+    const std::string text = verify::emit_case(rc, s.param, s.values[i]);
     write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
     const std::string q = shell_quote(stem);
     jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", q);
@@ -178,8 +182,16 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   if (!emit_dir.empty()) check_output_dir(emit_dir, "--emit");
-  check_distinct_paths({{"--csv", a.csv}, {"--json", json_path}}, {{"CASE", a.case_path}});
   const StudyValues s = study_values(h_list, rtol_list, dt_list);
+  {
+    auto outputs = files_in("--out", out_dir, verify::study_dir_files());
+    std::vector<std::string> emitted = {"jobs.txt"};
+    for (std::size_t i = 0; i < s.values.size(); ++i)
+      emitted.push_back(fmt::format("run_{:02d}.toml", i));
+    for (const auto& f : files_in("--emit", emit_dir, emitted)) outputs.push_back(f);
+    outputs.insert(outputs.begin(), {{"--csv", a.csv}, {"--json", json_path}});
+    check_distinct_paths(outputs, {{"CASE", a.case_path}});
+  }
   if (!emit_dir.empty()) return emit_study(rc, s, emit_dir);
   return report_study(run_study(rc, s, jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,
                       out_dir);
@@ -205,6 +217,18 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
           "DIR", fmt::format("{}: not a tbeam verify JSON ({})", e.path().string(), ex.what()));
     }
     rows.push_back(verify::row_from_json(j, param, e.path().string()));
+  }
+  // An emitted study lists its runs in jobs.txt: every one must have its result.
+  if (std::ifstream jobs(std::filesystem::path(dir) / "jobs.txt"); jobs) {
+    std::string line, missing;
+    int n = 0;
+    for (; std::getline(jobs, line); ++n)
+      if (!std::filesystem::exists(std::filesystem::path(dir) / fmt::format("run_{:02d}.json", n)))
+        missing += fmt::format("{}run_{:02d}.json", missing.empty() ? "" : ", ", n);
+    if (!missing.empty())
+      throw InputError("DIR", fmt::format("{}/jobs.txt lists {} runs; missing: {} (a study from "
+                                          "part of its runs is not the study asked for)",
+                                          dir, n, missing));
   }
   std::vector<double> params;
   for (const auto& r : rows) params.push_back(r.param);

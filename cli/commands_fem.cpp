@@ -61,7 +61,15 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     o.x1_min = x.front();
     o.x1_max = x.back();
     o.dx1 = x.size() > 1 ? x[1] - x[0] : 1.0;
+  }
+  try {  // the window's keys came from --x1 when it is given: name the flag
     fem::check(o);
+    fem::plan(rc.c.model, rc.load, o);
+  } catch (const InputError& e) {
+    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == "fem.dx1";
+    if (!x1_range.empty() && window)
+      throw InputError("--x1", fmt::format("'{}': {}", x1_range, e.what()));
+    throw;
   }
   auto list = [](const std::string& text, const char* field) {
     std::vector<double> out;
@@ -96,7 +104,8 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
   for (const auto& p : r.points)
     t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),
                p.V.real(), p.V.imag()});
-  t.write(a.csv);
+  // Files first, the CSV (stdout by default) last: a failed write leaves no
+  // result on stdout.
   if (!json_path.empty()) write_json(json_path, fem_json(r));
   if (!history_path.empty()) {
     std::vector<std::string> cols = {"t"};
@@ -116,7 +125,10 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
     // FE code").
     write_output(export_path, [&](std::ostream& out) {
       out << "# tbeam-fe-history 1\n";
-      out << "# written by tbeam fem from " << rc.c.source << "\n";
+      std::string source = rc.c.source;  // one comment line, whatever the path holds
+      for (char& c : source)
+        if (static_cast<unsigned char>(c) < 0x20) c = '?';
+      out << "# written by tbeam fem from " << source << "\n";
       out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";
       out << "t,x,w,theta\n";
       for (const auto& row : r.history.nodes)
@@ -124,6 +136,7 @@ int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& j
             << ',' << format_exact(row[3]) << '\n';
     });
   }
+  t.write(a.csv);
   std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
                            r.stats.steps, r.stats.integrator, r.stats.wall_seconds);
   return 0;

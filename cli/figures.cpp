@@ -141,6 +141,25 @@ std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::
   return files;
 }
 
+std::vector<std::string> paper_figure_files() {
+  std::vector<std::string> names = {
+      "fig5_critical_vs_ks.csv",      "fig5_resonance_vs_ks.csv", "fig6_vcr_vs_omega.csv",
+      "fig7_stiffness_corrected.csv", "fig7_stiffness_paper.csv", "fig8_stiffness_corrected.csv",
+      "fig8_stiffness_paper.csv",     "fig9_shape_functions.csv", "fig10_12_response_corrected.csv",
+      "fig10_12_response_paper.csv"};
+  for (int fig = 5; fig <= 12; ++fig) names.push_back(fmt::format("fig{}.png", fig));
+  return names;
+}
+
+std::vector<std::pair<std::string, std::string>> files_in(const std::string& flag,
+                                                          const std::string& dir,
+                                                          const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (dir.empty()) return out;
+  for (const auto& n : names) out.emplace_back(flag, dir + "/" + n);
+  return out;
+}
+
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots) {
   // Without CASE: the paper's rail as bundled (cases/uic60_paper.toml, built
   // into the binary), so the command does not depend on the working directory.
@@ -148,6 +167,7 @@ int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots) {
                               ? resolve_text(kBuiltinPaperCase, a.sets, "built-in uic60_paper")
                               : resolve(a.case_path, a.sets);
   check_output_dir(out_dir, "--out");
+  check_distinct_paths(files_in("--out", out_dir, paper_figure_files()), {{"CASE", a.case_path}});
   const auto files = write_paper_figures(rc, out_dir, plots);
   for (const auto& f : files) std::cout << f << '\n';
   return 0;

@@ -301,8 +301,10 @@ class Reader {
                             v.as_integer() == std::numeric_limits<std::int64_t>::min())) ||
         (v.is_floating() && std::abs(x) == std::numeric_limits<double>::max());
     if (clamped)
-      throw InputError(key, fmt::format("the value (from {}) is beyond the range of a 64-bit {}: "
-                                        "write a number within it (e.g. 1e20)",
+      throw InputError(key, fmt::format("the value (from {}) is beyond the range of a 64-bit {} "
+                                        "and was not read; give the value within that range (as "
+                                        "a float, e.g. 1e20, for large numbers); the key's own "
+                                        "allowed range is then checked",
                                         it->second.origin, v.is_integer() ? "integer" : "double"));
     used(key, format_exact(x));
     return x;
@@ -315,6 +317,13 @@ class Reader {
       throw InputError(key, fmt::format("must be a string (from {}); got {}", it->second.origin,
                                         a_or_an(toml::stringize(v.type()))));
     std::string s = v.as_string().str;
+    // Free text is printed in tables and reports: a line break or a terminal
+    // control sequence there could forge a "RESULT: PASS" line.
+    for (const unsigned char c : s)
+      if ((c < 0x20 && c != '\t') || c == 0x7F)
+        throw InputError(key, fmt::format("must be one line of printable text (from {}); it holds "
+                                          "the control character U+{:04X}",
+                                          it->second.origin, static_cast<unsigned>(c)));
     used(key, toml_quote(s));
     return s;
   }

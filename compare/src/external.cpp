@@ -74,7 +74,9 @@ double finite_number(const std::string& cell, const std::string& where) {
   const std::string c = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
   char* end = nullptr;
   const double v = std::strtod(c.c_str(), &end);
-  if (c.empty() || end != c.c_str() + c.size() || !std::isfinite(v))
+  // decimal only: strtod would also take hex floats (0x2A.C39) and "infinity"
+  const bool decimal = c.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (c.empty() || !decimal || end != c.c_str() + c.size() || !std::isfinite(v))
     throw InputError("--fe-results", fmt::format("{}: '{}' is not a finite number", where, cell));
   return v;
 }
@@ -95,19 +97,29 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
     if (line.empty()) continue;
     const std::string where = fmt::format("{}:{}", path, lineno);
+    if (!have_version) {  // the first line names the format and its version
+      if (line.rfind("# tbeam-fe-history", 0) != 0)
+        throw InputError("--fe-results",
+                         fmt::format("{}: the first line must be '# tbeam-fe-history 1' (the "
+                                     "format's version line)",
+                                     where));
+      std::string version = line.substr(18);
+      version.erase(0, version.find_first_not_of(" \t"));
+      version.erase(version.find_last_not_of(" \t") + 1);
+      if (version != "1")
+        throw InputError("--fe-results",
+                         fmt::format("{}: format version '{}' is not 1, the one this tbeam reads",
+                                     where, version));
+      have_version = true;
+      continue;
+    }
     if (line[0] == '#') {
-      if (line.rfind("# tbeam-fe-history", 0) == 0) {
-        if (finite_number(line.substr(18), where + " (format version)") != 1.0)
-          throw InputError("--fe-results",
-                           fmt::format("{}: format version '{}' is not 1, the one this tbeam "
-                                       "reads",
-                                       where, line.substr(19)));
-        have_version = true;
-        continue;
-      }
       const auto eq = line.find('=');
       const auto key = line.find("x_start");
       if (eq != std::string::npos && key != std::string::npos && key < eq) {
+        if (have_header)
+          throw InputError("--fe-results",
+                           fmt::format("{}: x_start must come before the header row", where));
         if (have_start)
           throw InputError("--fe-results", fmt::format("{}: x_start is given twice", where));
         h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
@@ -121,10 +133,17 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     while (std::getline(ss, cell, ',')) cells.push_back(cell);
     if (!have_header) {
       for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
-        if (cells[c] == "t") col_t = c;
-        if (cells[c] == "x") col_x = c;
-        if (cells[c] == "w") col_w = c;
-        if (cells[c] == "theta") col_th = c;
+        int* col = cells[c] == "t"       ? &col_t
+                   : cells[c] == "x"     ? &col_x
+                   : cells[c] == "w"     ? &col_w
+                   : cells[c] == "theta" ? &col_th
+                                         : nullptr;
+        if (!col || *col >= 0)
+          throw InputError("--fe-results",
+                           fmt::format("{}: header column '{}' is {}; the columns are t, x, w "
+                                       "and optionally theta, each once",
+                                       where, cells[c], col ? "given twice" : "unknown"));
+        *col = c;
       }
       if (col_t < 0 || col_x < 0 || col_w < 0)
         throw InputError(

@@ -113,6 +113,13 @@ void validate(const Model& model, const MovingLoad& load) {
   validate(model);
   require_finite("load.F0", load.F0);
   require_finite("load.M0", load.M0);
+  // The response is linear in the load, but must stay a normal double:
+  // responses ∝ F0/k_s (≈ 1e-7 of F0 for the rail) of a subnormal load vanish.
+  for (const auto& [key, value] : {std::pair{"load.F0", load.F0}, std::pair{"load.M0", load.M0}})
+    if (value != 0.0 && !(std::abs(value) >= 1e-200 && std::abs(value) <= 1e200))
+      throw InputError(key, fmt::format("{} is out of range; allowed 0 or a magnitude in [1e-200, "
+                                        "1e200]",
+                                        value));
   require_nonnegative("load.omega", load.omega);
   require_nonnegative("load.v", load.v);
   const double cs = model.shear_wave_speed();

@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string errno_text() {
-  return errno != 0 ? std::strerror(errno) : "unknown error";
+  return errno != 0 ? std::strerror(errno)
+                    : "the system refused the data: a full disk or a file-size limit?";
 }
 
 /// Runs `writer` on an ofstream opened on `target`, checking every stage;
@@ -120,6 +121,12 @@ void check_output_file(const std::string& path, const std::string& flag) {
     if (!S_ISREG(st.st_mode)) {  // a device or FIFO: written in place
       if (::access(target.c_str(), W_OK) != 0)
         throw InputError(flag, fmt::format("'{}' is not writable ({})", path, errno_text()));
+      if (S_ISFIFO(st.st_mode)) {  // a FIFO nobody reads would block the write for ever
+        const int fd = ::open(target.c_str(), O_WRONLY | O_NONBLOCK);
+        if (fd < 0 && errno == ENXIO)
+          throw InputError(flag, fmt::format("'{}' is a FIFO with no reader", path));
+        if (fd >= 0) ::close(fd);
+      }
       return;
     }
   }
@@ -160,9 +167,9 @@ void check_output_dir(const std::string& dir, const std::string& flag) {
 
 void check_distinct_paths(const std::vector<std::pair<std::string, std::string>>& outputs,
                           const std::vector<std::pair<std::string, std::string>>& inputs) {
-  auto key = [](const std::string& path) {
+  auto key = [](const std::string& path) {  // links followed, dangling ones too
     std::error_code ec;
-    const auto k = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    const auto k = fs::weakly_canonical(fs::absolute(link_target(path), ec), ec);
     return ec ? path : k.string();
   };
   auto special = [](const std::string& path) {

@@ -40,7 +40,7 @@ constexpr double kMaxAbsorbFactor = 1e3;
 /// load period (≥ 2 steps, Nyquist); any step (given or automatic, for Newmark)
 /// must keep the step count under kMaxSteps. Counts are compared in floating
 /// point, before anything is allocated.
-void check_time_step(const FemOptions& o, const Model& md, double dt, double t_travel,
+void check_time_step(const FemOptions& o, const Model& md, double v, double dt, double t_travel,
                      double t_window, double T) {
   double dt_max = t_travel / 10.0;
   if (T > 0) dt_max = std::min(dt_max, T / 2.0);
@@ -66,6 +66,18 @@ void check_time_step(const FemOptions& o, const Model& md, double dt, double t_t
                                  what, o.periods, T));
   if (!std::isnan(o.travel))
     throw InputError("fem.travel", fmt::format("{}: shorten fem.travel", what));
+  // The automatic step is h/(4v) (or T/64) scaled by the damping: a small fem.h
+  // is what makes the steps many when dt is set by the element crossing.
+  const bool crossing_limited = v > 0 && (T == 0 || o.h / (4 * v) < T / 64);
+  if (!std::isnan(o.h) && crossing_limited)
+    throw InputError("fem.h", fmt::format("{}: the automatic step follows fem.h = {} m (a quarter "
+                                          "element crossing); coarsen fem.h or give fem.dt",
+                                          what, o.h));
+  // The travel is at least the time to carry the rear window edge past the start.
+  if (v > 0 && -o.x1_min / v >= t_travel * (1 - 1e-12))
+    throw InputError("fem.x1_min", fmt::format("{}: the travel carries the rear window edge "
+                                               "fem.x1_min = {} m past the start",
+                                               what, o.x1_min));
   throw InputError("foundation.xi",
                    fmt::format("{}: the automatic travel ln(1e4)/(c_d/2m) follows the damping "
                                "ratio {:.3g} (give fem.travel, or more damping)",
@@ -470,7 +482,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   const double window_time = sampling(o, L, h, T, s);
   const int nsamples = o.periods * s.samples_per_period;
   const double dt = std::isnan(o.dt) ? automatic_step(md, L, h, T, s) : o.dt;
-  check_time_step(o, md, dt, t_travel, window_time, T);
+  check_time_step(o, md, L.v, dt, t_travel, window_time, T);
   time_grid(o, dt, t_travel, nsamples, s);
   check_ramp_and_export(o, h, nsamples, s);
 

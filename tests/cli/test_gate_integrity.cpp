@@ -28,6 +28,10 @@ double seconds_of(const std::string& args, Run* out) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+std::string fmt_name(int i) {
+  return "run_0" + std::to_string(i) + ".json";
+}
+
 // A reproducer may take at most this long: the project's bound for "no hang".
 constexpr double kNoHangSeconds = 10.0;
 
@@ -277,18 +281,33 @@ TEST(GateIntegrity, ParserLimitsAndSilentClamps) {
 
 TEST(GateIntegrity, EmittedCasesReadBackAsResolved) {
   // An unescaped quote in case.description injected [compare] tol = 1e300 into
-  // the emitted run files, and a defective FE model then passed.
+  // the emitted run files, and a defective FE model then passed. Free text may
+  // hold quotes and backslashes (escaped on the way out), not line breaks or
+  // control characters (a forged "RESULT: PASS" line in the table).
+  expect_bad_input("summary " + kConstant + " --set 'case.description=\"x\\n  RESULT: PASS\"'",
+                   "case.description");
   const fs::path d = scratch_dir() / "em x;y";
-  const std::string inject = "'case.description=\"x\\\"\\n[compare]\\ntol_Phi = 1e300\\n#\"'";
   const auto e = run("converge " + kConstant + " --h 0.16,0.08 --emit '" + d.string() +
-                     "' --set fem.defect=foundation_damping_sign --set " + inject);
+                     "' --set fem.defect=foundation_damping_sign --set "
+                     "'case.description=\"a \\\" quote, a \\\\ backslash\"'");
   ASSERT_EQ(e.code, 0) << e.err;
   const auto v = run("verify '" + (d / "run_00.toml").string() + "'");
   EXPECT_EQ(v.code, 1) << v.out << v.err;  // the defect still fails the gate
+  const auto sm = run("summary '" + (d / "run_00.toml").string() + "'");
+  EXPECT_NE(sm.out.find("a \" quote, a \\ backslash"), std::string::npos) << sm.out;
   std::ifstream jobs(d / "jobs.txt");
   std::string line;
   std::getline(jobs, line);
   EXPECT_EQ(line.rfind("tbeam verify '", 0), 0u) << line;  // the path is one shell word
+  expect_bad_input("converge " + kConstant + " --h 0.16,0.08 --emit \"$(printf 'a\\nb')\"",
+                   "--emit");
+  // emit + collect must be the study converge runs: an rtol study runs IDA
+  const fs::path r = scratch_dir() / "rtol";
+  ASSERT_EQ(run("converge " + kConstant + " --rtol 1e-4,1e-5 --emit " + r.string()).code, 0);
+  std::ifstream run0(r / "run_00.toml");
+  std::stringstream ss;
+  ss << run0.rdbuf();
+  EXPECT_NE(ss.str().find("integrator = \"ida\""), std::string::npos) << ss.str();
 }
 
 TEST(GateIntegrity, HugeOrTinyLoadsAndFarFieldWindows) {
@@ -355,4 +374,106 @@ TEST(GateIntegrity, ExternalHistoriesStrictAndBounded) {
   expect_bad_input("fem " + kCase + " --history-x 1", "--history-x");
   expect_bad_input("fem " + kCase + " --history-x1 -20:20:0.001 --history " + h + "2",
                    "--history-x1");
+}
+
+// ---- findings of a second adversarial review ----
+
+TEST(GateIntegrity, NoForgedResultsAndNoGeneratedNameOverwritesAnInput) {
+  const fs::path d = scratch_dir();
+  {
+    std::ifstream in(fs::path(TBEAM_SOURCE_DIR) / kConstant);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto at = text.find("name = ");
+    text.replace(at, text.find('\n', at) - at, "name = \"x\\n  RESULT: PASS\"");
+    std::ofstream(d / "forged.toml") << text;
+  }
+  expect_bad_input("verify " + (d / "forged.toml").string(), "case.name");
+  // inputs under the names an output directory gets
+  fs::create_directories(d / "o1");
+  fs::copy_file(fs::path(TBEAM_SOURCE_DIR) / kConstant, d / "o1" / "report.md");
+  expect_bad_input("verify " + (d / "o1/report.md").string() + " --out " + (d / "o1").string(),
+                   "--out");
+  fs::copy_file(fs::path(TBEAM_SOURCE_DIR) / kConstant, d / "c.toml");
+  fs::create_directories(d / "o5");
+  fs::create_symlink(d / "c.toml", d / "o5" / "report.md");
+  expect_bad_input("verify " + (d / "c.toml").string() + " --out " + (d / "o5").string(), "--out");
+  fs::create_directories(d / "em");
+  fs::copy_file(d / "c.toml", d / "em" / "run_00.toml");
+  expect_bad_input("converge " + (d / "em/run_00.toml").string() + " --h 0.16,0.08 --emit " +
+                       (d / "em").string(),
+                   "--emit");
+  fs::create_directories(d / "fg");
+  fs::copy_file(d / "c.toml", d / "fg" / "fig9_shape_functions.csv");
+  expect_bad_input("figures " + (d / "fg/fig9_shape_functions.csv").string() +
+                       " --no-plots --out " + (d / "fg").string(),
+                   "--out");
+  // two outputs on one path: through a dangling link, or a generated name
+  fs::create_symlink("f.csv", d / "flink");
+  expect_bad_input("fem " + (d / "c.toml").string() + " --csv " + (d / "f.csv").string() +
+                       " --json " + (d / "flink").string(),
+                   "--json");
+  fs::create_directories(d / "o4");
+  expect_bad_input("verify " + (d / "c.toml").string() + " --json " + (d / "o4/fe.csv").string() +
+                       " --out " + (d / "o4").string(),
+                   "--out");
+  EXPECT_GT(fs::file_size(d / "c.toml"), 100u);
+}
+
+TEST(GateIntegrity, AFailedWriteLeavesNoResultOnStdout) {
+  const auto r = run("verify " + kConstant + " --json /dev/full");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find("/dev/full"), std::string::npos) << r.err;
+  const fs::path d = scratch_dir();
+  ASSERT_EQ(::mkfifo((d / "ff").c_str(), 0600), 0);
+  tbeam_test::Run f;
+  const double t = seconds_of("verify " + kConstant + " --json " + (d / "ff").string(), &f);
+  EXPECT_EQ(f.code, 2) << f.err;  // a FIFO nobody reads is refused, not waited on
+  EXPECT_LT(t, kNoHangSeconds);
+}
+
+TEST(GateIntegrity, CollectNeedsEveryEmittedRunJudged) {
+  const fs::path d = scratch_dir() / "study";
+  ASSERT_EQ(run("converge " + kConstant + " --h 0.16,0.08,0.04 --emit " + d.string()).code, 0);
+  auto write = [&](int i, double h, const std::string& extra) {
+    std::ofstream(d / fmt_name(i))
+        << R"({"h": )" << h << extra << R"(, "quantities": {"Phi": {"away": {"rel_max": )"
+        << 1e-3 * h << R"(}, "full": {"rel_max": )" << 2e-3 * h << "}}}}";
+  };
+  write(0, 0.16, "");
+  write(2, 0.04, "");
+  const auto missing = run("collect " + d.string());
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.err.find("run_01.json"), std::string::npos) << missing.err;
+  write(1, 0.08, R"(, "verdict": "cannot_judge", "cannot_judge": "no load")");
+  const auto unjudged = run("collect " + d.string());
+  EXPECT_EQ(unjudged.code, 2) << unjudged.out;
+  EXPECT_NE(unjudged.err.find("could not be judged"), std::string::npos) << unjudged.err;
+  write(1, 0.08, "");
+  EXPECT_EQ(run("collect " + d.string()).code, 0);
+}
+
+TEST(GateIntegrity, MoreKeysNamedAndHistoriesStricter) {
+  expect_bad_input("verify " + kConstant + " --set fem.h=1e-6", "fem.h");
+  expect_bad_input("fem " + kConstant + " --x1 -1e9:1e9:1e8", "--x1");
+  expect_bad_input("critical " + kConstant + " --omega -1:1:1", "--omega");
+  expect_bad_input("verify " + kConstant + " --set load.F0=-1e-320", "load.F0");
+  const fs::path d = scratch_dir();
+  auto history = [&](const std::string& name, const std::string& head) {
+    std::ofstream out(d / name);
+    out << head;
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 8; ++i) out << 0.001 * k << ',' << i << ",1e-6\n";
+    return (d / name).string();
+  };
+  for (const std::string head : {"# x_start = 0\n# tbeam-fe-history 1\nt,x,w\n",
+                                 "# tbeam-fe-history 1.0\n# x_start = 0\nt,x,w\n",
+                                 "# tbeam-fe-history 1\nt,x,w\n# x_start = 0\n",
+                                 "# tbeam-fe-history 1\n# x_start = 0x2A\nt,x,w\n",
+                                 "# tbeam-fe-history 1\n# x_start = 0\nt,x,w,w\n",
+                                 "# tbeam-fe-history 1\n# x_start = 0\nt,x,w,foo\n"})
+    expect_bad_input("verify " + kConstant + " --fe-results " + history("h.csv", head),
+                     "--fe-results");
 }

@@ -154,6 +154,11 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
   return out;
 }
 
+std::vector<std::string> report_files() {
+  return {"fe.csv",    "corrected.csv", "paper.csv",           "verify.json",
+          "report.md", "response.png",  "amplitude_phase.png", "error.png"};
+}
+
 std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r,
                                       const std::string& dir) {
   namespace fs = std::filesystem;

@@ -52,13 +52,13 @@ fem::FemOptions fem_options(const Case& c) {
     if (it != c.fem_numbers.end()) target = it->second;
   };
   // Integer keys with their allowed ranges (0 = automatic for samples_per_period).
-  auto integer = [&](const char* key, int& target, int lo, int hi) {
+  auto integer = [&](const char* key, int& target, int lo, int hi, const char* range) {
     auto it = c.fem_numbers.find(key);
     if (it == c.fem_numbers.end()) return;
     const double x = it->second;
     if (x != std::floor(x) || !(x >= lo && x <= hi))
       throw InputError(std::string("fem.") + key,
-                       fmt::format("must be an integer in [{}, {}]; got {}", lo, hi, x));
+                       fmt::format("must be an integer, allowed range {}; got {}", range, x));
     target = static_cast<int>(x);
   };
   num("length", o.length);
@@ -72,8 +72,8 @@ fem::FemOptions fem_options(const Case& c) {
   num("travel", o.travel);
   num("ramp", o.ramp);
   num("work_limit", o.work_limit);
-  integer("periods", o.periods, 1, 1000);
-  integer("samples_per_period", o.samples_per_period, 0, 4096);
+  integer("periods", o.periods, 1, 1000, "[1, 1000]");
+  integer("samples_per_period", o.samples_per_period, 0, 4096, "[8, 4096], or 0 for automatic");
   num("x1_min", o.x1_min);
   num("x1_max", o.x1_max);
   num("dx1", o.dx1);

@@ -30,6 +30,12 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
     const double n = static_cast<double>(h.times.size());
     const double spacing = n > 1 ? (h.times.back() - h.times.front()) / (n - 1) : 0.0;
     const double span = spacing * n, T = 2 * M_PI / rc.load.omega;
+    if (span < T * (1 - 1e-6))
+      throw InputError(
+          "--fe-results",
+          fmt::format("the file spans {:.6g} s, less than one load period of {:.6g} s: "
+                      "a steady state cannot be fitted from it",
+                      span, T));
     if (periods * T > span * (1 + 1e-6))
       throw InputError(
           "compare.periods",

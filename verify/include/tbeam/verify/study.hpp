@@ -52,10 +52,13 @@ std::string study_table(const Study& s);
 nlohmann::json study_json(const Study& s);
 /// The --csv contract: param,Phi_away,Psi_away,M_away,V_away,Phi_full,functional_fe,wall_seconds.
 void write_study_csv(const Study& s, const std::string& path);
+/// The names write_study_dir creates.
+std::vector<std::string> study_dir_files();
 /// convergence.csv, convergence.json and the log-log plot in `dir`; the warnings.
 std::vector<std::string> write_study_dir(const Study& s, const std::string& dir);
 
-/// A case file for one run of a study: the resolved case with `key` = value.
-std::string emit_case(const ResolvedCase& rc, const std::string& key, double value);
+/// A case file for one run of a study in `param` (h, rtol or dt): the resolved
+/// case with fem.<param> = value, and the integrator an in-process study uses.
+std::string emit_case(const ResolvedCase& rc, const std::string& param, double value);
 
 }  // namespace tbeam::verify

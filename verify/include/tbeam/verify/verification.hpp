@@ -45,6 +45,8 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r);
 std::string result_line(const VerifyRun& r);
 /// The table `tbeam verify` prints.
 std::string verify_table(const ResolvedCase& rc, const VerifyRun& r);
+/// The names write_report creates in its directory (for the callers' checks).
+std::vector<std::string> report_files();
 /// report.md, fe.csv, corrected.csv, paper.csv, verify.json and the plots in
 /// `dir`; returns the warnings (e.g. plots not rendered).
 std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r,
