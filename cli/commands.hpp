@@ -37,17 +37,22 @@ int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::stri
 int cmd_critical(const CaseArgs& a, const std::string& omega_range);
 int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max);
 int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
-/// `tbeam fem`: x1_range empty = the case's fem.x1_* keys.
-int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
-            const std::string& history_path, const std::string& history_x,
-            const std::string& history_x1, const std::string& export_path);
+/// `tbeam fem`'s flags.
+struct FemArgs {
+  std::string x1;  ///< --x1; empty = the case's fem.x1_* keys
+  std::string json, history, history_x, history_x1, export_history;
+};
+int cmd_fem(const CaseArgs& a, const FemArgs& f);
 /// `tbeam verify`: exit 0 when every quantity passes the gate, 1 when any fails.
 int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
                const std::string& fe_results);
-/// `tbeam converge`: one of h_list, rtol_list, dt_list (comma-separated values or ranges).
-int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string& rtol_list,
-                 const std::string& dt_list, int jobs, const std::string& emit_dir,
-                 const std::string& json_path, const std::string& out_dir);
+/// `tbeam converge`'s flags: one of h, rtol, dt (comma-separated values or ranges).
+struct StudyArgs {
+  std::string h, rtol, dt;
+  int jobs = 1;
+  std::string emit, json, out;
+};
+int cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect`: the study from run_*.json files written by emitted jobs.
 int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
                 const std::string& out_dir);

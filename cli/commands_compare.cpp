@@ -174,15 +174,16 @@ int report_study(std::vector<verify::StudyRow> rows, const std::string& param,
 
 }  // namespace
 
-int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string& rtol_list,
-                 const std::string& dt_list, int jobs, const std::string& emit_dir,
-                 const std::string& json_path, const std::string& out_dir) {
+int cmd_converge(const CaseArgs& a, const StudyArgs& study) {
+  const std::string& json_path = study.json;
+  const std::string& out_dir = study.out;
+  const std::string& emit_dir = study.emit;
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   if (a.csv != "-") check_output_file(a.csv, "--csv");
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   if (!emit_dir.empty()) check_output_dir(emit_dir, "--emit");
-  const StudyValues s = study_values(h_list, rtol_list, dt_list);
+  const StudyValues s = study_values(study.h, study.rtol, study.dt);
   {
     auto outputs = files_in("--out", out_dir, verify::study_dir_files());
     std::vector<std::string> emitted = {"jobs.txt"};
@@ -193,7 +194,7 @@ int cmd_converge(const CaseArgs& a, const std::string& h_list, const std::string
     check_distinct_paths(outputs, {{"CASE", a.case_path}});
   }
   if (!emit_dir.empty()) return emit_study(rc, s, emit_dir);
-  return report_study(run_study(rc, s, jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,
+  return report_study(run_study(rc, s, study.jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,
                       out_dir);
 }
 

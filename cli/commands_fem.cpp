@@ -42,100 +42,118 @@ void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o) {
 
 }  // namespace
 
-int cmd_fem(const CaseArgs& a, const std::string& x1_range, const std::string& json_path,
-            const std::string& history_path, const std::string& history_x,
-            const std::string& history_x1, const std::string& export_path) {
-  const ResolvedCase rc = resolve(a.case_path, a.sets);
+namespace {
+
+void check_fem_outputs(const CaseArgs& a, const FemArgs& f) {
   check_output_file(a.csv, "--csv");
-  if (!json_path.empty()) check_output_file(json_path, "--json");
-  if (!history_path.empty()) check_output_file(history_path, "--history");
-  if (!export_path.empty()) check_output_file(export_path, "--export-history");
+  if (!f.json.empty()) check_output_file(f.json, "--json");
+  if (!f.history.empty()) check_output_file(f.history, "--history");
+  if (!f.export_history.empty()) check_output_file(f.export_history, "--export-history");
   check_distinct_paths({{"--csv", a.csv},
-                        {"--json", json_path},
-                        {"--history", history_path},
-                        {"--export-history", export_path}},
+                        {"--json", f.json},
+                        {"--history", f.history},
+                        {"--export-history", f.export_history}},
                        {{"CASE", a.case_path}});
+}
+
+/// Comma-separated values or FROM:TO:STEP ranges.
+std::vector<double> point_list(const std::string& text, const char* field) {
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const auto comma = text.find(',', start);
+    const auto part =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto r = parse_range(part, field);
+    out.insert(out.end(), r.begin(), r.end());
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+/// The case's FE options with the flags applied and checked; a window error
+/// names --x1 when the window came from it.
+fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
   fem::FemOptions o = fem_options(rc.c);
-  if (!x1_range.empty()) {
-    const auto x = parse_range(x1_range, "--x1");
+  if (!f.x1.empty()) {
+    const auto x = parse_range(f.x1, "--x1");
     o.x1_min = x.front();
     o.x1_max = x.back();
     o.dx1 = x.size() > 1 ? x[1] - x[0] : 1.0;
   }
-  try {  // the window's keys came from --x1 when it is given: name the flag
+  try {
     fem::check(o);
     fem::plan(rc.c.model, rc.load, o);
   } catch (const InputError& e) {
     const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == "fem.dx1";
-    if (!x1_range.empty() && window)
-      throw InputError("--x1", fmt::format("'{}': {}", x1_range, e.what()));
+    if (!f.x1.empty() && window) throw InputError("--x1", fmt::format("'{}': {}", f.x1, e.what()));
     throw;
   }
-  auto list = [](const std::string& text, const char* field) {
-    std::vector<double> out;
-    std::size_t start = 0;
-    while (start <= text.size() && !text.empty()) {
-      const auto comma = text.find(',', start);
-      const auto part =
-          text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-      const auto r = parse_range(part, field);
-      out.insert(out.end(), r.begin(), r.end());
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    return out;
-  };
-  o.history_x = list(history_x, "--history-x");
-  o.history_x1 = list(history_x1, "--history-x1");
-  if (!history_path.empty() && o.history_x.empty() && o.history_x1.empty())
+  o.history_x = point_list(f.history_x, "--history-x");
+  o.history_x1 = point_list(f.history_x1, "--history-x1");
+  if (!f.history.empty() && o.history_x.empty() && o.history_x1.empty())
     throw InputError("--history", "give --history-x and/or --history-x1 points");
-  if (history_path.empty() && !(o.history_x.empty() && o.history_x1.empty()))
+  if (f.history.empty() && !(o.history_x.empty() && o.history_x1.empty()))
     throw InputError(o.history_x.empty() ? "--history-x1" : "--history-x",
                      "history points need --history FILE to be written to");
   check_history_points(rc, o);
   o.progress = std::getenv("CI") == nullptr;
-  o.export_history = !export_path.empty();
+  o.export_history = !f.export_history.empty();
+  return o;
+}
+
+void write_histories(const fem::FemOptions& o, const fem::FemResult& r, const std::string& path) {
+  std::vector<std::string> cols = {"t"};
+  for (double x : o.history_x) cols.push_back("w_x_" + format_exact(x));
+  for (double x : o.history_x1) cols.push_back("w_x1_" + format_exact(x));
+  CsvTable h(cols);
+  for (std::size_t k = 0; k < r.history.t.size(); ++k) {
+    std::vector<double> row = {r.history.t[k]};
+    for (const auto& fixed : r.history.fixed) row.push_back(fixed[k]);
+    for (const auto& m : r.history.moving) row.push_back(m[k]);
+    h.add_row(row);
+  }
+  h.write(path);
+}
+
+/// The external-results format of compare/external.hpp (docs/verification.md,
+/// "Checking another FE code").
+void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
+                            const std::string& path) {
+  write_output(path, [&](std::ostream& out) {
+    out << "# tbeam-fe-history 1\n";
+    std::string source = rc.c.source;  // one comment line, whatever the path holds
+    for (char& c : source)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    out << "# written by tbeam fem from " << source << "\n";
+    out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";
+    out << "t,x,w,theta\n";
+    for (const auto& row : r.history.nodes)
+      out << format_exact(row[0]) << ',' << format_exact(row[1]) << ',' << format_exact(row[2])
+          << ',' << format_exact(row[3]) << '\n';
+  });
+}
+
+}  // namespace
+
+int cmd_fem(const CaseArgs& a, const FemArgs& f) {
+  const ResolvedCase rc = resolve(a.case_path, a.sets);
+  check_fem_outputs(a, f);
+  const fem::FemOptions o = options_from_flags(rc, f);
   // The plan's warnings before the run, not after it.
   for (const auto& w : fem::plan(rc.c.model, rc.load, o).warnings)
     std::cerr << "tbeam: warning: " << w << '\n';
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
-
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)
     t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),
                p.V.real(), p.V.imag()});
   // Files first, the CSV (stdout by default) last: a failed write leaves no
   // result on stdout.
-  if (!json_path.empty()) write_json(json_path, fem_json(r));
-  if (!history_path.empty()) {
-    std::vector<std::string> cols = {"t"};
-    for (double x : o.history_x) cols.push_back("w_x_" + format_exact(x));
-    for (double x : o.history_x1) cols.push_back("w_x1_" + format_exact(x));
-    CsvTable h(cols);
-    for (std::size_t k = 0; k < r.history.t.size(); ++k) {
-      std::vector<double> row = {r.history.t[k]};
-      for (const auto& f : r.history.fixed) row.push_back(f[k]);
-      for (const auto& m : r.history.moving) row.push_back(m[k]);
-      h.add_row(row);
-    }
-    h.write(history_path);
-  }
-  if (!export_path.empty()) {
-    // The external-results format of compare/external.hpp (docs/verification.md, "Checking another
-    // FE code").
-    write_output(export_path, [&](std::ostream& out) {
-      out << "# tbeam-fe-history 1\n";
-      std::string source = rc.c.source;  // one comment line, whatever the path holds
-      for (char& c : source)
-        if (static_cast<unsigned char>(c) < 0x20) c = '?';
-      out << "# written by tbeam fem from " << source << "\n";
-      out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";
-      out << "t,x,w,theta\n";
-      for (const auto& row : r.history.nodes)
-        out << format_exact(row[0]) << ',' << format_exact(row[1]) << ',' << format_exact(row[2])
-            << ',' << format_exact(row[3]) << '\n';
-    });
-  }
+  if (!f.json.empty()) write_json(f.json, fem_json(r));
+  if (!f.history.empty()) write_histories(o, r, f.history);
+  if (!f.export_history.empty()) write_exported_history(rc, r, f.export_history);
   t.write(a.csv);
   std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
                            r.stats.steps, r.stats.integrator, r.stats.wall_seconds);
