@@ -83,96 +83,53 @@ double finite_number(const std::string& cell, const std::string& where) {
 
 }  // namespace
 
-ExternalHistory read_external_history(std::istream& in, const std::string& path) {
-  ExternalHistory h;
-  bool have_start = false, have_header = false;
-  int col_t = -1, col_x = -1, col_w = -1, col_th = -1;
-  std::map<double, std::vector<std::array<double, 3>>> rows;
-  std::string line;
-  long lineno = 0, count = 0;
-  bool have_version = false;
-  while (bounded_getline(in, line, path, lineno + 1)) {
-    ++lineno;
-    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
-    if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
-    if (line.empty()) continue;
-    const std::string where = fmt::format("{}:{}", path, lineno);
-    if (!have_version) {  // the first line names the format and its version
-      if (line.rfind("# tbeam-fe-history", 0) != 0)
-        throw InputError("--fe-results",
-                         fmt::format("{}: the first line must be '# tbeam-fe-history 1' (the "
-                                     "format's version line)",
-                                     where));
-      std::string version = line.substr(18);
-      version.erase(0, version.find_first_not_of(" \t"));
-      version.erase(version.find_last_not_of(" \t") + 1);
-      if (version != "1")
-        throw InputError("--fe-results",
-                         fmt::format("{}: format version '{}' is not 1, the one this tbeam reads",
-                                     where, version));
-      have_version = true;
-      continue;
-    }
-    if (line[0] == '#') {
-      const auto eq = line.find('=');
-      const auto key = line.find("x_start");
-      if (eq != std::string::npos && key != std::string::npos && key < eq) {
-        if (have_header)
-          throw InputError("--fe-results",
-                           fmt::format("{}: x_start must come before the header row", where));
-        if (have_start)
-          throw InputError("--fe-results", fmt::format("{}: x_start is given twice", where));
-        h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
-        have_start = true;
-      }
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) cells.push_back(cell);
-    if (!have_header) {
-      for (int c = 0; c < static_cast<int>(cells.size()); ++c) {
-        int* col = cells[c] == "t"       ? &col_t
-                   : cells[c] == "x"     ? &col_x
-                   : cells[c] == "w"     ? &col_w
-                   : cells[c] == "theta" ? &col_th
-                                         : nullptr;
-        if (!col || *col >= 0)
-          throw InputError("--fe-results",
-                           fmt::format("{}: header column '{}' is {}; the columns are t, x, w "
-                                       "and optionally theta, each once",
-                                       where, cells[c], col ? "given twice" : "unknown"));
-        *col = c;
-      }
-      if (col_t < 0 || col_x < 0 || col_w < 0)
-        throw InputError(
-            "--fe-results",
-            fmt::format("{}: header must name columns t, x, w (theta optional)", where));
-      h.has_theta = col_th >= 0;
-      have_header = true;
-      continue;
-    }
-    auto num = [&](int c) {
-      if (c >= static_cast<int>(cells.size()))
-        throw InputError("--fe-results", fmt::format("{}: too few columns", where));
-      return finite_number(cells[c], where);
-    };
-    if (++count > kMaxExternalRows)
-      throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
-                                                   static_cast<double>(kMaxExternalRows)));
-    rows[num(col_t)].push_back({num(col_x), num(col_w), h.has_theta ? num(col_th) : 0.0});
+namespace {
+
+/// The version line, required first: "# tbeam-fe-history 1" exactly.
+void check_version_line(const std::string& line, const std::string& where) {
+  if (line.rfind("# tbeam-fe-history", 0) != 0)
+    throw InputError("--fe-results", fmt::format("{}: the first line must be '# tbeam-fe-history "
+                                                 "1' (the format's version line)",
+                                                 where));
+  std::string version = line.substr(18);
+  version.erase(0, version.find_first_not_of(" \t"));
+  version.erase(version.find_last_not_of(" \t") + 1);
+  if (version != "1")
+    throw InputError(
+        "--fe-results",
+        fmt::format("{}: format version '{}' is not 1, the one this tbeam reads", where, version));
+}
+
+struct Columns {
+  int t = -1, x = -1, w = -1, theta = -1;
+};
+
+/// The header row: t, x, w and optionally theta, each once, nothing else.
+Columns header_columns(const std::vector<std::string>& cells, const std::string& where) {
+  Columns c;
+  for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
+    int* col = cells[k] == "t"       ? &c.t
+               : cells[k] == "x"     ? &c.x
+               : cells[k] == "w"     ? &c.w
+               : cells[k] == "theta" ? &c.theta
+                                     : nullptr;
+    if (!col || *col >= 0)
+      throw InputError("--fe-results",
+                       fmt::format("{}: header column '{}' is {}; the columns are t, x, w and "
+                                   "optionally theta, each once",
+                                   where, cells[k], col ? "given twice" : "unknown"));
+    *col = k;
   }
-  if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
-  if (!have_version)
+  if (c.t < 0 || c.x < 0 || c.w < 0)
     throw InputError("--fe-results",
-                     fmt::format("{}: the first comment '# tbeam-fe-history 1' is missing (the "
-                                 "format's version line)",
-                                 path));
-  if (!have_start)
-    throw InputError("--fe-results",
-                     fmt::format("{}: the header comment '# x_start = <m>' is missing", path));
-  if (rows.empty()) throw InputError("--fe-results", fmt::format("{}: no data rows", path));
+                     fmt::format("{}: header must name columns t, x, w (theta optional)", where));
+  return c;
+}
+
+using Rows = std::map<double, std::vector<std::array<double, 3>>>;  // t → (x, w, θ)
+
+/// Rows grouped by time, sorted by x, no node twice at one time.
+void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
   for (auto& [t, r] : rows) {
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
     for (std::size_t i = 1; i < r.size(); ++i)
@@ -186,6 +143,69 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     h.w.push_back(std::move(w));
     h.theta.push_back(std::move(th));
   }
+}
+
+}  // namespace
+
+ExternalHistory read_external_history(std::istream& in, const std::string& path) {
+  ExternalHistory h;
+  bool have_version = false, have_start = false, have_header = false;
+  Columns col;
+  Rows rows;
+  std::string line;
+  long lineno = 0, count = 0;
+  while (bounded_getline(in, line, path, lineno + 1)) {
+    ++lineno;
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
+    if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
+    if (line.empty()) continue;
+    const std::string where = fmt::format("{}:{}", path, lineno);
+    if (!have_version) {
+      check_version_line(line, where);
+      have_version = true;
+      continue;
+    }
+    if (line[0] == '#') {
+      const auto eq = line.find('='), key = line.find("x_start");
+      if (eq == std::string::npos || key == std::string::npos || key > eq) continue;
+      if (have_header)
+        throw InputError("--fe-results",
+                         fmt::format("{}: x_start must come before the header row", where));
+      if (have_start)
+        throw InputError("--fe-results", fmt::format("{}: x_start is given twice", where));
+      h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
+      have_start = true;
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    if (!have_header) {
+      col = header_columns(cells, where);
+      h.has_theta = col.theta >= 0;
+      have_header = true;
+      continue;
+    }
+    auto num = [&](int c) {
+      if (c >= static_cast<int>(cells.size()))
+        throw InputError("--fe-results", fmt::format("{}: too few columns", where));
+      return finite_number(cells[c], where);
+    };
+    if (++count > kMaxExternalRows)
+      throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
+                                                   static_cast<double>(kMaxExternalRows)));
+    rows[num(col.t)].push_back({num(col.x), num(col.w), h.has_theta ? num(col.theta) : 0.0});
+  }
+  if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
+  if (!have_version)
+    throw InputError("--fe-results", fmt::format("{}: empty (the format's first line is '# "
+                                                 "tbeam-fe-history 1')",
+                                                 path));
+  if (!have_start)
+    throw InputError("--fe-results",
+                     fmt::format("{}: the header comment '# x_start = <m>' is missing", path));
+  if (rows.empty()) throw InputError("--fe-results", fmt::format("{}: no data rows", path));
+  fill_history(rows, path, h);
   return h;
 }
 
