@@ -203,27 +203,21 @@ std::string independent_check(const Model& m, const MovingLoad& L, const std::ve
 
 }  // namespace
 
-int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range) {
-  const ResolvedCase rc = resolve(a.case_path, a.sets);
-  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
-  {
-    auto outputs = files_in("--out", out_dir, paper_figure_files());
-    for (const auto& f :
-         files_in("--out", out_dir, {"response_corrected.csv", "response_paper.csv"}))
-      outputs.push_back(f);
-    check_distinct_paths(outputs, {{"CASE", a.case_path}});
+namespace {
+
+/// Text accumulated for printing at the end (a numerical error part-way
+/// leaves no partial summary on stdout).
+struct Text {
+  std::string out;
+  template <class... A>
+  void operator()(fmt::format_string<A...> f, A&&... args) {
+    fmt::format_to(std::back_inserter(out), f, std::forward<A>(args)...);
   }
+};
+
+void say_case(Text& say, const ResolvedCase& rc) {
   const Model& m = rc.c.model;
   const MovingLoad& L = rc.load;
-  Model undamped = m;
-  undamped.cd = 0.0;
-  const auto x = parse_range(x1_range, "--x1");
-  // Everything is printed at the end: a numerical error part-way leaves no partial summary.
-  std::string out;
-  auto say = [&out](auto&&... args) {
-    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
-  };
-
   say("tbeam {} — case '{}' ({})\n", TBEAM_VERSION, rc.c.name, rc.c.source);
   if (!rc.c.description.empty()) say("  {}\n", rc.c.description);
   say("\nBeam        E = {:.6g} Pa, G = {:.6g} Pa, A = {:.6g} m², I = {:.6g} m⁴, k' = {:.4g}\n",
@@ -236,7 +230,11 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
   if (std::isfinite(rc.omega_r)) say(" (= {:.4g} omega_r)", L.omega / rc.omega_r);
   say("\nFormulation {} (default corrected; 'paper' = eqs 21-22 as printed)\n\n",
       analytic::to_string(rc.formulation));
+}
 
+void say_characteristic(Text& say, const Model& m, const MovingLoad& L) {
+  Model undamped = m;
+  undamped.cd = 0.0;
   say("Undamped characteristic speeds and frequencies\n");
   say("  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
       m.shear_wave_speed(), m.bar_speed());
@@ -253,9 +251,10 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
       list(analytic::critical_velocities(undamped, L.omega), true));
   say("  resonant frequencies at v = {:.2f} m/s (< 1e4 rad/s): {} rad/s\n\n", L.v,
       list(analytic::resonant_frequencies(undamped, L.v, 1e4), false));
+}
 
-  const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
-  const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
+void say_roots_and_stiffness(Text& say, const analytic::MovingLoadSolution& corr,
+                             const analytic::MovingLoadSolution& pap) {
   const auto& w = corr.wave_numbers();
   say("Wave numbers (eq 13) [1/m]{}\n",
       w.limiting_absorption
@@ -263,7 +262,6 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
           : "");
   say("  rear  (x1 <= 0)  p1 = {}   p3 = {}\n", c2s(w.p1), c2s(w.p3));
   say("  front (x1 >= 0)  p2 = {}   p4 = {}\n\n", c2s(w.p2), c2s(w.p4));
-
   say("Dynamic stiffness K = K+ + K- (eq 23)\n");
   say("  {:<6} {:>32} {:>32}\n", "", "corrected", "paper (as printed)");
   const char* names[4] = {"K11", "K12", "K21", "K22"};
@@ -271,8 +269,11 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
     say("  {:<6} {:>32} {:>32}\n", names[i], c2s(corr.stiffness().total(i / 2, i % 2)),
         c2s(pap.stiffness().total(i / 2, i % 2)));
   say("  {:<6} {:>32} {:>32}\n\n", "det", c2s(corr.stiffness().det), c2s(pap.stiffness().det));
+}
 
-  const auto rcorr = corr.sample(x), rpap = pap.sample(x);
+void say_peaks(Text& say, const Model& m, const MovingLoad& L, const std::vector<double>& x,
+               const std::vector<analytic::ResponsePoint>& rcorr,
+               const std::vector<analytic::ResponsePoint>& rpap) {
   const auto pc = peaks(rcorr), pp = peaks(rpap);
   say("Response peaks on x1 in [{}, {}] m\n", x.front(), x.back());
   say("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>16}\n", "", "corrected", "at x1 [m]", "paper",
@@ -286,26 +287,54 @@ int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string
   say("  (for a transverse load the printed K scales the response by 1 - m v^2/(k'AG - N) = "
       "{:.6f}; docs/theory.md, load jump conditions)\n\n",
       factor);
+}
 
+/// The response CSVs and the paper's figures in `out_dir`; the files written.
+std::vector<std::string> write_summary_files(const ResolvedCase& rc, const std::string& out_dir,
+                                             const std::vector<analytic::ResponsePoint>& rcorr,
+                                             const std::vector<analytic::ResponsePoint>& rpap) {
+  std::filesystem::create_directories(out_dir);
+  std::vector<std::string> files;
+  for (const auto& [pts, name] :
+       {std::pair{&rcorr, "response_corrected.csv"}, std::pair{&rpap, "response_paper.csv"}}) {
+    CsvTable t(kResponseColumns);
+    for (const auto& p : *pts) add_response_row(t, p);
+    const std::string path = out_dir + "/" + name;
+    t.write(path);
+    files.push_back(path);
+  }
+  const auto figs = write_paper_figures(rc, out_dir, true);
+  files.insert(files.end(), figs.begin(), figs.end());
+  return files;
+}
+
+}  // namespace
+
+int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range) {
+  const ResolvedCase rc = resolve(a.case_path, a.sets);
+  if (!out_dir.empty()) check_output_dir(out_dir, "--out");
+  auto outputs = files_in("--out", out_dir, paper_figure_files());
+  for (const auto& f : files_in("--out", out_dir, {"response_corrected.csv", "response_paper.csv"}))
+    outputs.push_back(f);
+  check_distinct_paths(outputs, {{"CASE", a.case_path}});
+  const Model& m = rc.c.model;
+  const MovingLoad& L = rc.load;
+  const auto x = parse_range(x1_range, "--x1");
+  Text say;
+  say_case(say, rc);
+  say_characteristic(say, m, L);
+  const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
+  const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
+  say_roots_and_stiffness(say, corr, pap);
+  const auto rcorr = corr.sample(x), rpap = pap.sample(x);
+  say_peaks(say, m, L, x, rcorr, rpap);
   say("{}", independent_check(m, L, x, rcorr, rpap));
-
   if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
-    std::vector<std::string> files;
-    for (const auto& [pts, name] :
-         {std::pair{&rcorr, "response_corrected.csv"}, std::pair{&rpap, "response_paper.csv"}}) {
-      CsvTable t(kResponseColumns);
-      for (const auto& p : *pts) add_response_row(t, p);
-      const std::string path = out_dir + "/" + name;
-      t.write(path);
-      files.push_back(path);
-    }
-    const auto figs = write_paper_figures(rc, out_dir, true);
-    files.insert(files.end(), figs.begin(), figs.end());
+    const auto files = write_summary_files(rc, out_dir, rcorr, rpap);
     say("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
         files.size(), out_dir);
   }
-  std::cout << out;
+  std::cout << say.out;
   return 0;
 }
 
