@@ -37,6 +37,48 @@ GeneralizedAlpha GeneralizedAlpha::from_rho_inf(double rho_inf) {
   return g;
 }
 
+namespace {
+
+/// rhs += M p + C q − αf K u, in one pass over the shared pattern when `fused`.
+void add_products(const NewmarkProblem& pr, bool fused, double af, const Eigen::VectorXd& p,
+                  const Eigen::VectorXd& q, const Eigen::VectorXd& u, Eigen::VectorXd& rhs) {
+  if (!fused) {
+    rhs += pr.M * p + pr.C * q;
+    if (af != 0.0) rhs -= af * (pr.K * u);
+    return;
+  }
+  const Eigen::Index n = pr.M.rows();
+  const int* colptr = pr.M.outerIndexPtr();
+  const int* row = pr.M.innerIndexPtr();
+  const double *mv = pr.M.valuePtr(), *cv = pr.C.valuePtr(), *kv = pr.K.valuePtr();
+  if (af == 0.0) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double pj = p[j], qj = q[j];
+      for (int i = colptr[j]; i < colptr[j + 1]; ++i) rhs[row[i]] += mv[i] * pj + cv[i] * qj;
+    }
+    return;
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double pj = p[j], qj = q[j], rj = -af * u[j];
+    for (int i = colptr[j]; i < colptr[j + 1]; ++i)
+      rhs[row[i]] += mv[i] * pj + cv[i] * qj + kv[i] * rj;
+  }
+}
+
+/// An output at t_out = t_n + s dt inside a step: cubic Hermite on (u, v) at
+/// both ends, O(dt⁴) locally, below the scheme's O(dt²).
+void observe_hermite(double t_out, double s, double dt, const Eigen::VectorXd& u,
+                     const Eigen::VectorXd& v, const Eigen::VectorXd& un, const Eigen::VectorXd& vn,
+                     Eigen::VectorXd& ui, Eigen::VectorXd& vi, const NewmarkObserver& observer) {
+  const double s2 = s * s, s3 = s2 * s;
+  ui = (2 * s3 - 3 * s2 + 1) * u + (dt * (s3 - 2 * s2 + s)) * v + (3 * s2 - 2 * s3) * un +
+       (dt * (s3 - s2)) * vn;
+  vi = ((6 * s2 - 6 * s) / dt) * (u - un) + (3 * s2 - 4 * s + 1) * v + (3 * s2 - 2 * s) * vn;
+  observer(t_out, ui, vi);
+}
+
+}  // namespace
+
 NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptions& options,
                                const std::vector<double>& outputs, const NewmarkObserver& observer,
                                const std::function<void(double)>& progress) {
@@ -93,40 +135,16 @@ NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptio
       rhs = (1.0 - af) * f + af * f_old;
     else
       rhs = f;
-    if (fused) {
-      const int* colptr = M.outerIndexPtr();
-      const int* row = M.innerIndexPtr();
-      const double *mv = M.valuePtr(), *cv = C.valuePtr(), *kv = K.valuePtr();
-      if (af == 0.0) {
-        for (Eigen::Index j = 0; j < n; ++j) {
-          const double pj = p[j], qj = q[j];
-          for (int i = colptr[j]; i < colptr[j + 1]; ++i) rhs[row[i]] += mv[i] * pj + cv[i] * qj;
-        }
-      } else {
-        for (Eigen::Index j = 0; j < n; ++j) {
-          const double pj = p[j], qj = q[j], rj = -af * u[j];
-          for (int i = colptr[j]; i < colptr[j + 1]; ++i)
-            rhs[row[i]] += mv[i] * pj + cv[i] * qj + kv[i] * rj;
-        }
-      }
-    } else {
-      rhs += M * p + C * q;
-      if (af != 0.0) rhs -= af * (K * u);
-    }
+    add_products(problem, fused, af, p, q, u, rhs);
     un = solver.solve(rhs);
     an = c0 * (un - u) - c2 * v - c3 * a;
     vn = v + dt * ((1.0 - gamma) * a + gamma * an);
     // Outputs inside (t − dt, t): cubic Hermite on (u, v) at both ends, O(dt⁴)
     // locally, below the scheme's O(dt²); outputs on the step are the step.
     while (next < outputs.size() && outputs[next] < t - 1e-9 * dt) {
-      const double s = (outputs[next] - (t - dt)) / dt;
-      if (s > 1e-9) {  // (an output at or before the previous step was passed already)
-        const double s2 = s * s, s3 = s2 * s;
-        ui = (2 * s3 - 3 * s2 + 1) * u + (dt * (s3 - 2 * s2 + s)) * v + (3 * s2 - 2 * s3) * un +
-             (dt * (s3 - s2)) * vn;
-        vi = ((6 * s2 - 6 * s) / dt) * (u - un) + (3 * s2 - 4 * s + 1) * v + (3 * s2 - 2 * s) * vn;
-        observer(outputs[next], ui, vi);
-      }
+      const double s_in = (outputs[next] - (t - dt)) / dt;
+      // (an output at or before the previous step was passed already)
+      if (s_in > 1e-9) observe_hermite(outputs[next], s_in, dt, u, v, un, vn, ui, vi, observer);
       ++next;
     }
     u.swap(un);
