@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <istream>
@@ -209,20 +210,66 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
   return h;
 }
 
-Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
-                            const std::vector<double>& x1, int periods) {
-  const double t_last = h.times.back();
-  const double t_first = L.omega > 0 ? t_last - periods * 2 * M_PI / L.omega : h.times.front();
-  PeriodFit<2> fit(x1.size(), L.omega);
+namespace {
+
+/// The second pass over the fitted window: offsets and residuals against the fit.
+template <class InWindow, class Sample>
+SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
+                               const std::vector<double>& x1, const PeriodFit<2>& fit,
+                               const Series& s, const InWindow& in_window, const Sample& sample,
+                               double exclude) {
+  SteadyEvidence e;
+  std::array<double, 2> scale = {0, 0};
+  for (int k = 0; k < 2; ++k)
+    for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    const auto a = fit.offset(j);
+    for (int k = 0; k < 2; ++k) e.offset[k] = std::max(e.offset[k], std::abs(a[k]));
+  }
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     const double t = h.times[k];
-    if (t < t_first - 1e-12 * std::abs(t_last)) continue;
+    if (!in_window(t)) continue;
+    const std::complex<double> phase = std::polar(1.0, L.omega * t);
     for (std::size_t j = 0; j < x1.size(); ++j) {
-      const double x = h.x_start + L.v * t + x1[j];
-      const std::string what = fmt::format("t = {} s", t);
-      const double q[2] = {lagrange4(h.x[k], h.w[k], x, what),
-                           h.has_theta ? lagrange4(h.x[k], h.theta[k], x, what) : 0.0};
-      fit.add(t, j, q);
+      if (std::abs(x1[j]) < exclude) continue;
+      double q[2];
+      sample(k, j, q);
+      const auto a = fit.offset(j);
+      for (int c = 0; c < 2; ++c) {
+        const double model = L.omega > 0 ? a[c] + (s.q[c][j] * phase).real() : s.q[c][j].real();
+        e.residual[c] = std::max(e.residual[c], std::abs(q[c] - model));
+      }
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    e.offset[k] = scale[k] > 0 ? e.offset[k] / scale[k] : 0.0;
+    e.residual[k] = scale[k] > 0 ? e.residual[k] / scale[k] : 0.0;
+  }
+  return e;
+}
+
+}  // namespace
+
+Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
+                            const std::vector<double>& x1, int periods, SteadyEvidence* evidence,
+                            double exclude) {
+  const double t_last = h.times.back();
+  const double t_first = L.omega > 0 ? t_last - periods * 2 * M_PI / L.omega : h.times.front();
+  auto in_window = [&](double t) { return !(t < t_first - 1e-12 * std::abs(t_last)); };
+  auto sample = [&](std::size_t k, std::size_t j, double* q) {
+    const double t = h.times[k];
+    const double x = h.x_start + L.v * t + x1[j];
+    const std::string what = fmt::format("t = {} s", t);
+    q[0] = lagrange4(h.x[k], h.w[k], x, what);
+    q[1] = h.has_theta ? lagrange4(h.x[k], h.theta[k], x, what) : 0.0;
+  };
+  PeriodFit<2> fit(x1.size(), L.omega);
+  for (std::size_t k = 0; k < h.times.size(); ++k) {
+    if (!in_window(h.times[k])) continue;
+    for (std::size_t j = 0; j < x1.size(); ++j) {
+      double q[2];
+      sample(k, j, q);
+      fit.add(h.times[k], j, q);
     }
   }
   if (fit.samples() < (L.omega > 0 ? 8u : 1u))
@@ -238,6 +285,7 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     s.q[1][j] = r[1];
   }
   s.present = {true, h.has_theta, false, false};
+  if (evidence) *evidence = steady_evidence(h, L, x1, fit, s, in_window, sample, exclude);
   return s;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tbeam/compare/external.hpp"
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::compare {
@@ -112,6 +113,25 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
           "the closed-form {} is zero on the gated window (no load?): a relative error against "
           "nothing cannot be judged",
           kQuantityNames[k]);
+  }
+  return "";
+}
+
+std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const GateOptions& g) {
+  for (int k = 0; k < 2; ++k) {
+    if (!test.present[k]) continue;
+    if (e.offset[k] > g.tol[k])
+      return fmt::format(
+          "the file is not a steady response at omega: {} has a constant part of "
+          "{:.3g} of its amplitude (allowed <= compare.tol_{} = {:g})",
+          kQuantityNames[k], e.offset[k], kQuantityNames[k], g.tol[k]);
+    if (e.residual[k] > g.tol[k])
+      return fmt::format(
+          "the file is not a steady response at omega: {} deviates from A + "
+          "Re(Q e^{{i omega t}}) by {:.3g} of its amplitude away from the load "
+          "(allowed <= compare.tol_{} = {:g}): a static part, harmonics, drift or "
+          "a start-up transient",
+          kQuantityNames[k], e.residual[k], kQuantityNames[k], g.tol[k]);
   }
   return "";
 }

@@ -4,7 +4,9 @@
 // crash, no hang, and nothing written or damaged.
 #include <sys/stat.h>
 
+#include <cctype>
 #include <chrono>
+#include <cmath>
 
 #include "cli_run.hpp"
 
@@ -476,4 +478,45 @@ TEST(GateIntegrity, MoreKeysNamedAndHistoriesStricter) {
                                  "# tbeam-fe-history 1\n# x_start = 0\nt,x,w,foo\n"})
     expect_bad_input("verify " + kConstant + " --fe-results " + history("h.csv", head),
                      "--fe-results");
+}
+
+// ---- a third review ----
+
+TEST(GateIntegrity, ExternalHistoriesMustBeSteadyAtOmega) {
+  // The fit A + Re(Q e^{iωt}) ignores what is not at ω: a constant 1e-2 m (20×
+  // the response) or a 2ω part twice the response passed with the clean
+  // table. Both are now "cannot judge"; the clean export still passes.
+  const fs::path d = scratch_dir();
+  const auto h = (d / "h.csv").string();
+  ASSERT_EQ(
+      run("fem " + kCase + " --set fem.integrator=newmark --csv /dev/null --export-history " + h)
+          .code,
+      0);
+  EXPECT_EQ(run("verify " + kCase + " --fe-results " + h).code, 0);
+  std::ifstream in(h);
+  std::ofstream off(d / "off.csv"), two(d / "2w.csv");
+  const double omega = 391.5154;  // ≈ ω_r of the case; any nearby frequency is far from steady
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) {
+      off << line << '\n';
+      two << line << '\n';
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string t, x, w, th;
+    std::getline(ss, t, ',');
+    std::getline(ss, x, ',');
+    std::getline(ss, w, ',');
+    std::getline(ss, th, ',');
+    const double wt = std::stod(w), tt = std::stod(t);
+    off << t << ',' << x << ',' << wt + 1e-2 << ',' << th << '\n';
+    two << t << ',' << x << ',' << wt + 1e-3 * std::cos(2 * omega * tt) << ',' << th << '\n';
+  }
+  off.close();
+  two.close();
+  for (const char* f : {"off.csv", "2w.csv"}) {
+    const auto r = run("verify " + kCase + " --fe-results " + (d / f).string());
+    EXPECT_EQ(r.code, 3) << f << r.out;
+    EXPECT_NE(r.err.find("not a steady response"), std::string::npos) << r.err;
+  }
 }

@@ -44,19 +44,29 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
                       periods, T, span, span / T,
                       std::max(1, static_cast<int>(std::floor(span / T * (1 + 1e-6))))));
   }
-  const auto s = compare::extract_steady_state(h, rc.load, x1, periods);
   // excluded zone from the node spacing of the external mesh
   std::vector<double> dx;
   for (std::size_t i = 1; i < h.x.back().size(); ++i)
     dx.push_back(h.x.back()[i] - h.x.back()[i - 1]);
   std::nth_element(dx.begin(), dx.begin() + static_cast<long>(dx.size() / 2), dx.end());
   const double spacing = dx.empty() ? o.dx1 : dx[dx.size() / 2];
+  compare::SteadyEvidence evidence;
+  const auto s = compare::extract_steady_state(h, rc.load, x1, periods, &evidence,
+                                               r.gate.exclude_elements * spacing);
   r.fem = {
       {"file", fe_results},       {"times", h.times.size()}, {"nodes_last_time", h.x.back().size()},
       {"has_theta", h.has_theta}, {"x_start", h.x_start},    {"node_spacing", spacing}};
+  r.fem["steady"] = {{"offset", {{"Phi", evidence.offset[0]}, {"Psi", evidence.offset[1]}}},
+                     {"residual", {{"Phi", evidence.residual[0]}, {"Psi", evidence.residual[1]}}}};
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
   r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation);
+  if (r.v.gate.verdict != compare::Verdict::cannot_judge)
+    if (auto why = compare::steadiness_reason(evidence, s, r.gate); !why.empty()) {
+      r.v.gate.verdict = compare::Verdict::cannot_judge;
+      r.v.gate.pass = false;
+      r.v.gate.reason = why;
+    }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 // interpolation over the nodes (O(h⁴) for smooth fields).
 #pragma once
 
+#include <array>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -40,8 +41,21 @@ ExternalHistory read_external_history(const std::string& path);
 /// The same from a stream; `path` names it in errors.
 ExternalHistory read_external_history(std::istream& in, const std::string& path);
 
+/// How well the fitted window is a steady response at ω, per quantity (Φ, Ψ),
+/// relative to the quantity's scale (max |Q| over the window; for ω = 0 the
+/// largest time average): `offset`, the largest fitted constant A (a steady
+/// response to a harmonic load has none), and `residual`, the largest
+/// deviation of a sample from A + Re(Q e^{iωt}) (anything not at ω — a static
+/// part, harmonics, drift, a start-up kick).
+struct SteadyEvidence {
+  std::array<double, 2> offset = {0, 0}, residual = {0, 0};
+};
+
 /// Moving-frame Φ (and Ψ if present) on `x1`. M and V are marked absent.
+/// The evidence leaves out |x1| < `exclude` (the gate's away window), where the
+/// node-crossing ripple of any C⁰ element concentrates.
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& load,
-                            const std::vector<double>& x1, int periods);
+                            const std::vector<double>& x1, int periods,
+                            SteadyEvidence* evidence = nullptr, double exclude = 0.0);
 
 }  // namespace tbeam::compare

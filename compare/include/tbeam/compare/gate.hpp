@@ -58,6 +58,15 @@ std::string reference_cannot_judge_reason(const Series& reference);
 std::string cannot_judge_reason(const Series& test, const Series& reference,
                                 const WindowErrors& gated);
 
+/// The steady-state part of the evidence rule for another code's history:
+/// a fitted offset or a residual (both relative, SteadyEvidence) above the
+/// quantity's tolerance means the file is not a steady response at ω — a static
+/// part, harmonics, drift or a start-up kick — and the fitted amplitude cannot
+/// be trusted. (tbeam's own exported histories: offsets ≤ 5.1e-6, residuals
+/// away from the load ≤ 2.1e-3 on the bundled cases.) Empty when steady.
+std::string steadiness_reason(const struct SteadyEvidence& e, const Series& test,
+                              const GateOptions& g);
+
 /// The gate: the evidence rule, then the tolerances. `test` and `reference`
 /// are the series the window errors were computed from.
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,

@@ -31,6 +31,14 @@ class PeriodFit {
     for (int k = 0; k < Q; ++k) sums_[j].col(k) += basis * q[k];
   }
   std::size_t samples() const { return samples_; }
+  /// The fitted constant A at point j (ω > 0; for ω = 0 it is the result itself).
+  std::array<double, Q> offset(std::size_t j) const {
+    std::array<double, Q> out{};
+    if (omega_ == 0.0) return out;
+    const Eigen::Matrix<double, 3, Q> c = G_.ldlt().solve(sums_[j]);
+    for (int k = 0; k < Q; ++k) out[k] = c(0, k);
+    return out;
+  }
 
   std::array<std::complex<double>, Q> result(std::size_t j) const {
     std::array<std::complex<double>, Q> out;
