@@ -2,6 +2,8 @@
 // arguments in, verify/ called, text out, the verdict mapped to an exit code.
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -112,6 +114,13 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
   // (and run its second half as a command of its own).
   if (emit_dir.find_first_of("\n\r") != std::string::npos)
     throw InputError("--emit", "the directory name contains a line break");
+  std::error_code ec;
+  if (std::filesystem::is_directory(emit_dir, ec))
+    for (const auto& e : std::filesystem::directory_iterator(emit_dir))
+      if (e.path().extension() == ".json" && e.path().filename().string().rfind("run_", 0) == 0)
+        throw InputError("--emit", fmt::format("'{}' holds results of an earlier study ({}): "
+                                               "emit into an empty directory",
+                                               emit_dir, e.path().filename().string()));
   std::filesystem::create_directories(emit_dir);
   std::string jobs_txt;
   for (std::size_t i = 0; i < s.values.size(); ++i) {
@@ -127,6 +136,27 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
       "{}/jobs.txt`); then `tbeam collect {} --param {}`\n",
       s.values.size(), emit_dir, emit_dir, emit_dir, s.param);
   return 0;
+}
+
+/// Newmark's step is rounded to a whole number of steps per sample spacing
+/// (fem/plan): two requested steps that round to one would repeat a run and
+/// give orders of 0/0. Refused, naming both.
+void check_effective_steps(const ResolvedCase& rc, const StudyValues& s) {
+  fem::FemOptions o = verify::fem_options(rc.c);
+  o.integrator = "newmark";
+  std::vector<std::pair<double, double>> used;  // (effective, requested)
+  for (double v : s.values) {
+    o.dt = v;
+    const double dt = fem::plan(rc.c.model, rc.load, o).dt;
+    for (const auto& [eff, req] : used)
+      if (eff == dt)
+        throw InputError("--dt", fmt::format("{} s and {} s both run with the step {} s (a whole "
+                                             "number of steps per sample): give steps that "
+                                             "stay distinct, e.g. the sample spacing over 1, 2, "
+                                             "4, … steps",
+                                             format_exact(req), format_exact(v), format_exact(dt)));
+    used.emplace_back(dt, v);
+  }
 }
 
 /// Independent verify runs, `jobs` at a time.
@@ -193,10 +223,68 @@ int cmd_converge(const CaseArgs& a, const StudyArgs& study) {
     outputs.insert(outputs.begin(), {{"--csv", a.csv}, {"--json", json_path}});
     check_distinct_paths(outputs, {{"CASE", a.case_path}});
   }
-  if (!emit_dir.empty()) return emit_study(rc, s, emit_dir);
+  if (!emit_dir.empty()) {
+    if (a.csv != "-" || !json_path.empty() || !out_dir.empty())
+      throw InputError(a.csv != "-"         ? "--csv"
+                       : !json_path.empty() ? "--json"
+                                            : "--out",
+                       "has no effect with --emit (no run is made; `tbeam collect` writes the "
+                       "study)");
+    return emit_study(rc, s, emit_dir);
+  }
+  if (s.param == "dt") check_effective_steps(rc, s);
   return report_study(run_study(rc, s, study.jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,
                       out_dir);
 }
+
+namespace {
+
+/// The number of commands in DIR/jobs.txt, or -1 without one.
+int jobs_listed(const std::string& dir) {
+  std::ifstream jobs(std::filesystem::path(dir) / "jobs.txt");
+  if (!jobs) return -1;
+  int n = 0;
+  for (std::string line; std::getline(jobs, line);) ++n;
+  return n;
+}
+
+/// A run_NN.json of an emitted study must be one of jobs.txt's runs and hold
+/// the parameter value its run_NN.toml was emitted with (a stale result of an
+/// earlier study in the same directory would otherwise be mixed in).
+void check_belongs_to_study(const std::filesystem::path& json, const std::string& param,
+                            int listed) {
+  const std::string stem = json.stem().string();  // run_NN
+  if (listed < 0) return;
+  int index = -1;
+  if (std::sscanf(stem.c_str(), "run_%d", &index) != 1 || index < 0 || index >= listed)
+    throw InputError("DIR", fmt::format("{} is not one of the {} runs jobs.txt lists (a result of "
+                                        "an earlier study?)",
+                                        json.string(), listed));
+  std::ifstream toml(json.parent_path() / (stem + ".toml"));
+  std::string header;
+  std::getline(toml, header);
+  const auto at = header.rfind("fem." + param + " = ");
+  if (at == std::string::npos) return;  // not emitted by converge: nothing to compare
+  const double emitted = std::strtod(header.c_str() + at + param.size() + 7, nullptr);
+  std::ifstream in(json);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return;  // reported by the reader
+  }
+  const double got = param == "h"                                    ? j.value("h", std::nan(""))
+                     : j.contains("fem") && j["fem"].contains(param) ? j["fem"][param].get<double>()
+                                                                     : std::nan("");
+  // h and rtol are used as given; a dt may be rounded to whole steps per sample
+  const double tol = param == "dt" ? 0.5 : 1e-12;
+  if (std::isfinite(got) && !(std::abs(got - emitted) <= tol * std::abs(emitted)))
+    throw InputError("DIR", fmt::format("{} holds {} = {}, but its case file was emitted with {} "
+                                        "(a result of an earlier study?)",
+                                        json.string(), param, got, emitted));
+}
+
+}  // namespace
 
 int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
                 const std::string& out_dir) {
@@ -206,10 +294,19 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
   if (!std::filesystem::is_directory(dir, ec))
     throw InputError("DIR", fmt::format("'{}' is not a directory", dir));
   std::vector<verify::StudyRow> rows;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() != ".json" || e.path().filename().string().rfind("run_", 0) != 0)
-      continue;
-    std::ifstream in(e.path());
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".json" && e.path().filename().string().rfind("run_", 0) == 0)
+      inputs.emplace_back("DIR", e.path().string());
+  auto outputs = files_in("--out", out_dir, verify::study_dir_files());
+  outputs.insert(outputs.begin(), {"--json", json_path});
+  check_distinct_paths(outputs, inputs);
+  const int listed = jobs_listed(dir);
+  for (const auto& [flag, file] : inputs) {
+    const std::filesystem::path path = file;
+    check_belongs_to_study(path, param, listed);
+    std::ifstream in(path);
+    const auto e = std::filesystem::directory_entry(path);
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(in);
@@ -220,17 +317,14 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
     rows.push_back(verify::row_from_json(j, param, e.path().string()));
   }
   // An emitted study lists its runs in jobs.txt: every one must have its result.
-  if (std::ifstream jobs(std::filesystem::path(dir) / "jobs.txt"); jobs) {
-    std::string line, missing;
-    int n = 0;
-    for (; std::getline(jobs, line); ++n)
-      if (!std::filesystem::exists(std::filesystem::path(dir) / fmt::format("run_{:02d}.json", n)))
-        missing += fmt::format("{}run_{:02d}.json", missing.empty() ? "" : ", ", n);
-    if (!missing.empty())
-      throw InputError("DIR", fmt::format("{}/jobs.txt lists {} runs; missing: {} (a study from "
-                                          "part of its runs is not the study asked for)",
-                                          dir, n, missing));
-  }
+  std::string missing;
+  for (int n = 0; n < listed; ++n)
+    if (!std::filesystem::exists(std::filesystem::path(dir) / fmt::format("run_{:02d}.json", n)))
+      missing += fmt::format("{}run_{:02d}.json", missing.empty() ? "" : ", ", n);
+  if (!missing.empty())
+    throw InputError("DIR", fmt::format("{}/jobs.txt lists {} runs; missing: {} (a study from "
+                                        "part of its runs is not the study asked for)",
+                                        dir, listed, missing));
   std::vector<double> params;
   for (const auto& r : rows) params.push_back(r.param);
   if (rows.size() >= 2) verify::require_distinct(params, "--param " + param);

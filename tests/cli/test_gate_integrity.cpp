@@ -520,3 +520,29 @@ TEST(GateIntegrity, ExternalHistoriesMustBeSteadyAtOmega) {
     EXPECT_NE(r.err.find("not a steady response"), std::string::npos) << r.err;
   }
 }
+
+TEST(GateIntegrity, StudiesAreTheStudyAskedFor) {
+  const fs::path d = scratch_dir();
+  // a dt study whose steps round to one step is refused, not a table of nan
+  expect_bad_input("converge " + kCase + " --dt 2e-5,1.6e-5,1.3e-5 --jobs 1", "--dt");
+  // --csv/--json have no effect with --emit: refused rather than silently ignored
+  expect_bad_input("converge " + kConstant + " --h 0.16,0.08 --emit " + (d / "e1").string() +
+                       " --json " + (d / "x.json").string(),
+                   "--json");
+  // a stale result of an earlier study in the same directory
+  const fs::path e = d / "e2";
+  ASSERT_EQ(run("converge " + kConstant + " --h 0.16,0.08 --emit " + e.string()).code, 0);
+  for (int i = 0; i < 2; ++i)
+    std::ofstream(e / fmt_name(i)) << R"({"h": )" << (i == 0 ? 0.2 : 0.08)
+                                   << R"(, "quantities": {"Phi": {"away": {"rel_max": 1e-3},
+                                          "full": {"rel_max": 2e-3}}}})";
+  const auto stale = run("collect " + e.string());
+  EXPECT_EQ(stale.code, 2) << stale.out;
+  EXPECT_NE(stale.err.find("earlier study"), std::string::npos) << stale.err;
+  expect_bad_input("converge " + kConstant + " --h 0.2,0.1 --emit " + e.string(), "--emit");
+  // collect may not write over its own inputs
+  std::ofstream(e / fmt_name(0)) << R"({"h": 0.16, "quantities": {"Phi": {"away": {"rel_max":
+                                      1e-3}, "full": {"rel_max": 2e-3}}}})";
+  expect_bad_input("collect " + e.string() + " --json " + (e / fmt_name(0)).string(), "--json");
+  EXPECT_EQ(run("collect " + e.string()).code, 0);
+}

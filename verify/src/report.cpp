@@ -55,7 +55,7 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   j["source"] = r.source;
   j["h"] = r.v.h;
   j["gate"] = {{"norm", r.gate.norm}, {"window", r.gate.window}, {"exclude", r.v.away.exclude}};
-  nlohmann::json q;
+  nlohmann::json q = nlohmann::json::object();  // {} even when nothing was judged
   for (int k = 0; k < kQuantities; ++k) {
     if (!r.v.fe.present[k]) continue;
     const auto& a = r.v.away.q[k];
