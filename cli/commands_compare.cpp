@@ -250,11 +250,12 @@ int jobs_listed(const std::string& dir) {
 
 /// A run_NN.json of an emitted study must be one of jobs.txt's runs and hold
 /// the parameter value its run_NN.toml was emitted with (a stale result of an
-/// earlier study in the same directory would otherwise be mixed in).
-void check_belongs_to_study(const std::filesystem::path& json, const std::string& param,
+/// earlier study in the same directory would otherwise be mixed in). `got` is
+/// the value the study row read from the JSON.
+void check_belongs_to_study(const std::filesystem::path& json, const std::string& param, double got,
                             int listed) {
-  const std::string stem = json.stem().string();  // run_NN
   if (listed < 0) return;
+  const std::string stem = json.stem().string();  // run_NN
   int index = -1;
   if (std::sscanf(stem.c_str(), "run_%d", &index) != 1 || index < 0 || index >= listed)
     throw InputError("DIR", fmt::format("{} is not one of the {} runs jobs.txt lists (a result of "
@@ -266,19 +267,10 @@ void check_belongs_to_study(const std::filesystem::path& json, const std::string
   const auto at = header.rfind("fem." + param + " = ");
   if (at == std::string::npos) return;  // not emitted by converge: nothing to compare
   const double emitted = std::strtod(header.c_str() + at + param.size() + 7, nullptr);
-  std::ifstream in(json);
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return;  // reported by the reader
-  }
-  const double got = param == "h"                                    ? j.value("h", std::nan(""))
-                     : j.contains("fem") && j["fem"].contains(param) ? j["fem"][param].get<double>()
-                                                                     : std::nan("");
-  // h and rtol are used as given; a dt may be rounded to whole steps per sample
+  // h and rtol are used as given; a dt is rounded to whole steps per sample,
+  // down by less than a factor 2 (fem/plan: dt = s/ceil(s/dt))
   const double tol = param == "dt" ? 0.5 : 1e-12;
-  if (std::isfinite(got) && !(std::abs(got - emitted) <= tol * std::abs(emitted)))
+  if (!(std::abs(got - emitted) <= tol * std::abs(emitted)))
     throw InputError("DIR", fmt::format("{} holds {} = {}, but its case file was emitted with {} "
                                         "(a result of an earlier study?)",
                                         json.string(), param, got, emitted));
@@ -303,18 +295,15 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
   check_distinct_paths(outputs, inputs);
   const int listed = jobs_listed(dir);
   for (const auto& [flag, file] : inputs) {
-    const std::filesystem::path path = file;
-    check_belongs_to_study(path, param, listed);
-    std::ifstream in(path);
-    const auto e = std::filesystem::directory_entry(path);
+    std::ifstream in(file);
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(in);
     } catch (const std::exception& ex) {
-      throw InputError(
-          "DIR", fmt::format("{}: not a tbeam verify JSON ({})", e.path().string(), ex.what()));
+      throw InputError("DIR", fmt::format("{}: not a tbeam verify JSON ({})", file, ex.what()));
     }
-    rows.push_back(verify::row_from_json(j, param, e.path().string()));
+    rows.push_back(verify::row_from_json(j, param, file));
+    check_belongs_to_study(file, param, rows.back().param, listed);
   }
   // An emitted study lists its runs in jobs.txt: every one must have its result.
   std::string missing;

@@ -82,10 +82,6 @@ double finite_number(const std::string& cell, const std::string& where) {
   return v;
 }
 
-}  // namespace
-
-namespace {
-
 /// The version line, required first: "# tbeam-fe-history 1" exactly.
 void check_version_line(const std::string& line, const std::string& where) {
   if (line.rfind("# tbeam-fe-history", 0) != 0)
@@ -222,9 +218,10 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
   std::array<double, 2> scale = {0, 0};
   for (int k = 0; k < 2; ++k)
     for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  std::vector<std::array<double, 2>> offsets(x1.size());  // one 3 × 3 solve per point
   for (std::size_t j = 0; j < x1.size(); ++j) {
-    const auto a = fit.offset(j);
-    for (int k = 0; k < 2; ++k) e.offset[k] = std::max(e.offset[k], std::abs(a[k]));
+    offsets[j] = fit.offset(j);
+    for (int k = 0; k < 2; ++k) e.offset[k] = std::max(e.offset[k], std::abs(offsets[j][k]));
   }
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     const double t = h.times[k];
@@ -234,7 +231,7 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
       if (std::abs(x1[j]) < exclude) continue;
       double q[2];
       sample(k, j, q);
-      const auto a = fit.offset(j);
+      const auto& a = offsets[j];
       for (int c = 0; c < 2; ++c) {
         const double model = L.omega > 0 ? a[c] + (s.q[c][j] * phase).real() : s.q[c][j].real();
         e.residual[c] = std::max(e.residual[c], std::abs(q[c] - model));

@@ -81,6 +81,7 @@ std::string reference_cannot_judge_reason(const Series& reference) {
 
 std::string cannot_judge_reason(const Series& test, const Series& reference,
                                 const WindowErrors& gated) {
+  if (auto r = reference_cannot_judge_reason(reference); !r.empty()) return r;
   bool any = false;
   for (int k = 0; k < kQuantities; ++k) any = any || test.present[k];
   if (!any) return "the FE results provide none of Phi, Psi, M, V";
@@ -107,7 +108,6 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
           "value is {:.2g} of the peak (at least {:g} needed)",
           kQuantityNames[k], gated_peak / peak, kMinGatedShare);
     if (auto r = first_non_finite(test, k, "FE"); !r.empty()) return r;
-    if (auto r = first_non_finite(reference, k, "the closed-form"); !r.empty()) return r;
     if (!(gated.q[k].rel_max >= 0.0))  // NaN: the reference is zero on the gated window
       return fmt::format(
           "the closed-form {} is zero on the gated window (no load?): a relative error against "
@@ -137,10 +137,11 @@ std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const
 }
 
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
-                      const Series& reference, const GateOptions& g) {
+                      const Series& reference, const GateOptions& g, const SteadyEvidence* steady) {
   GateResult r;
   const WindowErrors& w = g.window == "away" ? away : full;
   r.reason = cannot_judge_reason(test, reference, w);
+  if (r.reason.empty() && steady) r.reason = steadiness_reason(*steady, test, g);
   bool all = true;
   for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k]) continue;

@@ -39,7 +39,8 @@ const Series& reference_series(const Verification& v) {
 }
 
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
-                    const GateOptions& g, analytic::Formulation reference) {
+                    const GateOptions& g, analytic::Formulation reference,
+                    const SteadyEvidence* steady) {
   check(g);
   Verification v;
   v.reference = reference;
@@ -57,7 +58,7 @@ Verification verify(const Model& m, const MovingLoad& L, const Series& fe, doubl
   v.away = paper ? v.paper_away : v.corrected_away;
   v.other_full = paper ? v.corrected_full : v.paper_full;
   v.other_away = paper ? v.corrected_away : v.paper_away;
-  v.gate = apply_gate(v.away, v.full, fe, reference_series(v), g);
+  v.gate = apply_gate(v.away, v.full, fe, reference_series(v), g, steady);
   return v;
 }
 

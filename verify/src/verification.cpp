@@ -60,13 +60,7 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
                      {"residual", {{"Phi", evidence.residual[0]}, {"Psi", evidence.residual[1]}}}};
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
-  r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation);
-  if (r.v.gate.verdict != compare::Verdict::cannot_judge)
-    if (auto why = compare::steadiness_reason(evidence, s, r.gate); !why.empty()) {
-      r.v.gate.verdict = compare::Verdict::cannot_judge;
-      r.v.gate.pass = false;
-      r.v.gate.reason = why;
-    }
+  r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation, &evidence);
 }
 
 }  // namespace

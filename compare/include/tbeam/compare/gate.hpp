@@ -23,6 +23,8 @@
 
 namespace tbeam::compare {
 
+struct SteadyEvidence;  // external.hpp
+
 inline constexpr double kMinTolerance =
     1e-12;                                    ///< compare.tol_*: below, round-off of the reference
 inline constexpr double kMaxTolerance = 1.0;  ///< compare.tol_*: above, any result passes
@@ -64,12 +66,13 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
 /// part, harmonics, drift or a start-up kick — and the fitted amplitude cannot
 /// be trusted. (tbeam's own exported histories: offsets ≤ 5.1e-6, residuals
 /// away from the load ≤ 2.1e-3 on the bundled cases.) Empty when steady.
-std::string steadiness_reason(const struct SteadyEvidence& e, const Series& test,
-                              const GateOptions& g);
+std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const GateOptions& g);
 
-/// The gate: the evidence rule, then the tolerances. `test` and `reference`
-/// are the series the window errors were computed from.
+/// The gate: the evidence rule (with `steady`, the steadiness of another code's
+/// history too), then the tolerances. `test` and `reference` are the series the
+/// window errors were computed from.
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
-                      const Series& reference, const GateOptions& g);
+                      const Series& reference, const GateOptions& g,
+                      const SteadyEvidence* steady = nullptr);
 
 }  // namespace tbeam::compare

@@ -38,8 +38,10 @@ const Series& reference_series(const Verification& v);
 
 /// Compares `fe` with the closed form, gating against `reference`; `h` is the
 /// FE element size (for the excluded zone).
+/// `steady`: the steadiness evidence of another code's history (gate.hpp).
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
                     const GateOptions& g,
-                    analytic::Formulation reference = analytic::Formulation::corrected);
+                    analytic::Formulation reference = analytic::Formulation::corrected,
+                    const SteadyEvidence* steady = nullptr);
 
 }  // namespace tbeam::compare
