@@ -545,4 +545,15 @@ TEST(GateIntegrity, StudiesAreTheStudyAskedFor) {
                                       1e-3}, "full": {"rel_max": 2e-3}}}})";
   expect_bad_input("collect " + e.string() + " --json " + (e / fmt_name(0)).string(), "--json");
   EXPECT_EQ(run("collect " + e.string()).code, 0);
+  // the same for a dt study, whose value sits in fem.time.newmark_dt
+  const fs::path t = d / "e3";
+  ASSERT_EQ(run("converge " + kConstant + " --dt 1e-4,5e-5 --emit " + t.string()).code, 0);
+  for (int i = 0; i < 2; ++i)
+    std::ofstream(t / fmt_name(i))
+        << R"({"fem": {"time": {"newmark_dt": )" << (i == 0 ? 1e-3 : 5e-5)
+        << R"(}}, "quantities": {"Phi": {"away": {"rel_max": 1e-3},
+                                          "full": {"rel_max": 2e-3}}}})";
+  const auto stale_dt = run("collect " + t.string() + " --param dt");
+  EXPECT_EQ(stale_dt.code, 2) << stale_dt.out;
+  EXPECT_NE(stale_dt.err.find("earlier study"), std::string::npos) << stale_dt.err;
 }
