@@ -62,8 +62,8 @@ int main(int argc, char** argv) {
       long ida_steps = 0;
       for (int k = 0; k < 4; ++k) {
         fem::FemOptions o;
-        o.integrator = k == 0 ? "newmark" : "ida";
-        o.ida_linear_solver = k == 2 ? "full" : "reduced";
+        o.integrator = k == 0 ? fem::Integrator::newmark : fem::Integrator::ida;
+        o.ida_linear_solver = k == 2 ? fem::IdaLinearSolver::full : fem::IdaLinearSolver::reduced;
         o.ida_fast_vector_ops = k != 3;
         o.rtol = 1e-4;
         o.h = 0.08;
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   for (double h : {0.08, 0.04, 0.03}) {
     for (double f : {4.0, 2.0, 1.0}) {
       fem::FemOptions o;
-      o.integrator = "newmark";
+      o.integrator = fem::Integrator::newmark;
       o.h = h;
       o.x1_min = -5;
       o.x1_max = 5;
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     }
     for (double rtol : {1e-4, 3e-5, 1e-5, 5e-6, 2e-6}) {
       fem::FemOptions o;
-      o.integrator = "ida";
+      o.integrator = fem::Integrator::ida;
       o.h = h;
       o.rtol = rtol;
       o.x1_min = -5;

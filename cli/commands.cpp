@@ -16,10 +16,16 @@
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
+#include "tbeam/verify/case_keys.hpp"
 
 namespace tbeam::cli {
 
 using analytic::cplx;
+
+int cmd_keys(bool markdown) {
+  std::cout << (markdown ? verify::case_keys_markdown() : verify::case_keys_text());
+  return 0;
+}
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tbeam/verify/resolved_case.hpp"
+#include "tbeam/verify/study.hpp"
 
 namespace tbeam::cli {
 
@@ -30,6 +31,9 @@ struct CaseArgs {
   std::vector<std::string> sets;
   std::string csv = "-";
 };
+
+/// Every case key (`tbeam keys`), as text or as docs/case-files.md.
+int cmd_keys(bool markdown);
 
 int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method);
 /// part: "total" (K, eq 23), "plus" (K⁺, eq 21) or "minus" (K⁻, eq 22).
@@ -54,7 +58,7 @@ struct StudyArgs {
 };
 int cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect`: the study from run_*.json files written by emitted jobs.
-int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
+int cmd_collect(const std::string& dir, verify::StudyParameter param, const std::string& json_path,
                 const std::string& out_dir);
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 

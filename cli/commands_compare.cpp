@@ -68,7 +68,7 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
 namespace {
 
 struct StudyValues {
-  std::string param;  ///< "h", "rtol" or "dt"
+  verify::StudyParameter param = verify::StudyParameter::h;
   std::vector<double> values;
 };
 
@@ -79,9 +79,11 @@ StudyValues study_values(const std::string& h_list, const std::string& rtol_list
   if (given != 1)
     throw InputError("--h", "give exactly one of --h, --rtol, --dt (comma-separated values)");
   StudyValues s;
-  s.param = !h_list.empty() ? "h" : !rtol_list.empty() ? "rtol" : "dt";
+  s.param = !h_list.empty()      ? verify::StudyParameter::h
+            : !rtol_list.empty() ? verify::StudyParameter::rtol
+                                 : verify::StudyParameter::dt;
   const std::string list = !h_list.empty() ? h_list : !rtol_list.empty() ? rtol_list : dt_list;
-  const std::string flag = "--" + s.param;
+  const std::string flag = std::string("--") + to_string(s.param);
   std::stringstream ss(list);
   for (std::string item; std::getline(ss, item, ',');) {
     const auto r = parse_range(item, flag, 1e3);
@@ -134,7 +136,7 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
   fmt::print(
       "wrote {} case files and {}/jobs.txt (one command per line, e.g. `parallel < "
       "{}/jobs.txt`); then `tbeam collect {} --param {}`\n",
-      s.values.size(), emit_dir, emit_dir, emit_dir, s.param);
+      s.values.size(), emit_dir, emit_dir, emit_dir, to_string(s.param));
   return 0;
 }
 
@@ -143,7 +145,7 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
 /// give orders of 0/0. Refused, naming both.
 void check_effective_steps(const ResolvedCase& rc, const StudyValues& s) {
   fem::FemOptions o = verify::fem_options(rc.c);
-  o.integrator = "newmark";
+  o.integrator = fem::Integrator::newmark;
   std::vector<std::pair<double, double>> used;  // (effective, requested)
   for (double v : s.values) {
     o.dt = v;
@@ -172,14 +174,16 @@ std::vector<verify::StudyRow> run_study(const ResolvedCase& rc, const StudyValue
         verify::VerifyRequest request;
         request.options = base;
         fem::FemOptions& o = *request.options;
-        if (s.param == "h") o.h = s.values[i];
-        if (s.param == "rtol") o.rtol = s.values[i], o.integrator = "ida";
-        if (s.param == "dt") o.dt = s.values[i], o.integrator = "newmark";
+        if (s.param == verify::StudyParameter::h) o.h = s.values[i];
+        if (s.param == verify::StudyParameter::rtol)
+          o.rtol = s.values[i], o.integrator = fem::Integrator::ida;
+        if (s.param == verify::StudyParameter::dt)
+          o.dt = s.values[i], o.integrator = fem::Integrator::newmark;
         const VerifyRun r = verify::run_verify(rc, request);
         print_warnings(r.warnings);
         if (r.v.gate.verdict == compare::Verdict::cannot_judge)
-          throw NumericalError(fmt::format("the run with {} = {} cannot be judged: {}", s.param,
-                                           s.values[i], r.v.gate.reason));
+          throw NumericalError(fmt::format("the run with {} = {} cannot be judged: {}",
+                                           to_string(s.param), s.values[i], r.v.gate.reason));
         return verify::study_row(r, s.param);
       }));
     for (std::size_t b = 0; b < batch.size(); ++b) rows[start + b] = batch[b].get();
@@ -187,7 +191,7 @@ std::vector<verify::StudyRow> run_study(const ResolvedCase& rc, const StudyValue
   return rows;
 }
 
-int report_study(std::vector<verify::StudyRow> rows, const std::string& param,
+int report_study(std::vector<verify::StudyRow> rows, verify::StudyParameter param,
                  const std::string& csv_path, const std::string& json_path,
                  const std::string& out_dir) {
   const verify::Study s = verify::analyse_study(std::move(rows), param);
@@ -232,7 +236,7 @@ int cmd_converge(const CaseArgs& a, const StudyArgs& study) {
                        "study)");
     return emit_study(rc, s, emit_dir);
   }
-  if (s.param == "dt") check_effective_steps(rc, s);
+  if (s.param == verify::StudyParameter::dt) check_effective_steps(rc, s);
   return report_study(run_study(rc, s, study.jobs), s.param, a.csv == "-" ? "" : a.csv, json_path,
                       out_dir);
 }
@@ -252,8 +256,8 @@ int jobs_listed(const std::string& dir) {
 /// the parameter value its run_NN.toml was emitted with (a stale result of an
 /// earlier study in the same directory would otherwise be mixed in). `got` is
 /// the value the study row read from the JSON.
-void check_belongs_to_study(const std::filesystem::path& json, const std::string& param, double got,
-                            int listed) {
+void check_belongs_to_study(const std::filesystem::path& json, verify::StudyParameter param,
+                            double got, int listed) {
   if (listed < 0) return;
   const std::string stem = json.stem().string();  // run_NN
   int index = -1;
@@ -264,21 +268,22 @@ void check_belongs_to_study(const std::filesystem::path& json, const std::string
   std::ifstream toml(json.parent_path() / (stem + ".toml"));
   std::string header;
   std::getline(toml, header);
-  const auto at = header.rfind("fem." + param + " = ");
+  const std::string key = std::string("fem.") + to_string(param) + " = ";
+  const auto at = header.rfind(key);
   if (at == std::string::npos) return;  // not emitted by converge: nothing to compare
-  const double emitted = std::strtod(header.c_str() + at + param.size() + 7, nullptr);
+  const double emitted = std::strtod(header.c_str() + at + key.size(), nullptr);
   // h and rtol are used as given; a dt is rounded to whole steps per sample,
   // down by less than a factor 2 (fem/plan: dt = s/ceil(s/dt))
-  const double tol = param == "dt" ? 0.5 : 1e-12;
+  const double tol = param == verify::StudyParameter::dt ? 0.5 : 1e-12;
   if (!(std::abs(got - emitted) <= tol * std::abs(emitted)))
     throw InputError("DIR", fmt::format("{} holds {} = {}, but its case file was emitted with {} "
                                         "(a result of an earlier study?)",
-                                        json.string(), param, got, emitted));
+                                        json.string(), to_string(param), got, emitted));
 }
 
 }  // namespace
 
-int cmd_collect(const std::string& dir, const std::string& param, const std::string& json_path,
+int cmd_collect(const std::string& dir, verify::StudyParameter param, const std::string& json_path,
                 const std::string& out_dir) {
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
@@ -316,7 +321,8 @@ int cmd_collect(const std::string& dir, const std::string& param, const std::str
                                         dir, listed, missing));
   std::vector<double> params;
   for (const auto& r : rows) params.push_back(r.param);
-  if (rows.size() >= 2) verify::require_distinct(params, "--param " + param);
+  if (rows.size() >= 2)
+    verify::require_distinct(params, std::string("--param ") + to_string(param));
   if (rows.size() < 2)
     throw InputError("DIR", fmt::format("{} has fewer than two run_*.json results", dir));
   return report_study(rows, param, "", json_path, out_dir);

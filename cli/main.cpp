@@ -28,7 +28,7 @@ struct Args {
   std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, method = "closed",
               part = "total", json, fe_results, collect_dir, param = "h";
   double omega_max = 1e4;
-  bool no_plots = false;
+  bool no_plots = false, markdown = false;
   FemArgs fem;
   StudyArgs study;
 };
@@ -150,7 +150,10 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->capture_default_str();
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
-  cmds.emplace_back(collect, [&g] { return cmd_collect(g.collect_dir, g.param, g.json, g.out); });
+  cmds.emplace_back(collect, [&g] {
+    return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
+                       g.out);
+  });
 
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");
   figures->add_option("CASE", g.c.case_path,
@@ -160,6 +163,13 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   figures->add_option("--out", g.out, "output directory")->required();
   figures->add_flag("--no-plots", g.no_plots, "write the CSV files only");
   cmds.emplace_back(figures, [&g] { return cmd_figures(g.c, g.out, !g.no_plots); });
+}
+
+void add_reference_commands(CLI::App& app, Args& g, Commands& cmds) {
+  auto* keys =
+      app.add_subcommand("keys", "every case key: meaning, unit, allowed range or values, default");
+  keys->add_flag("--markdown", g.markdown, "as Markdown (this is docs/case-files.md)");
+  cmds.emplace_back(keys, [&g] { return cmd_keys(g.markdown); });
 }
 
 /// Runs the chosen command; every exception becomes its documented exit code.
@@ -204,6 +214,7 @@ int main(int argc, char** argv) {
   add_closed_form_commands(app, g, commands);
   add_fem_commands(app, g, commands);
   add_study_commands(app, g, commands);
+  add_reference_commands(app, g, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +11,6 @@
 #include <optional>
 #include <sstream>
 #include <toml.hpp>
-#include <tuple>
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
@@ -18,85 +18,92 @@
 namespace tbeam {
 namespace {
 
-enum class Kind { number, text };
+constexpr auto kNumber = OptionKind::number;
+constexpr auto kText = OptionKind::text;
+constexpr auto kChoice = OptionKind::choice;
 
-struct KeySpec {
-  const char* key;
-  Kind kind;
-  const char* exclusive_with;  ///< the other key of an "exactly one of" pair, or nullptr
-  const char* help;
-};
-
-// The schema. Order is the echo order.
-const KeySpec kSchema[] = {
-    {"case.name", Kind::text, nullptr, "free text"},
-    {"case.description", Kind::text, nullptr, "free text"},
-    {"case.tags", Kind::text, nullptr,
-     "free text; \"long\" keeps the case out of the default CTest run"},
-    {"beam.E", Kind::number, nullptr, "Young's modulus [Pa]"},
-    {"beam.G", Kind::number, "beam.nu", "shear modulus [Pa]"},
-    {"beam.nu", Kind::number, "beam.G", "Poisson ratio, G = E/(2(1+nu))"},
-    {"beam.A", Kind::number, nullptr, "area [m^2]"},
-    {"beam.I", Kind::number, nullptr, "second moment of area [m^4]"},
-    {"beam.kappa", Kind::number, nullptr, "shear coefficient k'"},
-    {"beam.m", Kind::number, nullptr, "mass per length [kg/m]"},
-    {"beam.J", Kind::number, nullptr, "rotary inertia per length [kg m], default m*I/A"},
-    {"beam.N", Kind::number, nullptr, "axial force, compression > 0 [N], default 0"},
-    {"foundation.ks", Kind::number, nullptr, "foundation stiffness [N/m^2]"},
-    {"foundation.xi", Kind::number, "foundation.cd", "damping ratio c_d/(2 sqrt(m k_s))"},
-    {"foundation.cd", Kind::number, "foundation.xi", "viscous damping [N s/m^2]"},
-    {"load.F0", Kind::number, nullptr, "force amplitude, +y [N]"},
-    {"load.M0", Kind::number, nullptr, "couple amplitude, sense of +alpha [N m], default 0"},
-    {"load.v", Kind::number, nullptr, "speed [m/s]"},
-    {"load.omega", Kind::number, "load.omega_ratio", "circular frequency [rad/s]"},
-    {"load.omega_ratio", Kind::number, "load.omega", "omega / omega_r(v)"},
-    {"analytic.formulation", Kind::text, nullptr, "\"corrected\" or \"paper\""},
-    {"fem.length", Kind::number, nullptr, "beam length [m], default from the case"},
-    {"fem.h", Kind::number, nullptr, "element size [m], default from the case"},
-    {"fem.absorb_length", Kind::number, nullptr, "absorbing layer at each end [m]"},
-    {"fem.absorb_strength", Kind::number, nullptr, "absorbing layer peak damping rate [1/s]"},
-    {"fem.integrator", Kind::text, nullptr, "\"ida\" (default) or \"newmark\""},
-    {"fem.ida_linear_solver", Kind::text, nullptr,
-     "IDA's Newton systems: \"reduced\" (default, n x n KLU) or \"full\" (2n x 2n KLU)"},
-    {"fem.rtol", Kind::number, nullptr, "IDA relative tolerance"},
-    {"fem.atol", Kind::number, nullptr, "IDA absolute tolerance on deflection [m]"},
-    {"fem.dt", Kind::number, nullptr, "Newmark time step [s]"},
-    {"fem.rho_inf", Kind::number, nullptr,
-     "Newmark generalized-alpha high-frequency spectral radius, [0, 1]; 1 = no numerical damping"},
-    {"fem.travel", Kind::number, nullptr, "distance the load runs before sampling [m]"},
-    {"fem.ramp", Kind::number, nullptr, "smooth-start duration [s]"},
-    {"fem.periods", Kind::number, nullptr, "load periods fitted (integer)"},
-    {"fem.work_limit", Kind::number, nullptr,
-     "largest planned DOFs x time steps of a run, default 2e10 (~5-15 min)"},
-    {"fem.samples_per_period", Kind::number, nullptr, "samples per period (integer)"},
-    {"fem.x1_min", Kind::number, nullptr, "moving-frame window start [m]"},
-    {"fem.x1_max", Kind::number, nullptr, "moving-frame window end [m]"},
-    {"fem.dx1", Kind::number, nullptr, "moving-frame window step [m]"},
-    {"fem.defect", Kind::text, nullptr,
-     "test only: \"none\", \"linear_load_split\", \"foundation_damping_sign\""},
-    {"compare.tol_Phi", Kind::number, nullptr, "gate tolerance for the deflection"},
-    {"compare.tol_Psi", Kind::number, nullptr, "gate tolerance for the rotation"},
-    {"compare.tol_M", Kind::number, nullptr, "gate tolerance for the bending moment"},
-    {"compare.tol_V", Kind::number, nullptr, "gate tolerance for the shear force"},
-    {"compare.norm", Kind::text, nullptr, "\"rel_max\" or \"rel_l2\""},
-    {"compare.window", Kind::text, nullptr, "\"away\" (default) or \"full\""},
-    {"compare.exclude_elements", Kind::number, nullptr,
-     "half-width excluded around the load, in elements"},
-    {"compare.x_start", Kind::number, nullptr, "external results: load position at t = 0 [m]"},
-    {"compare.periods", Kind::number, nullptr, "external results: load periods fitted"},
-};
-
-const KeySpec* find_spec(const std::string& key) {
-  for (const auto& spec : kSchema)
-    if (key == spec.key) return &spec;
-  return nullptr;
+/// The keys this module reads itself (the model, the load, the case's
+/// names): key, kind, unit, help, allowed, default (empty: required), choices,
+/// exclusive_with. Their ranges are checked by core's validate() and below;
+/// `allowed` states them for errors and the reference.
+OptionInfo info(const char* key, OptionKind kind, const char* unit, const char* help,
+                const char* allowed, const char* default_text,
+                std::vector<std::string> choices = {}, const char* exclusive_with = "") {
+  OptionInfo k = option_info(key, kind, unit, help, allowed, default_text);
+  k.choices = std::move(choices);
+  k.exclusive_with = exclusive_with;
+  return k;
 }
 
-std::string known_keys_list() {
-  std::string out;
-  for (const auto& spec : kSchema) out += (out.empty() ? "" : ", ") + std::string(spec.key);
-  return out;
+const std::vector<OptionInfo>& own_keys() {
+  static const std::vector<OptionInfo> keys = {
+      info("case.name", kText, "", "free text, one line of printable characters", "", "\"\""),
+      info("case.description", kText, "", "free text, one line of printable characters", "",
+           "\"\""),
+      info("case.tags", kText, "",
+           "free text; \"long\" keeps the case out of the default CTest run", "", "\"\""),
+      info("beam.E", kNumber, "Pa", "Young's modulus", "(0, inf)", ""),
+      info("beam.G", kNumber, "Pa", "shear modulus", "(0, inf)", "", {}, "beam.nu"),
+      info("beam.nu", kNumber, "", "Poisson ratio, G = E/(2(1+nu))", "(-1, 0.5]", "", {}, "beam.G"),
+      info("beam.A", kNumber, "m^2", "cross-section area", "(0, inf)", ""),
+      info("beam.I", kNumber, "m^4", "second moment of area", "(0, inf)", ""),
+      info("beam.kappa", kNumber, "", "shear coefficient k'", "(0, inf)", ""),
+      info("beam.m", kNumber, "kg/m", "mass per length", "(0, inf)", ""),
+      info("beam.J", kNumber, "kg m", "rotary inertia per length", "[0, inf)", "m I/A"),
+      info("beam.N", kNumber, "N", "axial force, compression > 0",
+           "below N_cr = 2 sqrt(k_s EI) - k_s EI/(k'AG), buckling on the foundation (theory.md)",
+           "0"),
+      info("foundation.ks", kNumber, "N/m^2", "foundation stiffness", "(0, inf)", ""),
+      info("foundation.xi", kNumber, "", "damping ratio c_d/(2 sqrt(m k_s))", "[0, inf)", "", {},
+           "foundation.cd"),
+      info("foundation.cd", kNumber, "N s/m^2", "viscous damping", "[0, inf)", "", {},
+           "foundation.xi"),
+      info("load.F0", kNumber, "N", "force amplitude, +y",
+           "0 or a magnitude in [1e-200, 1e200]; an FE run needs a static deflection scale in "
+           "[1e-150, 1e150] m",
+           ""),
+      info("load.M0", kNumber, "N m", "couple amplitude, in the sense of +Psi",
+           "0 or a magnitude in [1e-200, 1e200]", "0"),
+      info("load.v", kNumber, "m/s", "speed",
+           "[0, v_s sqrt(1 - 1e-6)), v_s the lower of the shear-wave and bar speeds (theory.md)",
+           ""),
+      info("load.omega", kNumber, "rad/s", "circular frequency", "[0, inf)", "", {},
+           "load.omega_ratio"),
+      info("load.omega_ratio", kNumber, "",
+           "omega / omega_r(v), omega_r the lowest undamped resonance at v", "[0, inf)", "", {},
+           "load.omega"),
+      info("analytic.formulation", kChoice, "",
+           "the closed form: K+ and K- corrected, or eqs 21-22 as printed (theory.md)",
+           "\"corrected\", \"paper\"", "\"corrected\"", {"corrected", "paper"}),
+  };
+  return keys;
 }
+
+/// The keys of a case: this module's, then the modules' (`module_keys`).
+class Schema {
+ public:
+  explicit Schema(const std::vector<OptionInfo>& module_keys) : keys_(own_keys()) {
+    for (const auto& k : module_keys) {
+      if (find(k.key)) throw std::logic_error("case key declared twice: " + k.key);
+      keys_.push_back(k);
+    }
+  }
+  const OptionInfo* find(const std::string& key) const {
+    for (const auto& k : keys_)
+      if (k.key == key) return &k;
+    return nullptr;
+  }
+  std::string known_keys() const {
+    std::string out;
+    for (const auto& k : keys_) out += (out.empty() ? "" : ", ") + k.key;
+    return out;
+  }
+  const std::vector<OptionInfo>& keys() const { return keys_; }
+  std::size_t own_count() const { return own_keys().size(); }
+
+ private:
+  std::vector<OptionInfo> keys_;
+};
 
 struct Entry {
   toml::value value;
@@ -104,18 +111,18 @@ struct Entry {
 };
 using Flat = std::map<std::string, Entry>;
 
-void flatten(const toml::value& root, const std::string& origin, Flat& flat) {
+void flatten(const toml::value& root, const std::string& origin, const Schema& schema, Flat& flat) {
   if (!root.is_table()) throw InputError(origin, "a case file must be a TOML table");
   for (const auto& [section, table] : root.as_table()) {
     if (!table.is_table())
       throw InputError(section.empty() ? std::string("\"\"") : section,
                        fmt::format("top-level key '{}' is not a section; known keys: {}", section,
-                                   known_keys_list()));
+                                   schema.known_keys()));
     for (const auto& [key, value] : table.as_table()) {
       const std::string full = section + "." + key;
-      if (!find_spec(full))
+      if (!schema.find(full))
         throw InputError(
-            full, fmt::format("unknown key in {}; known keys: {}", origin, known_keys_list()));
+            full, fmt::format("unknown key in {}; known keys: {}", origin, schema.known_keys()));
       flat[full] = Entry{value, "file"};
     }
   }
@@ -241,16 +248,16 @@ toml::value parse_value_text(const std::string& key, const std::string& text) {
   }
 }
 
-void apply_override(const std::string& assignment, Flat& flat) {
+void apply_override(const std::string& assignment, const Schema& schema, Flat& flat) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", fmt::format("'{}' is not of the form section.key=value", assignment));
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
-  const KeySpec* spec = find_spec(key);
+  const OptionInfo* spec = schema.find(key);
   if (!spec)
-    throw InputError(key, fmt::format("unknown key in --set; known keys: {}", known_keys_list()));
-  if (spec->exclusive_with) flat.erase(spec->exclusive_with);
+    throw InputError(key, fmt::format("unknown key in --set; known keys: {}", schema.known_keys()));
+  if (!spec->exclusive_with.empty()) flat.erase(spec->exclusive_with);
   flat[key] = Entry{parse_value_text(key, text), "--set"};
 }
 
@@ -278,7 +285,7 @@ std::string a_or_an(const std::string& noun) {
 
 class Reader {
  public:
-  explicit Reader(const Flat& flat) : flat_(flat) {}
+  Reader(const Flat& flat, const Schema& schema) : flat_(flat), schema_(schema) {}
 
   std::optional<double> number(const std::string& key) {
     auto it = flat_.find(key);
@@ -329,8 +336,7 @@ class Reader {
   }
   double required(const std::string& key) {
     auto x = number(key);
-    if (!x)
-      throw InputError(key, fmt::format("required key is missing ({})", find_spec(key)->help));
+    if (!x) throw InputError(key, fmt::format("required key is missing ({})", help(key)));
     return *x;
   }
   /// Exactly one of a/b; returns which (0 or 1) and its value.
@@ -340,16 +346,21 @@ class Reader {
       throw InputError(a, fmt::format("give exactly one of '{}' and '{}', not both", a, b));
     if (!has_a && !has_b)
       throw InputError(a, fmt::format("required: give exactly one of '{}' ({}) or '{}' ({})", a,
-                                      find_spec(a)->help, b, find_spec(b)->help));
+                                      help(a), b, help(b)));
     return has_a ? std::make_pair(0, *number(a)) : std::make_pair(1, *number(b));
   }
   std::vector<std::string> resolved;
 
  private:
+  std::string help(const std::string& key) const {
+    const OptionInfo* k = schema_.find(key);
+    return k->unit.empty() ? k->help : k->help + " [" + k->unit + "]";
+  }
   void used(const std::string& key, const std::string& value) {
     resolved.push_back(fmt::format("{} = {}", key, value));
   }
   const Flat& flat_;
+  const Schema& schema_;
 };
 
 void require_range(const std::string& key, double x, double lo, double hi, bool lo_open,
@@ -361,8 +372,8 @@ void require_range(const std::string& key, double x, double lo, double hi, bool 
                                  lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"));
 }
 
-Case build(const Flat& flat, const std::string& origin) {
-  Reader r(flat);
+Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
+  Reader r(flat, schema);
   Case c;
   c.source = origin;
   c.name = r.text("case.name").value_or("");
@@ -422,41 +433,41 @@ Case build(const Flat& flat, const std::string& origin) {
     validate(m, probe);
     L.omega = std::numeric_limits<double>::quiet_NaN();
   }
-  c.formulation = r.text("analytic.formulation").value_or("corrected");
-  if (c.formulation != "corrected" && c.formulation != "paper")
-    throw InputError("analytic.formulation",
-                     fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"",
-                                 c.formulation));
-  for (const auto& spec : kSchema) {
-    const std::string key = spec.key;
-    for (auto [prefix, numbers, texts] :
-         {std::tuple{"fem.", &c.fem_numbers, &c.fem_texts},
-          std::tuple{"compare.", &c.compare_numbers, &c.compare_texts}}) {
-      const std::string pre = prefix;
-      if (key.rfind(pre, 0) != 0) continue;
-      if (spec.kind == Kind::number) {
-        if (auto x = r.number(key)) (*numbers)[key.substr(pre.size())] = *x;
-      } else if (auto t = r.text(key)) {
-        (*texts)[key.substr(pre.size())] = *t;
-      }
+  const OptionInfo& formulation = *schema.find("analytic.formulation");
+  c.formulation = r.text(formulation.key).value_or(formulation.choices.front());
+  if (std::find(formulation.choices.begin(), formulation.choices.end(), c.formulation) ==
+      formulation.choices.end())
+    throw InputError(formulation.key, fmt::format("'{}' is not allowed; allowed values: {}",
+                                                  c.formulation, formulation.allowed));
+  // The modules' keys: typed here, range-checked by the module that owns them.
+  for (std::size_t i = schema.own_count(); i < schema.keys().size(); ++i) {
+    const OptionInfo& k = schema.keys()[i];
+    if (k.text_valued()) {
+      if (auto t = r.text(k.key)) c.options[k.key] = *t;
+    } else if (auto x = r.number(k.key)) {
+      c.options[k.key] = *x;
     }
   }
   c.resolved = std::move(r.resolved);
   return c;
 }
 
-Case parse_flat(const toml::value& root, const std::vector<std::string>& overrides,
-                const std::string& origin) {
+Case parse_flat(const toml::value& root, const Schema& schema,
+                const std::vector<std::string>& overrides, const std::string& origin) {
   Flat flat;
-  flatten(root, origin, flat);
-  for (const auto& o : overrides) apply_override(o, flat);
-  return build(flat, origin);
+  flatten(root, origin, schema, flat);
+  for (const auto& o : overrides) apply_override(o, schema, flat);
+  return build(flat, schema, origin);
 }
 
 }  // namespace
 
-Case parse_case(const std::string& toml_text, const std::vector<std::string>& overrides,
-                const std::string& origin) {
+const std::vector<OptionInfo>& case_own_keys() {
+  return own_keys();
+}
+
+Case parse_case(const std::string& toml_text, const std::vector<OptionInfo>& module_keys,
+                const std::vector<std::string>& overrides, const std::string& origin) {
   require_utf8(toml_text, origin);
   require_shallow(toml_text, origin);
   toml::value root;
@@ -466,10 +477,11 @@ Case parse_case(const std::string& toml_text, const std::vector<std::string>& ov
   } catch (const toml::exception& e) {
     throw InputError(origin, std::string("TOML syntax error: ") + e.what());
   }
-  return parse_flat(root, overrides, origin);
+  return parse_flat(root, Schema(module_keys), overrides, origin);
 }
 
-Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+Case load_case(const std::string& path, const std::vector<OptionInfo>& module_keys,
+               const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError("CASE", fmt::format("'{}' is a directory, not a case file (TOML)", path));
@@ -483,7 +495,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (static_cast<std::streamsize>(text.size()) > kMaxCaseBytes)
     throw InputError("CASE", fmt::format("'{}' is larger than 1 MiB: not a case file", path));
-  return parse_case(text, overrides, path);
+  return parse_case(text, module_keys, overrides, path);
 }
 
 }  // namespace tbeam

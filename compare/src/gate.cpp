@@ -9,30 +9,6 @@
 
 namespace tbeam::compare {
 
-void check(const GateOptions& g) {
-  for (int k = 0; k < kQuantities; ++k)
-    if (!(g.tol[k] > 0.0 && std::isfinite(g.tol[k])))
-      throw InputError(fmt::format("compare.tol_{}", kQuantityNames[k]),
-                       fmt::format("allowed range (0, inf); got {}", g.tol[k]));
-  if (g.norm != "rel_max" && g.norm != "rel_l2")
-    throw InputError(
-        "compare.norm",
-        fmt::format("'{}' is not allowed; allowed values: \"rel_max\", \"rel_l2\"", g.norm));
-  if (g.window != "away" && g.window != "full")
-    throw InputError(
-        "compare.window",
-        fmt::format("'{}' is not allowed; allowed values: \"away\", \"full\"", g.window));
-  // A tolerance below the closed form's own accuracy (~1e-11, the wavenumber
-  // check) cannot be met by any result; above 1 (100 %) it passes any result.
-  for (int k = 0; k < kQuantities; ++k)
-    if (!(g.tol[k] >= kMinTolerance && g.tol[k] <= kMaxTolerance))
-      throw InputError(fmt::format("compare.tol_{}", kQuantityNames[k]),
-                       fmt::format("allowed range [{:g}, {:g}]; got {}", kMinTolerance,
-                                   kMaxTolerance, g.tol[k]));
-  if (!(g.exclude_elements >= 0.0 && g.exclude_elements <= 1e4))
-    throw InputError("compare.exclude_elements", "allowed range [0, 1e4]");
-}
-
 const char* to_string(Verdict v) {
   switch (v) {
     case Verdict::pass:
@@ -139,13 +115,13 @@ std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const
 GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const Series& test,
                       const Series& reference, const GateOptions& g, const SteadyEvidence* steady) {
   GateResult r;
-  const WindowErrors& w = g.window == "away" ? away : full;
+  const WindowErrors& w = g.window == Window::away ? away : full;
   r.reason = cannot_judge_reason(test, reference, w);
   if (r.reason.empty() && steady) r.reason = steadiness_reason(*steady, test, g);
   bool all = true;
   for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k]) continue;
-    const double v = g.norm == "rel_max" ? w.q[k].rel_max : w.q[k].rel_l2;
+    const double v = g.norm == Norm::rel_max ? w.q[k].rel_max : w.q[k].rel_l2;
     r.value[k] = v;
     r.quantity_pass[k] = std::isfinite(v) && v <= g.tol[k];  // NaN fails
     all = all && r.quantity_pass[k];
@@ -154,7 +130,7 @@ GateResult apply_gate(const WindowErrors& away, const WindowErrors& full, const 
   // decides nothing either.
   for (int k = 0; k < kQuantities && r.reason.empty(); ++k)
     if (test.present[k] && !std::isfinite(r.value[k]))
-      r.reason = fmt::format("the gated {} norm of {} is not finite ({})", g.norm,
+      r.reason = fmt::format("the gated {} norm of {} is not finite ({})", to_string(g.norm),
                              kQuantityNames[k], r.value[k]);
   r.verdict = !r.reason.empty() ? Verdict::cannot_judge : all ? Verdict::pass : Verdict::fail;
   r.pass = r.verdict == Verdict::pass;

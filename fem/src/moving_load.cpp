@@ -22,13 +22,6 @@ namespace {
 
 using cplx = std::complex<double>;
 
-void positive_or_auto(const char* field, double x) {
-  if (!std::isnan(x) && !(std::isfinite(x) && x > 0.0))
-    throw InputError(
-        field,
-        fmt::format("must be > 0 (allowed range (0, inf)) or omitted for automatic; got {}", x));
-}
-
 // Relative level to which the steady field must have decayed at a buffer's end
 // and transients at the start of sampling: 1e-4 ≪ the 0.5 % accuracy target.
 constexpr double kDecayLevel = 1e-4;
@@ -51,7 +44,7 @@ void check_time_step(const FemOptions& o, const Model& md, double v, double dt, 
                                  "least 10 steps before sampling and 2 per load period)",
                                  o.dt, dt_min, dt_max));
   const double steps = (t_travel + t_window) / dt;
-  const bool counts = !std::isnan(o.dt) || o.integrator == "newmark";
+  const bool counts = !std::isnan(o.dt) || o.integrator == Integrator::newmark;
   if (!counts || steps <= kMaxSteps) return;
   const std::string what = fmt::format(
       "{:.3g} steps of {:.6g} s (travel {:.6g} s + fitted window {:.6g} s), more than the cap {:g}",
@@ -108,54 +101,9 @@ void check_result(const FemResult& r, const MovingLoad& L) {
 }  // namespace
 
 void check(const FemOptions& o) {
-  positive_or_auto("fem.length", o.length);
-  positive_or_auto("fem.h", o.h);
-  positive_or_auto("fem.absorb_length", o.absorb_length);
-  positive_or_auto("fem.absorb_strength", o.absorb_strength);
-  positive_or_auto("fem.atol", o.atol);
-  positive_or_auto("fem.dt", o.dt);
-  positive_or_auto("fem.travel", o.travel);
-  positive_or_auto("fem.ramp", o.ramp);
-  if (o.defect != "none" && o.defect != "linear_load_split" &&
-      o.defect != "foundation_damping_sign")
-    throw InputError(
-        "fem.defect",
-        fmt::format("'{}' is not allowed; allowed values: \"none\", \"linear_load_split\", "
-                    "\"foundation_damping_sign\"",
-                    o.defect));
-  if (o.integrator != "ida" && o.integrator != "newmark")
-    throw InputError(
-        "fem.integrator",
-        fmt::format("'{}' is not allowed; allowed values: \"ida\", \"newmark\"", o.integrator));
-  if (o.ida_linear_solver != "reduced" && o.ida_linear_solver != "full")
-    throw InputError("fem.ida_linear_solver",
-                     fmt::format("'{}' is not allowed; allowed values: \"reduced\", \"full\"",
-                                 o.ida_linear_solver));
-  if (!(o.work_limit > 0.0 && o.work_limit <= 1e14))
-    throw InputError("fem.work_limit",
-                     fmt::format("allowed range (0, 1e14] DOF-steps; got {}", o.work_limit));
-  if (!(o.rho_inf >= 0.0 && o.rho_inf <= 1.0))
-    throw InputError("fem.rho_inf", fmt::format("allowed range [0, 1]; got {}", o.rho_inf));
-  // IDA's local error test cannot be met below ~100 ε.
-  if (!(o.rtol >= 1e-12 && o.rtol < 1.0))
-    throw InputError("fem.rtol", fmt::format("allowed range [1e-12, 1); got {}", o.rtol));
-  if (o.periods < 1 || o.periods > 1000) throw InputError("fem.periods", "allowed range [1, 1000]");
-  if (o.samples_per_period != 0 && (o.samples_per_period < 8 || o.samples_per_period > 4096))
-    throw InputError("fem.samples_per_period", "allowed range [8, 4096], or 0 for automatic");
-  if (!(o.x1_min <= 0.0 && std::isfinite(o.x1_min)))
-    throw InputError("fem.x1_min",
-                     fmt::format("allowed range (-inf, 0] (the window must contain the load at "
-                                 "x1 = 0); got {}",
-                                 o.x1_min));
-  if (!(o.x1_max >= 0.0 && std::isfinite(o.x1_max)))
-    throw InputError("fem.x1_max",
-                     fmt::format("allowed range [0, inf) (the window must contain the load at "
-                                 "x1 = 0); got {}",
-                                 o.x1_max));
+  options_table().check(o);
   if (!(o.x1_max > o.x1_min))
     throw InputError("fem.x1_max", "the x1 window [x1_min, x1_max] must have positive length");
-  if (!(o.dx1 > 0.0 && std::isfinite(o.dx1)))
-    throw InputError("fem.dx1", fmt::format("allowed range (0, inf); got {}", o.dx1));
   // x1 = 0 must be a grid point: the gate's away window and the functional Re Φ(0)
   // are placed around it (a dx1 of 40 m on [-20, 20] judged only the far field).
   const double k0 = -o.x1_min / o.dx1;
@@ -392,7 +340,7 @@ double automatic_step(const Model& md, const MovingLoad& L, double h, double T, 
 /// Sets dt, t_sample and t_end.
 void time_grid(const FemOptions& o, double dt, double t_travel, int nsamples, FemSetup& s) {
   const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
-  if (interpolated && o.integrator == "newmark")
+  if (interpolated && o.integrator == Integrator::newmark)
     s.notes.push_back(fmt::format(
         "fem.dt = {:.4g} s is coarser than the sample spacing {:.4g} s: Newmark interpolates "
         "the samples (cubic Hermite)",
@@ -491,7 +439,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   b.absorb_length = La;
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
-  b.linear_load_split = o.defect == "linear_load_split";
+  b.linear_load_split = o.defect == Defect::linear_load_split;
   const double length = beam_length(o, La, rear, front, L.v * s.t_end);
   const double ne = std::ceil(length / h - 1e-9);
   check_size_and_work(o, ne, length, s);
@@ -647,7 +595,7 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
   // not force small steps.
   std::unique_ptr<FirstOrderBeam::ReducedSolver> reduced;
   std::unique_ptr<IdaSolver> solver;
-  if (o.ida_linear_solver == "reduced") {
+  if (o.ida_linear_solver == IdaLinearSolver::reduced) {
     reduced = std::make_unique<FirstOrderBeam::ReducedSolver>(dae);
     IdaSolver::LinearSolver linear{[&](double, double cj) { reduced->setup(cj); },
                                    [&](const double* b, double* x) { reduced->solve(b, x); }};
@@ -655,7 +603,7 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
   } else {
     solver = std::make_unique<IdaSolver>(dae.pattern(), residual, jacobian, weights, io);
   }
-  stats.ida_linear_solver = o.ida_linear_solver;
+  stats.ida_linear_solver = to_string(o.ida_linear_solver);
   std::vector<double> zero(2 * n, 0.0);
   const auto st =
       solver->solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
@@ -678,10 +626,10 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   res.setup = plan(md, L, o);
   const FemSetup& s = res.setup;
   Model fe_model = md;
-  if (o.defect == "foundation_damping_sign") fe_model.cd = -md.cd;  // test only: a wrong sign
+  if (o.defect == Defect::foundation_damping_sign) fe_model.cd = -md.cd;  // test only: a wrong sign
   const FeBeam beam(fe_model, L, s.layout);
   res.stats.dofs = beam.dofs();
-  res.stats.integrator = o.integrator;
+  res.stats.integrator = to_string(o.integrator);
   const std::vector<double> outputs = output_times(o, s);
   Observer observe(md, L, o, s, beam, res.history);
   const double t_end = outputs.back();
@@ -692,7 +640,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
                    100.0 * t / t_end);
   };
   const auto start = std::chrono::steady_clock::now();
-  if (o.integrator == "newmark")
+  if (o.integrator == Integrator::newmark)
     run_newmark(beam, o, s, outputs, observe, progress, res.stats);
   else
     run_ida(beam, md, o, s, outputs, observe, progress, res.stats);

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <variant>
 
 #include "tbeam/casefile/case.hpp"
 #include "tbeam/core/error.hpp"
@@ -28,9 +29,25 @@ v = 200
 omega = 0
 )";
 
+/// Stand-ins for the modules' declarations (casefile knows none of them).
+const std::vector<tbeam::OptionInfo> kModuleKeys = [] {
+  using tbeam::OptionKind;
+  std::vector<tbeam::OptionInfo> keys = {
+      tbeam::option_info("fem.h", OptionKind::number, "m", "element size", "(0, inf)", "auto"),
+      tbeam::option_info("fem.rtol", OptionKind::number, "", "IDA rtol", "[1e-12, 1)", "1e-5"),
+      tbeam::option_info("fem.integrator", OptionKind::choice, "", "integrator",
+                         "\"ida\", \"newmark\"", "\"ida\"")};
+  keys.back().choices = {"ida", "newmark"};
+  return keys;
+}();
+
+tbeam::Case parse(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return tbeam::parse_case(text, kModuleKeys, sets);
+}
+
 std::string field_of_error(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
-    tbeam::parse_case(text, sets);
+    parse(text, sets);
   } catch (const tbeam::InputError& e) {
     return e.field();
   }
@@ -44,7 +61,7 @@ std::string without_line(const std::string& text, const std::string& key) {
 }  // namespace
 
 TEST(Case, MinimalCaseAndDefaults) {
-  const auto c = tbeam::parse_case(kMinimal);
+  const auto c = parse(kMinimal);
   EXPECT_EQ(c.model.N, 0.0);
   EXPECT_EQ(c.load.M0, 0.0);
   EXPECT_EQ(c.formulation, "corrected");
@@ -56,7 +73,7 @@ TEST(Case, MinimalCaseAndDefaults) {
 TEST(Case, DerivedGAndJ) {
   std::string text = without_line(without_line(kMinimal, "G"), "J");
   text = std::regex_replace(text, std::regex("kappa = 0.2"), "kappa = 0.2\nnu = 0.3");
-  const auto c = tbeam::parse_case(text);
+  const auto c = parse(text);
   EXPECT_DOUBLE_EQ(c.model.G, 2.0e11 / 2.6);
   EXPECT_DOUBLE_EQ(c.model.J, 60.34 * 3.06e-5 / 7.686e-3);
 }
@@ -76,7 +93,7 @@ TEST(Case, ExclusivePairsAreEnforced) {
   std::string both = std::regex_replace(kMinimal, std::regex("xi = 0.1"), "xi = 0.1\ncd = 100.0");
   EXPECT_EQ(field_of_error(both), "foundation.xi");
   // --set of the other key of a pair replaces the file's choice.
-  const auto c = tbeam::parse_case(kMinimal, {"foundation.cd=100"});
+  const auto c = parse(kMinimal, {"foundation.cd=100"});
   EXPECT_EQ(c.model.cd, 100.0);
 }
 
@@ -94,34 +111,38 @@ TEST(Case, UnknownKeysTypesAndRanges) {
 }
 
 TEST(Case, FemSectionIsPassedThroughTyped) {
-  const auto c = tbeam::parse_case(
-      std::string(kMinimal) + "\n[fem]\nh = 0.05\nintegrator = \"newmark\"\n", {"fem.rtol=1e-6"});
-  EXPECT_EQ(c.fem_numbers.at("h"), 0.05);
-  EXPECT_EQ(c.fem_numbers.at("rtol"), 1e-6);
-  EXPECT_EQ(c.fem_texts.at("integrator"), "newmark");
+  const auto c = parse(std::string(kMinimal) + "\n[fem]\nh = 0.05\nintegrator = \"newmark\"\n",
+                       {"fem.rtol=1e-6"});
+  EXPECT_EQ(std::get<double>(c.options.at("fem.h")), 0.05);
+  EXPECT_EQ(std::get<double>(c.options.at("fem.rtol")), 1e-6);
+  EXPECT_EQ(std::get<std::string>(c.options.at("fem.integrator")), "newmark");
+  // a module key's type is checked here, its range by the module
+  EXPECT_EQ(field_of_error(kMinimal, {"fem.h=\"fine\""}), "fem.h");
+  EXPECT_EQ(field_of_error(kMinimal, {"fem.integrator=3"}), "fem.integrator");
+  EXPECT_EQ(field_of_error(kMinimal, {"fem.nonsense=3"}), "fem.nonsense");
+}
+
+TEST(Case, AKeyDeclaredTwiceIsAProgrammingError) {
+  auto twice = kModuleKeys;
+  twice.push_back(kModuleKeys.front());
+  EXPECT_THROW(tbeam::parse_case(kMinimal, twice), std::logic_error);
+  auto own = kModuleKeys;
+  own.push_back(tbeam::option_info("beam.E", tbeam::OptionKind::number, "", "", "", ""));
+  EXPECT_THROW(tbeam::parse_case(kMinimal, own), std::logic_error);
 }
 
 TEST(Case, OverridesApplyInOrderAndBareWordsAreStrings) {
-  const auto c =
-      tbeam::parse_case(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
+  const auto c = parse(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
   EXPECT_EQ(c.load.v, 150.5);
   EXPECT_EQ(c.formulation, "paper");
 }
 
 TEST(Case, ErrorMessageGivesTheAllowedRange) {
   try {
-    tbeam::parse_case(kMinimal, {"foundation.ks=-1"});
+    parse(kMinimal, {"foundation.ks=-1"});
     FAIL();
   } catch (const tbeam::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("allowed range"), std::string::npos) << e.what();
-  }
-}
-
-TEST(Case, BundledCasesParse) {
-  for (const char* name : {"uic60_paper.toml", "uic60_exact.toml"}) {
-    const auto c = tbeam::load_case(std::string(TBEAM_SOURCE_DIR) + "/cases/" + name);
-    EXPECT_TRUE(c.has_omega_ratio()) << name;
-    EXPECT_EQ(c.model.E, 2e11);
   }
 }
 
@@ -134,22 +155,22 @@ TEST(CaseFile, FuzzFindingsAreInputErrorsNotCrashes) {
     std::ifstream in(e.path(), std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
-    EXPECT_THROW(tbeam::parse_case(ss.str()), tbeam::InputError) << e.path();  // every finding
+    EXPECT_THROW(parse(ss.str()), tbeam::InputError) << e.path();  // every finding
   }
   try {
-    tbeam::parse_case("[beam]\nE = 2e11\n[case]\nname = 'a\xC0\xAF'\n");
+    parse("[beam]\nE = 2e11\n[case]\nname = 'a\xC0\xAF'\n");
     FAIL();
   } catch (const tbeam::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("line 4: not valid UTF-8"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(tbeam::parse_case("[beam]\nE = 2e11\n", {"case.name='\xED\xA0\x80'"}),
+  EXPECT_THROW(parse("[beam]\nE = 2e11\n", {"case.name='\xED\xA0\x80'"}),
                tbeam::InputError);  // a surrogate in an override
 }
 
 TEST(CaseFile, AnEmptyTopLevelKeyIsNamed) {
   // Found by tests/fuzz/fuzz_case: `""=1` gave an InputError naming no field.
   try {
-    tbeam::parse_case("\"\"=1\n");
+    parse("\"\"=1\n");
     FAIL();
   } catch (const tbeam::InputError& e) {
     EXPECT_EQ(e.field(), "\"\"");

@@ -62,7 +62,8 @@ TEST(Gate, PassFailNaNAndAbsentQuantities) {
   s.q[2].assign(3, cplx(1e9, 0));  // garbage in an absent quantity is ignored
   e = errors(s, ref, 0.0);
   EXPECT_TRUE(apply_gate(e, e, s, ref, g).pass);
-  g.norm = "linf";
+  EXPECT_THROW(gate_options_table().fill({{"compare.norm", "linf"}}, g), tbeam::InputError);
+  g.tol[3] = 2.0;  // above 1 any result passes
   EXPECT_THROW(check(g), tbeam::InputError);
 }
 

@@ -17,7 +17,7 @@ TEST(Study, ElementSizeConvergence) {
   double exact = 0;
   for (double hi : h) {
     fem::FemOptions o;
-    o.integrator = "newmark";
+    o.integrator = fem::Integrator::newmark;
     o.h = hi;
     const auto r = fem::run_moving_load(m, L, o);
     const auto v = verify(m, L, from_fem(r), r.setup.layout.h, GateOptions{});
@@ -46,12 +46,12 @@ TEST(Study, GateCatchesAWrongDampingSign) {
   const Model m = test::study_rail();
   const MovingLoad L = test::constant_load();
   fem::FemOptions o;
-  o.integrator = "newmark";
-  o.defect = "foundation_damping_sign";
+  o.integrator = fem::Integrator::newmark;
+  o.defect = fem::Defect::foundation_damping_sign;
   const auto r = fem::run_moving_load(m, L, o);
   const auto v = verify(m, L, from_fem(r), r.setup.layout.h, GateOptions{});
   EXPECT_FALSE(v.gate.pass);
-  o.defect = "none";
+  o.defect = fem::Defect::none;
   const auto ok = fem::run_moving_load(m, L, o);
   EXPECT_TRUE(verify(m, L, from_fem(ok), ok.setup.layout.h, GateOptions{}).gate.pass);
 }

@@ -17,7 +17,7 @@ double v_away(double h, double rho_inf) {
   const Model m = test::study_rail();
   const MovingLoad L = test::constant_load();
   fem::FemOptions o;
-  o.integrator = "newmark";
+  o.integrator = fem::Integrator::newmark;
   o.h = h;
   o.rho_inf = rho_inf;
   const auto r = fem::run_moving_load(m, L, o);

@@ -57,9 +57,10 @@ void expect_input_error(F&& f, const std::string& field) {
   }
 }
 
+/// The integrator by its case-file name, through the declared table.
 fem::FemOptions window5(const std::string& integrator) {
   fem::FemOptions o;
-  o.integrator = integrator;
+  fem::options_table().fill({{"fem.integrator", integrator}}, o);
   o.x1_min = -5;
   o.x1_max = 5;
   o.dx1 = 0.1;
@@ -127,14 +128,16 @@ TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
   o = window5("newmark");
   o.length = 50.0;  // too short for the travel
   expect_input_error([&] { fem::plan(m, L, o); }, "fem.length");
-  o = window5("rk4");
-  expect_input_error([&] { fem::plan(m, L, o); }, "fem.integrator");
+  expect_input_error([&] { window5("rk4"); }, "fem.integrator");
   o = window5("newmark");
   o.rho_inf = 1.5;
   expect_input_error([&] { fem::plan(m, L, o); }, "fem.rho_inf");
   o = window5("ida");
-  o.ida_linear_solver = "lu";
-  expect_input_error([&] { fem::plan(m, L, o); }, "fem.ida_linear_solver");
+  expect_input_error(
+      [&] {
+        fem::options_table().fill({{"fem.ida_linear_solver", "lu"}}, o);
+      },
+      "fem.ida_linear_solver");
 }
 
 TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {

@@ -1,5 +1,5 @@
 # libFuzzer targets (TBEAM_FUZZ=ON, clang only): the case parser with --set
-# overrides, the --fe-results reader and the range parser, built with
+# overrides and the modules' options filled from it, the --fe-results reader and the range parser, built with
 # AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow).
 # CTest label `fuzz`: each target runs for TBEAM_FUZZ_SECONDS from its seed
 # corpus (cases/*.toml, tests/fuzz/seeds/); a crash, a hang (> 10 s on one
@@ -12,7 +12,7 @@ foreach(target fuzz_case fuzz_fe_results fuzz_range)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
-target_link_libraries(fuzz_case PRIVATE tbeam_casefile tbeam_core)
+target_link_libraries(fuzz_case PRIVATE tbeam_verify tbeam_casefile tbeam_core)
 target_link_libraries(fuzz_fe_results PRIVATE tbeam_compare tbeam_core)
 target_link_libraries(fuzz_range PRIVATE tbeam_core)
 

@@ -1,4 +1,5 @@
-// libFuzzer target: the case-file parser with --set overrides (casefile/).
+// libFuzzer target: the case-file parser with --set overrides (casefile/), and
+// the FE and comparison options filled from the case (their declared ranges).
 //
 // Input: TOML text, optionally followed by a line "%%" and one override
 // "section.key=value" per line. Every input must end in a Case or in
@@ -13,6 +14,7 @@
 
 #include "tbeam/casefile/case.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/verify/resolved_case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
@@ -24,8 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::string line; std::getline(in, line);) sets.push_back(line);
   }
   try {
-    const tbeam::Case c = tbeam::parse_case(toml, sets, "fuzz");
-    (void)c;
+    static const auto keys = tbeam::verify::module_keys();
+    const tbeam::Case c = tbeam::parse_case(toml, keys, sets, "fuzz");
+    (void)tbeam::verify::fem_options(c);
+    (void)tbeam::verify::gate_options(c);
+    (void)tbeam::verify::external_options(c);
   } catch (const tbeam::InputError& e) {
     if (e.field().empty()) std::abort();  // every error names its field
   }

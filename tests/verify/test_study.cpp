@@ -37,15 +37,15 @@ TEST(VerifyStudy, NotesNameTheErrorThatDominates) {
                                  row(0.08, 8e-5, 1.8e-3, integrator, rho_inf),
                                  row(0.04, 2e-5, 1.10e-3, integrator, rho_inf)};
   };
-  const Study u = analyse_study(stall("newmark", 1.0), "h");
+  const Study u = analyse_study(stall("newmark", 1.0), StudyParameter::h);
   EXPECT_DOUBLE_EQ(u.p.front(), 0.08);  // sorted coarsest first
   EXPECT_NEAR(u.orders[0][0], 2.0, 1e-12);
   EXPECT_TRUE(has_note(u, "V (away) stalls"));
   EXPECT_TRUE(has_note(u, "fem.rho_inf=0"));
-  EXPECT_TRUE(analyse_study(stall("newmark", 0.0), "h").notes.empty());
+  EXPECT_TRUE(analyse_study(stall("newmark", 0.0), StudyParameter::h).notes.empty());
   const Study i = analyse_study({row(0.08, 3e-4, 1e-3, "ida", 1), row(0.04, 6e-4, 8e-4, "ida", 1),
                                  row(0.02, 1e-3, 7e-4, "ida", 1)},
-                                "h");
+                                StudyParameter::h);
   EXPECT_TRUE(has_note(i, "Phi (away) grows"));
   EXPECT_TRUE(has_note(i, "with IDA at fixed rtol"));
 }
@@ -54,9 +54,9 @@ TEST(VerifyStudy, ARowFromARunEqualsTheRowReadBackFromItsJson) {
   const ResolvedCase rc =
       resolve(std::string(TBEAM_SOURCE_DIR) + "/cases/uic60_constant_load.toml", {"fem.h=0.16"});
   const VerifyRun r = run_verify(rc);
-  for (const std::string param : {"h", "dt"}) {
+  for (const auto param : {StudyParameter::h, StudyParameter::dt}) {
     const StudyRow a = study_row(r, param), b = row_from_json(verify_json(rc, r), param, "test");
-    EXPECT_EQ(a.param, b.param) << param;
+    EXPECT_EQ(a.param, b.param) << to_string(param);
     EXPECT_EQ(a.away, b.away);
     EXPECT_EQ(a.full, b.full);
     EXPECT_EQ(a.present, b.present);

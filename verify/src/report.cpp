@@ -54,12 +54,14 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
                {"v", rc.load.v}};
   j["source"] = r.source;
   j["h"] = r.v.h;
-  j["gate"] = {{"norm", r.gate.norm}, {"window", r.gate.window}, {"exclude", r.v.away.exclude}};
+  j["gate"] = {{"norm", to_string(r.gate.norm)},
+               {"window", to_string(r.gate.window)},
+               {"exclude", r.v.away.exclude}};
   nlohmann::json q = nlohmann::json::object();  // {} even when nothing was judged
   for (int k = 0; k < kQuantities; ++k) {
     if (!r.v.fe.present[k]) continue;
     const auto& a = r.v.away.q[k];
-    const auto& w = r.gate.window == "away" ? r.v.away.q[k] : r.v.full.q[k];
+    const auto& w = r.gate.window == compare::Window::away ? r.v.away.q[k] : r.v.full.q[k];
     q[kQuantityNames[k]] = {{"rel_l2", w.rel_l2},
                             {"rel_max", w.rel_max},
                             {"tol", r.gate.tol[k]},
@@ -131,7 +133,7 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
         "m)\n",
         v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
         v.h);
-  say("  gate: {} on the {} window\n\n", r.gate.norm, r.gate.window);
+  say("  gate: {} on the {} window\n\n", to_string(r.gate.norm), to_string(r.gate.window));
   say("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "", "rel_max", "rel_l2",
       "rel_max", "phase [deg]", "", "", "",
       v.reference == analytic::Formulation::paper ? "vs corrected K" : "vs printed K");
@@ -174,7 +176,8 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
      << "the FE error against the other formulation.\n\n";
   md << fmt::format(
       "Gate: `{}` on the `{}` window (away: |x1| ≥ {:.4g} m = {} × h, h = {:.4g} m).\n\n",
-      r.gate.norm, r.gate.window, r.v.away.exclude, r.gate.exclude_elements, r.v.h);
+      to_string(r.gate.norm), to_string(r.gate.window), r.v.away.exclude, r.gate.exclude_elements,
+      r.v.h);
   md << "| quantity | rel_max (away) | rel_l2 (away) | rel_max (full) | phase (away) [deg] | tol | "
         "result | vs other formulation, rel_max (away) |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";

@@ -31,72 +31,49 @@ ResolvedCase resolve_case(Case c) {
                                                        rc.c.omega_ratio, rc.omega_r));
   }
   validate(rc.c.model, rc.load);
+  // Every module's keys are range-checked now, whichever the command uses:
+  // bad input is refused before any work.
+  (void)fem_options(rc.c);
+  (void)gate_options(rc.c);
+  (void)external_options(rc.c);
   return rc;
 }
 
 }  // namespace
 
+std::vector<OptionInfo> module_keys() {
+  std::vector<OptionInfo> keys = fem::options_table().info();
+  for (const auto& k : compare::gate_options_table().info()) keys.push_back(k);
+  for (const auto& k : compare::external_options_table().info()) keys.push_back(k);
+  return keys;
+}
+
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets) {
-  return resolve_case(load_case(path, sets));
+  return resolve_case(load_case(path, module_keys(), sets));
 }
 
 ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
                           const std::string& origin) {
-  return resolve_case(parse_case(toml, sets, origin));
+  return resolve_case(parse_case(toml, module_keys(), sets, origin));
 }
 
 fem::FemOptions fem_options(const Case& c) {
   fem::FemOptions o;
-  auto num = [&](const char* key, double& target) {
-    auto it = c.fem_numbers.find(key);
-    if (it != c.fem_numbers.end()) target = it->second;
-  };
-  // Integer keys with their allowed ranges (0 = automatic for samples_per_period).
-  auto integer = [&](const char* key, int& target, int lo, int hi, const char* range) {
-    auto it = c.fem_numbers.find(key);
-    if (it == c.fem_numbers.end()) return;
-    const double x = it->second;
-    if (x != std::floor(x) || !(x >= lo && x <= hi))
-      throw InputError(std::string("fem.") + key,
-                       fmt::format("must be an integer, allowed range {}; got {}", range, x));
-    target = static_cast<int>(x);
-  };
-  num("length", o.length);
-  num("h", o.h);
-  num("absorb_length", o.absorb_length);
-  num("absorb_strength", o.absorb_strength);
-  num("rtol", o.rtol);
-  num("atol", o.atol);
-  num("dt", o.dt);
-  num("rho_inf", o.rho_inf);
-  num("travel", o.travel);
-  num("ramp", o.ramp);
-  num("work_limit", o.work_limit);
-  integer("periods", o.periods, 1, 1000, "[1, 1000]");
-  integer("samples_per_period", o.samples_per_period, 0, 4096, "[8, 4096], or 0 for automatic");
-  num("x1_min", o.x1_min);
-  num("x1_max", o.x1_max);
-  num("dx1", o.dx1);
-  if (auto it = c.fem_texts.find("integrator"); it != c.fem_texts.end()) o.integrator = it->second;
-  if (auto it = c.fem_texts.find("ida_linear_solver"); it != c.fem_texts.end())
-    o.ida_linear_solver = it->second;
-  if (auto it = c.fem_texts.find("defect"); it != c.fem_texts.end()) o.defect = it->second;
+  fem::options_table().fill(c.options, o);
   fem::check(o);
   return o;
 }
 
 compare::GateOptions gate_options(const Case& c) {
   compare::GateOptions g;
-  for (int k = 0; k < compare::kQuantities; ++k)
-    if (auto it = c.compare_numbers.find(std::string("tol_") + compare::kQuantityNames[k]);
-        it != c.compare_numbers.end())
-      g.tol[k] = it->second;
-  if (auto it = c.compare_texts.find("norm"); it != c.compare_texts.end()) g.norm = it->second;
-  if (auto it = c.compare_texts.find("window"); it != c.compare_texts.end()) g.window = it->second;
-  if (auto it = c.compare_numbers.find("exclude_elements"); it != c.compare_numbers.end())
-    g.exclude_elements = it->second;
-  compare::check(g);
+  compare::gate_options_table().fill(c.options, g);
   return g;
+}
+
+compare::ExternalOptions external_options(const Case& c) {
+  compare::ExternalOptions e;
+  compare::external_options_table().fill(c.options, e);
+  return e;
 }
 
 nlohmann::json fem_json(const fem::FemResult& r) {

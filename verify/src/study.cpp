@@ -19,11 +19,11 @@ namespace {
 using compare::kQuantities;
 using compare::kQuantityNames;
 
-StudyRow row_from_json_unchecked(const nlohmann::json& j, const std::string& param) {
+StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) {
   StudyRow r{};
-  if (param == "h")
+  if (param == StudyParameter::h)
     r.param = j.at("h").get<double>();
-  else if (param == "rtol")
+  else if (param == StudyParameter::rtol)
     r.param = j.at("fem").at("rtol").get<double>();
   else
     r.param = j.at("fem").at("time").at("newmark_dt").get<double>();
@@ -54,7 +54,7 @@ StudyRow row_from_json_unchecked(const nlohmann::json& j, const std::string& par
 std::vector<std::string> study_notes(const Study& s) {
   const auto& rows = s.rows;
   const auto& orders = s.orders;
-  const std::string& param = s.param;
+  const StudyParameter param = s.param;
   std::vector<std::string> diagnostics;
   const bool ida = !rows.empty() && rows.front().integrator == "ida";
   const bool undamped_newmark =
@@ -63,17 +63,17 @@ std::vector<std::string> study_notes(const Study& s) {
     for (std::size_t i = 0; i + 1 < rows.size(); ++i)
       if (rows[i].present[k] && orders[k][i] < 0) {
         std::string why;
-        if (param == "h" && ida)
+        if (param == StudyParameter::h && ida)
           why =
               " (with IDA at fixed rtol the time error does not shrink with h: use "
               "fem.integrator = \"newmark\", whose default dt follows h, or tighten fem.rtol "
               "with h)";
         diagnostics.push_back(fmt::format(
             "{} (away) grows from {} = {:.4g} to {:.4g}: another error dominates there{}",
-            kQuantityNames[k], param, rows[i].param, rows[i + 1].param, why));
+            kQuantityNames[k], to_string(param), rows[i].param, rows[i + 1].param, why));
         break;
       }
-  if (param == "h" && undamped_newmark && rows.size() >= 3) {
+  if (param == StudyParameter::h && undamped_newmark && rows.size() >= 3) {
     // M (k = 2) or V (k = 3) stalling at the finest pair: order below a quarter.
     for (int k = 2; k < kQuantities; ++k) {
       const std::size_t i = rows.size() - 2;
@@ -103,8 +103,7 @@ void require_distinct(std::vector<double> values, const std::string& field) {
 }
 
 /// One study row from a verify JSON; `origin` names the file in errors.
-StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
-                       const std::string& origin) {
+StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std::string& origin) {
   try {
     if (j.value("verdict", std::string()) == "cannot_judge")
       throw InputError(origin,
@@ -114,28 +113,28 @@ StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
     StudyRow r = row_from_json_unchecked(j, param);
     if (!(std::isfinite(r.param) && r.param > 0))
       throw InputError(origin, fmt::format("{} = {} is not a usable study parameter (finite, > 0)",
-                                           param, r.param));
+                                           to_string(param), r.param));
     for (int k = 0; k < kQuantities; ++k)
       if (r.present[k] && !(r.away[k] >= 0 && r.full[k] >= 0))  // NaN or negative: not judged
         throw InputError(origin, fmt::format("{} has no finite error (a run that was not judged)",
                                              kQuantityNames[k]));
     return r;
   } catch (const nlohmann::json::exception& e) {
-    const char* where = param == "h"      ? "\"h\""
-                        : param == "rtol" ? "\"fem\".\"rtol\""
-                                          : "\"fem\".\"time\".\"newmark_dt\"";
+    const char* where = param == StudyParameter::h      ? "\"h\""
+                        : param == StudyParameter::rtol ? "\"fem\".\"rtol\""
+                                                        : "\"fem\".\"time\".\"newmark_dt\"";
     throw InputError(origin, fmt::format("not a usable tbeam verify JSON for a study in {} (needs "
                                          "{} and \"quantities\"): {}",
-                                         param, where, e.what()));
+                                         to_string(param), where, e.what()));
   }
 }
 
-StudyRow study_row(const VerifyRun& run, const std::string& param) {
+StudyRow study_row(const VerifyRun& run, StudyParameter param) {
   StudyRow r{};
   const auto& fem = run.fem;
-  r.param = param == "h"      ? run.v.h
-            : param == "rtol" ? fem.at("rtol").get<double>()
-                              : fem.at("time").at("newmark_dt").get<double>();
+  r.param = param == StudyParameter::h      ? run.v.h
+            : param == StudyParameter::rtol ? fem.at("rtol").get<double>()
+                                            : fem.at("time").at("newmark_dt").get<double>();
   for (int k = 0; k < kQuantities; ++k) {
     r.present[k] = run.v.fe.present[k];
     r.away[k] = run.v.away.q[k].rel_max;
@@ -153,7 +152,15 @@ StudyRow study_row(const VerifyRun& run, const std::string& param) {
   return r;
 }
 
-Study analyse_study(std::vector<StudyRow> rows, const std::string& param) {
+StudyParameter study_parameter(const std::string& name, const std::string& field) {
+  for (const auto& c : kStudyParameters)
+    if (name == c.name) return c.value;
+  throw InputError(field, fmt::format("'{}' is not a study parameter; allowed values: \"h\", "
+                                      "\"rtol\", \"dt\"",
+                                      name));
+}
+
+Study analyse_study(std::vector<StudyRow> rows, StudyParameter param) {
   Study s;
   s.param = param;
   std::sort(rows.begin(), rows.end(),
@@ -181,8 +188,8 @@ std::string study_table(const Study& s) {
   };
   const auto& rows = s.rows;
   say("Convergence study in {} ({} runs); errors are rel_max against the corrected closed form\n\n",
-      s.param, rows.size());
-  say("  {:>10}", s.param);
+      to_string(s.param), rows.size());
+  say("  {:>10}", to_string(s.param));
   for (int k = 0; k < kQuantities; ++k)
     say(" {:>11} {:>6}", std::string(kQuantityNames[k]) + " away", "order");
   say(" {:>11} {:>6} {:>9}\n", "Phi full", "order", "wall [s]");
@@ -221,10 +228,10 @@ std::string study_table(const Study& s) {
 nlohmann::json study_json(const Study& s) {
   const auto& rows = s.rows;
   nlohmann::json j;
-  j["parameter"] = s.param;
+  j["parameter"] = to_string(s.param);
   j["runs"] = nlohmann::json::array();
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    nlohmann::json r = {{s.param, rows[i].param},
+    nlohmann::json r = {{to_string(s.param), rows[i].param},
                         {"wall_seconds", rows[i].wall},
                         {"functional_fe", rows[i].functional_fe}};
     for (int k = 0; k < kQuantities; ++k)
@@ -245,8 +252,8 @@ nlohmann::json study_json(const Study& s) {
 }
 
 void write_study_csv(const Study& s, const std::string& path) {
-  CsvTable t({s.param, "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full", "functional_fe",
-              "wall_seconds"});
+  CsvTable t({to_string(s.param), "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full",
+              "functional_fe", "wall_seconds"});
   for (std::size_t i = 0; i < s.rows.size(); ++i)
     t.add_row({s.rows[i].param, s.away[0][i], s.away[1][i], s.away[2][i], s.away[3][i], s.full[i],
                s.rows[i].functional_fe, s.rows[i].wall});
@@ -259,7 +266,7 @@ std::vector<std::string> study_dir_files() {
 
 std::vector<std::string> write_study_dir(const Study& s, const std::string& dir) {
   std::filesystem::create_directories(dir);
-  CsvTable t({s.param, "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full"});
+  CsvTable t({to_string(s.param), "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full"});
   for (std::size_t i = 0; i < s.rows.size(); ++i)
     t.add_row({s.rows[i].param, s.away[0][i], s.away[1][i], s.away[2][i], s.away[3][i], s.full[i]});
   t.write(dir + "/convergence.csv");
@@ -271,12 +278,13 @@ std::vector<std::string> write_study_dir(const Study& s, const std::string& dir)
 
 // The resolved lines are "section.key = value" with TOML-escaped strings
 // (casefile), so the emitted case reads back as the resolved one.
-std::string emit_case(const ResolvedCase& rc, const std::string& param, double value) {
+std::string emit_case(const ResolvedCase& rc, StudyParameter param, double value) {
   // The same settings as an in-process `converge` run (cmd_converge): an rtol
   // study runs IDA, a dt study Newmark, whatever the case says.
-  std::vector<std::pair<std::string, std::string>> set = {{"fem." + param, format_exact(value)}};
-  if (param == "rtol") set.emplace_back("fem.integrator", "\"ida\"");
-  if (param == "dt") set.emplace_back("fem.integrator", "\"newmark\"");
+  std::vector<std::pair<std::string, std::string>> set = {
+      {std::string("fem.") + to_string(param), format_exact(value)}};
+  if (param == StudyParameter::rtol) set.emplace_back("fem.integrator", "\"ida\"");
+  if (param == StudyParameter::dt) set.emplace_back("fem.integrator", "\"newmark\"");
   std::map<std::string, std::vector<std::string>> sections;
   for (const auto& line : rc.c.resolved) {
     if (line.empty() || line[0] == '#') continue;
@@ -295,7 +303,7 @@ std::string emit_case(const ResolvedCase& rc, const std::string& param, double v
   for (char& c : source)
     if (static_cast<unsigned char>(c) < 0x20) c = '?';
   std::string out = fmt::format("# generated by tbeam converge from {}; fem.{} = {}\n", source,
-                                param, format_exact(value));
+                                to_string(param), format_exact(value));
   for (const auto& [sec, lines] : sections) {
     out += "\n[" + sec + "]\n";
     for (const auto& l : lines) out += l + "\n";

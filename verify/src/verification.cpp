@@ -15,16 +15,9 @@ namespace {
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
                     const std::string& fe_results, VerifyRun& r) {
   auto h = compare::read_external_history(fe_results);
-  if (auto it = rc.c.compare_numbers.find("x_start"); it != rc.c.compare_numbers.end())
-    h.x_start = it->second;
-  int periods = o.periods;
-  if (auto it = rc.c.compare_numbers.find("periods"); it != rc.c.compare_numbers.end()) {
-    const double x = it->second;
-    if (x != std::floor(x) || !(x >= 1 && x <= 1000))
-      throw InputError("compare.periods",
-                       fmt::format("must be an integer in [1, 1000]; got {}", x));
-    periods = static_cast<int>(x);
-  }
+  const auto ext = external_options(rc.c);
+  if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
+  const int periods = ext.periods > 0 ? ext.periods : o.periods;
   if (rc.load.omega > 0) {  // the file must hold the periods asked for
     // samples cover [t, t + spacing) each: n samples span n × spacing
     const double n = static_cast<double>(h.times.size());

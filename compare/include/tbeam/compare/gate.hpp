@@ -1,8 +1,8 @@
 // tbeam/compare/gate.hpp — the pass/fail gate of a cross-validation, and the
 // one rule that decides whether there is anything to judge.
 //
-// A quantity passes when its `norm` ("rel_max" or "rel_l2") on the gated
-// window ("away" from the load, or "full") is ≤ its tolerance. Defaults
+// A quantity passes when its `norm` (rel_max or rel_l2) on the gated window
+// (away from the load, or full) is ≤ its tolerance (options.hpp). Defaults
 // (case keys compare.*): 1 % for Φ, Ψ, M and V on the away window, with
 // exclude = 3 element lengths. Where the 1 % comes from: the FE model's
 // default-mesh error on the away window, measured over the bundled cases, is
@@ -20,25 +20,11 @@
 #include <string>
 
 #include "tbeam/compare/metrics.hpp"
+#include "tbeam/compare/options.hpp"
 
 namespace tbeam::compare {
 
 struct SteadyEvidence;  // external.hpp
-
-inline constexpr double kMinTolerance =
-    1e-12;                                    ///< compare.tol_*: below, round-off of the reference
-inline constexpr double kMaxTolerance = 1.0;  ///< compare.tol_*: above, any result passes
-
-struct GateOptions {
-  std::array<double, kQuantities> tol = {1e-2, 1e-2, 1e-2, 1e-2};  ///< compare.tol_Phi … tol_V
-  std::string norm = "rel_max";  ///< compare.norm: "rel_max" | "rel_l2"
-  std::string window = "away";   ///< compare.window: "away" | "full"
-  double exclude_elements =
-      3.0;  ///< compare.exclude_elements: half-width of the excluded zone, in h
-};
-
-/// Throws InputError naming the bad compare.* field.
-void check(const GateOptions& g);
 
 enum class Verdict { pass, fail, cannot_judge };
 /// "pass", "fail", "cannot_judge" (the JSON values).

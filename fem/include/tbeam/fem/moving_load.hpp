@@ -25,56 +25,9 @@
 
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "tbeam/fem/options.hpp"
 
 namespace tbeam::fem {
-
-inline constexpr double kAuto = std::numeric_limits<double>::quiet_NaN();
-
-/// Options of the FE run (case keys fem.*). NaN means "choose from the case".
-struct FemOptions {
-  double length = kAuto;           ///< fem.length: beam length [m]
-  double h = kAuto;                ///< fem.h: element size [m]
-  double absorb_length = kAuto;    ///< fem.absorb_length: each end [m]
-  double absorb_strength = kAuto;  ///< fem.absorb_strength: a_max [1/s]
-  std::string integrator = "ida";  ///< fem.integrator: "ida" or "newmark"
-  /// fem.ida_linear_solver: IDA's Newton systems by "reduced" (velocities
-  /// eliminated: KLU on cj² M + cj C + K, n × n) or "full" (SUNLinSol_KLU on the
-  /// 2n × 2n Jacobian). Same answer to round-off; "reduced" is faster.
-  std::string ida_linear_solver = "reduced";
-  double rtol = 1e-5;   ///< fem.rtol (IDA)
-  double atol = kAuto;  ///< fem.atol (IDA) [m]; default rtol × deflection scale
-  double dt = kAuto;    ///< fem.dt (Newmark) [s]
-  /// fem.rho_inf (Newmark): generalized-α spectral radius at ω dt → ∞, in [0, 1];
-  /// 1 = average acceleration, no numerical damping.
-  double rho_inf = 1.0;
-  double travel = kAuto;  ///< fem.travel: distance run before sampling [m]
-  double ramp = kAuto;    ///< fem.ramp: smooth-start duration [s]
-  int periods = 2;        ///< fem.periods: load periods fitted
-  /// fem.work_limit: the planned DOFs × time steps may not exceed this. Measured
-  /// cost 15–50 ns per DOF-step (Newmark–IDA, docs/benchmarks.md): 2e10 is
-  /// ~5 min (Newmark) to ~15 min (IDA) on this 2-core machine; the bundled
-  /// cases plan ≤ 1.1e9 (uic60_low_damping).
-  double work_limit = 2e10;
-  /// fem.samples_per_period; 0 = automatic: max(32, 16 per element crossing).
-  /// Samples must not be synchronous with node crossing (period h/v): if they
-  /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
-  /// 4 % at ω = 2.5 ω_r, h = 0.04 m, where T/32 = h/v exactly).
-  int samples_per_period = 0;
-  double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;  ///< fem.x1_min, fem.x1_max, fem.dx1 [m]
-  std::vector<double> history_x;                    ///< fixed points whose w(t) is recorded
-  std::vector<double> history_x1;                   ///< moving-frame points whose w(t) is recorded
-  bool progress = false;                            ///< progress line on stderr
-  /// Not a case key (bench only): false runs IDA on SUNDIALS' own serial vector
-  /// kernels instead of tbeam's compiled ones (nvector_kernels.hpp).
-  bool ida_fast_vector_ops = true;
-  /// Test only (fem.defect): "linear_load_split" distributes the force linearly
-  /// onto the deflection DOFs; "foundation_damping_sign" flips c_d in the FE
-  /// model. Both exist to show that the comparison gate catches real errors.
-  std::string defect = "none";
-  /// Record (t, x, w, θ) of the nodes around the window at every sample time,
-  /// in the external-history format of compare/external.hpp.
-  bool export_history = false;
-};
 
 /// Work caps. Each bounds a count computed in floating point before anything
 /// is allocated, so no input can overflow an integer or exhaust memory; past a
@@ -90,9 +43,6 @@ inline constexpr double kMaxWindowPoints = 1e5;
 inline constexpr double kMaxElements = 2e6;
 inline constexpr double kMaxSteps = 1e7;
 inline constexpr double kMaxExportRows = 2e7;
-
-/// Throws InputError naming the first bad field ("fem.h", …) and its range.
-void check(const FemOptions& o);
 
 /// The moving-frame window x1 = x1_min, x1_min + dx1, … ≤ x1_max (checked).
 std::vector<double> window_points(const FemOptions& o);

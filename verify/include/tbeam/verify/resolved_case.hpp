@@ -22,6 +22,10 @@ struct ResolvedCase {
   double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
 };
 
+/// The declared keys of the modules' sections ([fem], [compare]), in the
+/// order they are echoed; with casefile's own keys these are all case keys.
+std::vector<OptionInfo> module_keys();
+
 /// Reads `path` with the `sets` overrides and resolves it (InputError on bad input).
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
 /// The same from TOML text (`origin` names it in messages).
@@ -32,6 +36,8 @@ ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string
 fem::FemOptions fem_options(const Case& c);
 /// The case's [compare] section as gate options (range-checked).
 compare::GateOptions gate_options(const Case& c);
+/// The case's [compare] keys for reading another code's results (range-checked).
+compare::ExternalOptions external_options(const Case& c);
 /// Run statistics and the resolved layout of an FE run, for JSON outputs.
 nlohmann::json fem_json(const fem::FemResult& r);
 

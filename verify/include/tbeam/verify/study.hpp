@@ -17,6 +17,17 @@
 
 namespace tbeam::verify {
 
+/// The parameter a study refines: fem.h (mesh), fem.rtol (IDA), fem.dt (Newmark).
+enum class StudyParameter { h, rtol, dt };
+inline constexpr Choice<StudyParameter> kStudyParameters[] = {
+    {"h", StudyParameter::h}, {"rtol", StudyParameter::rtol}, {"dt", StudyParameter::dt}};
+/// "h", "rtol", "dt": the CSV column, the JSON key and the fem.* key.
+inline const char* to_string(StudyParameter p) {
+  return choice_name(kStudyParameters, p);
+}
+/// The parameter named `name`; InputError(field) if there is none.
+StudyParameter study_parameter(const std::string& name, const std::string& field);
+
 struct StudyRow {
   double param;
   std::array<double, compare::kQuantities> away, full;
@@ -30,13 +41,12 @@ struct StudyRow {
 /// Orders need distinct parameter values; InputError(field) names a repeated one.
 void require_distinct(std::vector<double> values, const std::string& field);
 /// A study row from a verify run in `param` (h, rtol or dt).
-StudyRow study_row(const struct VerifyRun& run, const std::string& param);
+StudyRow study_row(const struct VerifyRun& run, StudyParameter param);
 /// A study row from a verify JSON; InputError naming `origin` if a key is missing.
-StudyRow row_from_json(const nlohmann::json& j, const std::string& param,
-                       const std::string& origin);
+StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std::string& origin);
 
 struct Study {
-  std::string param;
+  StudyParameter param = StudyParameter::h;
   std::vector<StudyRow> rows;  ///< coarsest first
   std::vector<double> p;       ///< the parameter values
   std::array<std::vector<double>, compare::kQuantities> away, orders;
@@ -46,7 +56,7 @@ struct Study {
   double exact = 0;  ///< the closed-form Re Φ(0)
 };
 
-Study analyse_study(std::vector<StudyRow> rows, const std::string& param);
+Study analyse_study(std::vector<StudyRow> rows, StudyParameter param);
 /// The table, the notes and the Richardson line, as `tbeam converge` prints them.
 std::string study_table(const Study& s);
 nlohmann::json study_json(const Study& s);
@@ -59,6 +69,6 @@ std::vector<std::string> write_study_dir(const Study& s, const std::string& dir)
 
 /// A case file for one run of a study in `param` (h, rtol or dt): the resolved
 /// case with fem.<param> = value, and the integrator an in-process study uses.
-std::string emit_case(const ResolvedCase& rc, const std::string& param, double value);
+std::string emit_case(const ResolvedCase& rc, StudyParameter param, double value);
 
 }  // namespace tbeam::verify

@@ -1,0 +1,57 @@
+// The case keys compare.*, each declared once: range, unit, help, default.
+#include "tbeam/compare/options.hpp"
+
+#include <fmt/format.h>
+
+namespace tbeam::compare {
+namespace {
+
+OptionTable<GateOptions> make_gate_table() {
+  OptionTable<GateOptions> t;
+  static const char* what[kQuantities] = {"deflection Phi", "rotation Psi", "bending moment M",
+                                          "shear force V"};
+  for (int k = 0; k < kQuantities; ++k)
+    t.number(
+        fmt::format("compare.tol_{}", kQuantityNames[k]),
+        [k](GateOptions& g) -> double& { return g.tol[static_cast<std::size_t>(k)]; },
+        Interval::closed(kMinTolerance, kMaxTolerance), "",
+        fmt::format("gate tolerance for the {} (relative; below 1e-12 the reference's own "
+                    "round-off, above 1 any result passes)",
+                    what[k]));
+  t.choice("compare.norm", &GateOptions::norm, kNorms,
+           "the gated norm: largest pointwise error or L2 error, relative to max |reference|");
+  t.choice("compare.window", &GateOptions::window, kWindows,
+           "the gated window: away from the load, or all of it");
+  t.number("compare.exclude_elements", &GateOptions::exclude_elements, Interval::closed(0, 1e4),
+           "elements", "half-width of the zone around the load left out of the away window");
+  return t;
+}
+
+OptionTable<ExternalOptions> make_external_table() {
+  OptionTable<ExternalOptions> t;
+  t.number("compare.x_start", &ExternalOptions::x_start, Interval::open(-INFINITY, INFINITY), "m",
+           "external results: load position at t = 0 (overrides the file's)",
+           "the file's x_start line");
+  t.integer("compare.periods", &ExternalOptions::periods, 1, 1000,
+            "external results: load periods fitted (at most what the file spans)", 0, "fem.periods",
+            OptionTable<ExternalOptions>::Special::default_only);
+  return t;
+}
+
+}  // namespace
+
+const OptionTable<GateOptions>& gate_options_table() {
+  static const OptionTable<GateOptions> table = make_gate_table();
+  return table;
+}
+
+const OptionTable<ExternalOptions>& external_options_table() {
+  static const OptionTable<ExternalOptions> table = make_external_table();
+  return table;
+}
+
+void check(const GateOptions& g) {
+  gate_options_table().check(g);
+}
+
+}  // namespace tbeam::compare

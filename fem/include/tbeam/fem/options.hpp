@@ -1,0 +1,92 @@
+// tbeam/fem/options.hpp — the options of an FE run: the case keys fem.*, each
+// declared once in options_table() (fem/src/options.cpp) with its range, unit,
+// help and default; plus the fields that are not case keys (set by commands).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tbeam/core/options.hpp"
+
+namespace tbeam::fem {
+
+inline constexpr double kAuto = kAutomatic;  ///< "choose from the case"
+
+enum class Integrator { ida, newmark };
+inline constexpr Choice<Integrator> kIntegrators[] = {{"ida", Integrator::ida},
+                                                      {"newmark", Integrator::newmark}};
+
+/// IDA's Newton systems: `reduced` eliminates the velocities (KLU on
+/// cj² M + cj C + K, n × n); `full` runs SUNLinSol_KLU on the 2n × 2n
+/// Jacobian. Same answer to round-off; `reduced` is faster.
+enum class IdaLinearSolver { reduced, full };
+inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
+    {"reduced", IdaLinearSolver::reduced}, {"full", IdaLinearSolver::full}};
+
+/// Test only: `linear_load_split` distributes the force linearly onto the
+/// deflection DOFs; `foundation_damping_sign` flips c_d in the FE model. Both
+/// exist to show that the comparison gate catches real errors.
+enum class Defect { none, linear_load_split, foundation_damping_sign };
+inline constexpr Choice<Defect> kDefects[] = {
+    {"none", Defect::none},
+    {"linear_load_split", Defect::linear_load_split},
+    {"foundation_damping_sign", Defect::foundation_damping_sign}};
+
+inline const char* to_string(Integrator x) {
+  return choice_name(kIntegrators, x);
+}
+inline const char* to_string(IdaLinearSolver x) {
+  return choice_name(kIdaLinearSolvers, x);
+}
+inline const char* to_string(Defect x) {
+  return choice_name(kDefects, x);
+}
+
+/// Options of the FE run. The case keys' meaning, range and default are
+/// declared in options_table(); NaN (kAuto) means "choose from the case".
+struct FemOptions {
+  double length = kAuto;
+  double h = kAuto;
+  double absorb_length = kAuto;
+  double absorb_strength = kAuto;
+  Integrator integrator = Integrator::ida;
+  IdaLinearSolver ida_linear_solver = IdaLinearSolver::reduced;
+  double rtol = 1e-5;
+  double atol = kAuto;
+  double dt = kAuto;
+  double rho_inf = 1.0;
+  double travel = kAuto;
+  double ramp = kAuto;
+  int periods = 2;
+  /// Measured cost 15–50 ns per DOF-step (Newmark–IDA, docs/benchmarks.md):
+  /// 2e10 is ~5 min (Newmark) to ~15 min (IDA) on a 2-core machine; the
+  /// bundled cases plan ≤ 1.1e9 (uic60_low_damping).
+  double work_limit = 2e10;
+  /// Samples must not be synchronous with node crossing (period h/v): if they
+  /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
+  /// 4 % at ω = 2.5 ω_r, h = 0.04 m, where T/32 = h/v exactly).
+  int samples_per_period = 0;
+  double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;
+  Defect defect = Defect::none;
+
+  // Not case keys: set by commands.
+  std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
+  std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
+  bool progress = false;           ///< progress line on stderr
+  /// Bench only: false runs IDA on SUNDIALS' own serial vector kernels
+  /// instead of tbeam's compiled ones (nvector_kernels.hpp).
+  bool ida_fast_vector_ops = true;
+  /// Record (t, x, w, θ) of the nodes around the window at every sample time,
+  /// in the external-history format of compare/external.hpp.
+  bool export_history = false;
+};
+
+/// The case keys fem.*: the one declaration of each.
+const OptionTable<FemOptions>& options_table();
+
+/// Throws InputError naming the first bad field ("fem.h", …) and its range:
+/// each field against its declared range, then the rules that tie fields
+/// together (the window).
+void check(const FemOptions& o);
+
+}  // namespace tbeam::fem

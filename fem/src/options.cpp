@@ -1,0 +1,68 @@
+// The case keys fem.*, each declared once: range, unit, help, default.
+#include "tbeam/fem/options.hpp"
+
+#include <cmath>
+
+namespace tbeam::fem {
+namespace {
+
+const Interval kPositive = Interval::open(0, INFINITY);
+
+OptionTable<FemOptions> make_table() {
+  OptionTable<FemOptions> t;
+  using O = FemOptions;
+  t.number("fem.length", &O::length, kPositive, "m", "beam length",
+           "window + decay buffers + absorbing layers + travel (docs/fem.md)");
+  t.number("fem.h", &O::h, kPositive, "m", "element size",
+           "the shortest moving-frame wavelength or decay length / 60 (docs/fem.md)");
+  t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
+           "from the longest moving-frame wavelength (docs/fem.md)");
+  t.number("fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
+           "peak damping rate of the absorbing layers; at most 1000 x the automatic value",
+           "8 ln(1e6) c_shear / absorb_length");
+  t.choice("fem.integrator", &O::integrator, kIntegrators,
+           "time integrator: SUNDIALS IDA (variable-order BDF, KLU) or Newmark (average "
+           "acceleration, or generalized-alpha with fem.rho_inf < 1)");
+  t.choice("fem.ida_linear_solver", &O::ida_linear_solver, kIdaLinearSolvers,
+           "IDA's Newton systems: velocities eliminated (n x n KLU) or the 2n x 2n Jacobian "
+           "(SUNLinSol_KLU); same answer to round-off, \"reduced\" is faster");
+  t.number("fem.rtol", &O::rtol, Interval::closed_open(1e-12, 1), "",
+           "IDA relative tolerance (IDA's error test cannot be met below ~100 eps)");
+  t.number("fem.atol", &O::atol, kPositive, "m", "IDA absolute tolerance on the deflection",
+           "rtol x the static deflection scale");
+  t.number("fem.dt", &O::dt, kPositive, "s",
+           "Newmark time step; a step coarser than the sample spacing interpolates the samples "
+           "(cubic Hermite); at most travel/10 and T/2, at most 1e7 steps",
+           "min(T/64, h/(4v)), a whole number of steps per sample");
+  t.number("fem.rho_inf", &O::rho_inf, Interval::closed(0, 1), "",
+           "Newmark as generalized-alpha (Chung-Hulbert): spectral radius at omega dt -> inf; "
+           "1 = average acceleration, no numerical damping");
+  t.number("fem.travel", &O::travel, kPositive, "m", "distance the load runs before sampling",
+           "ln(1e4) / (c_d/2m) x v (transients decayed to 1e-4)");
+  t.number("fem.ramp", &O::ramp, kPositive, "s", "smooth-start duration (must end before sampling)",
+           "travel / v / 4");
+  t.integer("fem.periods", &O::periods, 1, 1000, "load periods fitted");
+  t.number("fem.work_limit", &O::work_limit, Interval::open_closed(0, 1e14), "DOF-steps",
+           "the largest planned DOFs x time steps of a run (measured 15-50 ns per DOF-step; "
+           "2e10 is ~5-15 min on 2 cores)");
+  t.integer("fem.samples_per_period", &O::samples_per_period, 8, 4096, "samples per load period", 0,
+            "automatic: max(32, 16 per element crossing)");
+  t.number("fem.x1_min", &O::x1_min, Interval::open_closed(-INFINITY, 0), "m",
+           "moving-frame window start (the window contains the load at x1 = 0)");
+  t.number("fem.x1_max", &O::x1_max, Interval::closed_open(0, INFINITY), "m",
+           "moving-frame window end, > x1_min");
+  t.number("fem.dx1", &O::dx1, kPositive, "m",
+           "moving-frame window step: x1 = 0 a grid point, 5 ... 1e5 points");
+  t.choice("fem.defect", &O::defect, kDefects,
+           "test only: a deliberate FE error that the gate must catch");
+  return t;
+}
+
+}  // namespace
+
+const OptionTable<FemOptions>& options_table() {
+  static const OptionTable<FemOptions> table = make_table();
+  return table;
+}
+
+}  // namespace tbeam::fem

@@ -1,0 +1,170 @@
+// Every case key is declared once; the key reference is generated from the
+// declarations; each declared range is enforced under the key's own name.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/verify/case_keys.hpp"
+#include "tbeam/verify/resolved_case.hpp"
+
+namespace {
+
+using namespace tbeam;
+
+const std::string kCase = std::string(TBEAM_SOURCE_DIR) + "/cases/uic60_paper.toml";
+
+std::string field_of_error(const std::vector<std::string>& sets) {
+  try {
+    const auto rc = verify::resolve(kCase, sets);
+    (void)verify::fem_options(rc.c);
+    (void)verify::gate_options(rc.c);
+    (void)verify::external_options(rc.c);
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CaseKeys, TheCommittedReferenceIsTheGeneratedOne) {
+  std::ifstream in(std::string(TBEAM_SOURCE_DIR) + "/docs/case-files.md");
+  std::stringstream committed;
+  committed << in.rdbuf();
+  EXPECT_EQ(committed.str(), verify::case_keys_markdown())
+      << "docs/case-files.md has drifted from the declarations: regenerate it with "
+         "`tbeam keys --markdown > docs/case-files.md`";
+}
+
+TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
+  std::set<std::string> seen;
+  for (const auto& k : verify::all_case_keys()) {
+    EXPECT_TRUE(seen.insert(k.key).second) << k.key << " declared twice";
+    EXPECT_FALSE(k.help.empty()) << k.key;
+    if (k.kind != OptionKind::text) {
+      EXPECT_FALSE(k.allowed.empty()) << k.key;
+    }
+    if (k.kind == OptionKind::choice) {
+      EXPECT_GE(k.choices.size(), 2u) << k.key;
+    }
+  }
+  // The contract: every key ever released is still declared (added to, never renamed).
+  const char* released[] = {"case.name",
+                            "case.description",
+                            "case.tags",
+                            "beam.E",
+                            "beam.G",
+                            "beam.nu",
+                            "beam.A",
+                            "beam.I",
+                            "beam.kappa",
+                            "beam.m",
+                            "beam.J",
+                            "beam.N",
+                            "foundation.ks",
+                            "foundation.xi",
+                            "foundation.cd",
+                            "load.F0",
+                            "load.M0",
+                            "load.v",
+                            "load.omega",
+                            "load.omega_ratio",
+                            "analytic.formulation",
+                            "fem.length",
+                            "fem.h",
+                            "fem.absorb_length",
+                            "fem.absorb_strength",
+                            "fem.integrator",
+                            "fem.ida_linear_solver",
+                            "fem.rtol",
+                            "fem.atol",
+                            "fem.dt",
+                            "fem.rho_inf",
+                            "fem.travel",
+                            "fem.ramp",
+                            "fem.periods",
+                            "fem.work_limit",
+                            "fem.samples_per_period",
+                            "fem.x1_min",
+                            "fem.x1_max",
+                            "fem.dx1",
+                            "fem.defect",
+                            "compare.tol_Phi",
+                            "compare.tol_Psi",
+                            "compare.tol_M",
+                            "compare.tol_V",
+                            "compare.norm",
+                            "compare.window",
+                            "compare.exclude_elements",
+                            "compare.x_start",
+                            "compare.periods"};
+  for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
+}
+
+// Each module key's declared range is enforced, and the error names the key:
+// a value far outside (±1e300, a fraction for an integer, an unknown name).
+TEST(CaseKeys, EveryModuleKeyRefusesAValueOutsideItsRangeNamingIt) {
+  for (const auto& k : verify::module_keys()) {
+    if (k.kind == OptionKind::choice) {
+      EXPECT_EQ(field_of_error({k.key + "=\"no_such_choice\""}), k.key);
+      for (const auto& name : k.choices)
+        EXPECT_EQ(field_of_error({k.key + "=\"" + name + "\""}), "") << k.key << " = " << name;
+      continue;
+    }
+    if (k.kind == OptionKind::integer) {
+      EXPECT_EQ(field_of_error({k.key + "=2.5"}), k.key);
+      EXPECT_EQ(field_of_error({k.key + "=100000"}), k.key);
+      continue;
+    }
+    if (k.allowed == "(-inf, inf)") continue;  // compare.x_start: any finite position
+    const bool low = field_of_error({k.key + "=-1e300"}) == k.key;
+    const bool high = field_of_error({k.key + "=1e300"}) == k.key;
+    EXPECT_TRUE(low || high) << k.key << " accepted both -1e300 and 1e300";
+  }
+}
+
+// A declared default is the value the module uses: setting each key to its
+// stated default changes nothing in the options the run gets.
+TEST(CaseKeys, TheStatedDefaultIsTheDefault) {
+  const auto base = verify::resolve(kCase, {});
+  const auto plain = verify::fem_options(base.c);
+  int checked = 0;
+  for (const auto& k : verify::module_keys()) {
+    std::string value = k.default_text.substr(0, k.default_text.find(' '));
+    const bool numeric = k.kind == OptionKind::number || k.kind == OptionKind::integer;
+    char* end = nullptr;
+    std::strtod(value.c_str(), &end);
+    if (numeric && (value.empty() || *end != '\0')) continue;  // chosen from the case
+    const auto rc = verify::resolve(kCase, {k.key + "=" + value});
+    const auto o = verify::fem_options(rc.c);
+    const auto g = verify::gate_options(rc.c), g0 = verify::gate_options(base.c);
+    EXPECT_TRUE(
+        o.rtol == plain.rtol && o.periods == plain.periods &&
+        o.samples_per_period == plain.samples_per_period && o.rho_inf == plain.rho_inf &&
+        o.work_limit == plain.work_limit && o.x1_min == plain.x1_min && o.x1_max == plain.x1_max &&
+        o.dx1 == plain.dx1 && o.integrator == plain.integrator && o.defect == plain.defect &&
+        o.ida_linear_solver == plain.ida_linear_solver && g.tol == g0.tol && g.norm == g0.norm &&
+        g.window == g0.window && g.exclude_elements == g0.exclude_elements)
+        << k.key << " = " << value;
+    ++checked;
+  }
+  EXPECT_GE(checked, 16);
+}
+
+TEST(CaseKeys, EveryBundledCaseResolves) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(TBEAM_SOURCE_DIR) + "/cases")) {
+    if (e.path().extension() != ".toml") continue;
+    const auto rc = verify::resolve(e.path().string(), {});
+    (void)verify::fem_options(rc.c);
+    (void)verify::gate_options(rc.c);
+    EXPECT_EQ(rc.c.model.E, 2e11) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 8);
+}
