@@ -286,4 +286,20 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
   return s;
 }
 
+ExternalHistory from_time(ExternalHistory h, double t_min) {
+  if (std::isnan(t_min)) return h;
+  std::size_t first = 0;
+  while (first < h.times.size() && h.times[first] < t_min) ++first;
+  if (first == h.times.size())
+    throw InputError("compare.t_min",
+                     fmt::format("{} s leaves no time of the file (its last is {} s)", t_min,
+                                 h.times.empty() ? 0.0 : h.times.back()));
+  const auto cut = [first](auto& v) { v.erase(v.begin(), v.begin() + static_cast<long>(first)); };
+  cut(h.times);
+  cut(h.x);
+  cut(h.w);
+  if (!h.theta.empty()) cut(h.theta);
+  return h;
+}
+
 }  // namespace tbeam::compare

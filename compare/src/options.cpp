@@ -35,6 +35,9 @@ OptionTable<ExternalOptions> make_external_table() {
   t.integer("compare.periods", &ExternalOptions::periods, 1, 1000,
             "external results: load periods fitted (at most what the file spans)", 0, "fem.periods",
             OptionTable<ExternalOptions>::Special::default_only);
+  t.number("compare.t_min", &ExternalOptions::t_min, Interval::open(-INFINITY, INFINITY), "s",
+           "external results: rows before this time are not used (a start-up transient)",
+           "every row");
   return t;
 }
 

@@ -22,6 +22,7 @@ std::string write_history(const std::string& name, bool theta,
                           const std::string& header_extra = "") {
   const fs::path p = fs::temp_directory_path() / name;
   std::ofstream out(p);
+  out.precision(17);  // times exact: the fit's only error is the interpolation's
   out << "# tbeam-fe-history 1\n" << header_extra << (theta ? "t,x,w,theta\n" : "t,x,w\n");
   const double v = 50, w = 100, x0 = 10;
   for (int k = 0; k < 80; ++k) {
@@ -115,4 +116,30 @@ TEST(External, StrictHeaderAndRowsLenientLineEnds) {
   EXPECT_THROW(read_external_history(v2, "v.csv"), InputError);
   std::istringstream endless(std::string(1 << 17, '0'));  // one line, like /dev/zero
   EXPECT_THROW(read_external_history(endless, "zero"), InputError);
+}
+
+// compare.t_min: the rows before it are dropped (a start-up transient), and a
+// t_min past the file is refused naming the key.
+TEST(External, FromTimeDropsEarlierRows) {
+  const auto path = write_history("tbeam_ext_tmin.csv", true, "# x_start = 10\n");
+  const auto h = read_external_history(path);
+  const auto later = from_time(h, h.times[40]);  // the second of the two periods
+  EXPECT_EQ(later.times.size(), 40u);
+  EXPECT_EQ(later.times.front(), h.times[40]);
+  EXPECT_EQ(later.w.front(), h.w[40]);
+  EXPECT_EQ(later.theta.size(), 40u);
+  MovingLoad L;
+  L.v = 50;
+  L.omega = 100;
+  std::vector<double> x1 = {-1, 0, 2};
+  const auto s = extract_steady_state(later, L, x1, 1);
+  for (std::size_t j = 0; j < x1.size(); ++j)  // the interpolation bound of the test above
+    EXPECT_LT(std::abs(s.q[0][j] - phi(x1[j])), 1e-5) << x1[j];
+  EXPECT_EQ(from_time(h, std::nan("")).times.size(), h.times.size());  // omitted: every row
+  try {
+    from_time(h, 100.0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "compare.t_min");
+  }
 }

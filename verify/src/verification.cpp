@@ -14,8 +14,8 @@ namespace {
 /// Another code's history, reduced the same way as ours and judged.
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
                     const std::string& fe_results, VerifyRun& r) {
-  auto h = compare::read_external_history(fe_results);
   const auto ext = external_options(rc.c);
+  auto h = compare::from_time(compare::read_external_history(fe_results), ext.t_min);
   if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
   const int periods = ext.periods > 0 ? ext.periods : o.periods;
   if (rc.load.omega > 0) {  // the file must hold the periods asked for

@@ -41,6 +41,10 @@ ExternalHistory read_external_history(const std::string& path);
 /// The same from a stream; `path` names it in errors.
 ExternalHistory read_external_history(std::istream& in, const std::string& path);
 
+/// The history from `t_min` on (compare.t_min); InputError naming the key
+/// if no time is left.
+ExternalHistory from_time(ExternalHistory h, double t_min);
+
 /// How well the fitted window is a steady response at ω, per quantity (Φ, Ψ),
 /// relative to the quantity's scale (max |Q| over the window; for ω = 0 the
 /// largest time average): `offset`, the largest fitted constant A (a steady

@@ -41,6 +41,7 @@ struct GateOptions {
 struct ExternalOptions {
   double x_start = kAutomatic;  ///< load position at t = 0 [m]; NaN: the file's
   int periods = 0;              ///< load periods fitted; 0: fem.periods
+  double t_min = kAutomatic;    ///< rows before this time [s] are not used; NaN: all rows
 };
 
 /// The case keys compare.tol_*, norm, window, exclude_elements.
