@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <thread>
@@ -31,6 +32,8 @@ struct Args {
   bool no_plots = false, markdown = false;
   FemArgs fem;
   StudyArgs study;
+  SweepArgs sweep;
+  int point = 0;
 };
 
 /// A subcommand and what runs it.
@@ -142,15 +145,19 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   converge->add_option("--out", g.study.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(converge, [&g] { return cmd_converge(g.c, g.study); });
 
-  auto* collect =
-      app.add_subcommand("collect", "convergence study from the run_*.json files of emitted jobs");
-  collect->add_option("DIR", g.collect_dir, "directory given to converge --emit")->required();
+  auto* collect = app.add_subcommand(
+      "collect", "the outputs of a sweep directory, or a convergence study from emitted jobs");
+  collect->add_option("DIR", g.collect_dir, "directory given to sweep or converge --emit")
+      ->required();
+  collect->add_option("--map", g.sweep.map, "sweep: the two case keys of the maps, XKEY,YKEY");
   collect->add_option("--param", g.param, "h, rtol or dt")
       ->check(CLI::IsMember({"h", "rtol", "dt"}))
       ->capture_default_str();
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(collect, [&g] {
+    if (std::filesystem::exists(g.collect_dir + "/manifest.json"))
+      return cmd_collect_sweep(g.collect_dir, g.sweep.map);
     return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
                        g.out);
   });
@@ -163,6 +170,33 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   figures->add_option("--out", g.out, "output directory")->required();
   figures->add_flag("--no-plots", g.no_plots, "write the CSV files only");
   cmds.emplace_back(figures, [&g] { return cmd_figures(g.c, g.out, !g.no_plots); });
+}
+
+void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
+  auto* sweep = app.add_subcommand(
+      "sweep", "a cross-validation campaign: verify over a grid of case values (docs/sweeps.md)");
+  add_case_args(sweep, g.c, false);
+  auto& s = g.sweep;
+  sweep->add_option("--grid", s.grids, "KEY=V1,V2,... or KEY=FROM:TO:STEP (repeatable: product)")
+      ->type_name("KEY=LIST");
+  sweep->add_option("--points", s.points, "CSV: a header of case keys, one point a row");
+  sweep->add_option("--what", s.what, "verify (default) or fem")->capture_default_str();
+  sweep->add_option("--fe-results-pattern", s.fe_results_pattern,
+                    "another code's file per point; {index}, {section.key} are replaced");
+  sweep->add_option("--jobs", s.jobs, "points in flight at once")->capture_default_str();
+  sweep->add_option("--point-timeout", s.point_timeout, "seconds a point may run (0: no limit)");
+  sweep->add_option("--budget", s.budget, "points predicted to take longer [s] are not run");
+  sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
+  sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
+  sweep->add_flag("--dry-run", s.dry_run, "print each point's planned size and predicted time");
+  sweep->add_option("--map", s.map,
+                    "the two case keys of the maps, XKEY,YKEY (default: first two)");
+  cmds.emplace_back(sweep, [&g] { return cmd_sweep(g.c, g.sweep); });
+
+  auto* point = app.add_subcommand("sweep-point", "run one point of a sweep directory (jobs.txt)");
+  point->add_option("DIR", g.collect_dir, "the sweep directory")->required();
+  point->add_option("N", g.point, "the point's index")->required();
+  cmds.emplace_back(point, [&g] { return cmd_sweep_point(g.collect_dir, g.point); });
 }
 
 void add_reference_commands(CLI::App& app, Args& g, Commands& cmds) {
@@ -214,6 +248,7 @@ int main(int argc, char** argv) {
   add_closed_form_commands(app, g, commands);
   add_fem_commands(app, g, commands);
   add_study_commands(app, g, commands);
+  add_sweep_commands(app, g, commands);
   add_reference_commands(app, g, commands);
   try {
     app.parse(argc, argv);

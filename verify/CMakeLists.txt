@@ -1,4 +1,4 @@
-add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/verification.cpp src/report.cpp src/study.cpp
+add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/process.cpp src/sweep_plan.cpp src/sweep_point.cpp src/sweep_collect.cpp src/verification.cpp src/report.cpp src/study.cpp
                          src/plots.cpp)
 add_library(tbeam::verify ALIAS tbeam_verify)
 target_include_directories(tbeam_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -8,4 +8,5 @@ target_link_libraries(tbeam_verify PUBLIC tbeam_compare tbeam_fem tbeam_analytic
 target_compile_definitions(tbeam_verify PRIVATE
   TBEAM_PYTHON="${TBEAM_PYTHON}"
   TBEAM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/paper_figures.py"
-  TBEAM_VERIFY_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/verify_report.py")
+  TBEAM_VERIFY_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/verify_report.py"
+  TBEAM_SWEEP_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/plots/sweep_map.py")

@@ -448,6 +448,16 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   return s;
 }
 
+PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
+  PlannedWork w;
+  w.dofs = 2.0 * (std::round(s.layout.length / s.layout.h) + 1.0);
+  w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
+  w.predicted_seconds = w.dofs * w.steps *
+                        (integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
+                                                           : kSecondsPerPlannedDofStepIda);
+  return w;
+}
+
 namespace {
 
 /// Output times: the sampling window, plus the whole run when histories are asked for.

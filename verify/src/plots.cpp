@@ -49,4 +49,8 @@ const char* paper_figures_script() {
   return TBEAM_PLOT_SCRIPT;
 }
 
+const char* sweep_plot_script() {
+  return TBEAM_SWEEP_PLOT_SCRIPT;
+}
+
 }  // namespace tbeam::verify

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/core/error.hpp"
@@ -74,6 +76,33 @@ compare::ExternalOptions external_options(const Case& c) {
   compare::ExternalOptions e;
   compare::external_options_table().fill(c.options, e);
   return e;
+}
+
+std::string case_text(const Case& c, const std::vector<std::pair<std::string, std::string>>& set,
+                      const std::string& comment) {
+  std::map<std::string, std::vector<std::string>> sections;
+  for (const auto& line : c.resolved) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto dot = line.find('.');
+    const std::string section = line.substr(0, dot), rest = line.substr(dot + 1);
+    const std::string key = section + "." + rest.substr(0, rest.find(' '));
+    if (std::any_of(set.begin(), set.end(), [&](const auto& kv) { return kv.first == key; }))
+      continue;
+    sections[section].push_back(rest);
+  }
+  for (const auto& [key, text] : set) {
+    const auto dot = key.find('.');
+    sections[key.substr(0, dot)].push_back(key.substr(dot + 1) + " = " + text);
+  }
+  std::string line = comment;  // a comment: no line break may end it early
+  for (char& ch : line)
+    if (static_cast<unsigned char>(ch) < 0x20) ch = '?';
+  std::string out = "# " + line + "\n";
+  for (const auto& [sec, lines] : sections) {
+    out += "\n[" + sec + "]\n";
+    for (const auto& l : lines) out += l + "\n";
+  }
+  return out;
 }
 
 nlohmann::json fem_json(const fem::FemResult& r) {

@@ -62,6 +62,21 @@ struct FemSetup {
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 
+/// Wall time per planned DOF-step (DOFs × t_end/dt of the plan), measured on
+/// the bundled cases with the defaults (2-core machine, docs/benchmarks.md):
+/// Newmark 14.6–20.1 ns, IDA 25.9–34.4 ns (IDA's own step count is within
+/// 0.6–1.1× the planned one there, but 3.6× for the moment load, 132 ns).
+inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
+inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
+
+/// The plan's size and a predicted wall time (sweeps, `--dry-run`).
+struct PlannedWork {
+  double dofs = 0.0;
+  double steps = 0.0;  ///< t_end / dt: Newmark's count, IDA's order of magnitude
+  double predicted_seconds = 0.0;
+};
+PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
+
 struct SteadyPoint {
   double x1;
   std::complex<double> Phi, Psi, M, V;

@@ -20,5 +20,7 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
 const char* verify_plot_script();
 /// The paper-figures script (plots/paper_figures.py).
 const char* paper_figures_script();
+/// The sweep maps script (plots/sweep_map.py).
+const char* sweep_plot_script();
 
 }  // namespace tbeam::verify

@@ -38,6 +38,11 @@ fem::FemOptions fem_options(const Case& c);
 compare::GateOptions gate_options(const Case& c);
 /// The case's [compare] keys for reading another code's results (range-checked).
 compare::ExternalOptions external_options(const Case& c);
+/// The case as a case file: its resolved keys (derived values left out), with
+/// `set` (key, TOML value text) replacing or adding keys, under `comment`.
+/// Strings are TOML-escaped (casefile), so the text reads back as this case.
+std::string case_text(const Case& c, const std::vector<std::pair<std::string, std::string>>& set,
+                      const std::string& comment);
 /// Run statistics and the resolved layout of an FE run, for JSON outputs.
 nlohmann::json fem_json(const fem::FemResult& r);
 

@@ -1,0 +1,127 @@
+// cli/commands_sweep.cpp — tbeam sweep, sweep-point and the sweep side of collect.
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <atomic>
+#include <filesystem>
+#include <sstream>
+
+#include "commands.hpp"
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/output.hpp"
+#include "tbeam/verify/process.hpp"
+#include "tbeam/verify/sweep.hpp"
+
+namespace tbeam::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+}
+
+/// Ctrl-C or a scheduler's SIGTERM: the points in flight are killed and not
+/// recorded, every finished point stays.
+void catch_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+verify::SweepRequest request(const CaseArgs& a, const SweepArgs& s) {
+  verify::SweepRequest r;
+  r.case_path = a.case_path;
+  r.sets = a.sets;
+  r.grids = s.grids;
+  r.points_csv = s.points;
+  bool known = false;
+  for (const auto& c : verify::kSweepWhat)
+    if (s.what == c.name) r.what = c.value, known = true;
+  if (!known)
+    throw InputError("--what", fmt::format("'{}' is not allowed; allowed values: \"verify\", "
+                                           "\"fem\"",
+                                           s.what));
+  r.fe_results_pattern = s.fe_results_pattern;
+  r.point_timeout = s.point_timeout;
+  r.budget = s.budget;
+  r.tbeam = verify::self_executable();
+  return r;
+}
+
+std::vector<std::string> map_axes(const std::string& map) {
+  std::vector<std::string> axes;
+  std::stringstream ss(map);
+  for (std::string k; std::getline(ss, k, ',');)
+    if (!k.empty()) axes.push_back(k);
+  if (axes.size() > 2) throw InputError("--map", "give at most two case keys, XKEY,YKEY");
+  return axes;
+}
+
+int collect_and_print(const std::string& dir, const std::string& map) {
+  int code = 0;
+  std::vector<std::string> warnings;
+  const std::string text = verify::collect_sweep(dir, map_axes(map), code, warnings);
+  for (const auto& w : warnings) fmt::print(stderr, "tbeam: warning: {}\n", w);
+  fmt::print("{}  results: {}/results.csv, results.json, report.md\n", text, dir);
+  return code;
+}
+
+}  // namespace
+
+int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
+  if (!s.dry_run && s.out.empty() == s.emit.empty())
+    throw InputError("--out",
+                     "give exactly one of --out DIR (run here) and --emit DIR (write the "
+                     "jobs for GNU parallel or Slurm), or --dry-run");
+  if (!(s.jobs >= 1 && s.jobs <= 256))
+    throw InputError("--jobs", fmt::format("allowed range [1, 256]; got {}", s.jobs));
+  const std::string flag = s.out.empty() ? "--emit" : "--out";
+  const std::string dir = s.out.empty() ? s.emit : s.out;
+  if (!s.dry_run) check_output_dir(dir, flag);
+  map_axes(s.map);
+  const auto manifest = verify::plan_sweep(request(a, s));
+  if (s.dry_run) {
+    fmt::print("{}", verify::sweep_plan_table(manifest));
+    return 0;
+  }
+  const int finished = verify::write_sweep(manifest, dir, flag);
+  const std::size_t n = manifest["points"].size();
+  if (!s.emit.empty()) {
+    fmt::print(
+        "wrote {} points to {} ({} finished already). Run them with GNU parallel "
+        "(`parallel -j N < {}/jobs.txt`) or Slurm (`sbatch {}/sweep.sbatch`), then `tbeam "
+        "collect {}`\n",
+        n, dir, finished, dir, dir, dir);
+    return 0;
+  }
+  fmt::print(stderr, "tbeam sweep: {} points, {} finished already, {} at a time\n", n, finished,
+             s.jobs);
+  catch_stop_signals();
+  verify::run_sweep_local(dir, s.jobs, &g_stop, true);
+  if (g_stop.load()) {
+    fmt::print(stderr,
+               "tbeam sweep: interrupted; the finished points are kept — run the same "
+               "command again to go on\n");
+    return 130;
+  }
+  return collect_and_print(dir, s.map);
+}
+
+int cmd_sweep_point(const std::string& dir, int index) {
+  const auto manifest = verify::read_manifest(dir);
+  catch_stop_signals();
+  const auto r = verify::run_sweep_point(dir, manifest, index, &g_stop);
+  if (r.is_null()) return 130;
+  fmt::print("point {}: {} ({:.1f} s)\n", index, r["status"].get<std::string>(),
+             r.value("wall_seconds", 0.0));
+  return 0;
+}
+
+int cmd_collect_sweep(const std::string& dir, const std::string& map) {
+  return collect_and_print(dir, map);
+}
+
+}  // namespace tbeam::cli

@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""Maps of a sweep (`tbeam collect DIR`, `tbeam sweep`): results.csv over two of
+its case keys. map_status.png: each point's status; map_error.png: the worst
+gated error / tolerance (log colour scale; > 1 fails the gate). Other keys of
+the sweep give one panel per combination of their values (at most 12; beyond,
+a cell shows the worst point over them).
+Usage: sweep_map.py results.csv XKEY YKEY OUTDIR. Only numpy and matplotlib."""
+import csv
+import itertools
+import math
+import sys
+import warnings
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap, LogNorm  # noqa: E402
+from plot_io import save  # noqa: E402
+
+# Worst last: a cell holding several points shows the worst.
+STATUS = [
+    ("pass", "#2e9e44"), ("ok", "#2e9e44"), ("not_run", "#ffffff"), ("over_budget", "#d9d9d9"),
+    ("bad_input", "#9e9e9e"), ("cannot_judge", "#f0a030"), ("numerical_error", "#a0522d"),
+    ("timed_out", "#8e44ad"), ("io_error", "#555555"), ("crashed", "#000000"), ("fail", "#d62728"),
+]
+RANK = {s: i for i, (s, _) in enumerate(STATUS)}
+MAX_PANELS = 12
+
+
+def ordered(values):
+    """Distinct values in numeric order when all are numbers, else as first seen."""
+    distinct = list(dict.fromkeys(values))
+    try:
+        return sorted(distinct, key=float)
+    except ValueError:
+        return distinct
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+def panels(rows, x, y):
+    others = [k for k in rows[0] if k not in (x, y) and "." in k]
+    others = [k for k in others if len({r[k] for r in rows}) > 1]
+    combos = list(itertools.product(*[ordered([r[k] for r in rows]) for k in others]))
+    if not others or len(combos) > MAX_PANELS:
+        return [("all points" if others else "", rows)]
+    out = []
+    for c in combos:
+        sel = [r for r in rows if all(r[k] == v for k, v in zip(others, c))]
+        if sel:
+            out.append((", ".join(f"{k} = {v}" for k, v in zip(others, c)), sel))
+    return out
+
+
+def grid(rows, x, y, xs, ys, value, worse):
+    g = np.full((len(ys), len(xs)), np.nan)
+    for r in rows:
+        i, j = ys.index(r[y]), xs.index(r[x])
+        v = value(r)
+        if not math.isnan(v) and (math.isnan(g[i, j]) or worse(v, g[i, j])):
+            g[i, j] = v
+    return g
+
+
+def draw(rows, x, y, out, name, value, worse, cmap, norm, label, text):
+    xs, ys = ordered([r[x] for r in rows]), ordered([r[y] for r in rows])
+    ps = panels(rows, x, y)
+    fig, axes = plt.subplots(1, len(ps), figsize=(1.2 + 0.9 * len(xs) * len(ps) + 1.5, 1.2 + 0.55 * len(ys) + 1),
+                             squeeze=False)
+    for ax, (title, sel) in zip(axes[0], ps):
+        g = grid(sel, x, y, xs, ys, value, worse)
+        im = ax.imshow(np.ma.masked_invalid(g), cmap=cmap, norm=norm, origin="lower", aspect="auto")
+        for i in range(len(ys)):
+            for j in range(len(xs)):
+                if not math.isnan(g[i, j]):
+                    ax.text(j, i, text(g[i, j]), ha="center", va="center", fontsize=7)
+        ax.set_xticks(range(len(xs)), xs, rotation=45, fontsize=8)
+        ax.set_yticks(range(len(ys)), ys, fontsize=8)
+        ax.set_xlabel(x)
+        ax.set_ylabel(y)
+        ax.set_title(title, fontsize=9)
+    if label:
+        fig.colorbar(im, ax=axes[0].tolist(), label=label)
+    save(fig, out, name)
+
+
+def main(path, x, y, out):
+    warnings.filterwarnings("ignore", message=".*tight_layout.*")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    cmap = ListedColormap([c for _, c in STATUS])
+    draw(rows, x, y, out, "map_status.png", lambda r: RANK.get(r["status"], RANK["crashed"]),
+         lambda a, b: a > b, cmap, matplotlib.colors.Normalize(-0.5, len(STATUS) - 0.5), None,
+         lambda v: STATUS[int(v)][0].replace("_", "\n"))
+    ratio = lambda r: number(r["worst_ratio"]) if r["status"] in ("pass", "fail") else math.nan  # noqa: E731
+    draw(rows, x, y, out, "map_error.png", ratio, lambda a, b: a > b, "RdYlGn_r", LogNorm(1e-2, 1e1),
+         "worst gated error / tolerance (> 1 fails)", lambda v: f"{v:.2g}")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 5:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])

@@ -1,0 +1,359 @@
+// A sweep's points: the grid product, each point resolved and planned, and the
+// sweep directory that GNU parallel, Slurm or `tbeam sweep` runs.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/output.hpp"
+#include "tbeam/core/range.hpp"
+#include "tbeam/fem/moving_load.hpp"
+#include "tbeam/verify/case_keys.hpp"
+#include "tbeam/verify/resolved_case.hpp"
+#include "tbeam/verify/sweep.hpp"
+
+namespace tbeam::verify {
+namespace fs = std::filesystem;
+namespace {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;  ///< TOML value text, as --set takes it
+};
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+void require_case_key(const std::string& key, const std::string& field) {
+  for (const auto& k : all_case_keys())
+    if (k.key == key) return;
+  throw InputError(field, fmt::format("'{}' is not a case key (`tbeam keys` lists them)", key));
+}
+
+/// KEY=V1,V2,… or KEY=FROM:TO:STEP.
+Axis parse_grid(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--grid", fmt::format("'{}' is not KEY=V1,V2,… or KEY=FROM:TO:STEP", text));
+  Axis a{trim(text.substr(0, eq)), {}};
+  require_case_key(a.key, "--grid");
+  const std::string list = text.substr(eq + 1), field = "--grid " + a.key;
+  if (list.find(':') != std::string::npos && list.find(',') == std::string::npos) {
+    for (double x : parse_range(list, field, static_cast<double>(kMaxSweepPoints)))
+      a.values.push_back(format_exact(x));
+  } else {
+    std::stringstream ss(list);
+    for (std::string item; std::getline(ss, item, ',');)
+      if (!trim(item).empty()) a.values.push_back(trim(item));
+  }
+  if (a.values.empty()) throw InputError(field, "gives no value");
+  if (a.values.size() > kMaxSweepPoints)
+    throw InputError(field, fmt::format("more than {} values", kMaxSweepPoints));
+  return a;
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) cells.push_back(trim(c));
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+/// --points: a header of case keys, then one point a row (an empty cell
+/// keeps the base value). Values are TOML value text without commas.
+std::vector<KeyValues> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("--points", fmt::format("cannot open '{}'", path));
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<KeyValues> rows;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.size() > 4096) throw InputError("--points", fmt::format("line {} is too long", n));
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    const auto cells = split_csv_line(line);
+    if (header.empty()) {
+      for (const auto& k : cells) require_case_key(k, "--points");
+      header = cells;
+      continue;
+    }
+    if (cells.size() != header.size())
+      throw InputError("--points", fmt::format("{} line {}: {} cells, the header has {}", path, n,
+                                               cells.size(), header.size()));
+    KeyValues row;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (!cells[i].empty()) row.emplace_back(header[i], cells[i]);
+    rows.push_back(row);
+    if (rows.size() > kMaxSweepPoints)
+      throw InputError("--points", fmt::format("more than {} points", kMaxSweepPoints));
+  }
+  if (rows.empty()) throw InputError("--points", fmt::format("'{}' holds no point", path));
+  return rows;
+}
+
+/// The product of the points rows (or one empty row) and the axes, in order:
+/// the last axis varies fastest.
+std::vector<KeyValues> product(const std::vector<KeyValues>& rows, const std::vector<Axis>& axes) {
+  double count = static_cast<double>(rows.size());
+  for (const auto& a : axes) count *= static_cast<double>(a.values.size());
+  if (count > static_cast<double>(kMaxSweepPoints))
+    throw InputError(
+        "--grid", fmt::format("the sweep has {:g} points, more than {}", count, kMaxSweepPoints));
+  std::vector<KeyValues> points = rows;
+  for (const auto& a : axes) {
+    std::vector<KeyValues> next;
+    for (const auto& p : points)
+      for (const auto& v : a.values) {
+        KeyValues q = p;
+        q.emplace_back(a.key, v);
+        next.push_back(q);
+      }
+    points = next;
+  }
+  return points;
+}
+
+std::string substitute(std::string pattern, int index, const KeyValues& set) {
+  auto replace = [&](const std::string& from, const std::string& to) {
+    for (auto at = pattern.find(from); at != std::string::npos; at = pattern.find(from, at))
+      pattern.replace(at, from.size(), to), at += to.size();
+  };
+  replace("{index}", fmt::format("{:05d}", index));
+  for (const auto& [k, v] : set) replace("{" + k + "}", v);
+  if (pattern.find('{') != std::string::npos)
+    throw InputError("--fe-results-pattern",
+                     fmt::format("'{}' names a key that is not one of the point's", pattern));
+  return pattern;
+}
+
+nlohmann::json plan_point(const SweepRequest& r, int index, const KeyValues& set) {
+  nlohmann::json p = {{"index", index}, {"set", nlohmann::json::array()}};
+  std::vector<std::string> sets = r.sets;
+  std::string what;
+  for (const auto& [k, v] : set) {
+    p["set"].push_back({k, v});
+    sets.push_back(k + "=" + v);
+    what += (what.empty() ? "" : ", ") + k + " = " + v;
+  }
+  if (!r.fe_results_pattern.empty())
+    p["fe_results"] = fs::absolute(substitute(r.fe_results_pattern, index, set)).string();
+  try {
+    const ResolvedCase rc = resolve(r.case_path, sets);
+    p["case"] = case_text(rc.c, {},
+                          fmt::format("tbeam sweep point {} of {}: {}", index, r.case_path,
+                                      what.empty() ? "the base" : what));
+    if (r.fe_results_pattern.empty()) {
+      const auto o = fem_options(rc.c);
+      const auto w = fem::planned_work(fem::plan(rc.c.model, rc.load, o), o.integrator);
+      p["planned"] = {{"dofs", w.dofs},
+                      {"steps", w.steps},
+                      {"predicted_seconds", w.predicted_seconds},
+                      {"integrator", to_string(o.integrator)}};
+      p["over_budget"] = r.budget > 0 && w.predicted_seconds > r.budget;
+    }
+  } catch (const InputError& e) {
+    p["refused"] = {{"field", e.field()}, {"message", e.what()}};
+  }
+  return p;
+}
+
+}  // namespace
+
+void check(const SweepRequest& r) {
+  if (r.grids.empty() && r.points_csv.empty())
+    throw InputError("--grid", "give at least one --grid KEY=LIST or a --points file");
+  if (!(r.point_timeout >= 0 && r.point_timeout <= 1e7))
+    throw InputError("--point-timeout",
+                     fmt::format("allowed range [0, 1e7] s (0: none); got {}", r.point_timeout));
+  if (!(r.budget >= 0 && r.budget <= 1e9))
+    throw InputError("--budget",
+                     fmt::format("allowed range [0, 1e9] s (0: none); got {}", r.budget));
+  if (!r.fe_results_pattern.empty() && r.what != SweepWhat::verify)
+    throw InputError("--fe-results-pattern",
+                     "judges another code's files: only with --what verify");
+  if (r.tbeam.empty()) throw InputError("tbeam", "the path of the tbeam executable is unknown");
+}
+
+nlohmann::json plan_sweep(const SweepRequest& r) {
+  check(r);
+  std::vector<Axis> axes;
+  for (const auto& g : r.grids) {
+    axes.push_back(parse_grid(g));
+    for (std::size_t i = 0; i + 1 < axes.size(); ++i)
+      if (axes[i].key == axes.back().key)
+        throw InputError("--grid", fmt::format("{} is given twice", axes.back().key));
+  }
+  const auto rows = r.points_csv.empty() ? std::vector<KeyValues>{{}} : read_points(r.points_csv);
+  const auto points = product(rows, axes);
+  (void)resolve(r.case_path, r.sets);  // the base case itself must be good
+  nlohmann::json m = {{"tbeam_sweep", 1},
+                      {"case", r.case_path},
+                      {"sets", r.sets},
+                      {"points_file", r.points_csv},
+                      {"what", to_string(r.what)},
+                      {"point_timeout", r.point_timeout},
+                      {"budget", r.budget},
+                      {"tbeam", r.tbeam},
+                      {"axes", nlohmann::json::array()},
+                      {"points", nlohmann::json::array()}};
+  for (const auto& a : axes) m["axes"].push_back({{"key", a.key}, {"values", a.values}});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    m["points"].push_back(plan_point(r, static_cast<int>(i), points[i]));
+  return m;
+}
+
+namespace {
+
+std::string point_stem(int index) {
+  return fmt::format("points/p{:05d}", index);
+}
+
+/// One shell word: single quotes closed around (jobs.txt lines and the Slurm
+/// script are read by a shell).
+std::string shell_word(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+/// The Slurm array script: one point per task; the time limit is the point
+/// timeout (plus the kill grace), else 4 × the largest predicted time + 5 min;
+/// memory ~1 kB per DOF (IDA's ~0.5 kB, measured, doubled) + 200 MB.
+std::string slurm_script(const nlohmann::json& m, const std::string& dir) {
+  double worst = 0, dofs = 0;
+  for (const auto& p : m["points"])
+    if (p.contains("planned")) {
+      worst = std::max(worst, p["planned"]["predicted_seconds"].get<double>());
+      dofs = std::max(dofs, p["planned"]["dofs"].get<double>());
+    }
+  const double timeout = m["point_timeout"].get<double>();
+  const double seconds = timeout > 0 ? timeout + 60 : 4 * worst + 300;
+  const long minutes = static_cast<long>(std::ceil(seconds / 60));
+  const long mb = static_cast<long>(std::ceil(dofs * 1e3 / 1e6)) + 200;
+  const std::size_t n = m["points"].size();
+  return fmt::format(
+      "#!/bin/bash\n"
+      "# tbeam sweep, one point per array task: sbatch {0}/sweep.sbatch, then\n"
+      "# tbeam collect {0}. A finished point is not run again. %16: at most 16\n"
+      "# tasks at once (edit to suit the cluster).\n"
+      "#SBATCH --job-name=tbeam-sweep\n"
+      "#SBATCH --array=0-{1}%16\n"
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --cpus-per-task=1\n"
+      "#SBATCH --time={2}\n"
+      "#SBATCH --mem={3}M\n"
+      "#SBATCH --output={0}/points/slurm-%A_%a.out\n"
+      "exec {4} sweep-point {5} \"$SLURM_ARRAY_TASK_ID\"\n",
+      dir, n - 1, minutes, mb, shell_word(m["tbeam"].get<std::string>()), shell_word(dir));
+}
+
+/// The manifest without what may differ between two runs of the same sweep.
+nlohmann::json identity(nlohmann::json m) {
+  m.erase("tbeam");
+  return m;
+}
+
+}  // namespace
+
+nlohmann::json read_manifest(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "manifest.json");
+  if (!in)
+    throw InputError("DIR", fmt::format("'{}' is not a sweep directory (no manifest.json)", dir));
+  try {
+    auto m = nlohmann::json::parse(in);
+    if (m.value("tbeam_sweep", 0) != 1) throw InputError("DIR", "manifest.json: not tbeam_sweep 1");
+    return m;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError("DIR",
+                     fmt::format("{}/manifest.json is not a sweep manifest: {}", dir, e.what()));
+  }
+}
+
+bool point_finished(const std::string& dir, const nlohmann::json& m, int index) {
+  std::ifstream in(fs::path(dir) / (point_stem(index) + ".json"));
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    return j.at("index") == index && j.at("set") == m["points"][index]["set"];
+  } catch (const nlohmann::json::exception&) {
+    return false;  // not one of ours: run the point again, its result replaces it
+  }
+}
+
+int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::string& flag) {
+  if (dir_in.find_first_of("\n\r") != std::string::npos)
+    throw InputError(flag, "the directory name contains a line break");
+  const std::string dir = fs::absolute(dir_in).lexically_normal().string();
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / "manifest.json", ec)) {
+    if (identity(read_manifest(dir)) != identity(m))
+      throw InputError(flag, fmt::format("'{}' holds a different sweep (its manifest.json differs: "
+                                         "another case, grid or option); give a new directory",
+                                         dir_in));
+  } else if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
+    throw InputError(flag, fmt::format("'{}' is not empty and holds no sweep: give a new or "
+                                       "empty directory",
+                                       dir_in));
+  }
+  fs::create_directories(fs::path(dir) / "points");
+  write_output(dir + "/manifest.json", [&](std::ostream& o) { o << m.dump(1) << '\n'; });
+  std::string jobs;
+  int finished = 0;
+  for (const auto& p : m["points"]) {
+    const int i = p["index"].get<int>();
+    if (p.contains("case"))
+      write_output(dir + "/" + point_stem(i) + ".toml",
+                   [&](std::ostream& o) { o << p["case"].get<std::string>(); });
+    jobs += fmt::format("{} sweep-point {} {}\n", shell_word(m["tbeam"].get<std::string>()),
+                        shell_word(dir), i);
+    finished += point_finished(dir, m, i);
+  }
+  write_output(dir + "/jobs.txt", [&](std::ostream& o) { o << jobs; });
+  write_output(dir + "/sweep.sbatch", [&](std::ostream& o) { o << slurm_script(m, dir); });
+  return finished;
+}
+
+std::string sweep_plan_table(const nlohmann::json& m) {
+  std::string out = fmt::format("{:>6}  {:<44} {:>10} {:>10} {:>10}  {}\n", "point", "values",
+                                "DOFs", "steps", "predicted", "note");
+  double total = 0;
+  int runnable = 0;
+  for (const auto& p : m["points"]) {
+    std::string values;
+    for (const auto& kv : p["set"])
+      values +=
+          (values.empty() ? "" : " ") + kv[0].get<std::string>() + "=" + kv[1].get<std::string>();
+    std::string note = p.contains("refused")
+                           ? "refused: " + p["refused"]["message"].get<std::string>().substr(0, 120)
+                       : p.value("over_budget", false) ? "over --budget: not run"
+                                                       : "";
+    if (p.contains("planned") && !p.contains("refused")) {
+      const auto& w = p["planned"];
+      const double t = w["predicted_seconds"].get<double>();
+      if (!p.value("over_budget", false)) total += t, ++runnable;
+      out += fmt::format("{:>6}  {:<44} {:>10.0f} {:>10.0f} {:>9.1f}s  {}\n", p["index"].get<int>(),
+                         values, w["dofs"].get<double>(), w["steps"].get<double>(), t, note);
+    } else {
+      out += fmt::format("{:>6}  {:<44} {:>10} {:>10} {:>10}  {}\n", p["index"].get<int>(), values,
+                         "-", "-", "-", note);
+    }
+  }
+  out += fmt::format(
+      "{} points, {} to run; predicted {:.0f} s of FE time in all ({:.2f} h on one "
+      "core), from the measured wall time per planned DOF-step (IDA {:g} ns, "
+      "Newmark {:g} ns)\n",
+      m["points"].size(), runnable, total, total / 3600, fem::kSecondsPerPlannedDofStepIda * 1e9,
+      fem::kSecondsPerPlannedDofStepNewmark * 1e9);
+  return out;
+}
+
+}  // namespace tbeam::verify
