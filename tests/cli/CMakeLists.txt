@@ -2,3 +2,12 @@ tbeam_add_test(test_cli unit SOURCES test_cli.cpp LIBS tbeam_core)
 add_dependencies(test_cli tbeam)
 tbeam_add_test(test_gate_integrity unit SOURCES test_gate_integrity.cpp LIBS tbeam_core)
 add_dependencies(test_gate_integrity tbeam)
+tbeam_add_test(test_sweep unit SOURCES test_sweep.cpp LIBS tbeam_core)
+add_dependencies(test_sweep tbeam)
+
+# The Slurm path against a real single-node Slurm started by the test's own
+# script (root; Debian slurm-wlm + munge): label `slurm`.
+add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm.sh $<TARGET_FILE:tbeam>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE
+                                             SKIP_RETURN_CODE 77)

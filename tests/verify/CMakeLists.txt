@@ -1,1 +1,1 @@
-tbeam_add_test(test_verify unit SOURCES test_study.cpp test_case_keys.cpp LIBS tbeam_verify)
+tbeam_add_test(test_verify unit SOURCES test_study.cpp test_case_keys.cpp test_process.cpp LIBS tbeam_verify)

@@ -1,0 +1,149 @@
+// tbeam sweep / sweep-point / collect as a user runs them: locally (resumed,
+// interrupted, with points that time out or are refused) and through GNU
+// parallel, whose table must equal the local run's.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "cli_run.hpp"
+
+using namespace tbeam_test;
+
+namespace {
+
+// ~0.2 s a point (Newmark, a 10 m window).
+const std::string kFast =
+    "cases/uic60_constant_load.toml --set fem.integrator=newmark --set fem.x1_min=-5 "
+    "--set fem.x1_max=5";
+const std::string kGrid = " --grid load.v=100,200 --grid foundation.xi=0.1,0.3";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// results.csv without the wall_seconds column (the one that differs between two runs).
+std::string without_wall(const std::string& text) {
+  auto rows = csv(text);
+  std::size_t wall = 0;
+  while (wall < rows[0].size() && rows[0][wall] != "wall_seconds") ++wall;
+  std::string out;
+  for (auto& r : rows) {
+    if (wall < r.size()) r.erase(r.begin() + static_cast<long>(wall));
+    for (const auto& c : r) out += c + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+int finished_points(const fs::path& dir) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir / "points"))
+    n += e.path().extension() == ".json" && e.path().string().find(".out.") == std::string::npos;
+  return n;
+}
+
+}  // namespace
+
+TEST(Sweep, RunsResumesAndRefusesAnotherSweepInItsDirectory) {
+  const auto d = scratch_dir() / "s";
+  const auto r = run("sweep " + kFast + kGrid + " --jobs 2 --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("4 pass; pass fraction 4/4 = 100.0 %"), std::string::npos) << r.out;
+  const auto rows = csv(read(d / "results.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<std::string> head(rows[0].begin(), rows[0].begin() + 9);
+  EXPECT_EQ(head, (std::vector<std::string>{"index", "status", "exit_code", "load.v",
+                                            "foundation.xi", "Phi", "Psi", "M", "V"}));
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][1], "pass") << i;
+  EXPECT_EQ(rows[3][3], "200");
+  EXPECT_EQ(rows[3][4], "0.1");  // the last axis varies fastest
+  for (const char* f : {"results.json", "report.md", "jobs.txt", "sweep.sbatch", "manifest.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+
+  const std::string first = without_wall(read(d / "results.csv"));
+  const auto again = run("sweep " + kFast + kGrid + " --jobs 2 --out " + d.string());
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.err.find("4 finished already"), std::string::npos) << again.err;
+  EXPECT_EQ(again.err.find("tbeam sweep: point"), std::string::npos) << "a point ran again";
+  EXPECT_EQ(without_wall(read(d / "results.csv")), first);
+
+  const auto other = run("sweep " + kFast + " --grid load.v=150 --out " + d.string());
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("--out: '" + d.string() + "' holds a different sweep"),
+            std::string::npos)
+      << other.err;
+}
+
+TEST(Sweep, GnuParallelRunsTheEmittedJobsToTheSameTable) {
+  const auto local = scratch_dir() / "local", emitted = scratch_dir() / "emitted";
+  ASSERT_EQ(run("sweep " + kFast + kGrid + " --out " + local.string()).code, 0);
+  const auto e = run("sweep " + kFast + kGrid + " --emit " + emitted.string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_FALSE(fs::exists(emitted / "results.csv"));  // nothing ran
+  const std::string par = "parallel -j 2 < " + (emitted / "jobs.txt").string() + " > /dev/null";
+  ASSERT_EQ(std::system(par.c_str()), 0) << "GNU parallel (Debian: parallel) must be installed";
+  const auto c = run("collect " + emitted.string());
+  EXPECT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(without_wall(read(emitted / "results.csv")), without_wall(read(local / "results.csv")));
+}
+
+TEST(Sweep, TimedOutAndRefusedPointsAreRecordedAndTheSweepGoesOn) {
+  const auto d = scratch_dir() / "s";
+  // v = 2000 m/s is above the shear-wave speed: refused when planned, never run;
+  // a 0.01 s limit stops every verify run.
+  const auto r = run("sweep " + kFast + " --grid load.v=100,2000,200 --point-timeout 0.01 --out " +
+                     d.string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const auto rows = csv(read(d / "results.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1][1], "timed_out");
+  EXPECT_EQ(rows[2][1], "bad_input");
+  EXPECT_EQ(rows[3][1], "timed_out");
+  EXPECT_NE(read(d / "results.csv").find("shear-wave speed"), std::string::npos);
+}
+
+TEST(Sweep, AnInterruptedSweepKeepsItsFinishedPointsAndResumes) {
+  const auto d = scratch_dir() / "s";
+  const std::string cmd = " --grid load.v=100:190:10 --jobs 1 --out " + d.string();
+  // SIGINT after 1.5 s of ~10 × 0.2 s of points (timeout passes on our exit status)
+  const auto r = run("sweep " + kFast + cmd + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid");
+  EXPECT_EQ(r.code, 130) << r.err;
+  const int done = finished_points(d);
+  EXPECT_GT(done, 0);
+  EXPECT_LT(done, 10);
+  for (const auto& e : fs::directory_iterator(d / "points"))
+    EXPECT_EQ(e.path().string().find(".out.json"), std::string::npos) << "left: " << e.path();
+  const auto resumed = run("sweep " + kFast + cmd);
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find(std::to_string(done) + " finished already"), std::string::npos)
+      << resumed.err;
+  EXPECT_EQ(finished_points(d), 10);
+}
+
+TEST(Sweep, DryRunPointsFilesAndBadInput) {
+  const auto d = scratch_dir();
+  const auto dry = run("sweep " + kFast + kGrid + " --dry-run");
+  EXPECT_EQ(dry.code, 0) << dry.err;
+  EXPECT_NE(dry.out.find("4 points, 4 to run; predicted"), std::string::npos) << dry.out;
+  std::ofstream(d / "points.csv") << "load.v,foundation.xi\n100,\n,0.3\n";
+  const auto pts =
+      run("sweep " + kFast + " --points " + (d / "points.csv").string() + " --dry-run");
+  EXPECT_EQ(pts.code, 0) << pts.err;
+  EXPECT_NE(pts.out.find("load.v=100 "), std::string::npos) << pts.out;
+  EXPECT_NE(pts.out.find("foundation.xi=0.3 "), std::string::npos) << pts.out;
+  struct Bad {
+    std::string args, field;
+  };
+  for (const auto& b : std::vector<Bad>{{" --grid no.such=1 --dry-run", "--grid"},
+                                        {" --grid load.v=1 --grid load.v=2 --dry-run", "--grid"},
+                                        {" --grid load.v=0:1e9:1 --dry-run", "--grid load.v"},
+                                        {" --grid load.v=100", "--out"},
+                                        {" --grid load.v=100 --what all --dry-run", "--what"}}) {
+    const auto r = run("sweep " + kFast + b.args);
+    EXPECT_EQ(r.code, 2) << b.args;
+    EXPECT_NE(r.err.find("tbeam: error: " + b.field + ":"), std::string::npos) << b.args << r.err;
+  }
+}
