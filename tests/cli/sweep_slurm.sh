@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CTest `sweep_slurm` (label slurm): an emitted sweep run by a real single-node
 # Slurm (scripts/slurm-local.sh) and collected gives the same table as the
-# same sweep run locally (wall times aside).
+# same sweep run locally (the timing columns aside).
 set -euo pipefail
 tbeam="${1:?tbeam executable}"
 # slurmd runs jobs as their users, so the test's own Slurm needs root: skipped
@@ -19,8 +19,8 @@ sbatch --wait --quiet "$work/emitted/sweep.sbatch"
 drop_wall() { python3 -c "
 import csv, sys
 rows = list(csv.reader(open(sys.argv[1])))
-w = rows[0].index('wall_seconds')
-for r in rows: print(','.join(c for i, c in enumerate(r) if i != w))" "$1"; }
+drop = {rows[0].index(c) for c in ('wall_seconds', 'fe_seconds')}
+for r in rows: print(','.join(c for i, c in enumerate(r) if i not in drop))" "$1"; }
 diff <(drop_wall "$work/local/results.csv") <(drop_wall "$work/emitted/results.csv")
 grep -q '^5,bad_input' "$work/emitted/results.csv"
 n=$(ls "$work"/emitted/points/slurm-*.out | wc -l)

@@ -24,15 +24,15 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-/// results.csv without the wall_seconds column (the one that differs between two runs).
+/// results.csv without the timing columns (wall_seconds, fe_seconds: the ones
+/// that differ between two runs of the same points).
 std::string without_wall(const std::string& text) {
   auto rows = csv(text);
-  std::size_t wall = 0;
-  while (wall < rows[0].size() && rows[0][wall] != "wall_seconds") ++wall;
   std::string out;
   for (auto& r : rows) {
-    if (wall < r.size()) r.erase(r.begin() + static_cast<long>(wall));
-    for (const auto& c : r) out += c + ",";
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (i >= rows[0].size() || (rows[0][i] != "wall_seconds" && rows[0][i] != "fe_seconds"))
+        out += r[i] + ",";
     out += "\n";
   }
   return out;

@@ -29,7 +29,7 @@ struct Row {
   std::map<std::string, std::string> values;  ///< case key → value text
   std::array<double, kQuantities> gated = {kNaN, kNaN, kNaN, kNaN}, tol = {kNaN, kNaN, kNaN, kNaN};
   double exit_code = kNaN, worst_ratio = kNaN, dofs = kNaN, steps = kNaN, planned_dofs = kNaN,
-         planned_steps = kNaN, predicted = kNaN, wall = kNaN;
+         planned_steps = kNaN, predicted = kNaN, wall = kNaN, fe_wall = kNaN;
 };
 
 double number(const nlohmann::json& j, const char* key) {
@@ -82,6 +82,7 @@ Row read_row(const std::string& dir, const nlohmann::json& p) {
   const auto& stats = out.is_object() && out.contains("fem") ? out["fem"] : out;
   r.dofs = number(stats, "dofs");
   r.steps = number(stats, "steps");
+  r.fe_wall = number(stats, "wall_seconds");
   if (stats.is_object()) r.integrator = stats.value("integrator", "");
   read_errors(out, r);
   return r;
@@ -115,15 +116,16 @@ void write_csv(const std::string& path, const std::vector<std::string>& keys,
     o << "index,status,exit_code";
     for (const auto& k : keys) o << ',' << k;
     for (const auto* q : kQuantityNames) o << ',' << q;
-    o << ",worst_ratio,dofs,steps,planned_dofs,planned_steps,predicted_seconds,wall_seconds,"
-         "integrator,message\n";
+    o << ",worst_ratio,dofs,steps,planned_dofs,planned_steps,predicted_seconds,fe_seconds,"
+         "wall_seconds,integrator,message\n";
     for (const auto& r : rows) {
       o << r.index << ',' << r.status << ',' << num(r.exit_code);
       for (const auto& k : keys) o << ',' << csv_cell(r.values.count(k) ? r.values.at(k) : "");
       for (double g : r.gated) o << ',' << num(g);
       o << ',' << num(r.worst_ratio) << ',' << num(r.dofs) << ',' << num(r.steps) << ','
         << num(r.planned_dofs) << ',' << num(r.planned_steps) << ',' << num(r.predicted) << ','
-        << num(r.wall) << ',' << csv_cell(r.integrator) << ',' << csv_cell(r.message) << '\n';
+        << num(r.fe_wall) << ',' << num(r.wall) << ',' << csv_cell(r.integrator) << ','
+        << csv_cell(r.message) << '\n';
     }
   });
 }
@@ -143,6 +145,7 @@ nlohmann::json to_json(const nlohmann::json& m, const std::vector<std::string>& 
                         {"planned_dofs", opt(r.planned_dofs)},
                         {"planned_steps", opt(r.planned_steps)},
                         {"predicted_seconds", opt(r.predicted)},
+                        {"fe_seconds", opt(r.fe_wall)},
                         {"wall_seconds", opt(r.wall)},
                         {"integrator", r.integrator},
                         {"message", r.message}};
@@ -159,6 +162,17 @@ std::map<std::string, int> status_counts(const std::vector<Row>& rows) {
   return n;
 }
 
+/// The median of measured FE time over predicted, over the points that ran.
+double median_cost_ratio(const std::vector<Row>& rows) {
+  std::vector<double> q;
+  for (const auto& r : rows)
+    if (std::isfinite(r.fe_wall / r.predicted) && r.predicted > 0)
+      q.push_back(r.fe_wall / r.predicted);
+  if (q.empty()) return kNaN;
+  std::nth_element(q.begin(), q.begin() + static_cast<long>(q.size() / 2), q.end());
+  return q[q.size() / 2];
+}
+
 std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
   const auto n = status_counts(rows);
   const int ok = (n.count("pass") ? n.at("pass") : 0) + (n.count("ok") ? n.at("ok") : 0);
@@ -167,11 +181,15 @@ std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
     if (std::isfinite(r.wall)) wall += r.wall;
   std::string counts;
   for (const auto& [s, c] : n) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", c, s);
+  const double ratio = median_cost_ratio(rows);
+  const std::string cost =
+      std::isnan(ratio) ? "" : fmt::format("; FE time measured / predicted: median {:.2f}", ratio);
   return fmt::format(
-      "sweep of {} ({}): {} points — {}; pass fraction {}/{} = {:.1f} %; {:.0f} s "
-      "of point wall time\n",
+      "sweep of {} ({}): {} points — {}; pass fraction {}/{} = {:.1f} %; {:.0f} s of point wall "
+      "time{}\n",
       m["case"].get<std::string>(), m["what"].get<std::string>(), rows.size(), counts, ok,
-      rows.size(), 100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall);
+      rows.size(), 100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall,
+      cost);
 }
 
 std::string report(const nlohmann::json& m, const std::vector<std::string>& keys,
