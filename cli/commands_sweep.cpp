@@ -100,7 +100,12 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   fmt::print(stderr, "tbeam sweep: {} points, {} finished already, {} at a time\n", n, finished,
              s.jobs);
   catch_stop_signals();
-  verify::run_sweep_local(dir, s.jobs, &g_stop, true);
+  verify::SweepRunOptions run;
+  run.jobs = s.jobs;
+  run.stop = &g_stop;
+  run.progress = true;
+  run.retry = s.retry;
+  verify::run_sweep_local(dir, run);
   if (g_stop.load()) {
     fmt::print(stderr,
                "tbeam sweep: interrupted; the finished points are kept — run the same "
@@ -110,13 +115,20 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   return collect_and_print(dir, s.map);
 }
 
-int cmd_sweep_point(const std::string& dir, int index) {
+int cmd_sweep_point(const std::string& dir, int index, bool retry) {
   const auto manifest = verify::read_manifest(dir);
   catch_stop_signals();
-  const auto r = verify::run_sweep_point(dir, manifest, index, &g_stop);
-  if (r.is_null()) return 130;
-  fmt::print("point {}: {} ({:.1f} s)\n", index, r["status"].get<std::string>(),
-             r.value("wall_seconds", 0.0));
+  verify::SweepRunOptions run;
+  run.stop = &g_stop;
+  run.retry = retry;
+  const auto r = verify::run_sweep_point(dir, manifest, index, run);
+  const std::string status = r.value("status", "");
+  if (status == "interrupted") return 130;  // nothing recorded: the point stays to do
+  if (status == "busy") {
+    fmt::print("point {}: being run by another process; left to it\n", index);
+    return 0;
+  }
+  fmt::print("point {}: {} ({:.1f} s)\n", index, status, r.value("wall_seconds", 0.0));
   return 0;
 }
 

@@ -189,6 +189,8 @@ void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
   sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
   sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
   sweep->add_flag("--dry-run", s.dry_run, "print each point's planned size and predicted time");
+  sweep->add_flag("--retry", s.retry,
+                  "run again the points that timed out, crashed or hit I/O errors");
   sweep->add_option("--map", s.map,
                     "the two case keys of the maps, XKEY,YKEY (default: first two)");
   cmds.emplace_back(sweep, [&g] { return cmd_sweep(g.c, g.sweep); });
@@ -196,7 +198,8 @@ void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
   auto* point = app.add_subcommand("sweep-point", "run one point of a sweep directory (jobs.txt)");
   point->add_option("DIR", g.collect_dir, "the sweep directory")->required();
   point->add_option("N", g.point, "the point's index")->required();
-  cmds.emplace_back(point, [&g] { return cmd_sweep_point(g.collect_dir, g.point); });
+  point->add_flag("--retry", g.sweep.retry, "run it again if it timed out or crashed");
+  cmds.emplace_back(point, [&g] { return cmd_sweep_point(g.collect_dir, g.point, g.sweep.retry); });
 }
 
 void add_reference_commands(CLI::App& app, Args& g, Commands& cmds) {

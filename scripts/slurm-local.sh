@@ -5,7 +5,8 @@
 #   scripts/slurm-local.sh stop DIR    stops them
 # Needs root and Debian's slurm-wlm + munge (scripts/install-deps.sh). The node
 # is this host, with its CPUs and memory; no cgroups (proctrack/linuxproc,
-# task/none), so it also runs in containers.
+# task/none), so it also runs in containers. Everything it writes is in DIR
+# (its own munged socket, named by AuthInfo; the system's munge is untouched).
 set -euo pipefail
 cmd="${1:?start|stop}"
 dir="$(realpath -m "${2:?state directory}")"
@@ -29,6 +30,7 @@ SlurmctldHost=$host
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
+AuthInfo=socket=$dir/munge/munge.socket
 MpiDefault=none
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
@@ -45,7 +47,6 @@ SlurmctldLogFile=$dir/log/slurmctld.log
 SlurmdLogFile=$dir/log/slurmd.log
 SlurmctldPort=16817
 SlurmdPort=16818
-MaxArraySize=10001
 NodeName=$host CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=local Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
@@ -53,9 +54,6 @@ stop_all
 munged --socket="$dir/munge/munge.socket" --pid-file="$dir/munged.pid" \
   --log-file="$dir/log/munged.log" --seed-file="$dir/munge/seed" --force
 export SLURM_CONF="$conf"
-# slurmctld/slurmd find munge through the default socket unless told: link it.
-mkdir -p /run/munge
-ln -sf "$dir/munge/munge.socket" /run/munge/munge.socket.2
 slurmctld -f "$conf"
 slurmd -f "$conf"
 for _ in $(seq 60); do

@@ -23,6 +23,8 @@ drop = {rows[0].index(c) for c in ('wall_seconds', 'fe_seconds')}
 for r in rows: print(','.join(c for i, c in enumerate(r) if i not in drop))" "$1"; }
 diff <(drop_wall "$work/local/results.csv") <(drop_wall "$work/emitted/results.csv")
 grep -q '^5,bad_input' "$work/emitted/results.csv"
+[ "$(grep -c '^[0-3],pass,0,' "$work/emitted/results.csv")" -eq 4 ] || {
+  echo "expected points 0-3 to pass under Slurm" >&2; exit 1; }
 n=$(ls "$work"/emitted/points/slurm-*.out | wc -l)
 [ "$n" -eq 6 ] || { echo "expected 6 Slurm array tasks, found $n" >&2; exit 1; }
 echo "sweep_slurm: Slurm and local tables agree"

@@ -108,8 +108,11 @@ TEST(Sweep, TimedOutAndRefusedPointsAreRecordedAndTheSweepGoesOn) {
 TEST(Sweep, AnInterruptedSweepKeepsItsFinishedPointsAndResumes) {
   const auto d = scratch_dir() / "s";
   const std::string cmd = " --grid load.v=100:190:10 --jobs 1 --out " + d.string();
-  // SIGINT after 1.5 s of ~10 × 0.2 s of points (timeout passes on our exit status)
-  const auto r = run("sweep " + kFast + cmd + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid");
+  // SIGINT once the first point is recorded (the handler is installed by
+  // then), at most 60 s later.
+  const auto first = (d / "points" / "p00000.json").string();
+  const auto r = run("sweep " + kFast + cmd + " & pid=$!; for i in $(seq 1200); do [ -e " + first +
+                     " ] && break; sleep 0.05; done; kill -INT $pid; wait $pid");
   EXPECT_EQ(r.code, 130) << r.err;
   const int done = finished_points(d);
   EXPECT_GT(done, 0);
@@ -146,4 +149,53 @@ TEST(Sweep, DryRunPointsFilesAndBadInput) {
     EXPECT_EQ(r.code, 2) << b.args;
     EXPECT_NE(r.err.find("tbeam: error: " + b.field + ":"), std::string::npos) << b.args << r.err;
   }
+}
+
+TEST(Sweep, FemOnlyFailingPointsAndStaleResults) {
+  const auto d = scratch_dir();
+  const auto fem =
+      run("sweep " + kFast + " --grid load.v=100,200 --what fem --out " + (d / "fem").string());
+  EXPECT_EQ(fem.code, 0) << fem.err;
+  EXPECT_NE(fem.out.find("2 ok; finished (FE only, nothing judged) fraction 2/2"),
+            std::string::npos)
+      << fem.out;
+  // A deliberately wrong FE model fails the gate: the sweep says so (exit 1).
+  const auto bad = run("sweep " + kFast + " --grid fem.defect=none,foundation_damping_sign --out " +
+                       (d / "bad").string());
+  EXPECT_EQ(bad.code, 1) << bad.out << bad.err;
+  const auto rows = csv(read(d / "bad" / "results.csv"));
+  EXPECT_EQ(rows[1][1], "pass");
+  EXPECT_EQ(rows[2][1], "fail");
+  EXPECT_EQ(run("collect " + (d / "bad").string()).code, 1);
+  // A result file that is not this point's is not a finished point: it runs again.
+  const auto p0 = d / "bad" / "points" / "p00000.json";
+  std::string text = read(p0);
+  text.replace(text.find("\"none\""), 6, "\"xxxx\"");
+  std::ofstream(p0) << text;
+  const auto again =
+      run("sweep " + kFast + " --grid fem.defect=none,foundation_damping_sign --out " +
+          (d / "bad").string());
+  EXPECT_NE(again.err.find("1 finished already"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("point 0 pass"), std::string::npos) << again.err;
+}
+
+// Another code's files, one per point by pattern; a file that changes after
+// its point was judged makes the point run again.
+TEST(Sweep, ExternalResultsByPatternAndTheirChanges) {
+  const auto d = scratch_dir();
+  for (const char* v : {"100", "200"}) {
+    const auto h = (d / ("h_" + std::string(v) + ".csv")).string();
+    ASSERT_EQ(
+        run("fem " + kFast + " --set load.v=" + v + " --csv /dev/null --export-history " + h).code,
+        0);
+  }
+  const std::string cmd = "sweep " + kFast + " --grid load.v=100,200 --fe-results-pattern " +
+                          (d / "h_{load.v}.csv").string() + " --out " + (d / "s").string();
+  const auto r = run(cmd);
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  EXPECT_NE(read(d / "s" / "points" / "p00001.log").find("h_200.csv"), std::string::npos);
+  std::ofstream(d / "h_200.csv", std::ios::app) << "\n";  // the other code wrote it again
+  const auto again = run(cmd);
+  EXPECT_NE(again.err.find("1 finished already"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("point 1 "), std::string::npos) << again.err;
 }

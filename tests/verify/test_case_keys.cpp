@@ -155,6 +155,21 @@ TEST(CaseKeys, TheStatedDefaultIsTheDefault) {
   EXPECT_GE(checked, 16);
 }
 
+// The edges of a few declared ranges: closed ends accepted, open ends and
+// just outside refused.
+TEST(CaseKeys, RangeEdges) {
+  EXPECT_EQ(field_of_error({"fem.rtol=1e-12"}), "");
+  EXPECT_EQ(field_of_error({"fem.rtol=1"}), "fem.rtol");  // [1e-12, 1)
+  EXPECT_EQ(field_of_error({"fem.samples_per_period=8"}), "");
+  EXPECT_EQ(field_of_error({"fem.samples_per_period=0"}), "");  // automatic
+  EXPECT_EQ(field_of_error({"fem.samples_per_period=7"}), "fem.samples_per_period");
+  EXPECT_EQ(field_of_error({"compare.tol_V=1"}), "");
+  EXPECT_EQ(field_of_error({"compare.tol_V=1.0000001"}), "compare.tol_V");
+  EXPECT_EQ(field_of_error({"compare.periods=0"}), "compare.periods");  // 0 is the default only
+  EXPECT_EQ(field_of_error({"fem.x1_min=0.5"}), "fem.x1_min");
+  EXPECT_EQ(field_of_error({"fem.rho_inf=0"}), "");
+}
+
 TEST(CaseKeys, EveryBundledCaseResolves) {
   int n = 0;
   for (const auto& e :

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
 
 #include "tbeam/verify/process.hpp"
@@ -45,11 +46,33 @@ TEST(Process, ASignalIsNotAnExit) {
 // The time limit kills the whole group, a child that ignores SIGTERM included
 // (SIGKILL after the grace period).
 TEST(Process, TheTimeLimitKillsTheGroup) {
-  const auto r = run_child({"/bin/sh", "-c", "trap '' TERM; sleep 30 & sleep 30; wait"},
-                           options("timeout", 0.3));
+  const auto pid_file = fs::temp_directory_path() / "tbeam_child_grandchild.pid";
+  fs::remove(pid_file);
+  const auto r = run_child(
+      {"/bin/sh", "-c", "trap '' TERM; sleep 30 & echo $! > " + pid_file.string() + "; sleep 30"},
+      options("timeout", 0.3));
   EXPECT_TRUE(r.timed_out);
   EXPECT_FALSE(r.exited);
+  EXPECT_FALSE(r.stopped);         // our own kill is a timeout, not an interruption
   EXPECT_LT(r.wall_seconds, 5.0);  // 0.3 s limit + 1 s grace; 30 s if the kill failed
+  // The grandchild (the background sleep) is gone too: killed with the group.
+  const pid_t grandchild = std::stoi(read(pid_file.string()));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::string stat = read("/proc/" + std::to_string(grandchild) + "/stat");
+  const bool gone = stat.empty() || stat.find(") Z ") != std::string::npos;  // or a zombie
+  EXPECT_TRUE(gone) << stat;
+}
+
+// A stop signal from outside (a scheduler's SIGTERM to the whole job) is an
+// interruption, not a result; an exit is read even when SIGCHLD is ignored.
+TEST(Process, AStopFromOutsideIsAnInterruptionAndSigchldIgnoredIsHandled) {
+  EXPECT_TRUE(run_child({"/bin/sh", "-c", "kill -TERM $$"}, options("term")).stopped);
+  EXPECT_FALSE(run_child({"/bin/sh", "-c", "kill -SEGV $$"}, options("segv")).stopped);
+  std::signal(SIGCHLD, SIG_IGN);
+  const auto r = run_child({"/bin/sh", "-c", "exit 1"}, options("sigchld"));
+  std::signal(SIGCHLD, SIG_DFL);
+  EXPECT_TRUE(r.exited);
+  EXPECT_EQ(r.exit_code, 1);
 }
 
 TEST(Process, TheStopFlagKillsIt) {

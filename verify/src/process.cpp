@@ -37,21 +37,23 @@ double since(Clock::time_point t0) {
 }
 
 /// Waits without blocking; true when the child has ended (status filled).
-bool reaped(pid_t pid, int& status) {
+/// `lost`: waitpid failed (ECHILD: SIGCHLD ignored, the child reaped by the
+/// system): its end is unknown, never an exit 0.
+bool reaped(pid_t pid, int& status, bool& lost) {
   for (;;) {
     const pid_t r = ::waitpid(pid, &status, WNOHANG);
     if (r == pid) return true;
     if (r == 0) return false;
-    if (errno != EINTR) return true;  // no such child: nothing left to wait for
+    if (errno != EINTR) return lost = true;
   }
 }
 
 /// SIGTERM to the group, SIGKILL after `grace`; returns the final status.
-int kill_group(pid_t pid, double grace) {
+int kill_group(pid_t pid, double grace, bool& lost) {
   ::kill(-pid, SIGTERM);
   const auto t0 = Clock::now();
   int status = 0;
-  while (!reaped(pid, status)) {
+  while (!reaped(pid, status, lost)) {
     if (since(t0) > grace) {
       ::kill(-pid, SIGKILL);
       while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
@@ -67,6 +69,8 @@ int kill_group(pid_t pid, double grace) {
 
 ChildResult run_child(const std::vector<std::string>& argv_s, const ChildOptions& o) {
   ChildResult r;
+  // A launcher may leave SIGCHLD ignored; then waitpid could not see the child.
+  ::signal(SIGCHLD, SIG_DFL);
   const int log_fd = ::open(o.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0) {
     r.error = "cannot open " + o.log_path + ": " + std::strerror(errno);
@@ -92,19 +96,29 @@ ChildResult run_child(const std::vector<std::string>& argv_s, const ChildOptions
   ::setpgid(pid, pid);  // also here: no race with a kill before the child's own call
   r.started = true;
   int status = 0;
-  while (!reaped(pid, status)) {
+  bool lost = false;
+  while (!reaped(pid, status, lost)) {
     r.timed_out = o.timeout > 0 && since(t0) > o.timeout;
     r.stopped = o.stop && o.stop->load();
     if (r.timed_out || r.stopped) {
-      status = kill_group(pid, o.grace);
+      status = kill_group(pid, o.grace, lost);
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   r.wall_seconds = since(t0);
+  if (lost) {
+    r.error = "the child's exit status was lost (waitpid: no such child; is SIGCHLD ignored?)";
+    r.signal = 0;
+    return r;  // exited stays false: never read as an exit 0
+  }
   r.exited = WIFEXITED(status);
   r.exit_code = r.exited ? WEXITSTATUS(status) : -1;
   r.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  // Killed by a stop signal we did not send (a scheduler's SIGTERM reaching the
+  // whole job, Ctrl-C on the terminal): interrupted, not a result.
+  const bool stop_signal = r.signal == SIGTERM || r.signal == SIGINT || r.signal == SIGHUP;
+  if (!r.timed_out && (stop_signal || (o.stop && o.stop->load()))) r.stopped = true;
   if (r.exited && r.exit_code == 127 && !std::filesystem::exists(args.front()))
     r.error = "cannot run " + args.front();
   return r;

@@ -185,11 +185,11 @@ std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
   const std::string cost =
       std::isnan(ratio) ? "" : fmt::format("; FE time measured / predicted: median {:.2f}", ratio);
   return fmt::format(
-      "sweep of {} ({}): {} points — {}; pass fraction {}/{} = {:.1f} %; {:.0f} s of point wall "
+      "sweep of {} ({}): {} points — {}; {} fraction {}/{} = {:.1f} %; {:.0f} s of point wall "
       "time{}\n",
-      m["case"].get<std::string>(), m["what"].get<std::string>(), rows.size(), counts, ok,
-      rows.size(), 100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall,
-      cost);
+      m["case"].get<std::string>(), m["what"].get<std::string>(), rows.size(), counts,
+      m["what"] == "fem" ? "finished (FE only, nothing judged)" : "pass", ok, rows.size(),
+      100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall, cost);
 }
 
 std::string report(const nlohmann::json& m, const std::vector<std::string>& keys,

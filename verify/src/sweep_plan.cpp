@@ -71,9 +71,23 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 
 /// --points: a header of case keys, then one point a row (an empty cell
 /// keeps the base value). Values are TOML value text without commas.
+/// The file's text: a regular file of at most 1 MiB (10 000 rows of a few
+/// values; a device or a huge file is refused before it is read).
+std::string points_text(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError("--points", fmt::format("'{}' is not a regular file", path));
+  if (fs::file_size(path, ec) > (1u << 20))
+    throw InputError("--points", fmt::format("'{}' is larger than 1 MiB", path));
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (!in && !in.eof()) throw InputError("--points", fmt::format("cannot read '{}'", path));
+  return ss.str().substr(0, 1u << 20);
+}
+
 std::vector<KeyValues> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("--points", fmt::format("cannot open '{}'", path));
+  std::istringstream in(points_text(path));
   std::string line;
   std::vector<std::string> header;
   std::vector<KeyValues> rows;
@@ -82,7 +96,12 @@ std::vector<KeyValues> read_points(const std::string& path) {
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const auto cells = split_csv_line(line);
     if (header.empty()) {
-      for (const auto& k : cells) require_case_key(k, "--points");
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        require_case_key(cells[i], "--points");
+        if (std::find(cells.begin(), cells.begin() + static_cast<long>(i), cells[i]) !=
+            cells.begin() + static_cast<long>(i))
+          throw InputError("--points", fmt::format("{} is a column twice", cells[i]));
+      }
       header = cells;
       continue;
     }
@@ -193,6 +212,11 @@ nlohmann::json plan_sweep(const SweepRequest& r) {
         throw InputError("--grid", fmt::format("{} is given twice", axes.back().key));
   }
   const auto rows = r.points_csv.empty() ? std::vector<KeyValues>{{}} : read_points(r.points_csv);
+  for (const auto& a : axes)
+    for (const auto& row : rows)
+      for (const auto& kv : row)
+        if (kv.first == a.key)
+          throw InputError("--grid", fmt::format("{} is also a column of --points", a.key));
   const auto points = product(rows, axes);
   (void)resolve(r.case_path, r.sets);  // the base case itself must be good
   nlohmann::json m = {{"tbeam_sweep", 1},
@@ -203,6 +227,7 @@ nlohmann::json plan_sweep(const SweepRequest& r) {
                       {"point_timeout", r.point_timeout},
                       {"budget", r.budget},
                       {"tbeam", r.tbeam},
+                      {"tbeam_id", executable_id(r.tbeam)},
                       {"axes", nlohmann::json::array()},
                       {"points", nlohmann::json::array()}};
   for (const auto& a : axes) m["axes"].push_back({{"key", a.key}, {"values", a.values}});
@@ -240,20 +265,29 @@ std::string slurm_script(const nlohmann::json& m, const std::string& dir) {
   const long minutes = static_cast<long>(std::ceil(seconds / 60));
   const long mb = static_cast<long>(std::ceil(dofs * 1e3 / 1e6)) + 200;
   const std::size_t n = m["points"].size();
+  // Slurm's default MaxArraySize is 1001: larger sweeps are submitted in
+  // chunks, TBEAM_OFFSET added to the task id. The paths are in the script's
+  // body, shell-quoted: an #SBATCH line cannot quote (a space or % in the
+  // directory would break --output).
+  const std::size_t first = std::min<std::size_t>(n, 1000);
   return fmt::format(
       "#!/bin/bash\n"
-      "# tbeam sweep, one point per array task: sbatch {0}/sweep.sbatch, then\n"
-      "# tbeam collect {0}. A finished point is not run again. %16: at most 16\n"
-      "# tasks at once (edit to suit the cluster).\n"
+      "# tbeam sweep of {5} points, one per array task: sbatch sweep.sbatch, then\n"
+      "# tbeam collect on the sweep directory. A finished point is not run again.\n"
+      "# %16: at most 16 tasks at once (edit to suit the cluster). Past 1000 points\n"
+      "# (Slurm's default MaxArraySize is 1001) submit the rest in chunks:\n"
+      "#   sbatch --array=0-999 --export=ALL,TBEAM_OFFSET=1000 sweep.sbatch\n"
       "#SBATCH --job-name=tbeam-sweep\n"
-      "#SBATCH --array=0-{1}%16\n"
+      "#SBATCH --array=0-{0}%16\n"
       "#SBATCH --ntasks=1\n"
       "#SBATCH --cpus-per-task=1\n"
-      "#SBATCH --time={2}\n"
-      "#SBATCH --mem={3}M\n"
-      "#SBATCH --output={0}/points/slurm-%A_%a.out\n"
-      "exec {4} sweep-point {5} \"$SLURM_ARRAY_TASK_ID\"\n",
-      dir, n - 1, minutes, mb, shell_word(m["tbeam"].get<std::string>()), shell_word(dir));
+      "#SBATCH --time={1}\n"
+      "#SBATCH --mem={2}M\n"
+      "#SBATCH --output=/dev/null\n"
+      "point=$((SLURM_ARRAY_TASK_ID + ${{TBEAM_OFFSET:-0}}))\n"
+      "exec >{3}/points/slurm-\"$SLURM_ARRAY_JOB_ID\"_\"$point\".out 2>&1\n"
+      "exec {4} sweep-point {3} \"$point\"\n",
+      first - 1, minutes, mb, shell_word(dir), shell_word(m["tbeam"].get<std::string>()), n);
 }
 
 /// The manifest without what may differ between two runs of the same sweep.
@@ -278,27 +312,21 @@ nlohmann::json read_manifest(const std::string& dir) {
   }
 }
 
-bool point_finished(const std::string& dir, const nlohmann::json& m, int index) {
-  std::ifstream in(fs::path(dir) / (point_stem(index) + ".json"));
-  if (!in) return false;
-  try {
-    const auto j = nlohmann::json::parse(in);
-    return j.at("index") == index && j.at("set") == m["points"][index]["set"];
-  } catch (const nlohmann::json::exception&) {
-    return false;  // not one of ours: run the point again, its result replaces it
-  }
-}
-
 int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::string& flag) {
   if (dir_in.find_first_of("\n\r") != std::string::npos)
     throw InputError(flag, "the directory name contains a line break");
   const std::string dir = fs::absolute(dir_in).lexically_normal().string();
   std::error_code ec;
   if (fs::exists(fs::path(dir) / "manifest.json", ec)) {
-    if (identity(read_manifest(dir)) != identity(m))
-      throw InputError(flag, fmt::format("'{}' holds a different sweep (its manifest.json differs: "
-                                         "another case, grid or option); give a new directory",
-                                         dir_in));
+    const auto old = identity(read_manifest(dir));
+    if (old != identity(m)) {
+      std::string what;
+      for (const auto& [k, v] : identity(m).items())
+        if (!old.contains(k) || old[k] != v) what += (what.empty() ? "" : ", ") + k;
+      throw InputError(flag, fmt::format("'{}' holds a different sweep (its manifest.json differs "
+                                         "in: {}); give a new directory",
+                                         dir_in, what));
+    }
   } else if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
     throw InputError(flag, fmt::format("'{}' is not empty and holds no sweep: give a new or "
                                        "empty directory",

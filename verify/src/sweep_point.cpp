@@ -1,6 +1,9 @@
 // One point of a sweep as its own tbeam process, its result written
 // atomically; and the local runner that keeps `jobs` points in flight.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,11 +25,11 @@ std::string stem(const std::string& dir, int index) {
 }
 
 std::vector<std::string> point_command(const nlohmann::json& m, const nlohmann::json& p,
-                                       const std::string& base) {
+                                       const std::string& base, const std::string& out) {
   const std::string tbeam = m["tbeam"].get<std::string>();
   if (m["what"] == "fem")
-    return {tbeam, "fem", base + ".toml", "--csv", "/dev/null", "--json", base + ".out.json"};
-  std::vector<std::string> argv = {tbeam, "verify", base + ".toml", "--json", base + ".out.json"};
+    return {tbeam, "fem", base + ".toml", "--csv", "/dev/null", "--json", out};
+  std::vector<std::string> argv = {tbeam, "verify", base + ".toml", "--json", out};
   if (p.contains("fe_results")) {
     argv.push_back("--fe-results");
     argv.push_back(p["fe_results"].get<std::string>());
@@ -43,20 +46,26 @@ std::string last_message(const std::string& log) {
   return last;
 }
 
-/// status from how the child ended and what it wrote.
-std::string status_of(const ChildResult& c, const nlohmann::json& out, bool fem_only) {
+/// The status from how the child ended and what it wrote: a pass (or fail)
+/// only with a verify JSON that says so; an exit 0 without one is not a pass.
+std::string status_of(const ChildResult& c, const nlohmann::json& out, bool fem_only,
+                      std::string& why) {
   if (c.timed_out) return "timed_out";
   if (!c.started || !c.exited) return "crashed";
+  const std::string verdict = out.is_object() ? out.value("verdict", "") : "";
   switch (c.exit_code) {
     case 0:
-      return fem_only ? "ok" : "pass";
+      if (fem_only ? out.is_object() : verdict == "pass") return fem_only ? "ok" : "pass";
+      why = "exit 0 without a result file that says so";
+      return "crashed";
     case 1:
-      return "fail";
+      if (verdict == "fail") return "fail";
+      why = "exit 1 without a result file that says fail";
+      return "crashed";
     case 2:
       return "bad_input";
     case 3:
-      return out.is_object() && out.value("verdict", "") == "cannot_judge" ? "cannot_judge"
-                                                                           : "numerical_error";
+      return verdict == "cannot_judge" ? "cannot_judge" : "numerical_error";
     case 4:
       return "io_error";
     default:
@@ -80,16 +89,111 @@ nlohmann::json not_run(const nlohmann::json& p, const std::string& status,
           {"exit_code", nullptr}, {"message", message}, {"wall_seconds", 0.0}};
 }
 
+/// "size:mtime" of another code's result file ("" if it does not exist).
+std::string file_stamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) return "";
+  const auto t = fs::last_write_time(path, ec).time_since_epoch().count();
+  return fmt::format("{}:{}", size, t);
+}
+
+/// Holds pNNNNN.lock (flock, released when the process ends however it ends).
+class PointLock {
+ public:
+  explicit PointLock(const std::string& path)
+      : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    held_ = fd_ >= 0 && ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~PointLock() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  PointLock(const PointLock&) = delete;
+  PointLock& operator=(const PointLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_;
+  bool held_ = false;
+};
+
+void require_same_build(const nlohmann::json& m) {
+  const std::string tbeam = m["tbeam"].get<std::string>();
+  if (executable_id(tbeam) != m.value("tbeam_id", ""))
+    throw InputError("DIR", fmt::format("{} is not the tbeam build that wrote this sweep: its "
+                                        "results would be mixed with another build's; write a "
+                                        "new sweep",
+                                        tbeam));
+}
+
+nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
+                               const nlohmann::json& p, const SweepRunOptions& opt) {
+  const int index = p["index"].get<int>();
+  const std::string base = stem(dir, index);
+  const std::string out = fmt::format("{}.out.{}.json", base, ::getpid());
+  write_output(base + ".toml", [&](std::ostream& o) { o << p["case"].get<std::string>(); });
+  ChildOptions o;
+  o.log_path = base + ".log";
+  o.timeout = m["point_timeout"].get<double>();
+  o.stop = opt.stop;
+  const std::string stamp = p.contains("fe_results") ? file_stamp(p["fe_results"]) : "";
+  const ChildResult c = run_child(point_command(m, p, base, out), o);
+  const nlohmann::json result = read_json_file(out);
+  fs::remove(out);
+  if (c.stopped) return {{"status", "interrupted"}};
+  std::string why;
+  const std::string status = status_of(c, result, m["what"] == "fem", why);
+  return {{"index", index},
+          {"set", p["set"]},
+          {"status", status},
+          {"exit_code", c.exited ? nlohmann::json(c.exit_code) : nlohmann::json(nullptr)},
+          {"signal", c.signal},
+          {"wall_seconds", c.wall_seconds},
+          {"tbeam_id", m.value("tbeam_id", "")},
+          {"fe_results_stamp", stamp},
+          {"message", c.timed_out ? fmt::format("stopped after --point-timeout {} s", o.timeout)
+                      : !c.error.empty() ? c.error
+                      : !why.empty()     ? why
+                                         : last_message(o.log_path)},
+          {"result", result}};
+}
+
 }  // namespace
 
+std::string executable_id(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
+    if (!in) break;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+bool point_finished(const std::string& dir, const nlohmann::json& m, int index, bool retry) {
+  const auto j = read_json_file(stem(dir, index) + ".json");
+  if (!j.is_object()) return false;  // none, or not one of ours: run the point (again)
+  const auto& p = m["points"][static_cast<std::size_t>(index)];
+  if (j.value("index", -1) != index || j.value("set", nlohmann::json()) != p["set"]) return false;
+  const std::string status = j.value("status", "");
+  if (j.contains("result") && j.value("tbeam_id", "") != m.value("tbeam_id", "")) return false;
+  if (p.contains("fe_results") && j.value("fe_results_stamp", "") != file_stamp(p["fe_results"]))
+    return false;  // the other code's file changed since
+  return !(retry && (status == "timed_out" || status == "crashed" || status == "io_error"));
+}
+
 nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, int index,
-                               const std::atomic<bool>* stop) {
+                               const SweepRunOptions& opt) {
   if (index < 0 || static_cast<std::size_t>(index) >= m["points"].size())
     throw InputError(
         "N", fmt::format("point {} is not in the sweep (0 … {})", index, m["points"].size() - 1));
   const auto& p = m["points"][static_cast<std::size_t>(index)];
   const std::string base = stem(dir, index);
-  if (point_finished(dir, m, index)) return read_json_file(base + ".json");
+  const PointLock lock(base + ".lock");
+  if (!lock.held()) return {{"status", "busy"}};
+  if (point_finished(dir, m, index, opt.retry)) return read_json_file(base + ".json");
   nlohmann::json r;
   if (p.contains("refused")) {
     r = not_run(p, "bad_input", p["refused"]["message"].get<std::string>());
@@ -99,38 +203,21 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
         fmt::format("predicted {:.0f} s, over --budget {} s",
                     p["planned"]["predicted_seconds"].get<double>(), m["budget"].get<double>()));
   } else {
-    write_output(base + ".toml", [&](std::ostream& o) { o << p["case"].get<std::string>(); });
-    fs::remove(base + ".out.json");
-    ChildOptions o;
-    o.log_path = base + ".log";
-    o.timeout = m["point_timeout"].get<double>();
-    o.stop = stop;
-    const ChildResult c = run_child(point_command(m, p, base), o);
-    if (c.stopped) return nullptr;  // interrupted: the point stays to do
-    const nlohmann::json out = read_json_file(base + ".out.json");
-    r = {{"index", index},
-         {"set", p["set"]},
-         {"status", status_of(c, out, m["what"] == "fem")},
-         {"exit_code", c.exited ? nlohmann::json(c.exit_code) : nlohmann::json(nullptr)},
-         {"signal", c.signal},
-         {"wall_seconds", c.wall_seconds},
-         {"message", c.timed_out ? fmt::format("stopped after --point-timeout {} s", o.timeout)
-                     : !c.error.empty() ? c.error
-                                        : last_message(o.log_path)},
-         {"result", out}};
-    fs::remove(base + ".out.json");
+    require_same_build(m);
+    r = run_child_point(dir, m, p, opt);
+    if (r.size() == 1) return r;  // interrupted: nothing recorded
   }
   if (p.contains("planned")) r["planned"] = p["planned"];
   write_output(base + ".json", [&](std::ostream& o) { o << r.dump(1) << '\n'; });
   return r;
 }
 
-int run_sweep_local(const std::string& dir, int jobs, const std::atomic<bool>* stop,
-                    bool progress) {
+int run_sweep_local(const std::string& dir, const SweepRunOptions& opt) {
   const nlohmann::json m = read_manifest(dir);
   std::vector<int> todo;
   for (const auto& p : m["points"])
-    if (!point_finished(dir, m, p["index"].get<int>())) todo.push_back(p["index"].get<int>());
+    if (!point_finished(dir, m, p["index"].get<int>(), opt.retry))
+      todo.push_back(p["index"].get<int>());
   std::mutex mu;
   std::size_t next = 0;
   int ran = 0;
@@ -140,18 +227,19 @@ int run_sweep_local(const std::string& dir, int jobs, const std::atomic<bool>* s
       int index;
       {
         std::lock_guard<std::mutex> lock(mu);
-        if (next >= todo.size() || (stop && stop->load()) || error) return;
+        if (next >= todo.size() || (opt.stop && opt.stop->load()) || error) return;
         index = todo[next++];
       }
       try {
-        const auto r = run_sweep_point(dir, m, index, stop);
+        const auto r = run_sweep_point(dir, m, index, opt);
         std::lock_guard<std::mutex> lock(mu);
-        if (r.is_null()) continue;
-        ++ran;
-        if (progress)
+        const std::string status = r.value("status", "");
+        if (status == "interrupted") continue;
+        ran += status != "busy";
+        if (opt.progress)
           fmt::print(stderr, "tbeam sweep: point {} {} ({:.1f} s) — {}/{} done this run\n", index,
-                     r["status"].get<std::string>(), r.value("wall_seconds", 0.0), ran,
-                     todo.size());
+                     status == "busy" ? "is being run by another process" : status,
+                     r.value("wall_seconds", 0.0), ran, todo.size());
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();
@@ -159,7 +247,7 @@ int run_sweep_local(const std::string& dir, int jobs, const std::atomic<bool>* s
     }
   };
   std::vector<std::thread> pool;
-  for (int k = 0; k < std::max(1, jobs); ++k) pool.emplace_back(worker);
+  for (int k = 0; k < std::max(1, opt.jobs); ++k) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
   return ran;

@@ -46,7 +46,7 @@ struct ExternalOptions {
 
 /// The case keys compare.tol_*, norm, window, exclude_elements.
 const OptionTable<GateOptions>& gate_options_table();
-/// The case keys compare.x_start, compare.periods.
+/// The case keys compare.x_start, compare.periods, compare.t_min.
 const OptionTable<ExternalOptions>& external_options_table();
 
 /// Throws InputError naming the bad compare.* field.

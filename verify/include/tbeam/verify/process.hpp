@@ -27,7 +27,9 @@ struct ChildResult {
   int exit_code = -1;      ///< when exited
   int signal = 0;          ///< the signal that ended it (when !exited)
   bool timed_out = false;  ///< killed for the timeout
-  bool stopped = false;    ///< killed because *stop became true
+  /// killed because *stop became true, or by SIGTERM, SIGINT or SIGHUP from
+  /// outside (a scheduler stopping the job): interrupted, not a result
+  bool stopped = false;
   double wall_seconds = 0.0;
   std::string error;
 };

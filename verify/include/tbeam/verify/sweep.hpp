@@ -70,19 +70,39 @@ std::string sweep_plan_table(const nlohmann::json& manifest);
 
 /// Reads DIR/manifest.json (InputError naming DIR when it is not a sweep).
 nlohmann::json read_manifest(const std::string& dir);
-/// True when DIR/points/pNNNNN.json holds this point's result.
-bool point_finished(const std::string& dir, const nlohmann::json& manifest, int index);
+
+/// How points are run.
+struct SweepRunOptions {
+  int jobs = 1;                             ///< points in flight (local runner)
+  const std::atomic<bool>* stop = nullptr;  ///< when true, points in flight are killed
+  bool progress = false;                    ///< one line on stderr per finished point
+  /// Run again the points recorded as timed_out, crashed or io_error (a
+  /// finished pass, fail, cannot_judge, … is never run again).
+  bool retry = false;
+};
+
+/// True when DIR/points/pNNNNN.json holds this point's result: same index and
+/// values, made by the manifest's tbeam build, from the same external file
+/// (size and modification time) — and, with `retry`, not one to run again.
+bool point_finished(const std::string& dir, const nlohmann::json& manifest, int index,
+                    bool retry = false);
 
 /// Runs one point (`tbeam sweep-point DIR N`, and each task of a local sweep):
 /// a child tbeam process under the manifest's time limit, then its result
-/// written atomically. A point already finished is not run again. When
-/// *stop becomes true the child is killed and no result is written (the point
-/// stays to do). Returns the result (null when stopped).
+/// written atomically. A point already finished is not run again; a point
+/// another process is running (its lock file is held) is left to it. When
+/// *stop becomes true, or the child is stopped from outside, no result is
+/// written (the point stays to do). Returns the result, or an object with
+/// only "status": "interrupted" or "busy" when nothing was recorded.
 nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& manifest, int index,
-                               const std::atomic<bool>* stop = nullptr);
+                               const SweepRunOptions& options = {});
 
-/// Runs every unfinished point, `jobs` at a time; returns how many ran.
-int run_sweep_local(const std::string& dir, int jobs, const std::atomic<bool>* stop, bool progress);
+/// Runs every unfinished point, options.jobs at a time; returns how many ran.
+int run_sweep_local(const std::string& dir, const SweepRunOptions& options);
+
+/// An identity of the executable file (FNV-1a 64 of its bytes, hex): the
+/// results of two tbeam builds are never mixed in one sweep.
+std::string executable_id(const std::string& path);
 
 /// The outputs of a sweep directory from its finished points, whatever ran
 /// them: results.csv, results.json, report.md and the maps over `map_axes`
