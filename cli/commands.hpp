@@ -47,6 +47,11 @@ struct FemArgs {
   std::string json, history, history_x, history_x1, export_history;
 };
 int cmd_fem(const CaseArgs& a, const FemArgs& f);
+/// Before an FE run, on stderr: its warnings and one line with its size and
+/// predicted FE time.
+void announce_plan(const fem::FemSetup& s);
+/// Progress lines of FE runs: unless CI is set, or when TBEAM_PROGRESS=1.
+bool progress_wanted();
 /// `tbeam verify`: exit 0 when every quantity passes the gate, 1 when any fails.
 int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
                const std::string& fe_results);

@@ -53,8 +53,8 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   check_distinct_paths(outputs, {{"CASE", a.case_path}, {"--fe-results", fe_results}});
   verify::VerifyRequest request;
   request.fe_results = fe_results;
-  request.progress = std::getenv("CI") == nullptr;
-  request.on_plan_warnings = print_warnings;
+  request.progress = progress_wanted();
+  request.on_plan = announce_plan;
   const VerifyRun r = verify::run_verify(rc, request);
   print_warnings(r.warnings);
   // Files first, the table last: a failed write leaves no "RESULT: PASS" on stdout.

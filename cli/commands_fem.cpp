@@ -98,7 +98,7 @@ fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
     throw InputError(o.history_x.empty() ? "--history-x1" : "--history-x",
                      "history points need --history FILE to be written to");
   check_history_points(rc, o);
-  o.progress = std::getenv("CI") == nullptr;
+  o.progress = progress_wanted();
   o.export_history = !f.export_history.empty();
   return o;
 }
@@ -137,13 +137,25 @@ void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
 
 }  // namespace
 
+void announce_plan(const fem::FemSetup& s) {
+  for (const auto& w : s.warnings) std::cerr << "tbeam: warning: " << w << '\n';
+  std::cerr << fmt::format(
+      "tbeam: FE plan: {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
+      "~{:.1f} s of FE time\n",
+      s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds);
+}
+
+bool progress_wanted() {
+  const char* asked = std::getenv("TBEAM_PROGRESS");
+  if (asked) return std::string(asked) == "1";
+  return std::getenv("CI") == nullptr;
+}
+
 int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_fem_outputs(a, f);
   const fem::FemOptions o = options_from_flags(rc, f);
-  // The plan's warnings before the run, not after it.
-  for (const auto& w : fem::plan(rc.c.model, rc.load, o).warnings)
-    std::cerr << "tbeam: warning: " << w << '\n';
+  announce_plan(fem::plan(rc.c.model, rc.load, o));  // before the run, not after it
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)

@@ -12,11 +12,12 @@ def read_csv(path):
     return {h: data[:, i] for i, h in enumerate(header)}
 
 
-def save(fig, out, name, dpi=110):
-    """tight_layout, write to a temp file, rename into place, close."""
+def save(fig, out, name, dpi=110, tight=True):
+    """tight_layout (unless the caller placed the axes), write to a temp file, rename into place, close."""
     import matplotlib.pyplot as plt
 
-    fig.tight_layout()
+    if tight:
+        fig.tight_layout()
     tmp = os.path.join(out, name + ".tmp.png")
     fig.savefig(tmp, dpi=dpi)
     os.replace(tmp, os.path.join(out, name))

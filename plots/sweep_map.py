@@ -9,7 +9,6 @@ import csv
 import itertools
 import math
 import sys
-import warnings
 
 import matplotlib
 
@@ -72,8 +71,9 @@ def grid(rows, x, y, xs, ys, value, worse):
 def draw(rows, x, y, out, name, value, worse, cmap, norm, label, text):
     xs, ys = ordered([r[x] for r in rows]), ordered([r[y] for r in rows])
     ps = panels(rows, x, y)
-    fig, axes = plt.subplots(1, len(ps), figsize=(1.2 + 0.9 * len(xs) * len(ps) + 1.5, 1.2 + 0.55 * len(ys) + 1),
-                             squeeze=False)
+    width = 1.2 + 0.9 * len(xs) * len(ps) + 1.5
+    fig, axes = plt.subplots(1, len(ps), figsize=(width, 1.2 + 0.55 * len(ys) + 1), squeeze=False)
+    fig.subplots_adjust(left=0.9 / width, right=1 - 1.4 / width, bottom=0.25, top=0.88, wspace=0.25)
     for ax, (title, sel) in zip(axes[0], ps):
         g = grid(sel, x, y, xs, ys, value, worse)
         im = ax.imshow(np.ma.masked_invalid(g), cmap=cmap, norm=norm, origin="lower", aspect="auto")
@@ -87,12 +87,11 @@ def draw(rows, x, y, out, name, value, worse, cmap, norm, label, text):
         ax.set_ylabel(y)
         ax.set_title(title, fontsize=9)
     if label:
-        fig.colorbar(im, ax=axes[0].tolist(), label=label)
-    save(fig, out, name)
+        fig.colorbar(im, cax=fig.add_axes([1 - 1.1 / width, 0.25, 0.2 / width, 0.63]), label=label)
+    save(fig, out, name, tight=False)
 
 
 def main(path, x, y, out):
-    warnings.filterwarnings("ignore", message=".*tight_layout.*")
     with open(path) as f:
         rows = list(csv.DictReader(f))
     if not rows:

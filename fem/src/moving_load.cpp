@@ -445,6 +445,16 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
   check_size_and_work(o, ne, length, s);
   b.length = ne * h;
   b.x_start = La + rear;
+  s.work = planned_work(s, o.integrator);
+  if (s.work.predicted_seconds > kLongRunSeconds)
+    s.warnings.push_back(fmt::format(
+        "a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps at the measured "
+        "{:g} ns per planned DOF-step, {})",
+        s.work.predicted_seconds, s.work.dofs, s.work.steps,
+        (o.integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
+                                             : kSecondsPerPlannedDofStepIda) *
+            1e9,
+        to_string(o.integrator)));
   return s;
 }
 
@@ -588,8 +598,12 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
              FemStats& stats) {
   const FirstOrderBeam dae(beam);
   const int n = beam.dofs();
+  // Progress from the residual's time: IDA reports through the travel too
+  // (no output falls there), and the outputs — which set IDA's first step —
+  // stay the run's own, so reporting never changes the result.
   auto residual = [&](double t, const double* y, const double* yp, double* r) {
     dae.residual(t, y, yp, r);
+    progress(t);
   };
   auto jacobian = [&](double, double cj, const double*, const double*, double* values) {
     dae.jacobian(cj, values);
@@ -643,18 +657,28 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   const std::vector<double> outputs = output_times(o, s);
   Observer observe(md, L, o, s, beam, res.history);
   const double t_end = outputs.back();
-  const bool show = o.progress && ::isatty(2);
-  const Progress progress = [&](double t) {
-    if (show)
-      std::fprintf(stderr, "\rtbeam fem: t = %.4f / %.4f s (%3.0f %%)", t, t_end,
-                   100.0 * t / t_end);
-  };
+  const bool tty = ::isatty(2);
   const auto start = std::chrono::steady_clock::now();
+  double last_line = 0.0;
+  // On a terminal one line rewritten in place (4 times a second); elsewhere
+  // (a log, CI asked for it) a line every kProgressSeconds.
+  const Progress progress = [&](double t) {
+    if (!o.progress) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (elapsed - last_line < (tty ? 0.25 : kProgressSeconds)) return;
+    last_line = elapsed;
+    const double f = std::min(1.0, t / t_end);
+    std::fprintf(stderr,
+                 "%stbeam fem: t = %.4f / %.4f s (%3.0f %%), %.0f s elapsed, ~%.0f s left%s",
+                 tty ? "\r" : "", t, t_end, 100.0 * f, elapsed, f > 0 ? elapsed * (1 - f) / f : 0.0,
+                 tty ? "  " : "\n");
+  };
   if (o.integrator == Integrator::newmark)
     run_newmark(beam, o, s, outputs, observe, progress, res.stats);
   else
     run_ida(beam, md, o, s, outputs, observe, progress, res.stats);
-  if (show) std::fprintf(stderr, "\n");
+  if (o.progress && tty) std::fprintf(stderr, "\n");
   res.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   res.points = observe.steady_state();

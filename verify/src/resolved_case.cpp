@@ -132,6 +132,9 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                {"sample_dt", r.setup.sample_dt},
                {"newmark_dt", r.setup.dt},
                {"samples_per_period", r.setup.samples_per_period}};
+  j["plan"] = {{"dofs", r.setup.work.dofs},
+               {"steps", r.setup.work.steps},
+               {"predicted_seconds", r.setup.work.predicted_seconds}};
   j["notes"] = r.setup.notes;
   j["warnings"] = r.setup.warnings;
   return j;

@@ -76,10 +76,9 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   }
   if (fe_results.empty()) {
     o.progress = request.progress;
-    if (request.on_plan_warnings)
-      request.on_plan_warnings(fem::plan(rc.c.model, rc.load, o).warnings);
+    if (request.on_plan) request.on_plan(fem::plan(rc.c.model, rc.load, o));
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o);
-    if (!request.on_plan_warnings) r.warnings = res.setup.warnings;
+    if (!request.on_plan) r.warnings = res.setup.warnings;
     r.fem = fem_json(res);
     r.fem["rtol"] = o.rtol;
     r.source = fmt::format("tbeam fem ({}, {} DOFs, {} steps, {:.2f} s)", res.stats.integrator,

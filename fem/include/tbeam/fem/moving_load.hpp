@@ -47,6 +47,20 @@ inline constexpr double kMaxExportRows = 2e7;
 /// The moving-frame window x1 = x1_min, x1_min + dx1, … ≤ x1_max (checked).
 std::vector<double> window_points(const FemOptions& o);
 
+/// The plan's size and a predicted wall time (sweeps, `--dry-run`, the
+/// announcement before a run).
+struct PlannedWork {
+  double dofs = 0.0;
+  double steps = 0.0;  ///< t_end / dt: Newmark's count, IDA's order of magnitude
+  double predicted_seconds = 0.0;
+};
+
+/// Off a terminal, a progress line (FemOptions::progress) at most this often.
+inline constexpr double kProgressSeconds = 10.0;
+
+/// A run predicted longer than this is announced with a warning.
+inline constexpr double kLongRunSeconds = 120.0;
+
 /// The resolved run: every automatic choice made, with the reason for each.
 struct FemSetup {
   BeamLayout layout;
@@ -58,6 +72,7 @@ struct FemSetup {
   double deflection_scale = 0.0;   ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
   std::vector<std::string> notes;  ///< how each default was chosen
   std::vector<std::string> warnings;
+  PlannedWork work;  ///< planned DOFs, steps and the predicted FE time
 };
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
@@ -69,12 +84,6 @@ FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& opti
 inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
 inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
 
-/// The plan's size and a predicted wall time (sweeps, `--dry-run`).
-struct PlannedWork {
-  double dofs = 0.0;
-  double steps = 0.0;  ///< t_end / dt: Newmark's count, IDA's order of magnitude
-  double predicted_seconds = 0.0;
-};
 PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
 
 struct SteadyPoint {

@@ -72,7 +72,9 @@ struct FemOptions {
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
-  bool progress = false;           ///< progress line on stderr
+  /// Progress on stderr: on a terminal one line updated in place, elsewhere a
+  /// line every kProgressSeconds (moving_load.hpp).
+  bool progress = false;
   /// Bench only: false runs IDA on SUNDIALS' own serial vector kernels
   /// instead of tbeam's compiled ones (nvector_kernels.hpp).
   bool ida_fast_vector_ops = true;

@@ -21,10 +21,10 @@ struct VerifyRequest {
   std::string fe_results;  ///< another code's history file; empty: run tbeam's FE model
   std::optional<fem::FemOptions> options;  ///< replaces the case's [fem] section (studies)
   bool progress = false;                   ///< FE progress line on stderr (a terminal only)
-  /// Called with the FE plan's warnings before the run starts (a long or
-  /// doubtful run is announced, not explained afterwards). Without it they
-  /// are returned in VerifyRun::warnings.
-  std::function<void(const std::vector<std::string>&)> on_plan_warnings;
+  /// Called with the FE plan before the run starts: its size, predicted time
+  /// and warnings (a long or doubtful run is announced, not explained
+  /// afterwards). Without it the warnings are returned in VerifyRun::warnings.
+  std::function<void(const fem::FemSetup&)> on_plan;
 };
 
 struct VerifyRun {
