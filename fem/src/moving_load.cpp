@@ -614,6 +614,11 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
   };
   IdaOptions io;
   io.rtol = o.rtol;
+  // No output falls in the travel, so IDA's step limit between outputs is the
+  // run's: the work the plan allows (fem.work_limit DOF-steps), not IDA's
+  // default 500 (nor a fixed 1e5, which stopped ξ = 0.005 at 2.68 of 3.58 s).
+  io.max_steps_between_outputs =
+      static_cast<long>(std::clamp(o.work_limit / static_cast<double>(n), 1e5, kMaxSteps));
   io.fast_vector_ops = o.ida_fast_vector_ops;
   // No max step: outputs are interpolated (IDA_NORMAL), so dense sampling does
   // not force small steps.
@@ -629,11 +634,20 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
   }
   stats.ida_linear_solver = to_string(o.ida_linear_solver);
   std::vector<double> zero(2 * n, 0.0);
-  const auto st =
-      solver->solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
-        observe(t, y);
-        progress(t);
-      });
+  IdaStats st;
+  try {
+    st = solver->solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
+      observe(t, y);
+      progress(t);
+    });
+  } catch (const NumericalError& e) {
+    if (std::string(e.what()).find("IDA_TOO_MUCH_WORK") == std::string::npos) throw;
+    throw NumericalError(fmt::format(
+        "{} — IDA took more than {} steps (fem.work_limit = {:g} DOF-steps over {} DOFs) before "
+        "the next output: raise fem.work_limit, or try fem.integrator = \"newmark\", whose step "
+        "count is planned",
+        e.what(), io.max_steps_between_outputs, o.work_limit, n));
+  }
   stats.steps = st.steps;
   stats.residual_evals = st.residual_evals;
   stats.jacobian_evals = st.jacobian_evals;
