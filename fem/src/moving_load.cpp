@@ -191,15 +191,16 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
   return scale;
 }
 
-/// 60 elements per shortest wavelength/decay length 2π/|p|max (measured on the
-/// rail: 0.08 m gives < 0.1 % error in Φ away from the load), or fem.h; checked
+/// fem.elements_per_wave (60) elements per shortest wavelength/decay length
+/// 2π/|p|max (measured on the rail: 0.08 m gives < 0.1 % error in Φ away from
+/// the load), or fem.h; checked
 /// against the window and the shortest wave.
 double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
   double h = o.h;
   if (std::isnan(h)) {
-    h = std::min(0.1, 2 * M_PI / (60 * c.pmax));
-    s.notes.push_back(
-        fmt::format("fem.h = {:.4g} m: 2π/(60 max|p|), max|p| = {:.4g} 1/m", h, c.pmax));
+    h = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax));
+    s.notes.push_back(fmt::format("fem.h = {:.4g} m: 2π/({:g} max|p|), max|p| = {:.4g} 1/m", h,
+                                  o.elements_per_wave, c.pmax));
   }
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
     throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,

@@ -15,6 +15,10 @@ OptionTable<FemOptions> make_table() {
            "window + decay buffers + absorbing layers + travel (docs/fem.md)");
   t.number("fem.h", &O::h, kPositive, "m", "element size",
            "the shortest moving-frame wavelength or decay length / 60 (docs/fem.md)");
+  t.number("fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
+           "the automatic fem.h: this many elements per shortest moving-frame wavelength or "
+           "decay length 2 pi/max|p| (60 keeps Phi within 0.1 % on the rail; V near and above the "
+           "critical speed needs more, docs/sweeps.md)");
   t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");
   t.number("fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",

@@ -101,7 +101,9 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "compare.window",
                             "compare.exclude_elements",
                             "compare.x_start",
-                            "compare.periods"};
+                            "compare.periods",
+                            "compare.t_min",
+                            "fem.elements_per_wave"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 

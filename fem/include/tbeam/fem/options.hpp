@@ -47,6 +47,7 @@ inline const char* to_string(Defect x) {
 struct FemOptions {
   double length = kAuto;
   double h = kAuto;
+  double elements_per_wave = 60.0;
   double absorb_length = kAuto;
   double absorb_strength = kAuto;
   Integrator integrator = Integrator::ida;
