@@ -98,10 +98,10 @@ void check_version_line(const std::string& line, const std::string& where) {
 }
 
 struct Columns {
-  int t = -1, x = -1, w = -1, theta = -1;
+  int t = -1, x = -1, w = -1, theta = -1, M = -1, V = -1;
 };
 
-/// The header row: t, x, w and optionally theta, each once, nothing else.
+/// The header row: t, x, w and optionally theta, M, V, each once, nothing else.
 Columns header_columns(const std::vector<std::string>& cells, const std::string& where) {
   Columns c;
   for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
@@ -109,11 +109,13 @@ Columns header_columns(const std::vector<std::string>& cells, const std::string&
                : cells[k] == "x"     ? &c.x
                : cells[k] == "w"     ? &c.w
                : cells[k] == "theta" ? &c.theta
+               : cells[k] == "M"     ? &c.M
+               : cells[k] == "V"     ? &c.V
                                      : nullptr;
     if (!col || *col >= 0)
       throw InputError("--fe-results",
                        fmt::format("{}: header column '{}' is {}; the columns are t, x, w and "
-                                   "optionally theta, each once",
+                                   "optionally theta, M, V, each once",
                                    where, cells[k], col ? "given twice" : "unknown"));
     *col = k;
   }
@@ -123,7 +125,7 @@ Columns header_columns(const std::vector<std::string>& cells, const std::string&
   return c;
 }
 
-using Rows = std::map<double, std::vector<std::array<double, 3>>>;  // t → (x, w, θ)
+using Rows = std::map<double, std::vector<std::array<double, 5>>>;  // t → (x, w, θ, M, V)
 
 /// Rows grouped by time, sorted by x, no node twice at one time.
 void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
@@ -134,11 +136,15 @@ void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
         throw InputError("--fe-results", fmt::format("{}: node x = {} m appears twice at t = {} s",
                                                      path, r[i][0], t));
     h.times.push_back(t);
-    std::vector<double> x, w, th;
-    for (const auto& e : r) x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]);
+    std::vector<double> x, w, th, m, v;
+    for (const auto& e : r)
+      x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]), m.push_back(e[3]),
+          v.push_back(e[4]);
     h.x.push_back(std::move(x));
     h.w.push_back(std::move(w));
     h.theta.push_back(std::move(th));
+    h.M.push_back(std::move(m));
+    h.V.push_back(std::move(v));
   }
 }
 
@@ -180,6 +186,8 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     if (!have_header) {
       col = header_columns(cells, where);
       h.has_theta = col.theta >= 0;
+      h.has_M = col.M >= 0;
+      h.has_V = col.V >= 0;
       have_header = true;
       continue;
     }
@@ -191,7 +199,8 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     if (++count > kMaxExternalRows)
       throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
                                                    static_cast<double>(kMaxExternalRows)));
-    rows[num(col.t)].push_back({num(col.x), num(col.w), h.has_theta ? num(col.theta) : 0.0});
+    rows[num(col.t)].push_back({num(col.x), num(col.w), h.has_theta ? num(col.theta) : 0.0,
+                                h.has_M ? num(col.M) : 0.0, h.has_V ? num(col.V) : 0.0});
   }
   if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
   if (!have_version)
@@ -211,17 +220,18 @@ namespace {
 /// The second pass over the fitted window: offsets and residuals against the fit.
 template <class InWindow, class Sample>
 SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
-                               const std::vector<double>& x1, const PeriodFit<2>& fit,
+                               const std::vector<double>& x1, const PeriodFit<4>& fit,
                                const Series& s, const InWindow& in_window, const Sample& sample,
                                double exclude) {
   SteadyEvidence e;
-  std::array<double, 2> scale = {0, 0};
-  for (int k = 0; k < 2; ++k)
+  std::array<double, kQuantities> scale = {0, 0, 0, 0};
+  for (int k = 0; k < kQuantities; ++k)
     for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
-  std::vector<std::array<double, 2>> offsets(x1.size());  // one 3 × 3 solve per point
+  std::vector<std::array<double, 4>> offsets(x1.size());  // one 3 × 3 solve per point
   for (std::size_t j = 0; j < x1.size(); ++j) {
     offsets[j] = fit.offset(j);
-    for (int k = 0; k < 2; ++k) e.offset[k] = std::max(e.offset[k], std::abs(offsets[j][k]));
+    for (int k = 0; k < kQuantities; ++k)
+      e.offset[k] = std::max(e.offset[k], std::abs(offsets[j][k]));
   }
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     const double t = h.times[k];
@@ -229,16 +239,16 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
     const std::complex<double> phase = std::polar(1.0, L.omega * t);
     for (std::size_t j = 0; j < x1.size(); ++j) {
       if (std::abs(x1[j]) < exclude) continue;
-      double q[2];
+      double q[4];
       sample(k, j, q);
       const auto& a = offsets[j];
-      for (int c = 0; c < 2; ++c) {
+      for (int c = 0; c < kQuantities; ++c) {
         const double model = L.omega > 0 ? a[c] + (s.q[c][j] * phase).real() : s.q[c][j].real();
         e.residual[c] = std::max(e.residual[c], std::abs(q[c] - model));
       }
     }
   }
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < kQuantities; ++k) {
     e.offset[k] = scale[k] > 0 ? e.offset[k] / scale[k] : 0.0;
     e.residual[k] = scale[k] > 0 ? e.residual[k] / scale[k] : 0.0;
   }
@@ -259,12 +269,14 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     const std::string what = fmt::format("t = {} s", t);
     q[0] = lagrange4(h.x[k], h.w[k], x, what);
     q[1] = h.has_theta ? lagrange4(h.x[k], h.theta[k], x, what) : 0.0;
+    q[2] = h.has_M ? lagrange4(h.x[k], h.M[k], x, what) : 0.0;
+    q[3] = h.has_V ? lagrange4(h.x[k], h.V[k], x, what) : 0.0;
   };
-  PeriodFit<2> fit(x1.size(), L.omega);
+  PeriodFit<4> fit(x1.size(), L.omega);
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     if (!in_window(h.times[k])) continue;
     for (std::size_t j = 0; j < x1.size(); ++j) {
-      double q[2];
+      double q[4];
       sample(k, j, q);
       fit.add(h.times[k], j, q);
     }
@@ -278,10 +290,9 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
   for (auto& q : s.q) q.resize(x1.size());
   for (std::size_t j = 0; j < x1.size(); ++j) {
     const auto r = fit.result(j);
-    s.q[0][j] = r[0];
-    s.q[1][j] = r[1];
+    for (int c = 0; c < kQuantities; ++c) s.q[c][j] = r[c];
   }
-  s.present = {true, h.has_theta, false, false};
+  s.present = {true, h.has_theta, h.has_M, h.has_V};
   if (evidence) *evidence = steady_evidence(h, L, x1, fit, s, in_window, sample, exclude);
   return s;
 }
@@ -299,6 +310,8 @@ ExternalHistory from_time(ExternalHistory h, double t_min) {
   cut(h.x);
   cut(h.w);
   if (!h.theta.empty()) cut(h.theta);
+  if (!h.M.empty()) cut(h.M);
+  if (!h.V.empty()) cut(h.V);
   return h;
 }
 

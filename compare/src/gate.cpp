@@ -94,7 +94,7 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
 }
 
 std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const GateOptions& g) {
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k]) continue;
     if (e.offset[k] > g.tol[k])
       return fmt::format(

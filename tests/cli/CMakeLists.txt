@@ -11,3 +11,5 @@ add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_slurm.s
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL TRUE
                                              SKIP_RETURN_CODE 77)
+tbeam_add_test(test_external_results unit SOURCES test_external_results.cpp LIBS tbeam_verify)
+add_dependencies(test_external_results tbeam)

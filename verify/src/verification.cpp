@@ -11,6 +11,33 @@
 namespace tbeam::verify {
 namespace {
 
+/// For each quantity another code gave: when the file fits the closed form far
+/// better with its sign flipped (a tenth of the error or less, inside the
+/// tolerance), a warning naming tbeam's sign convention.
+std::vector<std::string> sign_hints(const compare::Verification& v, const compare::GateOptions& g) {
+  static const char* convention[compare::kQuantities] = {
+      "w positive +y", "theta counter-clockwise, the sense of Psi", "M = EI theta'",
+      "V = k'AG(theta - w') + N w'"};
+  const auto& ref = compare::reference_series(v);
+  std::vector<std::string> hints;
+  for (int k = 0; k < compare::kQuantities; ++k) {
+    if (!v.fe.present[k]) continue;
+    double scale = 0, as_is = 0, flipped = 0;
+    for (std::size_t j = 0; j < v.fe.x1.size(); ++j) {
+      if (std::abs(v.fe.x1[j]) < v.away.exclude) continue;
+      scale = std::max(scale, std::abs(ref.q[k][j]));
+      as_is = std::max(as_is, std::abs(v.fe.q[k][j] - ref.q[k][j]));
+      flipped = std::max(flipped, std::abs(v.fe.q[k][j] + ref.q[k][j]));
+    }
+    if (scale > 0 && flipped <= 0.1 * as_is && flipped / scale <= g.tol[k])
+      hints.push_back(fmt::format(
+          "{} in the file fits the closed form with its sign flipped ({:.3g} against {:.3g} as "
+          "given): tbeam's convention is {} (docs/verification.md)",
+          compare::kQuantityNames[k], flipped / scale, as_is / scale, convention[k]));
+  }
+  return hints;
+}
+
 /// Another code's history, reduced the same way as ours and judged.
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
                     const std::string& fe_results, VerifyRun& r) {
@@ -48,12 +75,17 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
                                                r.gate.exclude_elements * spacing);
   r.fem = {
       {"file", fe_results},       {"times", h.times.size()}, {"nodes_last_time", h.x.back().size()},
-      {"has_theta", h.has_theta}, {"x_start", h.x_start},    {"node_spacing", spacing}};
-  r.fem["steady"] = {{"offset", {{"Phi", evidence.offset[0]}, {"Psi", evidence.offset[1]}}},
-                     {"residual", {{"Phi", evidence.residual[0]}, {"Psi", evidence.residual[1]}}}};
+      {"has_theta", h.has_theta}, {"has_M", h.has_M},        {"has_V", h.has_V},
+      {"x_start", h.x_start},     {"node_spacing", spacing}};
+  for (int k = 0; k < compare::kQuantities; ++k)
+    if (k < 2 || s.present[k]) {  // Phi and Psi always (the released keys), M and V when given
+      r.fem["steady"]["offset"][compare::kQuantityNames[k]] = evidence.offset[k];
+      r.fem["steady"]["residual"][compare::kQuantityNames[k]] = evidence.residual[k];
+    }
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
   r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation, &evidence);
+  for (auto& hint : sign_hints(r.v, r.gate)) r.warnings.push_back(std::move(hint));
 }
 
 }  // namespace

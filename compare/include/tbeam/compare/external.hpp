@@ -4,13 +4,15 @@
 // File format ("tbeam FE history", CSV, documented in docs/verification.md):
 //   # tbeam-fe-history 1
 //   # x_start = 61.55            load position at t = 0 [m] (fixed frame); required
-//   t,x,w[,theta]                one header row
+//   t,x,w[,theta][,M][,V]        one header row, columns in any order
 //   0.1788,50.0,-1.2e-05,3e-06   one row per (time, node), any order
-// t [s], x [m] node position, w [m] deflection (+y up), theta [rad] rotation
-// (optional). The load is at x_L(t) = x_start + v t with v and ω from the case.
-// The last `periods` load periods in the file are fitted (all times for ω = 0);
-// at each time w (and θ) are interpolated to x_L(t) + x1 by 4-point Lagrange
-// interpolation over the nodes (O(h⁴) for smooth fields).
+// t [s], x [m] node position, w [m] deflection (+y up); optional: theta [rad]
+// rotation (counter-clockwise positive, the sense of Ψ: w' = θ for a shear-rigid
+// beam), M [N m] bending moment = EI θ', V [N] shear force = k'AG(θ − w') + N w'
+// (tbeam's conventions, docs/verification.md). The load is at x_L(t) = x_start + v t with v and ω
+// from the case. The last `periods` load periods in the file are fitted (all times for ω = 0); at
+// each time w (and θ) are interpolated to x_L(t) + x1 by 4-point Lagrange interpolation over the
+// nodes (O(h⁴) for smooth fields).
 #pragma once
 
 #include <array>
@@ -25,9 +27,9 @@ namespace tbeam::compare {
 
 struct ExternalHistory {
   double x_start = 0.0;
-  std::vector<double> times;                     ///< ascending
-  std::vector<std::vector<double>> x, w, theta;  ///< per time: nodes sorted by x
-  bool has_theta = false;
+  std::vector<double> times;                           ///< ascending
+  std::vector<std::vector<double>> x, w, theta, M, V;  ///< per time: nodes sorted by x
+  bool has_theta = false, has_M = false, has_V = false;
 };
 
 /// At most this many data rows are read (~1.2 GB in memory; a 143 MB ccx
@@ -52,10 +54,11 @@ ExternalHistory from_time(ExternalHistory h, double t_min);
 /// deviation of a sample from A + Re(Q e^{iωt}) (anything not at ω — a static
 /// part, harmonics, drift, a start-up kick).
 struct SteadyEvidence {
-  std::array<double, 2> offset = {0, 0}, residual = {0, 0};
+  std::array<double, kQuantities> offset = {0, 0, 0, 0}, residual = {0, 0, 0, 0};
 };
 
-/// Moving-frame Φ (and Ψ if present) on `x1`. M and V are marked absent.
+/// Moving-frame Φ (and Ψ, M, V where the file has them) on `x1`; the others
+/// are marked absent.
 /// The evidence leaves out |x1| < `exclude` (the gate's away window), where the
 /// node-crossing ripple of any C⁰ element concentrates.
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& load,
