@@ -413,12 +413,29 @@ void check_size_and_work(const FemOptions& o, double ne, double length, const Fe
                     o.work_limit * 30e-9 / 60.0));
 }
 
+/// The integrator that runs: the one asked for, or for "auto" the one the
+/// load frequency calls for (kAutoNewmarkAbove), with the note that says why.
+Integrator chosen_integrator(const FemOptions& o, const Model& md, const MovingLoad& L,
+                             FemSetup& s) {
+  if (o.integrator != Integrator::automatic) return o.integrator;
+  const double w0 = std::sqrt(md.ks / md.m), limit = kAutoNewmarkAbove * w0;
+  const bool newmark = L.omega > limit;
+  s.notes.push_back(fmt::format(
+      "fem.integrator = \"{}\" (auto): omega = {:.4g} rad/s is {} {:g} sqrt(k_s/m) = {:.4g} "
+      "rad/s{}",
+      newmark ? "newmark" : "ida", L.omega, newmark ? "above" : "at or below", kAutoNewmarkAbove,
+      limit, newmark ? ", where IDA at its default rtol lags in phase" : ""));
+  return newmark ? Integrator::newmark : Integrator::ida;
+}
+
 }  // namespace
 
-FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& o) {
+FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   validate(md, L);
-  check(o);
+  check(options);
   FemSetup s;
+  FemOptions o = options;
+  o.integrator = s.integrator = chosen_integrator(options, md, L, s);
   const Scales c = wave_scales(md, L);
   s.deflection_scale = deflection_scale(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
@@ -668,7 +685,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   if (o.defect == Defect::foundation_damping_sign) fe_model.cd = -md.cd;  // test only: a wrong sign
   const FeBeam beam(fe_model, L, s.layout);
   res.stats.dofs = beam.dofs();
-  res.stats.integrator = to_string(o.integrator);
+  res.stats.integrator = to_string(s.integrator);
   const std::vector<double> outputs = output_times(o, s);
   Observer observe(md, L, o, s, beam, res.history);
   const double t_end = outputs.back();
@@ -689,7 +706,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
                  tty ? "\r" : "", t, t_end, 100.0 * f, elapsed, f > 0 ? elapsed * (1 - f) / f : 0.0,
                  tty ? "  " : "\n");
   };
-  if (o.integrator == Integrator::newmark)
+  if (s.integrator == Integrator::newmark)
     run_newmark(beam, o, s, outputs, observe, progress, res.stats);
   else
     run_ida(beam, md, o, s, outputs, observe, progress, res.stats);

@@ -25,8 +25,9 @@ OptionTable<FemOptions> make_table() {
            "peak damping rate of the absorbing layers; at most 1000 x the automatic value",
            "8 ln(1e6) c_shear / absorb_length");
   t.choice("fem.integrator", &O::integrator, kIntegrators,
-           "time integrator: SUNDIALS IDA (variable-order BDF, KLU) or Newmark (average "
-           "acceleration, or generalized-alpha with fem.rho_inf < 1)");
+           "time integrator: SUNDIALS IDA (BDF order <= 2, KLU) or Newmark (average "
+           "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark above "
+           "1.5 sqrt(k_s/m), where IDA at its default rtol lags in phase, IDA below (docs/fem.md)");
   t.choice("fem.ida_linear_solver", &O::ida_linear_solver, kIdaLinearSolvers,
            "IDA's Newton systems: velocities eliminated (n x n KLU) or the 2n x 2n Jacobian "
            "(SUNLinSol_KLU); same answer to round-off, \"reduced\" is faster");

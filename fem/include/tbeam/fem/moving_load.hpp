@@ -72,8 +72,17 @@ struct FemSetup {
   double deflection_scale = 0.0;   ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
   std::vector<std::string> notes;  ///< how each default was chosen
   std::vector<std::string> warnings;
-  PlannedWork work;  ///< planned DOFs, steps and the predicted FE time
+  PlannedWork work;                         ///< planned DOFs, steps and the predicted FE time
+  Integrator integrator = Integrator::ida;  ///< the one that runs (never automatic)
 };
+
+/// fem.integrator = "auto" takes Newmark when ω > this × sqrt(k_s/m). Measured
+/// on the paper's rail (docs/fem.md): above it IDA at rtol = 1e-5 leaves a
+/// phase lag in Φ, Ψ, M (ω = 4 ω_r, v = 100 m/s: worst error 3.3 × the gate
+/// against 0.15 with Newmark; 3 ω_r, 200 m/s: 0.8 against 0.19); below it
+/// Newmark without numerical damping leaves the mesh's radiation in V at speed
+/// (v = 500 m/s, ω = 4 ω_r = 305 rad/s: V 2.5e-2 against 4.5e-3 with IDA).
+inline constexpr double kAutoNewmarkAbove = 1.5;
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 

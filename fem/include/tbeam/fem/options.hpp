@@ -12,9 +12,12 @@ namespace tbeam::fem {
 
 inline constexpr double kAuto = kAutomatic;  ///< "choose from the case"
 
-enum class Integrator { ida, newmark };
-inline constexpr Choice<Integrator> kIntegrators[] = {{"ida", Integrator::ida},
-                                                      {"newmark", Integrator::newmark}};
+/// `automatic` ("auto") is chosen by the planner from the load frequency
+/// (fem::plan: Newmark above kAutoNewmarkAbove × sqrt(k_s/m), IDA below) and
+/// reported in the run's notes; the run itself is always IDA or Newmark.
+enum class Integrator { automatic, ida, newmark };
+inline constexpr Choice<Integrator> kIntegrators[] = {
+    {"auto", Integrator::automatic}, {"ida", Integrator::ida}, {"newmark", Integrator::newmark}};
 
 /// IDA's Newton systems: `reduced` eliminates the velocities (KLU on
 /// cj² M + cj C + K, n × n); `full` runs SUNLinSol_KLU on the 2n × 2n
@@ -50,7 +53,7 @@ struct FemOptions {
   double elements_per_wave = 60.0;
   double absorb_length = kAuto;
   double absorb_strength = kAuto;
-  Integrator integrator = Integrator::ida;
+  Integrator integrator = Integrator::automatic;
   IdaLinearSolver ida_linear_solver = IdaLinearSolver::reduced;
   double rtol = 1e-5;
   double atol = kAuto;
