@@ -171,12 +171,12 @@ nlohmann::json plan_point(const SweepRequest& r, int index, const KeyValues& set
                           fmt::format("tbeam sweep point {} of {}: {}", index, r.case_path,
                                       what.empty() ? "the base" : what));
     if (r.fe_results_pattern.empty()) {
-      const auto o = fem_options(rc.c);
-      const auto w = fem::planned_work(fem::plan(rc.c.model, rc.load, o), o.integrator);
+      const auto setup = fem::plan(rc.c.model, rc.load, fem_options(rc.c));
+      const auto& w = setup.work;  // with the integrator that will run (auto resolved)
       p["planned"] = {{"dofs", w.dofs},
                       {"steps", w.steps},
                       {"predicted_seconds", w.predicted_seconds},
-                      {"integrator", to_string(o.integrator)}};
+                      {"integrator", to_string(setup.integrator)}};
       p["over_budget"] = r.budget > 0 && w.predicted_seconds > r.budget;
     }
   } catch (const InputError& e) {
