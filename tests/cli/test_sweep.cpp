@@ -57,7 +57,11 @@ TEST(Sweep, RunsResumesAndRefusesAnotherSweepInItsDirectory) {
   const std::vector<std::string> head(rows[0].begin(), rows[0].begin() + 9);
   EXPECT_EQ(head, (std::vector<std::string>{"index", "status", "exit_code", "load.v",
                                             "foundation.xi", "Phi", "Psi", "M", "V"}));
-  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_EQ(rows[i][1], "pass") << i;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][1], "pass") << i;
+    // csv() drops an empty last cell: a passing point has no message (not its plan line)
+    EXPECT_EQ(rows[i].size(), rows[0].size() - 1) << rows[i].back();
+  }
   EXPECT_EQ(rows[3][3], "200");
   EXPECT_EQ(rows[3][4], "0.1");  // the last axis varies fastest
   for (const char* f : {"results.json", "report.md", "jobs.txt", "sweep.sbatch", "manifest.json"})

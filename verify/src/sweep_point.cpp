@@ -37,12 +37,15 @@ std::vector<std::string> point_command(const nlohmann::json& m, const nlohmann::
   return argv;
 }
 
-/// The last "tbeam: …" line of the point's log: the error it ended with.
+/// The last "tbeam: …" line of the point's log that is not the plan or a
+/// warning: the error it ended with (empty for a run that ended well).
 std::string last_message(const std::string& log) {
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line))
-    if (line.rfind("tbeam:", 0) == 0) last = line.substr(0, 2000);
+    if (line.rfind("tbeam:", 0) == 0 && line.rfind("tbeam: FE plan:", 0) != 0 &&
+        line.rfind("tbeam: warning:", 0) != 0)
+      last = line.substr(0, 2000);
   return last;
 }
 
