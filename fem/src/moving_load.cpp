@@ -418,6 +418,12 @@ void check_size_and_work(const FemOptions& o, double ne, double length, const Fe
 Integrator chosen_integrator(const FemOptions& o, const Model& md, const MovingLoad& L,
                              FemSetup& s) {
   if (o.integrator != Integrator::automatic) return o.integrator;
+  // A Newmark setting given is a choice of Newmark: never silently unused.
+  if (!std::isnan(o.dt) || o.rho_inf != 1.0) {
+    s.notes.push_back(fmt::format("fem.integrator = \"newmark\" (auto): {} is given",
+                                  !std::isnan(o.dt) ? "fem.dt" : "fem.rho_inf"));
+    return Integrator::newmark;
+  }
   const double w0 = std::sqrt(md.ks / md.m), limit = kAutoNewmarkAbove * w0;
   const bool newmark = L.omega > limit;
   s.notes.push_back(fmt::format(

@@ -27,7 +27,8 @@ OptionTable<FemOptions> make_table() {
   t.choice("fem.integrator", &O::integrator, kIntegrators,
            "time integrator: SUNDIALS IDA (BDF order <= 2, KLU) or Newmark (average "
            "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark above "
-           "1.5 sqrt(k_s/m), where IDA at its default rtol lags in phase, IDA below (docs/fem.md)");
+           "1.5 sqrt(k_s/m), where IDA at its default rtol lags in phase, IDA below, Newmark when "
+           "fem.dt or fem.rho_inf is given (docs/fem.md)");
   t.choice("fem.ida_linear_solver", &O::ida_linear_solver, kIdaLinearSolvers,
            "IDA's Newton systems: velocities eliminated (n x n KLU) or the 2n x 2n Jacobian "
            "(SUNLinSol_KLU); same answer to round-off, \"reduced\" is faster");
