@@ -123,8 +123,9 @@ void add_fem_commands(CLI::App& app, Args& g, Commands& cmds) {
   verify->add_option("--json", g.json,
                      "results as JSON ({\"pass\", \"verdict\", \"quantities\": {...}, ...})");
   verify->add_option("--out", g.out, "write a report (Markdown, CSV, PNG) into this directory");
-  verify->add_option("--fe-results", g.fe_results,
-                     "another FE code's time history (CSV t,x,w[,theta]; docs/verification.md)");
+  verify->add_option(
+      "--fe-results", g.fe_results,
+      "another FE code's time history (CSV t,x,w[,theta][,M][,V]; docs/verification.md)");
   cmds.emplace_back(verify, [&g] { return cmd_verify(g.c, g.json, g.out, g.fe_results); });
 }
 

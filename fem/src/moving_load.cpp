@@ -666,11 +666,14 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
     });
   } catch (const NumericalError& e) {
     if (std::string(e.what()).find("IDA_TOO_MUCH_WORK") == std::string::npos) throw;
+    const bool at_cap = io.max_steps_between_outputs >= static_cast<long>(kMaxSteps);
     throw NumericalError(fmt::format(
-        "{} — IDA took more than {} steps (fem.work_limit = {:g} DOF-steps over {} DOFs) before "
-        "the next output: raise fem.work_limit, or try fem.integrator = \"newmark\", whose step "
-        "count is planned",
-        e.what(), io.max_steps_between_outputs, o.work_limit, n));
+        "{} — IDA took more than {} steps before the next output ({}): {}try fem.integrator = "
+        "\"newmark\", whose step count is planned, or a coarser plan",
+        e.what(), io.max_steps_between_outputs,
+        at_cap ? fmt::format("the cap of {:g} steps", kMaxSteps)
+               : fmt::format("fem.work_limit = {:g} DOF-steps over {} DOFs", o.work_limit, n),
+        at_cap ? "" : "raise fem.work_limit, or "));
   }
   stats.steps = st.steps;
   stats.residual_evals = st.residual_evals;

@@ -17,12 +17,12 @@ using namespace tbeam_test;
 namespace {
 
 /// w(x, t) = Re(Φ(x − x_L(t)) e^{iωt}) (and θ, M, V alike) on nodes dx apart,
-/// the load advancing one node per sample: every x1 = x − x_L(t) is on the
-/// dx grid. Two load periods, the last of which is fitted.
-void write_history(const fs::path& path, double v_sign) {
+/// the load advancing `advance` nodes per sample (1: every x1 = x − x_L(t) on
+/// a node). Two load periods, the last of which is fitted.
+void write_history(const fs::path& path, double v_sign, double advance = 1.0) {
   const auto rc = tbeam::verify::resolve(std::string(TBEAM_SOURCE_DIR) + "/" + kCase, {});
   const tbeam::analytic::MovingLoadSolution sol(rc.c.model, rc.load, rc.formulation);
-  const double dx = 0.05, v = rc.load.v, dt = dx / v, x_start = 40.0;
+  const double dx = 0.05, v = rc.load.v, dt = advance * dx / v, x_start = 40.0;
   const int samples = static_cast<int>(std::ceil(2 * 2 * M_PI / rc.load.omega / dt));
   std::ofstream out(path);
   out.precision(17);
@@ -30,9 +30,10 @@ void write_history(const fs::path& path, double v_sign) {
   for (int k = 0; k < samples; ++k) {
     const double t = k * dt;
     const std::complex<double> e = std::polar(1.0, rc.load.omega * t);
+    const double x0 = x_start + std::floor(v * t / dx + 1e-9) * dx;  // nodes on a fixed dx grid
     for (int i = -600; i <= 600; ++i) {  // x1 ∈ [−30, 30] m around the load
-      const double x = x_start + v * t + i * dx;
-      const auto p = sol.at(i * dx);
+      const double x = x0 + i * dx;
+      const auto p = sol.at(x - (x_start + v * t));
       out << t << ',' << x << ',' << (p.Phi * e).real() << ',' << (p.Psi * e).real() << ','
           << (p.M * e).real() << ',' << v_sign * (p.V * e).real() << '\n';
     }
@@ -69,4 +70,22 @@ TEST(ExternalResults, MAndVColumnsAreGatedAndAWrongSignOfVFails) {
             std::string::npos)
       << f.err;
   EXPECT_EQ(r.err.find("sign flipped"), std::string::npos) << r.err;
+}
+
+// Off the nodes (the load advances 0.37 of a node per sample): the 4-point
+// interpolation of M and V and their steadiness evidence are exercised.
+// Measured 6e-6 (an independent probe); 1e-4 is that with a margin of 16 and
+// still 100 times below the gate.
+TEST(ExternalResults, MAndVInterpolatedBetweenNodes) {
+  const auto d = scratch_dir();
+  write_history(d / "off.csv", 1.0, 0.37);
+  const auto r = run("verify " + kCase + " --fe-results " + (d / "off.csv").string());
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  for (const char* q : {"Phi ", "Psi ", "M   ", "V   "}) {
+    const auto at = r.out.find("\n  " + std::string(q));
+    ASSERT_NE(at, std::string::npos) << q << r.out;
+    const double e = std::stod(r.out.substr(at + 3 + 4));
+    EXPECT_LT(e, 1e-4) << q;
+    EXPECT_GT(e, 1e-12) << q << " (off the nodes the interpolation is not exact)";
+  }
 }

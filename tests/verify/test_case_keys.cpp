@@ -172,6 +172,27 @@ TEST(CaseKeys, RangeEdges) {
   EXPECT_EQ(field_of_error({"fem.rho_inf=0"}), "");
 }
 
+// fem.integrator = "auto" never leaves a setting the user gave unused.
+TEST(CaseKeys, AutoIntegratorFollowsTheKeysGiven) {
+  auto integrator = [](const std::vector<std::string>& sets) {
+    return verify::fem_options(verify::resolve(kCase, sets).c).integrator;
+  };
+  EXPECT_EQ(integrator({}), fem::Integrator::automatic);  // chosen by the planner
+  EXPECT_EQ(integrator({"fem.rtol=1e-6"}), fem::Integrator::ida);
+  EXPECT_EQ(integrator({"fem.ida_linear_solver=full"}), fem::Integrator::ida);
+  EXPECT_EQ(integrator({"fem.integrator=newmark", "fem.rtol=1e-6"}), fem::Integrator::newmark);
+  EXPECT_EQ(field_of_error({"fem.rtol=1e-6", "fem.rho_inf=0.5"}), "fem.integrator");
+  // The planner: Newmark above 1.5 sqrt(k_s/m) or with a Newmark key, IDA below.
+  const auto rc = verify::resolve(kCase, {});
+  const auto plan_of = [&](const std::vector<std::string>& sets) {
+    const auto r = verify::resolve(kCase, sets);
+    return fem::plan(r.c.model, r.load, verify::fem_options(r.c)).integrator;
+  };
+  EXPECT_EQ(plan_of({}), fem::Integrator::ida);  // omega_r = 391.5 < 772 rad/s
+  EXPECT_EQ(plan_of({"load.omega_ratio=4"}), fem::Integrator::newmark);
+  EXPECT_EQ(plan_of({"fem.dt=2e-5"}), fem::Integrator::newmark);
+}
+
 TEST(CaseKeys, EveryBundledCaseResolves) {
   int n = 0;
   for (const auto& e :

@@ -59,9 +59,34 @@ ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string
   return resolve_case(parse_case(toml, module_keys(), sets, origin));
 }
 
+namespace {
+
+/// fem.integrator = "auto" with one integrator's own keys given is that
+/// integrator (a setting is never silently unused); both integrators' keys
+/// given leave the choice to the user.
+void resolve_auto_integrator(const Case& c, fem::FemOptions& o) {
+  if (o.integrator != fem::Integrator::automatic) return;
+  auto given = [&](std::initializer_list<const char*> keys) -> std::string {
+    for (const char* k : keys)
+      if (c.options.count(k)) return k;
+    return "";
+  };
+  const std::string ida = given({"fem.rtol", "fem.atol", "fem.ida_linear_solver"});
+  const std::string newmark = given({"fem.dt", "fem.rho_inf"});
+  if (!ida.empty() && !newmark.empty())
+    throw InputError("fem.integrator",
+                     fmt::format("\"auto\" cannot serve both {} (IDA) and {} (Newmark): give "
+                                 "fem.integrator = \"ida\" or \"newmark\"",
+                                 ida, newmark));
+  if (!ida.empty()) o.integrator = fem::Integrator::ida;
+}
+
+}  // namespace
+
 fem::FemOptions fem_options(const Case& c) {
   fem::FemOptions o;
   fem::options_table().fill(c.options, o);
+  resolve_auto_integrator(c, o);
   fem::check(o);
   return o;
 }
