@@ -142,7 +142,14 @@ TEST(CaseKeys, TheStatedDefaultIsTheDefault) {
     std::strtod(value.c_str(), &end);
     if (numeric && (value.empty() || *end != '\0')) continue;  // chosen from the case
     const auto rc = verify::resolve(kCase, {k.key + "=" + value});
-    const auto o = verify::fem_options(rc.c);
+    auto o = verify::fem_options(rc.c);
+    // An integrator's own key, given, chooses that integrator under "auto"
+    // (AutoIntegratorFollowsTheKeysGiven): by design, not a changed default.
+    for (const char* own : {"fem.rtol", "fem.atol", "fem.ida_linear_solver"})
+      if (k.key == own) {
+        EXPECT_EQ(o.integrator, fem::Integrator::ida) << k.key;
+        o.integrator = plain.integrator;
+      }
     const auto g = verify::gate_options(rc.c), g0 = verify::gate_options(base.c);
     EXPECT_TRUE(
         o.rtol == plain.rtol && o.periods == plain.periods &&
