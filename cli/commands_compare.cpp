@@ -15,6 +15,7 @@
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
+#include "tbeam/verify/process.hpp"
 #include "tbeam/verify/study.hpp"
 #include "tbeam/verify/verification.hpp"
 
@@ -102,15 +103,6 @@ StudyValues study_values(const std::string& h_list, const std::string& rtol_list
   return s;
 }
 
-/// 'stem' with the single quotes closed around: the shell sees one word, whatever
-/// the directory name holds (jobs.txt lines are run by a shell under parallel).
-/// The suffixes (.toml, .json, .log) follow the closing quote.
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& emit_dir) {
   // jobs.txt is one command a line: a line break in the path would split one
   // (and run its second half as a command of its own).
@@ -129,7 +121,7 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
     const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
     const std::string text = verify::emit_case(rc, s.param, s.values[i]);
     write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
-    const std::string q = shell_quote(stem);
+    const std::string q = verify::shell_word(stem);
     jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", q);
   }
   write_output(emit_dir + "/jobs.txt", [&](std::ostream& o) { o << jobs_txt; });

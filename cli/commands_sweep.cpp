@@ -37,13 +37,7 @@ verify::SweepRequest request(const CaseArgs& a, const SweepArgs& s) {
   r.sets = a.sets;
   r.grids = s.grids;
   r.points_csv = s.points;
-  bool known = false;
-  for (const auto& c : verify::kSweepWhat)
-    if (s.what == c.name) r.what = c.value, known = true;
-  if (!known)
-    throw InputError("--what", fmt::format("'{}' is not allowed; allowed values: \"verify\", "
-                                           "\"fem\"",
-                                           s.what));
+  r.what = choice_value(verify::kSweepWhat, s.what, "--what");
   r.fe_results_pattern = s.fe_results_pattern;
   r.point_timeout = s.point_timeout;
   r.budget = s.budget;

@@ -84,10 +84,7 @@ ChildResult run_child(const std::vector<std::string>& argv_s, const ChildOptions
   const pid_t parent = ::getpid();
   const auto t0 = Clock::now();
   const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::fcntl(log_fd, F_SETFD, 0);  // keep it across dup2 (CLOEXEC is on the copy only)
-    exec_child(parent, log_fd, argv.data());
-  }
+  if (pid == 0) exec_child(parent, log_fd, argv.data());  // dup2's copies are not CLOEXEC
   ::close(log_fd);
   if (pid < 0) {
     r.error = std::string("fork failed: ") + std::strerror(errno);
@@ -122,6 +119,12 @@ ChildResult run_child(const std::vector<std::string>& argv_s, const ChildOptions
   if (r.exited && r.exit_code == 127 && !std::filesystem::exists(args.front()))
     r.error = "cannot run " + args.front();
   return r;
+}
+
+std::string shell_word(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
 }
 
 std::string self_executable() {

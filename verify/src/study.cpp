@@ -153,11 +153,7 @@ StudyRow study_row(const VerifyRun& run, StudyParameter param) {
 }
 
 StudyParameter study_parameter(const std::string& name, const std::string& field) {
-  for (const auto& c : kStudyParameters)
-    if (name == c.name) return c.value;
-  throw InputError(field, fmt::format("'{}' is not a study parameter; allowed values: \"h\", "
-                                      "\"rtol\", \"dt\"",
-                                      name));
+  return choice_value(kStudyParameters, name, field);
 }
 
 Study analyse_study(std::vector<StudyRow> rows, StudyParameter param) {

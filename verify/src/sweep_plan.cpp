@@ -13,6 +13,7 @@
 #include "tbeam/core/range.hpp"
 #include "tbeam/fem/moving_load.hpp"
 #include "tbeam/verify/case_keys.hpp"
+#include "tbeam/verify/process.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 #include "tbeam/verify/sweep.hpp"
 
@@ -240,14 +241,6 @@ namespace {
 
 std::string point_stem(int index) {
   return fmt::format("points/p{:05d}", index);
-}
-
-/// One shell word: single quotes closed around (jobs.txt lines and the Slurm
-/// script are read by a shell).
-std::string shell_word(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
 }
 
 /// The Slurm array script: one point per task; the time limit is the point

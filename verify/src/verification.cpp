@@ -18,22 +18,18 @@ std::vector<std::string> sign_hints(const compare::Verification& v, const compar
   static const char* convention[compare::kQuantities] = {
       "w positive +y", "theta counter-clockwise, the sense of Psi", "M = EI theta'",
       "V = k'AG(theta - w') + N w'"};
-  const auto& ref = compare::reference_series(v);
+  compare::Series negated = v.fe;
+  for (auto& q : negated.q)
+    for (auto& z : q) z = -z;
+  const auto flipped = compare::errors(negated, compare::reference_series(v), v.away.exclude);
   std::vector<std::string> hints;
   for (int k = 0; k < compare::kQuantities; ++k) {
-    if (!v.fe.present[k]) continue;
-    double scale = 0, as_is = 0, flipped = 0;
-    for (std::size_t j = 0; j < v.fe.x1.size(); ++j) {
-      if (std::abs(v.fe.x1[j]) < v.away.exclude) continue;
-      scale = std::max(scale, std::abs(ref.q[k][j]));
-      as_is = std::max(as_is, std::abs(v.fe.q[k][j] - ref.q[k][j]));
-      flipped = std::max(flipped, std::abs(v.fe.q[k][j] + ref.q[k][j]));
-    }
-    if (scale > 0 && flipped <= 0.1 * as_is && flipped / scale <= g.tol[k])
+    const double as_is = v.away.q[k].rel_max, other = flipped.q[k].rel_max;
+    if (v.fe.present[k] && other <= 0.1 * as_is && other <= g.tol[k])
       hints.push_back(fmt::format(
           "{} in the file fits the closed form with its sign flipped ({:.3g} against {:.3g} as "
           "given): tbeam's convention is {} (docs/verification.md)",
-          compare::kQuantityNames[k], flipped / scale, as_is / scale, convention[k]));
+          compare::kQuantityNames[k], other, as_is, convention[k]));
   }
   return hints;
 }

@@ -101,6 +101,24 @@ const char* choice_name(const Choice<E> (&choices)[N], E value) {
 /// "\"ida\", \"newmark\"".
 std::string quoted_list(const std::vector<std::string>& names);
 
+/// The value named `name` among [first, last); InputError(field) naming the
+/// allowed values otherwise.
+template <class E>
+E choice_value(const Choice<E>* first, const Choice<E>* last, const std::string& name,
+               const std::string& field) {
+  std::vector<std::string> names;
+  for (const auto* c = first; c != last; ++c) {
+    if (name == c->name) return c->value;
+    names.emplace_back(c->name);
+  }
+  throw InputError(
+      field, fmt::format("'{}' is not allowed; allowed values: {}", name, quoted_list(names)));
+}
+template <class E, std::size_t N>
+E choice_value(const Choice<E> (&choices)[N], const std::string& name, const std::string& field) {
+  return choice_value(choices, choices + N, name, field);
+}
+
 /// The shortest decimal that reads back to `x`, in exponent form outside
 /// 0.001 … 99999 ("2e10", "1e-5"): exact, and readable in errors and docs.
 std::string option_number_text(double x);
@@ -192,12 +210,7 @@ class OptionTable {
     e.set = [field, list, key = info.key, allowed = info.allowed](const OptionValue& v, O& o) {
       const auto* s = std::get_if<std::string>(&v);
       if (!s) throw InputError(key, fmt::format("must be a string, one of {}", allowed));
-      for (const auto& c : list)
-        if (*s == c.name) {
-          o.*field = c.value;
-          return;
-        }
-      throw InputError(key, fmt::format("'{}' is not allowed; allowed values: {}", *s, allowed));
+      o.*field = choice_value(list.data(), list.data() + list.size(), *s, key);
     };
     e.check = [](const O&) {};  // an enum holds only its values
     entries_.push_back(std::move(e));

@@ -40,4 +40,9 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildOptions& 
 /// The absolute path of the running executable (/proc/self/exe).
 std::string self_executable();
 
+/// `s` as one shell word: single quotes closed around it, a quote inside as
+/// '\'' (command lines written to jobs.txt and Slurm scripts, run by a shell).
+/// Text after the closing quote (a suffix such as .toml) joins the same word.
+std::string shell_word(const std::string& s);
+
 }  // namespace tbeam::verify
