@@ -54,7 +54,7 @@ void announce_plan(const fem::FemSetup& s);
 bool progress_wanted();
 /// `tbeam verify`: exit 0 when every quantity passes the gate, 1 when any fails.
 int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
-               const std::string& fe_results);
+               const std::string& fe_results, const std::string& junit_path);
 /// `tbeam converge`'s flags: one of h, rtol, dt (comma-separated values or ranges).
 struct StudyArgs {
   std::string h, rtol, dt;
@@ -66,6 +66,10 @@ int cmd_converge(const CaseArgs& a, const StudyArgs& s);
 int cmd_collect(const std::string& dir, verify::StudyParameter param, const std::string& json_path,
                 const std::string& out_dir);
 int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
+
+/// `tbeam export calculix`: DIR/<name>.inp and DIR/<name>.tbeam.json.
+int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::string& name,
+                        bool section_forces);
 
 /// `tbeam sweep`'s flags (docs/sweeps.md).
 struct SweepArgs {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "tbeam/compare/calculix.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
@@ -45,13 +46,22 @@ int exit_code(const VerifyRun& r) {
 }  // namespace
 
 int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
-               const std::string& fe_results) {
+               const std::string& fe_results, const std::string& junit_path) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   if (!json_path.empty()) check_output_file(json_path, "--json");
+  if (!junit_path.empty()) check_output_file(junit_path, "--junit");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   auto outputs = files_in("--out", out_dir, verify::report_files());
   outputs.insert(outputs.begin(), {"--json", json_path});
-  check_distinct_paths(outputs, {{"CASE", a.case_path}, {"--fe-results", fe_results}});
+  outputs.insert(outputs.begin(), {"--junit", junit_path});
+  std::vector<std::pair<std::string, std::string>> inputs = {{"CASE", a.case_path},
+                                                             {"--fe-results", fe_results}};
+  if (compare::is_calculix_results(fe_results)) {  // the run information and the deck are read too
+    inputs.emplace_back("--fe-results", compare::calculix_run_info_path(fe_results));
+    inputs.emplace_back("--fe-results",
+                        std::filesystem::path(fe_results).replace_extension(".inp").string());
+  }
+  check_distinct_paths(outputs, inputs);
   verify::VerifyRequest request;
   request.fe_results = fe_results;
   request.progress = progress_wanted();
@@ -60,6 +70,8 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   print_warnings(r.warnings);
   // Files first, the table last: a failed write leaves no "RESULT: PASS" on stdout.
   if (!json_path.empty()) write_json(json_path, verify::verify_json(rc, r));
+  if (!junit_path.empty())
+    write_output(junit_path, [&](std::ostream& out) { out << verify::verify_junit(rc, r); });
   if (!out_dir.empty()) print_warnings(verify::write_report(rc, r, out_dir));
   fmt::print("{}", verify::verify_table(rc, r));
   if (!out_dir.empty()) fmt::print("  report: {}/report.md\n", out_dir);

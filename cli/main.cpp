@@ -29,11 +29,12 @@ struct Args {
   std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, method = "closed",
               part = "total", json, fe_results, collect_dir, param = "h";
   double omega_max = 1e4;
-  bool no_plots = false, markdown = false;
+  bool no_plots = false, markdown = false, no_section_forces = false;
   FemArgs fem;
   StudyArgs study;
   SweepArgs sweep;
   int point = 0;
+  std::string export_dir, export_name = "beam", junit;
 };
 
 /// A subcommand and what runs it.
@@ -123,10 +124,13 @@ void add_fem_commands(CLI::App& app, Args& g, Commands& cmds) {
   verify->add_option("--json", g.json,
                      "results as JSON ({\"pass\", \"verdict\", \"quantities\": {...}, ...})");
   verify->add_option("--out", g.out, "write a report (Markdown, CSV, PNG) into this directory");
-  verify->add_option(
-      "--fe-results", g.fe_results,
-      "another FE code's time history (CSV t,x,w[,theta][,M][,V]; docs/verification.md)");
-  cmds.emplace_back(verify, [&g] { return cmd_verify(g.c, g.json, g.out, g.fe_results); });
+  verify->add_option("--fe-results", g.fe_results,
+                     "another FE code's results: a tbeam FE history (CSV t,x,w[,theta][,M][,V]; "
+                     "docs/verification.md) or CalculiX's .frd / .dat with its .tbeam.json "
+                     "(docs/external-codes.md)");
+  verify->add_option("--junit", g.junit,
+                     "the verdict as JUnit XML, one test case per quantity (for CI test reports)");
+  cmds.emplace_back(verify, [&g] { return cmd_verify(g.c, g.json, g.out, g.fe_results, g.junit); });
 }
 
 void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
@@ -203,6 +207,23 @@ void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
   cmds.emplace_back(point, [&g] { return cmd_sweep_point(g.collect_dir, g.point, g.sweep.retry); });
 }
 
+void add_export_commands(CLI::App& app, Args& g, Commands& cmds) {
+  auto* exp = app.add_subcommand("export", "the planned FE run as another FE code's input");
+  exp->require_subcommand(1);
+  auto* ccx = exp->add_subcommand(
+      "calculix",
+      "a CalculiX (ccx) deck DIR/NAME.inp and its run information NAME.tbeam.json, "
+      "read back by `verify --fe-results DIR/NAME.frd` (docs/external-codes.md)");
+  add_case_args(ccx, g.c, false);
+  ccx->add_option("DIR", g.export_dir, "directory to write into (created)")->required();
+  ccx->add_option("--name", g.export_name, "file stem of the deck")->capture_default_str();
+  ccx->add_flag("--no-section-forces", g.no_section_forces,
+                "write displacements only: M and V are then not gated");
+  cmds.emplace_back(ccx, [&g] {
+    return cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces);
+  });
+}
+
 void add_reference_commands(CLI::App& app, Args& g, Commands& cmds) {
   auto* keys =
       app.add_subcommand("keys", "every case key: meaning, unit, allowed range or values, default");
@@ -253,6 +274,7 @@ int main(int argc, char** argv) {
   add_fem_commands(app, g, commands);
   add_study_commands(app, g, commands);
   add_sweep_commands(app, g, commands);
+  add_export_commands(app, g, commands);
   add_reference_commands(app, g, commands);
   try {
     app.parse(argc, argv);

@@ -7,7 +7,7 @@ pkgs=(build-essential cmake pkg-config
       libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev
       python3 python3-numpy python3-matplotlib
       clang libfuzzer-14-dev clang-format git
-      parallel slurm-wlm munge)
+      parallel slurm-wlm munge calculix-ccx)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

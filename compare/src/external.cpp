@@ -257,11 +257,33 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
 
 }  // namespace
 
+namespace {
+
+/// The largest |Q_first − Q_second| / scale over x1 (outside `exclude`).
+std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const PeriodFit<4>& second,
+                                           const Series& s, const std::vector<double>& x1,
+                                           double exclude) {
+  std::array<double, kQuantities> drift = {0, 0, 0, 0}, scale = {0, 0, 0, 0};
+  for (int k = 0; k < kQuantities; ++k)
+    for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  if (first.samples() < 4 || second.samples() < 4) return drift;  // too short to tell
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    if (std::abs(x1[j]) < exclude) continue;
+    const auto a = first.result(j), b = second.result(j);
+    for (int k = 0; k < kQuantities; ++k) drift[k] = std::max(drift[k], std::abs(a[k] - b[k]));
+  }
+  for (int k = 0; k < kQuantities; ++k) drift[k] = scale[k] > 0 ? drift[k] / scale[k] : 0.0;
+  return drift;
+}
+
+}  // namespace
+
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
                             const std::vector<double>& x1, int periods, SteadyEvidence* evidence,
                             double exclude) {
   const double t_last = h.times.back();
   const double t_first = L.omega > 0 ? t_last - periods * 2 * M_PI / L.omega : h.times.front();
+  const double t_half = 0.5 * (t_first + t_last);
   auto in_window = [&](double t) { return !(t < t_first - 1e-12 * std::abs(t_last)); };
   auto sample = [&](std::size_t k, std::size_t j, double* q) {
     const double t = h.times[k];
@@ -272,13 +294,15 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     q[2] = h.has_M ? lagrange4(h.x[k], h.M[k], x, what) : 0.0;
     q[3] = h.has_V ? lagrange4(h.x[k], h.V[k], x, what) : 0.0;
   };
-  PeriodFit<4> fit(x1.size(), L.omega);
+  PeriodFit<4> fit(x1.size(), L.omega), first(x1.size(), L.omega), second(x1.size(), L.omega);
   for (std::size_t k = 0; k < h.times.size(); ++k) {
     if (!in_window(h.times[k])) continue;
+    PeriodFit<4>& half = h.times[k] < t_half ? first : second;
     for (std::size_t j = 0; j < x1.size(); ++j) {
       double q[4];
       sample(k, j, q);
       fit.add(h.times[k], j, q);
+      half.add(h.times[k], j, q);
     }
   }
   if (fit.samples() < (L.omega > 0 ? 8u : 1u))
@@ -293,7 +317,10 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     for (int c = 0; c < kQuantities; ++c) s.q[c][j] = r[c];
   }
   s.present = {true, h.has_theta, h.has_M, h.has_V};
-  if (evidence) *evidence = steady_evidence(h, L, x1, fit, s, in_window, sample, exclude);
+  if (evidence) {
+    *evidence = steady_evidence(h, L, x1, fit, s, in_window, sample, exclude);
+    evidence->drift = half_drift(first, second, s, x1, exclude);
+  }
   return s;
 }
 

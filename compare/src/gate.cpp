@@ -101,6 +101,12 @@ std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const
           "the file is not a steady response at omega: {} has a constant part of "
           "{:.3g} of its amplitude (allowed <= compare.tol_{} = {:g})",
           kQuantityNames[k], e.offset[k], kQuantityNames[k], g.tol[k]);
+    // Residual and drift refuse on Φ and Ψ only: the recovered M and V of a C⁰
+    // element carry a node-crossing ripple that is not unsteadiness (measured on
+    // ccx B31, h = 0.2 m: V deviates 4.3e-2 sample by sample at ω = 0, and at
+    // ω_r its ripple leaks 2.7e-3 into the halves' fits while Φ drifts 4.9e-5).
+    // A transient or a restart shows in Φ as in all; M's and V's are reported.
+    if (k >= 2) continue;
     if (e.residual[k] > g.tol[k])
       return fmt::format(
           "the file is not a steady response at omega: {} deviates from A + "
@@ -108,6 +114,14 @@ std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const
           "(allowed <= compare.tol_{} = {:g}): a static part, harmonics, drift or "
           "a start-up transient",
           kQuantityNames[k], e.residual[k], kQuantityNames[k], g.tol[k]);
+    if (e.drift[k] > kMaxDriftShareOfTolerance * g.tol[k])
+      return fmt::format(
+          "the file is not steady: {} changes by {:.3g} of its amplitude between the two halves "
+          "of the fitted window (allowed <= {:g} x compare.tol_{} = {:.3g}): the start-up "
+          "transient has not decayed, or the run was restarted; run longer or raise "
+          "compare.t_min",
+          kQuantityNames[k], e.drift[k], kMaxDriftShareOfTolerance, kQuantityNames[k],
+          kMaxDriftShareOfTolerance * g.tol[k]);
   }
   return "";
 }

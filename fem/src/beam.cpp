@@ -50,19 +50,19 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   K_.setFromTriplets(tk.begin(), tk.end());
 }
 
-double FeBeam::absorbing_rate(double x) const {
-  const double La = layout_.absorb_length;
+double absorbing_rate(const BeamLayout& layout, double x) {
+  const double La = layout.absorb_length;
   if (!(La > 0.0)) return 0.0;
-  const double depth = std::max(La - x, x - (layout_.length - La));
+  const double depth = std::max(La - x, x - (layout.length - La));
   if (depth <= 0.0) return 0.0;
   const double s = std::min(depth / La, 1.0);
-  return layout_.absorb_strength * s * s * s;
+  return layout.absorb_strength * s * s * s;
 }
 
-double FeBeam::ramp(double t) const {
+double ramp_factor(const BeamLayout& layout, double t) {
   if (t <= 0.0) return 0.0;
-  if (t >= layout_.ramp) return 1.0;
-  const double s = std::sin(0.5 * M_PI * t / layout_.ramp);
+  if (t >= layout.ramp) return 1.0;
+  const double s = std::sin(0.5 * M_PI * t / layout.ramp);
   return s * s;
 }
 

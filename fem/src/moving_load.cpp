@@ -692,6 +692,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   const FemSetup& s = res.setup;
   Model fe_model = md;
   if (o.defect == Defect::foundation_damping_sign) fe_model.cd = -md.cd;  // test only: a wrong sign
+  if (o.defect == Defect::foundation_stiffness) fe_model.ks = kDefectStiffnessFactor * md.ks;
   const FeBeam beam(fe_model, L, s.layout);
   res.stats.dofs = beam.dofs();
   res.stats.integrator = to_string(s.integrator);

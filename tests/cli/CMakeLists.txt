@@ -13,3 +13,10 @@ set_tests_properties(sweep_slurm PROPERTIES LABELS slurm TIMEOUT 300 RUN_SERIAL 
                                              SKIP_RETURN_CODE 77)
 tbeam_add_test(test_external_results unit SOURCES test_external_results.cpp LIBS tbeam_verify)
 add_dependencies(test_external_results tbeam)
+
+# CalculiX end to end (Debian calculix-ccx): export, ccx, verify; label
+# `external`, in the default run (~70 s); skipped (77) without ccx.
+add_test(NAME calculix_external COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_external.sh
+         $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calculix_external PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77
+                                                  PROCESSORS 2)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "tbeam/compare/external.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/plots.hpp"
@@ -114,6 +115,50 @@ std::string result_line(const VerifyRun& r) {
                      formulation_word(v.reference), which);
 }
 
+namespace {
+
+/// Another code's results: how steady its fitted window is, per quantity given.
+std::string steady_lines(const VerifyRun& r) {
+  if (!r.fem.is_object() || !r.fem.contains("steady")) return "";
+  const auto& st = r.fem["steady"];
+  std::string out = fmt::format(
+      "\n  steady state of the file's window (relative to each quantity's amplitude):\n"
+      "  {:<5} {:>12} {:>12} {:>12}\n",
+      "q", "drift", "constant", "residual");
+  for (int k = 0; k < kQuantities; ++k) {
+    const char* q = kQuantityNames[k];
+    if (!st.contains("drift") || !st["drift"].contains(q) || !r.v.fe.present[k]) continue;
+    out += fmt::format("  {:<5} {:>12.3e} {:>12.3e} {:>12.3e}\n", q, st["drift"][q].get<double>(),
+                       st["offset"][q].get<double>(), st["residual"][q].get<double>());
+  }
+  out += fmt::format(
+      "  (drift: between the window's two halves, allowed <= {:g} x tol; constant and "
+      "residual: allowed <= tol)\n",
+      compare::kMaxDriftShareOfTolerance);
+  if (r.fem.contains("model_form")) {
+    const auto& f = r.fem["model_form"];
+    out += fmt::format(
+        "  model form: k' = {:.4g} fits the file's Phi best (rel_l2 {:.3e} there, {:.3e} at the "
+        "case's k' = {:.4g})\n",
+        f["best_kappa"].get<double>(), f["Phi_rel_l2_at_best"].get<double>(),
+        f["Phi_rel_l2_at_case"].get<double>(), f["case_kappa"].get<double>());
+    if (f.contains("kappa_within_tol_min"))
+      out += fmt::format(
+          "    k' in [{:.3g}, {:.3g}] keeps Phi's rel_l2 within tol_Phi{}\n",
+          f["kappa_within_tol_min"].get<double>(), f["kappa_within_tol_max"].get<double>(),
+          f["kappa_within_tol_max"].get<double>() / f["kappa_within_tol_min"].get<double>() > 2
+              ? " (this case hardly tells k' apart)"
+              : "");
+    else
+      out +=
+          "    no k' in [0.05, 5] brings Phi within tol_Phi: not a matter of the shear "
+          "coefficient\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
   const auto& v = r.v;
   std::string out;
@@ -152,8 +197,89 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
                                                          : "FAIL",
         v.other_away.q[k].rel_max);
   }
+  say("{}", steady_lines(r));
   say("\n  RESULT: {}\n", result_line(r));
   return out;
+}
+
+namespace {
+
+/// Text as XML attribute content (also valid as element content).
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      default:
+        out += (c < 0x20 && c != '\t') ? '?' : static_cast<char>(c);  // not allowed in XML 1.0
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
+  const auto& v = r.v;
+  const bool cannot = v.gate.verdict == compare::Verdict::cannot_judge;
+  int failures = 0, errors = 0, skipped = 0;
+  std::string cases;
+  for (int k = 0; k < kQuantities; ++k) {
+    const std::string q = kQuantityNames[k];
+    cases += fmt::format("    <testcase classname=\"tbeam.verify.{}\" name=\"{}\">\n",
+                         xml_escaped(rc.c.name), q);
+    const std::string figures =
+        v.fe.present[k]
+            ? fmt::format(
+                  "{} = {:.4e} (tolerance {:g}); rel_max away {:.4e}, rel_l2 away {:.4e}, "
+                  "rel_max full {:.4e}, phase {:.3f} deg",
+                  to_string(r.gate.norm), v.gate.value[k], r.gate.tol[k], v.away.q[k].rel_max,
+                  v.away.q[k].rel_l2, v.full.q[k].rel_max, v.away.q[k].phase_max_deg)
+            : "";
+    if (!v.fe.present[k]) {
+      ++skipped;
+      cases += "      <skipped message=\"not given by the FE results\"/>\n";
+    } else if (cannot) {
+      ++errors;
+      cases += fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",
+                           xml_escaped("cannot judge: " + v.gate.reason));
+    } else if (!v.gate.quantity_pass[k]) {
+      ++failures;
+      cases += fmt::format("      <failure type=\"gate\" message=\"{}\"/>\n",
+                           xml_escaped(q + " failed the gate: " + figures));
+    } else {
+      cases += fmt::format("      <system-out>{}</system-out>\n", xml_escaped(figures));
+    }
+    cases += "    </testcase>\n";
+  }
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<testsuites tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" skipped=\"{3}\">\n"
+      "  <testsuite name=\"tbeam verify {4}\" tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" "
+      "skipped=\"{3}\">\n"
+      "    <properties>\n"
+      "      <property name=\"source\" value=\"{5}\"/>\n"
+      "      <property name=\"result\" value=\"{6}\"/>\n"
+      "    </properties>\n{7}  </testsuite>\n</testsuites>\n",
+      kQuantities, failures, errors, skipped, xml_escaped(rc.c.name), xml_escaped(r.source),
+      xml_escaped(result_line(r)), cases);
 }
 
 std::vector<std::string> report_files() {

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tbeam/compare/calculix.hpp"
 #include "tbeam/compare/external.hpp"
+#include "tbeam/compare/metrics.hpp"
+#include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::verify {
@@ -34,11 +37,92 @@ std::vector<std::string> sign_hints(const compare::Verification& v, const compar
   return hints;
 }
 
+/// Model form: the shear coefficient k' for which the closed form fits the
+/// file's Φ best (rel_l2 on the away window), and the range of k' that keeps
+/// Φ within its tolerance. Scanned on kKappaGrid log-spaced values over
+/// [kMinKappaFit, kMaxKappaFit] (ratio 1.08 between neighbours), the best one
+/// refined by golden section. An element whose model form is another k' (ccx's
+/// B31 behaves as k' = 1) shows it when the case is sensitive to k' (a narrow
+/// range); a bug fits no k' well. The fit absorbs discretisation error too:
+/// compare it across meshes, not from one run.
+constexpr double kMinKappaFit = 0.05, kMaxKappaFit = 5.0;
+constexpr int kKappaGrid = 61;
+
+nlohmann::json kappa_fit(const ResolvedCase& rc, const compare::Verification& v, double tol) {
+  const auto error_at = [&](double log_kappa) {
+    Model m = rc.c.model;
+    m.kappa = std::exp(log_kappa);
+    if (!(m.kAG() - m.N - m.m * rc.load.v * rc.load.v > 0)) return 1e300;  // past the shear speed
+    try {
+      const auto ref = compare::closed_form(m, rc.load, rc.formulation, v.fe.x1);
+      const double e = compare::errors(v.fe, ref, v.away.exclude).q[0].rel_l2;
+      return std::isfinite(e) ? e : 1e300;
+    } catch (const std::exception&) {  // a degenerate k' (a critical speed): not a fit
+      return 1e300;
+    }
+  };
+  const double lo = std::log(kMinKappaFit),
+               step = std::log(kMaxKappaFit / kMinKappaFit) / (kKappaGrid - 1);
+  std::vector<double> e(kKappaGrid);
+  for (int i = 0; i < kKappaGrid; ++i) e[static_cast<std::size_t>(i)] = error_at(lo + i * step);
+  const int ib = static_cast<int>(std::min_element(e.begin(), e.end()) - e.begin());
+  double a = lo + std::max(ib - 1, 0) * step, b = lo + std::min(ib + 1, kKappaGrid - 1) * step;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - g * (b - a), d = a + g * (b - a), fc = error_at(c), fd = error_at(d);
+  for (int i = 0; i < 40 && b - a > 1e-6; ++i) {  // 1e-6 in log k': far below any model error
+    if (fc < fd) {
+      b = d, d = c, fd = fc, c = b - g * (b - a), fc = error_at(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + g * (b - a), fd = error_at(d);
+    }
+  }
+  const double best = std::exp(0.5 * (a + b));
+  int i0 = ib, i1 = ib;  // the contiguous grid range within the tolerance
+  while (i0 > 0 && e[static_cast<std::size_t>(i0 - 1)] <= tol) --i0;
+  while (i1 < kKappaGrid - 1 && e[static_cast<std::size_t>(i1 + 1)] <= tol) ++i1;
+  nlohmann::json j = {{"best_kappa", best},
+                      {"Phi_rel_l2_at_best", error_at(std::log(best))},
+                      {"case_kappa", rc.c.model.kappa},
+                      {"Phi_rel_l2_at_case", v.away.q[0].rel_l2}};
+  if (e[static_cast<std::size_t>(ib)] <= tol) {
+    j["kappa_within_tol_min"] = std::exp(lo + i0 * step);
+    j["kappa_within_tol_max"] = std::exp(lo + i1 * step);
+  }
+  return j;
+}
+
+/// A run-information value that must be the case's: a deck exported for
+/// another speed or frequency is not this case's run.
+void check_same(double given, double in_case, const char* what, const std::string& info_path) {
+  if (std::isnan(given)) return;
+  if (!(std::abs(given - in_case) <= 1e-9 * std::max(std::abs(given), std::abs(in_case))))
+    throw InputError("--fe-results",
+                     fmt::format("{} says {} = {}, the case has {}: the results are of another "
+                                 "case (export the deck from this one)",
+                                 info_path, what, given, in_case));
+}
+
+/// The file as an external history: the tbeam FE-history CSV, or ccx's .frd /
+/// .dat with the run information next to it.
+compare::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::string& path,
+                                         nlohmann::json& about) {
+  if (!compare::is_calculix_results(path)) return compare::read_external_history(path);
+  const std::string info_path = compare::calculix_run_info_path(path);
+  const auto info = compare::read_calculix_run_info(info_path);
+  check_same(info.v, rc.load.v, "v", info_path);
+  check_same(info.omega, rc.load.omega, "omega", info_path);
+  about["format"] = "calculix";
+  about["run_information"] = info_path;
+  if (!std::isnan(info.t_min)) about["t_min_of_run"] = info.t_min;
+  return compare::read_calculix_results(path, info);
+}
+
 /// Another code's history, reduced the same way as ours and judged.
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
                     const std::string& fe_results, VerifyRun& r) {
   const auto ext = external_options(rc.c);
-  auto h = compare::from_time(compare::read_external_history(fe_results), ext.t_min);
+  nlohmann::json about = nlohmann::json::object();
+  auto h = compare::from_time(read_fe_results(rc, fe_results, about), ext.t_min);
   if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
   const int periods = ext.periods > 0 ? ext.periods : o.periods;
   if (rc.load.omega > 0) {  // the file must hold the periods asked for
@@ -73,15 +157,19 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
       {"file", fe_results},       {"times", h.times.size()}, {"nodes_last_time", h.x.back().size()},
       {"has_theta", h.has_theta}, {"has_M", h.has_M},        {"has_V", h.has_V},
       {"x_start", h.x_start},     {"node_spacing", spacing}};
+  r.fem.update(about);
   for (int k = 0; k < compare::kQuantities; ++k)
     if (k < 2 || s.present[k]) {  // Phi and Psi always (the released keys), M and V when given
       r.fem["steady"]["offset"][compare::kQuantityNames[k]] = evidence.offset[k];
       r.fem["steady"]["residual"][compare::kQuantityNames[k]] = evidence.residual[k];
+      r.fem["steady"]["drift"][compare::kQuantityNames[k]] = evidence.drift[k];
     }
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
   r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation, &evidence);
   for (auto& hint : sign_hints(r.v, r.gate)) r.warnings.push_back(std::move(hint));
+  if (r.v.gate.verdict != compare::Verdict::cannot_judge)
+    r.fem["model_form"] = kappa_fit(rc, r.v, r.gate.tol[0]);
 }
 
 }  // namespace

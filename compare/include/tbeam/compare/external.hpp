@@ -52,10 +52,22 @@ ExternalHistory from_time(ExternalHistory h, double t_min);
 /// largest time average): `offset`, the largest fitted constant A (a steady
 /// response to a harmonic load has none), and `residual`, the largest
 /// deviation of a sample from A + Re(Q e^{iωt}) (anything not at ω — a static
-/// part, harmonics, drift, a start-up kick).
+/// part, harmonics, drift, a start-up kick), and `drift`, the largest change of
+/// the fitted Q between the two halves of the window (each half fitted alone;
+/// for ω = 0 the two halves' time averages). The gate refuses (cannot judge) an
+/// offset or a residual above the tolerance (residual: Φ and Ψ only, see
+/// gate.cpp) and a drift above kMaxDriftShareOfTolerance of it.
 struct SteadyEvidence {
-  std::array<double, kQuantities> offset = {0, 0, 0, 0}, residual = {0, 0, 0, 0};
+  std::array<double, kQuantities> offset = {0, 0, 0, 0}, residual = {0, 0, 0, 0},
+                                  drift = {0, 0, 0, 0};
 };
+
+/// The drift between the window's halves may use this share of a quantity's
+/// tolerance: the gate judges discretisation error, so the uncertainty of the
+/// steady state itself must stay small beside it (a tenth of the budget). A
+/// measured good ccx run drifts 3e-5, one with a restarted integrator 1.7e-3
+/// (docs/external-codes.md).
+inline constexpr double kMaxDriftShareOfTolerance = 0.1;
 
 /// Moving-frame Φ (and Ψ, M, V where the file has them) on `x1`; the others
 /// are marked absent.

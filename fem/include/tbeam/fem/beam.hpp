@@ -38,6 +38,12 @@ struct BeamLayout {
   bool linear_load_split = false;
 };
 
+/// Absorbing-layer damping rate a(x) [1/s] of the layout (a_max s³, s the
+/// depth into the layer over its length).
+double absorbing_rate(const BeamLayout& layout, double x);
+/// The load's ramp r(t) = sin²(π t / 2 t_ramp) for t < t_ramp, 1 after.
+double ramp_factor(const BeamLayout& layout, double t);
+
 class FeBeam {
  public:
   FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout);
@@ -53,14 +59,14 @@ class FeBeam {
   const MovingLoad& load() const { return load_; }
 
   double load_position(double t) const { return layout_.x_start + load_.v * t; }
-  double ramp(double t) const;
+  double ramp(double t) const { return ramp_factor(layout_, t); }
   /// f(t) into `f` (resized to dofs() and zeroed first).
   void load_vector(double t, Vector& f) const;
   /// The non-zero part of f(t): entries first_dof … first_dof + 3 are `fe`.
   /// Returns false (and leaves the outputs alone) while the ramp is still zero.
   bool element_load(double t, int& first_dof, Vector4& fe) const;
   /// Absorbing-layer damping rate a(x) [1/s].
-  double absorbing_rate(double x) const;
+  double absorbing_rate(double x) const { return fem::absorbing_rate(layout_, x); }
 
   /// Field values at x from the nodal vector u: w, θ, θ' and w' (element interpolation).
   struct Field {

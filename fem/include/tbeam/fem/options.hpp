@@ -27,13 +27,18 @@ inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
     {"reduced", IdaLinearSolver::reduced}, {"full", IdaLinearSolver::full}};
 
 /// Test only: `linear_load_split` distributes the force linearly onto the
-/// deflection DOFs; `foundation_damping_sign` flips c_d in the FE model. Both
-/// exist to show that the comparison gate catches real errors.
-enum class Defect { none, linear_load_split, foundation_damping_sign };
+/// deflection DOFs; `foundation_damping_sign` flips c_d in the FE model;
+/// `foundation_stiffness` makes k_s kDefectStiffnessFactor times too stiff (a
+/// plausible input slip: Φ moves by ~3/4 of it). All exist to show that the
+/// comparison gate catches real errors; the CalculiX deck honours the last two.
+enum class Defect { none, linear_load_split, foundation_damping_sign, foundation_stiffness };
 inline constexpr Choice<Defect> kDefects[] = {
     {"none", Defect::none},
     {"linear_load_split", Defect::linear_load_split},
-    {"foundation_damping_sign", Defect::foundation_damping_sign}};
+    {"foundation_damping_sign", Defect::foundation_damping_sign},
+    {"foundation_stiffness", Defect::foundation_stiffness}};
+/// Defect::foundation_stiffness: k_s × 1.03.
+inline constexpr double kDefectStiffnessFactor = 1.03;
 
 inline const char* to_string(Integrator x) {
   return choice_name(kIntegrators, x);

@@ -45,6 +45,10 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r);
 std::string result_line(const VerifyRun& r);
 /// The table `tbeam verify` prints.
 std::string verify_table(const ResolvedCase& rc, const VerifyRun& r);
+/// `verify --junit`: JUnit XML, one test suite for the case and one test case
+/// per quantity (failure: failed the gate; error: cannot judge; skipped: not
+/// given), each with its figures in the message, for CI systems' test reports.
+std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r);
 /// The names write_report creates in its directory (for the callers' checks).
 std::vector<std::string> report_files();
 /// report.md, fe.csv, corrected.csv, paper.csv, verify.json and the plots in

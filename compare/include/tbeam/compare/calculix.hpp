@@ -1,0 +1,66 @@
+// tbeam/compare/calculix.hpp — CalculiX (ccx) results read as an external FE
+// history (external.hpp), so that `verify --fe-results run.frd` gates them.
+//
+// ccx writes no load position and no exact time per row, so a run comes with a
+// run-information file <stem>.tbeam.json next to it (written by `tbeam export
+// calculix`, or by hand for one's own deck; docs/external-codes.md):
+//   {"format": "tbeam-calculix-run", "version": 1,
+//    "x_start": 61.55,      load position at t = 0 [m] (required)
+//    "dt": 1.2e-4,          the fixed increment [s] (required): printed times are
+//                           snapped to whole increments (ccx prints 6–7 digits;
+//                           at ω = 400 rad/s a 2.5e-6 s error is a 1e-3 phase error)
+//    "t_min": 0.1789,       optional: rows before this time [s] are dropped (the
+//                           exported deck writes from the start; sampling begins here)
+//    "v": 200, "omega": 391.5,   optional: checked against the case judged
+//    "section_forces": {"M": "SZX", "V": "-SXX"}}   optional: which components of
+//                           the .frd's section-force block (*EL FILE, SECTION
+//                           FORCES) are tbeam's M and V, with a sign
+// The readers:
+//   * .frd (ASCII, ccx's default): node coordinates from its node block, w from
+//     DISP (component 2, +y), M and V from the section forces when named;
+//   * .dat: w from the "displacements … for set … and time" blocks, node
+//     coordinates from the *NODE lines of the deck <stem>.inp.
+// Rotations are not read: B31 nodes carry none of their own.
+#pragma once
+
+#include <iosfwd>
+#include <limits>
+#include <string>
+
+#include "tbeam/compare/external.hpp"
+
+namespace tbeam::compare {
+
+struct CalculixRunInfo {
+  double x_start = 0.0;
+  double dt = 0.0;
+  double t_min = kNotGiven;
+  double v = kNotGiven, omega = kNotGiven;  ///< NaN: not given
+  std::string M_component, V_component;     ///< "SZX", "-SXX", …; empty: not read
+  static constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Reads <stem>.tbeam.json; InputError naming the file and the bad field.
+CalculixRunInfo read_calculix_run_info(const std::string& path);
+/// The same from text; `path` names it in errors.
+CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::string& path);
+/// The file read_calculix_run_info reads (JSON, round-trip exact numbers).
+void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info);
+
+/// The run-information file next to a .frd or .dat: <stem>.tbeam.json.
+std::string calculix_run_info_path(const std::string& results_path);
+/// True for a path ending in .frd or .dat (case-insensitive).
+bool is_calculix_results(const std::string& path);
+
+/// A .frd or .dat with its run information as an external history. InputError
+/// naming the file and line on any format problem, a time off the increment
+/// grid, or more than kMaxExternalRows values.
+ExternalHistory read_calculix_results(const std::string& path, const CalculixRunInfo& info);
+
+/// Parsers on streams (`path` names them in errors; `deck` is the .inp for .dat).
+ExternalHistory read_calculix_frd(std::istream& in, const std::string& path,
+                                  const CalculixRunInfo& info);
+ExternalHistory read_calculix_dat(std::istream& in, const std::string& path, std::istream& deck,
+                                  const std::string& deck_path, const CalculixRunInfo& info);
+
+}  // namespace tbeam::compare

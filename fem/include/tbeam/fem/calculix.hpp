@@ -1,0 +1,87 @@
+// tbeam/fem/calculix.hpp — the FE run that tbeam plans, written as a CalculiX
+// (ccx ≥ 2.17) input deck, so that another FE code solves the same problem.
+//
+// The deck models the fixed-frame beam of eqs 1–2 (N = 0, M0 = 0):
+//   * the rail: B31 beam elements of size h along x, a rectangle with the case's
+//     A and I (height √(12 I/A) along y), E from the case, ν = E/(2G) − 1,
+//     ρ = m/A. ccx expands each B31 into C3D8I bricks, one through the depth:
+//     their shear strain is constant over the section, so the element behaves as
+//     a Timoshenko beam with k' ≈ 1 (not the case's k'), and its rotary inertia
+//     is ρI = m I/A (not the case's J). Both are stated in the deck's header.
+//   * the foundation: at every node one SPRINGA (k_s × tributary length) and one
+//     DASHPOTA (c_d × tributary length) along y to a fixed ground node, the
+//     Winkler terms lumped;
+//   * the absorbing layers: extra DASHPOTA per node of a(x) m × tributary length,
+//     a(x) the same layer as tbeam's own FE model (beam.hpp), on w only;
+//   * the load F0 cos(ωt) r(t) at x_L(t) = x_start + v t: one *CLOAD per node the
+//     load passes, its *AMPLITUDE the node's hat function at x_L(t) × cos(ωt) ×
+//     r(t), tabulated at every increment (the load a linear element sees);
+//   * one *DYNAMIC, DIRECT step (fixed increment dt, HHT α from fem.rho_inf;
+//     α = 0 is the trapezoidal rule of tbeam's Newmark) over the planned travel
+//     and sampling window: a second *STEP would restart ccx's integrator and
+//     kick the solution (measured up to 1.9e-3 of max |w|);
+//   * output every planned sample spacing (ccx refuses *TIME POINTS with
+//     DIRECT) for the nodes the window passes: displacements (.frd and .dat)
+//     and beam section forces (.frd); the reader drops times before sampling
+//     (the run information's t_min).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "tbeam/core/model.hpp"
+#include "tbeam/fem/moving_load.hpp"
+
+namespace tbeam::fem {
+
+/// How the deck's output is read back (compare/calculix.hpp keeps the reader).
+struct CalculixDeckInfo {
+  int beam_nodes = 0;       ///< ids 1 … beam_nodes at x = (id − 1) h
+  int output_nodes = 0;     ///< nodes in the output set
+  long increments = 0;      ///< the run's end / dt (t_end rounded up to whole strides)
+  long output_stride = 1;   ///< output every this many increments (the sample spacing)
+  long output_times = 0;    ///< increments / output_stride
+  double t_end = 0.0;       ///< increments × dt [s]
+  long amplitude_rows = 0;  ///< (time, value) pairs over all load amplitudes
+  double hht_alpha = 0.0;   ///< *DYNAMIC ALPHA
+  double nu = 0.0, height = 0.0, width = 0.0, density = 0.0;
+};
+
+/// The effective shear coefficient of ccx's B31 (expanded to C3D8I bricks):
+/// constant shear strain over the section (measured: a static cantilever
+/// converges to the k' = 1 closed form, docs/external-codes.md).
+inline constexpr double kCalculixB31Kappa = 1.0;
+
+/// tbeam's M and V in the deck's section-force output (*EL FILE, SECTION
+/// FORCES; local 1 axis = +y): M = EI θ' is SZX, V = M' is −SXX (measured on a
+/// static cantilever, tests/fem/test_calculix.cpp).
+inline constexpr const char* kCalculixMoment = "SZX";
+inline constexpr const char* kCalculixShear = "-SXX";
+
+/// At most this many amplitude rows (≈ 50 bytes each): 4e7 is ~2 GB of deck.
+inline constexpr double kMaxCalculixAmplitudeRows = 4e7;
+
+/// The options the export plans with: `o` with fem.samples_per_period, when not
+/// given, set so that the samples fall on Newmark's automatic step (≥ 64 per
+/// period, 4 per element crossing; at ω = 0 16 over the 4 h/v window). tbeam's
+/// own default of 16 samples per crossing, there to keep its fit free of
+/// crossing ripple, would force a 4× finer ccx increment, and ccx's cost is per
+/// increment (measured 2.7e-4 s per beam node and increment, ccx 2.20).
+FemOptions calculix_options(const Model& model, const MovingLoad& load, FemOptions o);
+
+/// Measured ccx 2.20 wall time per beam node and increment (one core; the
+/// uic60 rail at h = 0.2 m, 610 nodes: 0.165 s per increment, two Newton
+/// iterations each, docs/external-codes.md).
+inline constexpr double kCalculixSecondsPerNodeIncrement = 2.7e-4;
+
+/// Writes the deck for the planned run `s` (fem::plan) of `model` under `load`.
+/// InputError naming the key for what the deck cannot model (beam.N ≠ 0,
+/// load.M0 ≠ 0, no speed) or a deck past kMaxCalculixAmplitudeRows.
+/// fem.defect = foundation_damping_sign writes −c_d, foundation_stiffness
+/// k_s × kDefectStiffnessFactor (the gate's own tests). Without
+/// `section_forces` the deck writes displacements only (M and V not gated).
+CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& model, const MovingLoad& load,
+                                     const FemSetup& s, const FemOptions& o,
+                                     const std::string& title, bool section_forces = true);
+
+}  // namespace tbeam::fem

@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# CalculiX end to end (CTest label `external`): `tbeam export calculix` writes
+# the deck, ccx solves it, `tbeam verify --fe-results run.frd` judges it.
+#   1. the exported deck passes the gate (exit 0), and its JUnit report parses
+#      (python3's xml.etree) with Phi passed and Psi, M, V skipped;
+#   2. the deck with the foundation 3 % too stiff (fem.defect) fails (exit 1);
+#   3. the deck split into two *STEPs at the start of sampling (ccx restarts its
+#      integrator, the kick) is refused as not steady (exit 3).
+# ~30 s of ccx each, the first two side by side. Skipped (77) without ccx.
+set -euo pipefail
+tbeam="$1"
+src="$(cd "$(dirname "$0")" && pwd)"
+case_file="$src/data/ccx_fast.toml"
+command -v ccx >/dev/null || { echo "ccx not installed (Debian calculix-ccx): skipped"; exit 77; }
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+"$tbeam" export calculix "$case_file" "$work/good" --no-section-forces
+"$tbeam" export calculix "$case_file" "$work/defect" --no-section-forces \
+  --set fem.defect=foundation_stiffness
+mkdir "$work/restart"
+cp "$work/good/beam.tbeam.json" "$work/restart/"
+t_min="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["t_min"])' \
+  "$work/good/beam.tbeam.json")"
+python3 "$src/calculix_restart.py" "$work/good/beam.inp" "$t_min" > "$work/restart/beam.inp"
+
+run_ccx() { (cd "$1" && ccx -i beam > ccx.log 2>&1) || { tail -20 "$1/ccx.log"; exit 1; }; }
+run_ccx "$work/good" & good=$!
+run_ccx "$work/defect" & defect=$!
+wait "$good"; wait "$defect"
+run_ccx "$work/restart"
+
+verify() {  # verify DIR EXPECTED_EXIT
+  set +e
+  "$tbeam" verify "$case_file" --fe-results "$1/beam.frd" --junit "$1/junit.xml" \
+    --json "$1/verify.json" > "$1/verify.txt" 2> "$1/verify.err"
+  local code=$?
+  set -e
+  cat "$1/verify.txt" "$1/verify.err"
+  if [ "$code" -ne "$2" ]; then echo "FAIL: $1: exit $code, expected $2"; exit 1; fi
+}
+verify "$work/good" 0
+verify "$work/defect" 1
+verify "$work/restart" 3
+grep -q "not steady" "$work/restart/verify.err" || { echo "FAIL: restart not called unsteady"; exit 1; }
+
+python3 - "$work" <<'PY'
+import json, sys, xml.etree.ElementTree as ET
+work = sys.argv[1]
+def cases(d):
+    root = ET.parse(f"{work}/{d}/junit.xml").getroot()
+    suite = root.find("testsuite")
+    return root, {c.get("name"): c for c in suite.findall("testcase")}
+root, good = cases("good")
+assert root.get("tests") == "4" and root.get("failures") == "0", root.attrib
+assert set(good) == {"Phi", "Psi", "M", "V"}, good.keys()
+assert good["Phi"].find("failure") is None and good["Phi"].find("error") is None
+for q in ("Psi", "M", "V"):
+    assert good[q].find("skipped") is not None, q
+root, bad = cases("defect")
+assert root.get("failures") == "1" and bad["Phi"].find("failure") is not None
+assert "Phi failed the gate" in bad["Phi"].find("failure").get("message")
+root, restart = cases("restart")
+assert restart["Phi"].find("error") is not None and root.get("errors") == "1"
+v = json.load(open(f"{work}/good/verify.json"))
+assert v["verdict"] == "pass" and v["fem"]["format"] == "calculix", v["fem"]
+assert v["fem"]["steady"]["drift"]["Phi"] < 1e-3
+print("junit and json: ok")
+PY
+echo "calculix end to end: ok"
