@@ -20,3 +20,7 @@ add_test(NAME calculix_external COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculi
          $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calculix_external PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77
                                                   PROCESSORS 2)
+# ccx's B31: a k' = 1 Timoshenko beam, and the section-force signs the export
+# uses (a static cantilever, ~1 s); label `external`, skipped (77) without ccx.
+add_test(NAME calculix_b31 COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_b31.py)
+set_tests_properties(calculix_b31 PROPERTIES LABELS external TIMEOUT 120 SKIP_RETURN_CODE 77)

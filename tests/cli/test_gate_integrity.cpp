@@ -100,6 +100,15 @@ TEST(GateIntegrity, ThePrintedFormulationAsReferenceIsGatedAgainst) {
   EXPECT_EQ(corrected.code, 0) << corrected.out << corrected.err;
 }
 
+TEST(GateIntegrity, TheV600CaseSeparatesTheFormulationsAtARealisticShearCoefficient) {
+  // k' = 1, 600 m/s, omega = 0 (cases/uic60_v600_kappa1.toml): the printed K is
+  // 3.8 % off (measured), the FE model 5.8e-4, so only the corrected one passes.
+  const std::string c = std::string(TBEAM_SOURCE_DIR) + "/cases/uic60_v600_kappa1.toml";
+  const auto paper = run("verify " + c + " --set analytic.formulation=paper");
+  EXPECT_EQ(paper.code, 1) << paper.out << paper.err;
+  // the verification test verify_uic60_v600_kappa1 runs the corrected gate
+}
+
 TEST(GateIntegrity, NoCrashNoRunawayFromCountKeys) {
   expect_bad_input("verify " + kCase + " --set fem.dx1=1e-300", "fem.dx1");
   expect_bad_input("verify " + kCase + " --set fem.dx1=1e-17", "fem.dx1");

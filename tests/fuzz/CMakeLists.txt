@@ -1,5 +1,5 @@
 # libFuzzer targets (TBEAM_FUZZ=ON, clang only): the case parser with --set
-# overrides and the modules' options filled from it, the --fe-results reader and the range parser, built with
+# overrides and the modules' options filled from it, the --fe-results reader, the CalculiX readers and the range parser, built with
 # AddressSanitizer + UndefinedBehaviorSanitizer (+ float-cast-overflow).
 # CTest label `fuzz`: each target runs for TBEAM_FUZZ_SECONDS from its seed
 # corpus (cases/*.toml, tests/fuzz/seeds/); a crash, a hang (> 10 s on one
@@ -8,12 +8,13 @@
 set(TBEAM_FUZZ_SECONDS 20 CACHE STRING "seconds each fuzz target runs under ctest -L fuzz")
 set(TBEAM_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed (fixed, so a CI run is repeatable)")
 
-foreach(target fuzz_case fuzz_fe_results fuzz_range)
+foreach(target fuzz_case fuzz_fe_results fuzz_calculix fuzz_range)
   add_executable(${target} ${target}.cpp)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_case PRIVATE tbeam_verify tbeam_casefile tbeam_core)
 target_link_libraries(fuzz_fe_results PRIVATE tbeam_compare tbeam_core)
+target_link_libraries(fuzz_calculix PRIVATE tbeam_compare tbeam_core)
 target_link_libraries(fuzz_range PRIVATE tbeam_core)
 
 # Seeds: the bundled cases (with a few overrides appended) for the parser.
@@ -28,7 +29,7 @@ foreach(f ${case_files})
        "${text}\n%%\nload.v=450\nfoundation.cd=1e3\nfem.dt=1e-4\nbeam.nu=0.3\n")
 endforeach()
 
-foreach(target fuzz_case fuzz_fe_results fuzz_range)
+foreach(target fuzz_case fuzz_fe_results fuzz_calculix fuzz_range)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/${target})
   file(MAKE_DIRECTORY ${corpus} ${CMAKE_CURRENT_BINARY_DIR}/findings)
   if(target STREQUAL fuzz_case)
@@ -36,6 +37,8 @@ foreach(target fuzz_case fuzz_fe_results fuzz_range)
     set(seeds ${case_seeds} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/case)
   elseif(target STREQUAL fuzz_fe_results)
     set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/fe_results)
+  elseif(target STREQUAL fuzz_calculix)
+    set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/calculix)
   else()
     set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/range)
   endif()

@@ -48,13 +48,15 @@ struct CalculixDeckInfo {
 };
 
 /// The effective shear coefficient of ccx's B31 (expanded to C3D8I bricks):
-/// constant shear strain over the section (measured: a static cantilever
-/// converges to the k' = 1 closed form, docs/external-codes.md).
+/// constant shear strain over the section. Measured on a static cantilever of
+/// the rail's rectangle, L = 0.5 m (tests/cli/calculix_b31.py): the tip
+/// deflection converges at O(h²) to the k' = 1 closed form (6.6e-4, 1.9e-4 at
+/// 20, 40 elements) and stalls 2.2e-2 from the k' = 5/6 one.
 inline constexpr double kCalculixB31Kappa = 1.0;
 
 /// tbeam's M and V in the deck's section-force output (*EL FILE, SECTION
-/// FORCES; local 1 axis = +y): M = EI θ' is SZX, V = M' is −SXX (measured on a
-/// static cantilever, tests/fem/test_calculix.cpp).
+/// FORCES; local 1 axis = +y): M = EI θ' is SZX, V = M' is −SXX (the static
+/// cantilever of tests/cli/calculix_b31.py: mid-span SZX = +P L/2, SXX = +P).
 inline constexpr const char* kCalculixMoment = "SZX";
 inline constexpr const char* kCalculixShear = "-SXX";
 
