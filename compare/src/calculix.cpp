@@ -59,11 +59,11 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (number overflow)
     throw bad(path, fmt::format("not JSON ({})", e.what()));
   }
   if (!j.is_object()) throw bad(path, "not a JSON object");
-  if (j.value("format", "") != kRunFormat)
+  if (!j.contains("format") || j["format"] != kRunFormat)
     throw bad(path, fmt::format("\"format\" must be \"{}\"", kRunFormat));
   if (!j.contains("version") || j["version"] != 1)
     throw bad(path, "\"version\" must be 1, the one this tbeam reads");

@@ -163,6 +163,12 @@ TEST(CalculixRunInformation, RoundTripAndEveryBadFieldNamed) {
            {"{" + ok + R"(, "x_start": 1, "dt": 1e-4, "section_forces": {"M": "MZ"}})",
             "section_forces"},
            {"[1, 2]", "object"},
+           // fuzz findings (tests/fuzz/regressions/calculix): a number too large
+           // for a double, a format that is not a string — InputErrors, not crashes
+           {R"({"format": "tbeam-calculix-run", "version": 1, "x_start": 1e999999, "dt": 1})",
+            "JSON"},
+           {R"({"format": 333E333, "version": 1})", "JSON"},
+           {R"({"format": 3, "version": 1})", "format"},
            {"{", "JSON"}}) {
     try {
       parse_calculix_run_info(text, "run.tbeam.json");
