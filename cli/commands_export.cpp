@@ -3,6 +3,7 @@
 // `verify --fe-results` needs to read ccx's results back (compare/calculix.hpp).
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 
@@ -27,6 +28,7 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
   check_distinct_paths(outputs, {{"CASE", a.case_path}});
   const fem::FemOptions o = fem::calculix_options(rc.c.model, rc.load, fem_options(rc.c));
   const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
+  fem::check_calculix_deck(rc.c.model, rc.load, s, o);  // refusals before anything is created
   fem::CalculixDeckInfo deck;
   std::filesystem::create_directories(dir);
   write_output(outputs[0].second, [&](std::ostream& out) {
@@ -37,6 +39,7 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
   info.x_start = s.layout.x_start;
   info.dt = s.dt;
   info.t_min = s.t_sample;
+  info.t_end = deck.t_end;
   info.v = rc.load.v;
   info.omega = rc.load.omega;
   if (section_forces) {

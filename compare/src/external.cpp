@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -259,14 +260,18 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
 
 namespace {
 
-/// The largest |Q_first − Q_second| / scale over x1 (outside `exclude`).
+/// The largest |Q_first − Q_second| / scale over x1 (outside `exclude`); NaN
+/// when a half holds fewer than kMinHalfSamples samples.
 std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const PeriodFit<4>& second,
                                            const Series& s, const std::vector<double>& x1,
                                            double exclude) {
   std::array<double, kQuantities> drift = {0, 0, 0, 0}, scale = {0, 0, 0, 0};
   for (int k = 0; k < kQuantities; ++k)
     for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
-  if (first.samples() < 4 || second.samples() < 4) return drift;  // too short to tell
+  if (first.samples() < kMinHalfSamples || second.samples() < kMinHalfSamples) {
+    drift.fill(std::numeric_limits<double>::quiet_NaN());  // not measured: never a pass
+    return drift;
+  }
   for (std::size_t j = 0; j < x1.size(); ++j) {
     if (std::abs(x1[j]) < exclude) continue;
     const auto a = first.result(j), b = second.result(j);
@@ -305,10 +310,14 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
       half.add(h.times[k], j, q);
     }
   }
-  if (fit.samples() < (L.omega > 0 ? 8u : 1u))
+  if (fit.samples() < 2 * kMinHalfSamples)  // ω = 0 too: the drift needs both halves
     throw InputError("--fe-results",
-                     fmt::format("only {} time samples in the last {} load period(s); need >= 8",
-                                 fit.samples(), periods));
+                     fmt::format("only {} time samples in the {}; need >= {} (the steady-state "
+                                 "evidence compares the window's two halves)",
+                                 fit.samples(),
+                                 L.omega > 0 ? fmt::format("last {} load period(s)", periods)
+                                             : std::string("file"),
+                                 2 * kMinHalfSamples));
   Series s;
   s.x1 = x1;
   for (auto& q : s.q) q.resize(x1.size());

@@ -96,32 +96,36 @@ std::string cannot_judge_reason(const Series& test, const Series& reference,
 std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const GateOptions& g) {
   for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k]) continue;
-    if (e.offset[k] > g.tol[k])
+    if (!(e.offset[k] <= g.tol[k]))  // NaN too
       return fmt::format(
           "the file is not a steady response at omega: {} has a constant part of "
           "{:.3g} of its amplitude (allowed <= compare.tol_{} = {:g})",
           kQuantityNames[k], e.offset[k], kQuantityNames[k], g.tol[k]);
-    // Residual and drift refuse on Φ and Ψ only: the recovered M and V of a C⁰
-    // element carry a node-crossing ripple that is not unsteadiness (measured on
-    // ccx B31, h = 0.2 m: V deviates 4.3e-2 sample by sample at ω = 0, and at
-    // ω_r its ripple leaks 2.7e-3 into the halves' fits while Φ drifts 4.9e-5).
-    // A transient or a restart shows in Φ as in all; M's and V's are reported.
-    if (k >= 2) continue;
-    if (e.residual[k] > g.tol[k])
+    if (!(e.residual[k] <= g.tol[k]))
       return fmt::format(
           "the file is not a steady response at omega: {} deviates from A + "
           "Re(Q e^{{i omega t}}) by {:.3g} of its amplitude away from the load "
-          "(allowed <= compare.tol_{} = {:g}): a static part, harmonics, drift or "
-          "a start-up transient",
-          kQuantityNames[k], e.residual[k], kQuantityNames[k], g.tol[k]);
-    if (e.drift[k] > kMaxDriftShareOfTolerance * g.tol[k])
+          "(allowed <= compare.tol_{} = {:g}): a static part, harmonics, drift, a start-up "
+          "transient{}",
+          kQuantityNames[k], e.residual[k], kQuantityNames[k], g.tol[k],
+          k >= 2 ? ", or the node-crossing ripple of recovered nodal forces (a finer mesh; or "
+                   "leave this quantity out of the file)"
+                 : "");
+    // Φ, Ψ: a tenth of the budget; M, V carry the crossing ripple into each
+    // half's fit (kMaxDriftShareOfTolerance), so their drift may reach tol.
+    const double share = k < 2 ? kMaxDriftShareOfTolerance : 1.0;
+    if (std::isnan(e.drift[k]))
+      return fmt::format(
+          "cannot show that the file is steady: a half of the fitted window has fewer than {} "
+          "samples to compare {} between the halves; give more output times",
+          kMinHalfSamples, kQuantityNames[k]);
+    if (e.drift[k] > share * g.tol[k])
       return fmt::format(
           "the file is not steady: {} changes by {:.3g} of its amplitude between the two halves "
           "of the fitted window (allowed <= {:g} x compare.tol_{} = {:.3g}): the start-up "
           "transient has not decayed, or the run was restarted; run longer or raise "
           "compare.t_min",
-          kQuantityNames[k], e.drift[k], kMaxDriftShareOfTolerance, kQuantityNames[k],
-          kMaxDriftShareOfTolerance * g.tol[k]);
+          kQuantityNames[k], e.drift[k], share, kQuantityNames[k], share * g.tol[k]);
   }
   return "";
 }

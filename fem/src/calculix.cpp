@@ -138,10 +138,10 @@ std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const 
 /// The nodes the moving-frame window passes while sampling (with two nodes
 /// either side for the reader's 4-point interpolation).
 int write_output_set(std::ostream& out, const MovingLoad& L, const FemSetup& s, const FemOptions& o,
-                     int n) {
+                     int n, double t_end) {
   const BeamLayout& b = s.layout;
   const double lo = b.x_start + L.v * s.t_sample + o.x1_min - 3.0 * b.h;
-  const double hi = b.x_start + L.v * s.t_end + o.x1_max + 3.0 * b.h;
+  const double hi = b.x_start + L.v * t_end + o.x1_max + 3.0 * b.h;
   const int first = std::max(0, static_cast<int>(std::floor(lo / b.h)));
   const int last = std::min(n - 1, static_cast<int>(std::ceil(hi / b.h)));
   fmt::print(out, "*NSET, NSET=NOUT, GENERATE\n{}, {}, 1\n", first + 1, last + 1);
@@ -225,19 +225,19 @@ FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) 
   return o;
 }
 
-CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const MovingLoad& L,
-                                     const FemSetup& s, const FemOptions& o,
-                                     const std::string& title, bool section_forces) {
+namespace {
+
+/// The deck's counts, and every refusal, before anything is written.
+CalculixDeckInfo deck_info(const Model& md, const MovingLoad& L, const FemSetup& s,
+                           const FemOptions& o) {
   check_modelable(md, L, s);
   const BeamLayout& b = s.layout;
-  const int n = static_cast<int>(std::lround(b.length / b.h)) + 1;
   CalculixDeckInfo info;
-  info.beam_nodes = n;
+  info.beam_nodes = static_cast<int>(std::lround(b.length / b.h)) + 1;
   // whole strides of sample spacing, the last output at or just after t_end
   info.output_stride = s.sample_dt > 0 ? std::max(1L, std::lround(s.sample_dt / s.dt)) : 1L;
-  info.increments =
-      info.output_stride *
-      static_cast<long>(std::ceil(s.t_end / s.dt / static_cast<double>(info.output_stride) - 1e-9));
+  const double strides = std::ceil(s.t_end / s.dt / static_cast<double>(info.output_stride) - 1e-9);
+  info.increments = info.output_stride * static_cast<long>(strides);
   info.output_times = info.increments / info.output_stride;
   info.t_end = static_cast<double>(info.increments) * s.dt;
   info.hht_alpha = hht_alpha(o);
@@ -246,18 +246,34 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const M
   info.width = md.A / info.height;
   info.density = md.m / md.A;
   // an estimate before writing: two nodes loaded per increment, plus the ends
-  const double rows = 2.0 * static_cast<double>(info.increments) + 3.0 * n;
+  const double rows = 2.0 * static_cast<double>(info.increments) + 3.0 * info.beam_nodes;
   if (!(rows <= kMaxCalculixAmplitudeRows))
     throw InputError("fem.dt", fmt::format("the deck's load tables would have ~{:.3g} rows, more "
                                            "than {:g}: coarsen fem.dt or fem.h, or shorten the "
                                            "travel",
                                            rows, kMaxCalculixAmplitudeRows));
+  return info;
+}
+
+}  // namespace
+
+void check_calculix_deck(const Model& md, const MovingLoad& L, const FemSetup& s,
+                         const FemOptions& o) {
+  (void)deck_info(md, L, s, o);
+}
+
+CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const MovingLoad& L,
+                                     const FemSetup& s, const FemOptions& o,
+                                     const std::string& title, bool section_forces) {
+  CalculixDeckInfo info = deck_info(md, L, s, o);
+  const BeamLayout& b = s.layout;
+  const int n = info.beam_nodes;
   write_header(out, md, L, s, title, info);
   write_nodes(out, n, b.h);
   write_rail(out, md, n);
   write_foundation(out, md, b, n, o);
   const auto loaded = write_amplitudes(out, L, s, n, info.increments, info.amplitude_rows);
-  info.output_nodes = write_output_set(out, L, s, o, n);
+  info.output_nodes = write_output_set(out, L, s, o, n, info.t_end);
   write_step(out, L, s, loaded, info, section_forces);
   return info;
 }

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -34,7 +36,8 @@ double w_of(long id, long k) {
 
 /// A .frd in ccx's ASCII layout: node block, then per increment a DISP and a
 /// STRESS (section forces) block; times printed with 6 digits as ccx does.
-std::string frd_text(int nodes, int increments, double t_offset = 0.0) {
+std::string frd_text(int nodes, int increments, double t_offset = 0.0, bool forces = true,
+                     bool disp_twice = false) {
   std::string s = "    1C\n";
   s += fmt::format("    2C{:>30}{:>37}\n", nodes, 1);
   for (int i = 1; i <= nodes; ++i)
@@ -42,17 +45,17 @@ std::string frd_text(int nodes, int increments, double t_offset = 0.0) {
   s += " -3\n";
   for (int k = 1; k <= increments; ++k) {
     const double t = k * kDt + t_offset;
-    s += fmt::format("    1PSTEP{:>25}{:>12}{:>12}\n", k, 1, 1);
-    s += fmt::format("  100CL  101{:12.5E}{:>12}{:>20}{:>2}{:>5}{:>10}{:>2}\n", t, nodes, "", 1, k,
-                     1, 1);
-    s += " -4  DISP        4    1\n -5  D1          1    2    1    0\n";
-    for (int i = 1; i <= nodes; ++i)
-      s += fmt::format(" -1{:>10}{:12.5E}{:12.5E}{:12.5E}\n", i, 0.0, w_of(i, k), 0.0);
-    s += " -3\n";
-    s += fmt::format("    1PSTEP{:>25}{:>12}{:>12}\n", k, 1, 1);
-    s += fmt::format("  100CL  101{:12.5E}{:>12}{:>20}{:>2}{:>5}{:>10}{:>2}\n", t, nodes, "", 1, k,
-                     1, 1);
-    s += " -4  STRESS      6    1\n";
+    const std::string head = fmt::format(
+        "    1PSTEP{:>25}{:>12}{:>12}\n  100CL  101{:12.5E}{:>12}{:>20}{:>2}{:>5}{:>10}{:>2}\n", k,
+        1, 1, t, nodes, "", 1, k, 1, 1);
+    for (int copy = 1; copy <= (disp_twice ? 2 : 1); ++copy) {
+      s += head + " -4  DISP        4    1\n -5  D1          1    2    1    0\n";
+      for (int i = 1; i <= nodes; ++i)
+        s += fmt::format(" -1{:>10}{:12.5E}{:12.5E}{:12.5E}\n", i, 0.0, copy * w_of(i, k), 0.0);
+      s += " -3\n";
+    }
+    if (!forces) continue;
+    s += head + " -4  STRESS      6    1\n";
     for (int i = 1; i <= nodes; ++i)  // SXX = 2 i, SZX = 3 i: V = −2 i, M = 3 i
       s += fmt::format(" -1{:>10}{:12.5E}{:12.5E}{:12.5E}{:12.5E}{:12.5E}{:12.5E}\n", i, 2.0 * i,
                        0.0, 0.0, 0.0, 0.0, 3.0 * i);
@@ -105,14 +108,83 @@ TEST(CalculixResults, TimesOffTheIncrementGridAreRefused) {
   }
 }
 
-TEST(CalculixResults, MalformedFrdIsAnInputErrorNamingTheLine) {
-  for (const std::string& bad :
-       {std::string(" -1 garbage\n"), std::string("    2C\n -1         1 0.00000E+00\n -3\n"),
-        std::string("  100CL  101 nonsense    \n"), std::string("binary\0data", 11),
-        std::string()}) {
-    std::istringstream in(bad);
-    EXPECT_THROW(read_calculix_frd(in, "bad.frd", info_with_forces()), InputError) << bad;
+/// The InputError's message, or "" when none was thrown.
+template <class F>
+std::string refusal(F&& read) {
+  try {
+    read();
+  } catch (const InputError& e) {
+    return e.what();
   }
+  return "";
+}
+
+TEST(CalculixResults, MalformedFrdIsAnInputErrorNamingTheLine) {
+  const std::string one = frd_text(12, 1);
+  const std::string header = one.substr(0, one.find("    1PSTEP"));
+  for (const auto& [bad, where] : std::vector<std::pair<std::string, std::string>>{
+           {header + "  100CL  101 nonsense    \n", "bad.frd:16"},
+           {header + "  100CL  101 2.50000E-04\n -4  DISP\n -1         x 1.00000E+00\n",
+            "bad.frd:18"},
+           {header + "  100CL  101 2.50000E-04\n -4  DISP\n -1       2.5 1.00000E+00\n",
+            "bad.frd:18"},                   // a node id is a whole number
+           {header + header, "bad.frd:17"},  // a second node block
+           {std::string("binary\0data", 11), "bad.frd:1"},
+           {" -1 garbage\n", "no node block"},
+           {std::string(), "no node block"}}) {
+    std::istringstream in(bad);
+    const auto why = refusal([&] { read_calculix_frd(in, "bad.frd", info_with_forces()); });
+    EXPECT_NE(why.find(where), std::string::npos) << "'" << why << "' for\n" << bad;
+  }
+}
+
+TEST(CalculixResults, AValueGivenTwiceOrMissingIsRefused) {
+  // a DISP block written twice (1x, then 2x the values): the verdict must not
+  // depend on which copy comes last
+  std::istringstream twice(frd_text(12, 3, 0.0, true, true));
+  EXPECT_NE(refusal([&] {
+              read_calculix_frd(twice, "run.frd", info_with_forces());
+            }).find("a second Phi"),
+            std::string::npos);
+  // the run information names section forces the file does not have
+  std::istringstream no_forces(frd_text(12, 3, 0.0, false));
+  EXPECT_NE(refusal([&] {
+              read_calculix_frd(no_forces, "run.frd", info_with_forces());
+            }).find("no section force for M"),
+            std::string::npos);
+}
+
+TEST(CalculixResults, TheRunMustEndWhereTheRunInformationSays) {
+  auto info = info_with_forces();
+  info.t_end = 30 * kDt;  // the file stops at 20 increments: unfinished, or another deck's
+  std::istringstream in(frd_text(12, 20));
+  EXPECT_NE(refusal([&] { read_calculix_frd(in, "run.frd", info); }).find("t_end"),
+            std::string::npos);
+  info.t_end = 20 * kDt;
+  std::istringstream ok(frd_text(12, 20));
+  EXPECT_EQ(read_calculix_frd(ok, "run.frd", info).times.size(), 20u);
+}
+
+TEST(CalculixResults, TimesTooCoarselyPrintedToTellIncrementsApartAreRefused) {
+  // 6 digits at t ~ 5e-3 s resolve 5e-9 s; with dt = 1e-8 the snap would be a guess
+  auto info = info_with_forces();
+  info.dt = 1e-8;
+  std::istringstream in(frd_text(12, 2, 5e-3));
+  EXPECT_NE(refusal([&] { read_calculix_frd(in, "run.frd", info); }).find("too coarse"),
+            std::string::npos);
+}
+
+TEST(CalculixResults, DeckCoordinatesReplaceAndCheckTheFrds) {
+  std::map<long, double> deck;
+  for (long i = 1; i <= 12; ++i) deck[i] = 0.1 * static_cast<double>(i - 1) + 1e-7;  // 14 digits
+  std::istringstream in(frd_text(12, 3));
+  const auto h = read_calculix_frd(in, "run.frd", info_with_forces(), &deck, "run.inp");
+  EXPECT_EQ(h.x[0][3], deck[4]);
+  deck[5] += 1e-3;  // another deck's mesh
+  std::istringstream again(frd_text(12, 3));
+  const auto why =
+      refusal([&] { read_calculix_frd(again, "run.frd", info_with_forces(), &deck, "run.inp"); });
+  EXPECT_NE(why.find("not this deck's"), std::string::npos) << why;
 }
 
 TEST(CalculixResults, DatDisplacementsWithNodesFromTheDeck) {
@@ -163,6 +235,8 @@ TEST(CalculixRunInformation, RoundTripAndEveryBadFieldNamed) {
            {"{" + ok + R"(, "x_start": 1, "dt": 1e-4, "section_forces": {"M": "MZ"}})",
             "section_forces"},
            {"[1, 2]", "object"},
+           {"{" + ok + R"(, "x_start": 1, "dt": 1e-4, "section_force": {"M": "SZX"}})",
+            "unknown field \"section_force\""},
            // fuzz findings (tests/fuzz/regressions/calculix): a number too large
            // for a double, a format that is not a string — InputErrors, not crashes
            {R"({"format": "tbeam-calculix-run", "version": 1, "x_start": 1e999999, "dt": 1})",
@@ -186,6 +260,10 @@ TEST(CalculixRunInformation, SitsNextToTheResults) {
   EXPECT_TRUE(is_calculix_results("x/BEAM.FRD"));
   EXPECT_TRUE(is_calculix_results("b.dat"));
   EXPECT_FALSE(is_calculix_results("b.csv"));
+  // a tbeam FE history named *.dat is read as one
+  const std::string p = ::testing::TempDir() + "history.dat";
+  { std::ofstream(p) << "# tbeam-fe-history 1\n# x_start = 0\nt,x,w\n"; }
+  EXPECT_FALSE(is_calculix_results(p));
 }
 
 }  // namespace

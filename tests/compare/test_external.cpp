@@ -2,11 +2,14 @@
 // steady state is known exactly: w(x, t) = Re(Φ(x − x_L(t)) e^{iωt}).
 #include <gtest/gtest.h>
 
+#include <complex>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "tbeam/compare/external.hpp"
+#include "tbeam/compare/gate.hpp"
 #include "tbeam/core/error.hpp"
 
 using namespace tbeam;
@@ -142,4 +145,71 @@ TEST(External, FromTimeDropsEarlierRows) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "compare.t_min");
   }
+}
+
+namespace {
+
+/// The manufactured history of write_history in memory, with w (and M) changed
+/// by `edit(k, t, value)` for sample k at time t.
+ExternalHistory manufactured(const std::function<double(int, double, double)>& edit,
+                             bool with_M = false) {
+  ExternalHistory h;
+  h.x_start = 10;
+  h.has_M = with_M;
+  const double v = 50, w = 100;
+  for (int k = 0; k < 80; ++k) {
+    const double t = 1.0 + k * (2 * M_PI / w) / 40.0;  // 2 periods, 40 samples each
+    h.times.push_back(t);
+    std::vector<double> xs, ws, ms;
+    for (int i = 0; i <= 400; ++i) {
+      const double x = 50.0 + 0.05 * i, x1 = x - (10 + v * t);
+      const double val = std::real(phi(x1) * std::exp(std::complex<double>(0, w * t)));
+      xs.push_back(x);
+      ws.push_back(edit(k, t, val));
+      ms.push_back(with_M ? val * (k % 2 ? 1.8 : 0.2) : 0.0);  // ±80 % sample by sample
+    }
+    h.x.push_back(xs);
+    h.w.push_back(ws);
+    h.theta.push_back(std::vector<double>(xs.size(), 0.0));
+    h.M.push_back(ms);
+    h.V.push_back(std::vector<double>(xs.size(), 0.0));
+  }
+  return h;
+}
+
+std::string reason_for(const ExternalHistory& h) {
+  MovingLoad L;
+  L.v = 50;
+  L.omega = 100;
+  SteadyEvidence e;
+  const auto s = extract_steady_state(h, L, {-3, -1, 0.5, 2}, 2, &e);
+  return steadiness_reason(e, s, GateOptions{});
+}
+
+}  // namespace
+
+TEST(External, AKickBetweenTheWindowsHalvesIsNotSteady) {
+  // clean: no reason; the response 0.5 % larger in the second half (a
+  // transient still decaying, a restart's kick) drifts 5e-3 > 0.1 × tol_Phi
+  // though each sample is within 0.5 % of the fit: refused
+  EXPECT_EQ(reason_for(manufactured([](int, double, double w) { return w; })), "");
+  const auto why =
+      reason_for(manufactured([](int k, double, double w) { return w * (k >= 40 ? 1.005 : 1.0); }));
+  EXPECT_NE(why.find("not steady: Phi changes by"), std::string::npos) << why;
+}
+
+TEST(External, RecoveredForcesThatAreNotAResponseAreRefusedToo) {
+  // M alternating ±80 % sample by sample: its halves agree (no drift), its
+  // residual does not — M and V are held to the residual rule like Φ
+  const auto why = reason_for(manufactured([](int, double, double w) { return w; }, true));
+  EXPECT_NE(why.find("M deviates"), std::string::npos) << why;
+}
+
+TEST(External, TooFewSamplesToCompareTheHalvesCannotBeJudged) {
+  auto h = manufactured([](int, double, double w) { return w; });
+  MovingLoad L;
+  L.v = 50;
+  L.omega = 0;
+  h.times.resize(6), h.x.resize(6), h.w.resize(6), h.theta.resize(6), h.M.resize(6), h.V.resize(6);
+  EXPECT_THROW(extract_steady_state(h, L, {-3, 2}, 2), InputError);  // < 2 × kMinHalfSamples
 }

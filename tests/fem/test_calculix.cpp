@@ -152,25 +152,51 @@ TEST(CalculixDeck, LoadIsThePointForceAtEveryIncrement) {
   }
 }
 
+/// The fields of a data line that ccx reads as reals, by keyword: there a
+/// number without a decimal point would be read as an integer (a spring
+/// constant "1600000" is taken for a degree of freedom).
+std::vector<std::size_t> real_fields(const std::string& keyword, int data_line) {
+  if (keyword == "*NODE") return {1, 2, 3};
+  if (keyword == "*AMPLITUDE" || keyword == "*DYNAMIC" || keyword == "*ELASTIC") return {0, 1};
+  if (keyword == "*DENSITY") return {0};
+  if (keyword == "*SPRING" || keyword == "*DASHPOT")
+    return data_line == 1 ? std::vector<std::size_t>{0} : std::vector<std::size_t>{};
+  if (keyword == "*BEAM SECTION")
+    return data_line == 0 ? std::vector<std::size_t>{0, 1} : std::vector<std::size_t>{0, 1, 2};
+  if (keyword == "*CLOAD") return {2};
+  return {};
+}
+
 TEST(CalculixDeck, EveryNumberFitsCcxsTwentyCharacterFields) {
-  const Deck d = make_deck(390.0);
-  for (const auto& line : lines_of(d.text)) {
-    if (line.empty() || line[0] == '*') continue;
-    std::istringstream in(line);
-    for (std::string field; std::getline(in, field, ',');) {
-      const auto b = field.find_first_not_of(' ');
-      if (b == std::string::npos) continue;
-      const std::string f = field.substr(b);
-      EXPECT_LE(f.size(), 20u) << line;
-      // a real without a decimal point is an integer to ccx: only ids may lack one
-      const bool numeric = f.find_first_not_of("0123456789+-.eE") == std::string::npos;
-      if (numeric && f.find_first_of("eE") != std::string::npos) {
-        EXPECT_NE(f.find('.'), std::string::npos) << line;
+  for (const double omega : {0.0, 390.0}) {
+    const Deck d = make_deck(omega);
+    std::string keyword;
+    int data_line = 0;
+    std::size_t reals = 0;
+    for (const auto& line : lines_of(d.text)) {
+      if (line.rfind("**", 0) == 0) continue;
+      if (!line.empty() && line[0] == '*') {
+        keyword = line.substr(0, line.find(','));
+        data_line = 0;
+        continue;
       }
+      std::vector<std::string> fields;
+      std::istringstream in(line);
+      for (std::string f; std::getline(in, f, ',');)
+        fields.push_back(
+            f.substr(f.find_first_not_of(' ') == std::string::npos ? 0 : f.find_first_not_of(' ')));
+      for (const auto& f : fields) {
+        if (keyword != "*HEADING") EXPECT_LE(f.size(), 20u) << keyword << ": " << line;
+      }
+      for (const std::size_t k : real_fields(keyword, data_line)) {
+        ASSERT_LT(k, fields.size()) << keyword << ": " << line;
+        EXPECT_NE(fields[k].find('.'), std::string::npos) << keyword << ": " << line;
+        ++reals;
+      }
+      ++data_line;
     }
+    EXPECT_GT(reals, 1000u);  // the check saw the deck's reals
   }
-  // and the spring constants (integral values) carry their point
-  EXPECT_NE(d.text.find("\n\n3200000.\n"), std::string::npos);
 }
 
 TEST(CalculixDeck, OneDynamicStepOverTheWholeRunWithOutputAtTheSamples) {

@@ -57,7 +57,9 @@ nlohmann::json kappa_fit(const ResolvedCase& rc, const compare::Verification& v,
       const auto ref = compare::closed_form(m, rc.load, rc.formulation, v.fe.x1);
       const double e = compare::errors(v.fe, ref, v.away.exclude).q[0].rel_l2;
       return std::isfinite(e) ? e : 1e300;
-    } catch (const std::exception&) {  // a degenerate k' (a critical speed): not a fit
+    } catch (const NumericalError&) {  // a degenerate k' (a critical speed): not a fit
+      return 1e300;
+    } catch (const InputError&) {  // a k' the closed form refuses (validate): not a fit
       return 1e300;
     }
   };

@@ -11,20 +11,27 @@
 //                           at ω = 400 rad/s a 2.5e-6 s error is a 1e-3 phase error)
 //    "t_min": 0.1789,       optional: rows before this time [s] are dropped (the
 //                           exported deck writes from the start; sampling begins here)
+//    "t_end": 0.2108,       optional: the run's end [s]; the results must end there
 //    "v": 200, "omega": 391.5,   optional: checked against the case judged
 //    "section_forces": {"M": "SZX", "V": "-SXX"}}   optional: which components of
 //                           the .frd's section-force block (*EL FILE, SECTION
 //                           FORCES) are tbeam's M and V, with a sign
+// Any other field is refused (a misspelt "section_forces" would drop M and V).
 // The readers:
-//   * .frd (ASCII, ccx's default): node coordinates from its node block, w from
-//     DISP (component 2, +y), M and V from the section forces when named;
+//   * .frd (ASCII, ccx's default): node coordinates from its node block (6
+//     digits; replaced by the deck's <stem>.inp when it is there, after a check
+//     that they agree), w from DISP (component 2, +y), M and V from the
+//     section forces when named — every (time, node) must carry each of them;
 //   * .dat: w from the "displacements … for set … and time" blocks, node
 //     coordinates from the *NODE lines of the deck <stem>.inp.
+// Results older than their deck, a value given twice for one (time, node),
+// and a time whose printed digits cannot tell increments apart are refused.
 // Rotations are not read: B31 nodes carry none of their own.
 #pragma once
 
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <string>
 
 #include "tbeam/compare/external.hpp"
@@ -35,6 +42,7 @@ struct CalculixRunInfo {
   double x_start = 0.0;
   double dt = 0.0;
   double t_min = kNotGiven;
+  double t_end = kNotGiven;
   double v = kNotGiven, omega = kNotGiven;  ///< NaN: not given
   std::string M_component, V_component;     ///< "SZX", "-SXX", …; empty: not read
   static constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
@@ -49,7 +57,8 @@ void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info);
 
 /// The run-information file next to a .frd or .dat: <stem>.tbeam.json.
 std::string calculix_run_info_path(const std::string& results_path);
-/// True for a path ending in .frd or .dat (case-insensitive).
+/// True for a path ending in .frd, or in .dat unless the file is a tbeam FE
+/// history (case-insensitive).
 bool is_calculix_results(const std::string& path);
 
 /// A .frd or .dat with its run information as an external history. InputError
@@ -57,9 +66,18 @@ bool is_calculix_results(const std::string& path);
 /// grid, or more than kMaxExternalRows values.
 ExternalHistory read_calculix_results(const std::string& path, const CalculixRunInfo& info);
 
-/// Parsers on streams (`path` names them in errors; `deck` is the .inp for .dat).
+/// At most this many (time, node) results are read (~2 GB of maps).
+inline constexpr double kMaxCalculixEntries = 2e7;
+
+/// The deck's *NODE lines: id → x (each id once; *INCLUDE is refused).
+std::map<long, double> read_deck_nodes(std::istream& deck, const std::string& deck_path);
+
+/// Parsers on streams (`path` names them in errors; `deck` is the .inp for .dat;
+/// for .frd, `deck_nodes` when given replace and check the file's coordinates).
 ExternalHistory read_calculix_frd(std::istream& in, const std::string& path,
-                                  const CalculixRunInfo& info);
+                                  const CalculixRunInfo& info,
+                                  const std::map<long, double>* deck_nodes = nullptr,
+                                  const std::string& deck_path = "");
 ExternalHistory read_calculix_dat(std::istream& in, const std::string& path, std::istream& deck,
                                   const std::string& deck_path, const CalculixRunInfo& info);
 

@@ -55,19 +55,25 @@ ExternalHistory from_time(ExternalHistory h, double t_min);
 /// part, harmonics, drift, a start-up kick), and `drift`, the largest change of
 /// the fitted Q between the two halves of the window (each half fitted alone;
 /// for ω = 0 the two halves' time averages). The gate refuses (cannot judge) an
-/// offset or a residual above the tolerance (residual: Φ and Ψ only, see
-/// gate.cpp) and a drift above kMaxDriftShareOfTolerance of it.
+/// offset or a residual above the tolerance, a drift above
+/// kMaxDriftShareOfTolerance of it (Φ, Ψ) or above it (M, V), and a drift it
+/// could not measure (NaN).
 struct SteadyEvidence {
   std::array<double, kQuantities> offset = {0, 0, 0, 0}, residual = {0, 0, 0, 0},
                                   drift = {0, 0, 0, 0};
 };
 
-/// The drift between the window's halves may use this share of a quantity's
+/// The drift between the window's halves may use this share of Φ's and Ψ's
 /// tolerance: the gate judges discretisation error, so the uncertainty of the
-/// steady state itself must stay small beside it (a tenth of the budget). A
-/// measured good ccx run drifts 3e-5, one with a restarted integrator 1.7e-3
-/// (docs/external-codes.md).
+/// steady state itself must stay small beside it (a tenth of the budget).
+/// Measured on ccx (docs/external-codes.md): 1.8e-6 to 4.9e-5 for one-step
+/// runs, 2.4e-3 for a run restarted by a second *STEP. M and V, recovered
+/// forces with a node-crossing ripple that leaks into each half's fit
+/// (measured 2.7e-3 where Φ drifts 4.9e-5), may drift up to their tolerance.
 inline constexpr double kMaxDriftShareOfTolerance = 0.1;
+/// Each half of the fitted window needs this many samples for its own fit
+/// (3 unknowns A, Re Q, Im Q, and one to spare); fewer is "cannot judge".
+inline constexpr unsigned kMinHalfSamples = 4;
 
 /// Moving-frame Φ (and Ψ, M, V where the file has them) on `x1`; the others
 /// are marked absent.

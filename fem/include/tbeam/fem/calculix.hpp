@@ -19,7 +19,8 @@
 //   * one *DYNAMIC, DIRECT step (fixed increment dt, HHT α from fem.rho_inf;
 //     α = 0 is the trapezoidal rule of tbeam's Newmark) over the planned travel
 //     and sampling window: a second *STEP would restart ccx's integrator and
-//     kick the solution (measured up to 1.9e-3 of max |w|);
+//     kick the solution (measured: the sampling window's halves then drift
+//     2.4e-3 apart, against 2.2e-5 in one step; docs/external-codes.md);
 //   * output every planned sample spacing (ccx refuses *TIME POINTS with
 //     DIRECT) for the nodes the window passes: displacements (.frd and .dat)
 //     and beam section forces (.frd); the reader drops times before sampling
@@ -79,6 +80,10 @@ inline constexpr double kCalculixSecondsPerNodeIncrement = 2.7e-4;
 /// Writes the deck for the planned run `s` (fem::plan) of `model` under `load`.
 /// InputError naming the key for what the deck cannot model (beam.N ≠ 0,
 /// load.M0 ≠ 0, no speed) or a deck past kMaxCalculixAmplitudeRows.
+/// Throws what write_calculix_deck would refuse, before anything is written.
+void check_calculix_deck(const Model& model, const MovingLoad& load, const FemSetup& s,
+                         const FemOptions& o);
+
 /// fem.defect = foundation_damping_sign writes −c_d, foundation_stiffness
 /// k_s × kDefectStiffnessFactor (the gate's own tests). Without
 /// `section_forces` the deck writes displacements only (M and V not gated).
