@@ -514,6 +514,34 @@ std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
   return outputs;
 }
 
+/// The x1 filter of fem.wave_filter: q̄(x1) = Σ w_i q(x1 + σ u_i), u_i = −4 … 4
+/// in steps of ½ (about four points per wavelength of the trailing mesh wave,
+/// 1.44 h measured), w_i = G(u_i)(a + b u_i²) with G the Gaussian, a and b
+/// such that Σ w_i = 1 and Σ w_i u_i² = 0: exact for quadratics, so a physical
+/// wave of wavenumber k is changed by O((kσ)⁴) — 3.5e-6 at 60 elements per
+/// wavelength and σ = 0.7 h — while the mesh wave (k σ ≈ 3) keeps 5 % of its
+/// amplitude (the stencil's response at kσ = 3.05; docs/fem.md).
+struct WaveFilter {
+  std::vector<double> u, w;
+  double sigma = 0.0;  ///< [m]; 0: off
+};
+
+WaveFilter wave_filter(double sigma) {
+  WaveFilter f;
+  f.sigma = sigma;
+  if (!(sigma > 0)) return f;
+  double g0 = 0, g2 = 0, g4 = 0;
+  for (int i = -8; i <= 8; ++i) {
+    const double u = 0.5 * i, g = std::exp(-0.5 * u * u);
+    f.u.push_back(u);
+    g0 += g, g2 += g * u * u, g4 += g * u * u * u * u;
+  }
+  // a g0 + b g2 = 1, a g2 + b g4 = 0
+  const double det = g0 * g4 - g2 * g2, a = g4 / det, b = -g2 / det;
+  for (const double u : f.u) f.w.push_back(std::exp(-0.5 * u * u) * (a + b * u * u));
+  return f;
+}
+
 /// What the integrators call at each output time: histories, the exported
 /// nodal history, and the moving-frame fit of Φ, Ψ, M, V.
 class Observer {
@@ -527,7 +555,8 @@ class Observer {
         history_(history),
         x1_(window_points(o)),
         fit_(x1_.size(), L.omega),
-        u_(beam.dofs()) {}
+        u_(beam.dofs()),
+        filter_(wave_filter(o.wave_filter * s.layout.h)) {}
 
   void operator()(double t, const double* u) {
     std::copy(u, u + beam_.dofs(), u_.data());
@@ -535,15 +564,31 @@ class Observer {
     if (t < s_.t_sample - 1e-9 * s_.dt) return;
     const double xl = beam_.load_position(t);
     if (o_.export_history) export_nodes(t, xl);
-    const double kAG = md_.kAG(), EI = md_.EI(), N = md_.N;
     for (std::size_t j = 0; j < x1_.size(); ++j) {
       // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
       const double x = xl + x1_[j] + (x1_[j] == 0.0 ? 1e-9 * s_.layout.h : 0.0);
-      const auto f = beam_.field(u_, x);
-      // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
-      const double q[4] = {f.w, f.theta, EI * f.dtheta, -kAG * f.gamma + N * f.dw};
+      double q[4] = {0, 0, 0, 0};
+      if (filter_.sigma > 0 && std::abs(x1_[j]) >= 4.0 * filter_.sigma) {
+        for (std::size_t i = 0; i < filter_.u.size(); ++i) {  // the kernel stays off the load
+          double qi[4];
+          quantities(x + filter_.sigma * filter_.u[i], qi);
+          for (int k = 0; k < 4; ++k) q[k] += filter_.w[i] * qi[k];
+        }
+      } else {
+        quantities(x, q);
+      }
       fit_.add(t, j, q);
     }
+  }
+
+  /// Φ, Ψ, M, V at x from the nodal vector.
+  void quantities(double x, double* q) const {
+    const auto f = beam_.field(u_, x);
+    // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
+    q[0] = f.w;
+    q[1] = f.theta;
+    q[2] = md_.EI() * f.dtheta;
+    q[3] = -md_.kAG() * f.gamma + md_.N * f.dw;
   }
 
   std::vector<SteadyPoint> steady_state() const {
@@ -582,6 +627,7 @@ class Observer {
   const std::vector<double> x1_;
   PeriodFit<4> fit_;
   Vector u_;
+  WaveFilter filter_;
 };
 
 using Progress = std::function<void(double)>;

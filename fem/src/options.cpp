@@ -59,6 +59,10 @@ OptionTable<FemOptions> make_table() {
            "moving-frame window end, > x1_min");
   t.number("fem.dx1", &O::dx1, kPositive, "m",
            "moving-frame window step: x1 = 0 a grid point, 5 ... 1e5 points");
+  t.number("fem.wave_filter", &O::wave_filter, Interval::closed(0, 2), "h",
+           "width sigma, in element sizes, of the x1 filter (Gaussian, exact to second order) "
+           "that removes the mesh-scale wave trailing a fast load; points within 4 sigma of the "
+           "load are not filtered; 0 = off (docs/fem.md)");
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

@@ -186,7 +186,8 @@ TEST(CalculixDeck, EveryNumberFitsCcxsTwentyCharacterFields) {
         fields.push_back(
             f.substr(f.find_first_not_of(' ') == std::string::npos ? 0 : f.find_first_not_of(' ')));
       for (const auto& f : fields) {
-        if (keyword != "*HEADING") EXPECT_LE(f.size(), 20u) << keyword << ": " << line;
+        if (keyword == "*HEADING") continue;  // a title, not a number
+        EXPECT_LE(f.size(), 20u) << keyword << ": " << line;
       }
       for (const std::size_t k : real_fields(keyword, data_line)) {
         ASSERT_LT(k, fields.size()) << keyword << ": " << line;

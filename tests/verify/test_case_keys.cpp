@@ -103,7 +103,8 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "compare.x_start",
                             "compare.periods",
                             "compare.t_min",
-                            "fem.elements_per_wave"};
+                            "fem.elements_per_wave",
+                            "fem.wave_filter"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 

@@ -76,6 +76,9 @@ struct FemOptions {
   /// 4 % at ω = 2.5 ω_r, h = 0.04 m, where T/32 = h/v exactly).
   int samples_per_period = 0;
   double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;
+  /// Width σ (in element sizes h) of the moving-frame filter that removes the
+  /// mesh-scale wave trailing a fast load (moving_load.hpp); 0: off.
+  double wave_filter = 0.7;
   Defect defect = Defect::none;
 
   // Not case keys: set by commands.
