@@ -514,17 +514,7 @@ std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
   return outputs;
 }
 
-/// The x1 filter of fem.wave_filter: q̄(x1) = Σ w_i q(x1 + σ u_i), u_i = −4 … 4
-/// in steps of ½ (about four points per wavelength of the trailing mesh wave,
-/// 1.44 h measured), w_i = G(u_i)(a + b u_i²) with G the Gaussian, a and b
-/// such that Σ w_i = 1 and Σ w_i u_i² = 0: exact for quadratics, so a physical
-/// wave of wavenumber k is changed by O((kσ)⁴) — 3.5e-6 at 60 elements per
-/// wavelength and σ = 0.7 h — while the mesh wave (k σ ≈ 3) keeps 5 % of its
-/// amplitude (the stencil's response at kσ = 3.05; docs/fem.md).
-struct WaveFilter {
-  std::vector<double> u, w;
-  double sigma = 0.0;  ///< [m]; 0: off
-};
+}  // namespace
 
 WaveFilter wave_filter(double sigma) {
   WaveFilter f;
@@ -541,6 +531,8 @@ WaveFilter wave_filter(double sigma) {
   for (const double u : f.u) f.w.push_back(std::exp(-0.5 * u * u) * (a + b * u * u));
   return f;
 }
+
+namespace {
 
 /// What the integrators call at each output time: histories, the exported
 /// nodal history, and the moving-frame fit of Φ, Ψ, M, V.

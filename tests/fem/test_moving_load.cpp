@@ -3,6 +3,9 @@
 // model knows nothing of it; agreement is the cross-validation of both.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <complex>
+
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
@@ -159,4 +162,57 @@ TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
   o.dt = 0.3 * base.sample_dt;  // rounded down to a whole number of steps per sample
   const auto fine = fem::plan(m, L, o);
   EXPECT_NEAR(fine.sample_dt / fine.dt, 4.0, 1e-9);
+}
+
+// fem.wave_filter's stencil: exact for quadratics (Σw = 1, Σw u² = 0), so a
+// physical wave keeps its amplitude to O((kσ)⁴), while the mesh-scale wave
+// that trails a fast load (wavelength 1.44 h measured, kσ = 3.05 at σ = 0.7 h)
+// keeps 5 % of it. The bounds: 4e-6 for 60 elements per wavelength (3.5e-6
+// computed), 0.06 at kσ = 3.05 (0.054 computed).
+TEST(WaveFilter, KeepsPhysicalWavesAndCutsTheMeshWave) {
+  const auto f = fem::wave_filter(1.0);
+  double w0 = 0, w2 = 0;
+  for (std::size_t i = 0; i < f.u.size(); ++i) w0 += f.w[i], w2 += f.w[i] * f.u[i] * f.u[i];
+  EXPECT_NEAR(w0, 1.0, 1e-14);
+  EXPECT_NEAR(w2, 0.0, 1e-14);
+  auto response = [&](double k_sigma) {
+    std::complex<double> H = 0;
+    for (std::size_t i = 0; i < f.u.size(); ++i)
+      H += f.w[i] * std::exp(std::complex<double>(0, k_sigma * f.u[i]));
+    return std::abs(H);
+  };
+  const double physical = 2 * M_PI / 60 * 0.7;  // 60 elements per wavelength, σ = 0.7 h
+  EXPECT_LT(1.0 - response(physical), 4e-6);
+  EXPECT_LT(response(2 * M_PI / 1.44 * 0.7), 0.06);
+  EXPECT_TRUE(fem::wave_filter(0.0).u.empty());  // off
+}
+
+// The trust map's point v = 700 m/s, ω = 4 ω_r(700), ξ = 0.3 (defaults,
+// Newmark): V behind the load carried a mesh-scale wave (wavelength 1.44 h)
+// at 1.44e-2 of its away maximum, over the 1 % gate; with fem.wave_filter
+// it is 1.31e-3 (measured, docs/fem.md). Measured here on |x1| ≥ 3 h, |x1| ≤ 5 m.
+TEST(WaveFilter, RemovesTheMeshWaveBehindAFastLoad) {
+  const Model m = rail(0.3);
+  MovingLoad L = load(0.0);
+  L.v = 700;
+  L.omega = 4 * analytic::lowest_resonant_frequency(rail(0.0), 700.0);
+  auto v_error = [&](double filter) {
+    fem::FemOptions o = window5("auto");
+    o.wave_filter = filter;
+    const auto r = fem::run_moving_load(m, L, o);
+    const analytic::MovingLoadSolution s(m, L, analytic::Formulation::corrected);
+    double num = 0, den = 0;
+    for (const auto& p : r.points) {
+      if (std::abs(p.x1) < 3 * r.setup.layout.h) continue;  // the gate's away window
+      const auto a = s.at(p.x1);
+      num = std::max(num, std::abs(a.V - p.V));
+      den = std::max(den, std::abs(a.V));
+    }
+    return num / den;
+  };
+  const double unfiltered = v_error(0.0), filtered = v_error(0.7);
+  RecordProperty("V_unfiltered", std::to_string(unfiltered));
+  RecordProperty("V_filtered", std::to_string(filtered));
+  EXPECT_GT(unfiltered, 1e-2);  // the defect this filter exists for (else the test is moot)
+  EXPECT_LT(filtered, 0.5e-2);  // with margin: half the gate
 }
