@@ -58,8 +58,7 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
                                                              {"--fe-results", fe_results}};
   if (compare::is_calculix_results(fe_results)) {  // the run information and the deck are read too
     inputs.emplace_back("--fe-results", compare::calculix_run_info_path(fe_results));
-    inputs.emplace_back("--fe-results",
-                        std::filesystem::path(fe_results).replace_extension(".inp").string());
+    inputs.emplace_back("--fe-results", compare::calculix_deck_path(fe_results));
   }
   check_distinct_paths(outputs, inputs);
   verify::VerifyRequest request;

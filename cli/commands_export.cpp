@@ -56,9 +56,7 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
   fmt::print(
       "ccx:    ~{:.0f} s predicted (measured {:g} s per beam node and increment, ccx "
       "2.20, one core)\n",
-      fem::kCalculixSecondsPerNodeIncrement * deck.beam_nodes *
-          static_cast<double>(deck.increments),
-      fem::kCalculixSecondsPerNodeIncrement);
+      deck.predicted_seconds, fem::kCalculixSecondsPerNodeIncrement);
   std::string sets;
   for (const auto& set : a.sets) sets += " --set " + verify::shell_word(set);
   fmt::print("run:    cd {} && ccx -i {}\nverify: tbeam verify {}{} --fe-results {}\n",
@@ -70,6 +68,15 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
         "--set beam.kappa={} (to export and verify) to judge the element against its own "
         "model form\n",
         fem::kCalculixB31Kappa, rc.c.model.kappa, fem::kCalculixB31Kappa);
+  // A J written as m I/A to 4 or more digits is that J (its effect on Φ is far
+  // below the gate); the printed 0.241, 0.32 % off, is noted.
+  constexpr double kRotaryInertiaNote = 1e-4;
+  const double rho_I = rc.c.model.m * rc.c.model.I / rc.c.model.A;
+  if (std::abs(rc.c.model.J - rho_I) > kRotaryInertiaNote * rho_I)
+    fmt::print(
+        "note:   the deck's rotary inertia is rho I = m I/A = {:.6g} kg m, the case has J = "
+        "{:.6g} ({:+.2g} %): --set beam.J={} judges the element against its own\n",
+        rho_I, rc.c.model.J, 100.0 * (rc.c.model.J / rho_I - 1.0), format_exact(rho_I));
   return 0;
 }
 

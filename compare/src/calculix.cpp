@@ -16,6 +16,8 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/json.hpp"
+#include "tbeam/core/options.hpp"
+#include "text_input.hpp"
 
 namespace tbeam::compare {
 namespace {
@@ -39,15 +41,15 @@ double finite_field(const nlohmann::json& j, const char* key, const std::string&
 }
 
 /// The six section-force components of a .frd, in column order.
-constexpr const char* kForceNames[] = {"SXX", "SYY", "SZZ", "SXY", "SYZ", "SZX"};
+const std::vector<std::string> kForceNames = {"SXX", "SYY", "SZZ", "SXY", "SYZ", "SZX"};
 
 /// "SZX", "-SXX", "+SYY" → (column, sign); (-1, 0) for anything else.
 std::pair<int, double> force_column(const std::string& c) {
   if (c.empty()) return {-1, 0.0};
   const double sign = c[0] == '-' ? -1.0 : 1.0;
   const std::string bare = (c[0] == '-' || c[0] == '+') ? c.substr(1) : c;
-  for (int k = 0; k < 6; ++k)
-    if (bare == kForceNames[k]) return {k, sign};
+  const auto it = std::find(kForceNames.begin(), kForceNames.end(), bare);
+  if (it != kForceNames.end()) return {static_cast<int>(it - kForceNames.begin()), sign};
   return {-1, 0.0};
 }
 
@@ -58,9 +60,9 @@ std::string component(const nlohmann::json& forces, const char* key, const std::
     throw bad(path, fmt::format("\"section_forces\".\"{}\" must be a string", key));
   const std::string c = forces[key].get<std::string>();
   if (force_column(c).first < 0)
-    throw bad(path, fmt::format("\"section_forces\".\"{}\" = \"{}\"; allowed: one of SXX, SYY, "
-                                "SZZ, SXY, SYZ, SZX, optionally signed (\"-SXX\")",
-                                key, c));
+    throw bad(path, fmt::format("\"section_forces\".\"{}\" = \"{}\"; allowed: one of {}, "
+                                "optionally signed (\"-SXX\")",
+                                key, c, quoted_list(kForceNames)));
   return c;
 }
 
@@ -78,14 +80,12 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
     throw bad(path, fmt::format("\"format\" must be \"{}\"", kRunFormat));
   if (!j.contains("version") || j["version"] != 1)
     throw bad(path, "\"version\" must be 1, the one this tbeam reads");
-  static const char* kKeys[] = {"format", "version", "x_start",       "dt", "t_min", "t_end",
-                                "v",      "omega",   "section_forces"};
+  static const std::vector<std::string> kFields = {
+      "format", "version", "x_start", "dt", "t_min", "t_end", "v", "omega", "section_forces"};
   for (const auto& item : j.items())
-    if (std::find_if(std::begin(kKeys), std::end(kKeys),
-                     [&](const char* k) { return item.key() == k; }) == std::end(kKeys))
-      throw bad(path, fmt::format("unknown field \"{}\"; the fields are format, version, "
-                                  "x_start, dt, t_min, t_end, v, omega, section_forces",
-                                  item.key()));
+    if (std::find(kFields.begin(), kFields.end(), item.key()) == kFields.end())
+      throw bad(path, fmt::format("unknown field \"{}\"; the fields are {}", item.key(),
+                                  quoted_list(kFields)));
   CalculixRunInfo info;
   info.x_start = finite_field(j, "x_start", path, true);
   info.dt = finite_field(j, "dt", path, true);
@@ -134,48 +134,30 @@ void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info) {
 }
 
 std::string calculix_run_info_path(const std::string& results_path) {
-  std::filesystem::path p(results_path);
-  p.replace_extension(".tbeam.json");
-  return p.string();
+  return std::filesystem::path(results_path).replace_extension(".tbeam.json").string();
+}
+
+std::string calculix_deck_path(const std::string& results_path) {
+  return std::filesystem::path(results_path).replace_extension(".inp").string();
 }
 
 namespace {
 
-/// Bounded line reading (a binary .frd or /dev/zero is no endless line).
+/// One line (bounded, detail::bounded_getline) with its number counted, a CR
+/// dropped, and NUL refused (a binary .frd is not ccx's ASCII output).
 bool next_line(std::istream& in, std::string& line, const std::string& path, long& lineno) {
-  constexpr std::size_t kMaxLine = 1 << 16;
-  line.clear();
-  int c;
-  bool any = false;
-  while ((c = in.get()) != EOF) {
-    any = true;
-    if (c == '\n') break;
-    if (c == '\0') throw bad(fmt::format("{}:{}", path, lineno + 1), "binary data (write ASCII)");
-    line.push_back(static_cast<char>(c));
-    if (line.size() > kMaxLine) throw bad(fmt::format("{}:{}", path, lineno + 1), "line too long");
-  }
-  if (!any) return false;
+  if (!detail::bounded_getline(in, line, path, lineno + 1)) return false;
   ++lineno;
+  if (line.find('\0') != std::string::npos)
+    throw bad(fmt::format("{}:{}", path, lineno), "binary data (write ASCII)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   return true;
-}
-
-double field_number(const std::string& s, const std::string& where) {
-  std::size_t b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
-  const std::string c = b == std::string::npos ? "" : s.substr(b, e - b + 1);
-  char* end = nullptr;
-  const double v = std::strtod(c.c_str(), &end);
-  const bool decimal = c.find_first_not_of("0123456789+-.eE") == std::string::npos;
-  if (c.empty() || !decimal || end != c.c_str() + c.size() || !std::isfinite(v))
-    throw bad(where, fmt::format("'{}' is not a finite number", s));
-  return v;
 }
 
 /// Half a unit in the last printed digit of a number as ccx writes it
 /// ("1.83894E-01": 5e-7; "0.1838940E+00": 5e-8).
 double printed_precision(const std::string& field) {
-  const auto b = field.find_first_not_of(' ');
-  const std::string f = b == std::string::npos ? "" : field.substr(b);
+  const std::string f = detail::trimmed(field);
   const auto e = f.find_first_of("eE");
   const std::string mantissa = f.substr(0, e);
   const auto point = mantissa.find('.');
@@ -190,7 +172,7 @@ double printed_precision(const std::string& field) {
 /// dt given is wrong), and when the precision cannot tell neighbouring
 /// increments apart (a quarter of dt or coarser: the snap would be a guess).
 double snapped_time(const std::string& field, double dt, const std::string& where) {
-  const double printed = field_number(field, where), precision = printed_precision(field);
+  const double printed = detail::finite_number(field, where), precision = printed_precision(field);
   if (!(precision < 0.25 * dt))
     throw bad(where, fmt::format("time '{}' is printed to ±{:.3g} s, too coarse to tell "
                                  "increments of dt = {} s apart: output less often or over a "
@@ -206,8 +188,7 @@ double snapped_time(const std::string& field, double dt, const std::string& wher
 
 /// A node id: a whole positive number, nothing else.
 long node_id(const std::string& field, const std::string& where) {
-  const auto b = field.find_first_not_of(' '), e = field.find_last_not_of(' ');
-  const std::string f = b == std::string::npos ? "" : field.substr(b, e - b + 1);
+  const std::string f = detail::trimmed(field);
   if (f.empty() || f.size() > 10 || f.find_first_not_of("0123456789") != std::string::npos)
     throw bad(where, fmt::format("'{}' is not a node id (a whole number)", field));
   return std::stol(f);
@@ -243,12 +224,9 @@ ExternalHistory assemble(const NodalSeries& s, const std::map<long, double>& x_o
                          const std::string& path) {
   if (s.at.empty()) throw bad(path, "no displacement results in the file");
   const unsigned needed = 1u | (has_M ? 2u : 0u) | (has_V ? 4u : 0u);
-  ExternalHistory h;
-  h.x_start = info.x_start;
-  h.has_M = has_M;
-  h.has_V = has_V;
+  detail::Rows rows;
   for (const auto& [t, nodes] : s.at) {
-    std::vector<std::array<double, 4>> rows;
+    auto& at_t = rows[t];
     for (const auto& [id, e] : nodes) {
       if ((e.set & needed) != needed)
         throw bad(path, fmt::format("node {} at t = {} s has no {}", id, t,
@@ -257,23 +235,14 @@ ExternalHistory assemble(const NodalSeries& s, const std::map<long, double>& x_o
                                                                : "section force for V"));
       const auto it = x_of.find(id);
       if (it == x_of.end()) throw bad(path, fmt::format("node {} has no coordinates", id));
-      rows.push_back({it->second, e.value[0], e.value[1], e.value[2]});
+      at_t.push_back({it->second, e.value[0], 0.0, e.value[1], e.value[2]});  // no θ from B31
     }
-    std::sort(rows.begin(), rows.end());
-    for (std::size_t i = 1; i < rows.size(); ++i)
-      if (rows[i][0] == rows[i - 1][0])
-        throw bad(path, fmt::format("two nodes at x = {} m at t = {} s (one beam line only)",
-                                    rows[i][0], t));
-    h.times.push_back(t);
-    std::vector<double> x, w, m, v;
-    for (const auto& r : rows)
-      x.push_back(r[0]), w.push_back(r[1]), m.push_back(r[2]), v.push_back(r[3]);
-    h.x.push_back(std::move(x));
-    h.w.push_back(std::move(w));
-    h.theta.push_back(std::vector<double>(h.x.back().size(), 0.0));
-    h.M.push_back(std::move(m));
-    h.V.push_back(std::move(v));
   }
+  ExternalHistory h;
+  h.x_start = info.x_start;
+  h.has_M = has_M;
+  h.has_V = has_V;
+  detail::fill_history(rows, path, h);
   return h;
 }
 
@@ -294,7 +263,7 @@ FrdRow frd_row(const std::string& line, const std::string& where) {
   r.count = static_cast<int>(std::min<std::size_t>((line.size() - 13) / 12, 6));
   for (int k = 0; k < r.count; ++k)
     r.value[static_cast<std::size_t>(k)] =
-        field_number(line.substr(13 + 12 * static_cast<std::size_t>(k), 12), where);
+        detail::finite_number(line.substr(13 + 12 * static_cast<std::size_t>(k), 12), where);
   return r;
 }
 
@@ -426,7 +395,7 @@ std::map<long, double> read_deck_nodes(std::istream& deck, const std::string& de
     std::string id, x;
     std::getline(ss, id, ',');
     std::getline(ss, x, ',');
-    if (!x_of.emplace(node_id(id, where), field_number(x, where)).second)
+    if (!x_of.emplace(node_id(id, where), detail::finite_number(x, where)).second)
       throw bad(where, fmt::format("node {} is defined twice", id));
   }
   if (x_of.empty()) throw bad(deck_path, "no *NODE lines in the deck");
@@ -458,7 +427,7 @@ ExternalHistory read_calculix_dat(std::istream& in, const std::string& path, std
     std::stringstream ss(line);
     std::string id, vx, vy;
     ss >> id >> vx >> vy;
-    series.add(t, node_id(id, where), 0, field_number(vy, where), where);
+    series.add(t, node_id(id, where), 0, detail::finite_number(vy, where), where);
   }
   if (in.bad()) throw bad(path, "read error");
   trim_to_run(series, info, path);
@@ -502,7 +471,7 @@ bool is_calculix_results(const std::string& path) {
 ExternalHistory read_calculix_results(const std::string& path, const CalculixRunInfo& info) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(kFlag, fmt::format("cannot open '{}'", path));
-  const std::string deck_path = std::filesystem::path(path).replace_extension(".inp").string();
+  const std::string deck_path = calculix_deck_path(path);
   std::ifstream deck(deck_path, std::ios::binary);
   if (lower_extension(path) == ".frd") {
     if (!deck) return read_calculix_frd(in, path, info);

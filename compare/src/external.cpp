@@ -14,8 +14,15 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/period_fit.hpp"
+#include "text_input.hpp"
 
 namespace tbeam::compare {
+
+using detail::bounded_getline;
+using detail::fill_history;
+using detail::finite_number;
+using detail::Rows;
+
 namespace {
 
 double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, double x,
@@ -52,36 +59,6 @@ ExternalHistory read_external_history(const std::string& path) {
 }
 
 namespace {
-
-/// getline with a bound: a line longer than kMaxLine (no CSV row of this
-/// format is near it; /dev/zero is one endless line) is an InputError.
-constexpr std::size_t kMaxLine = 1 << 16;
-
-bool bounded_getline(std::istream& in, std::string& line, const std::string& path, long lineno) {
-  line.clear();
-  int c;
-  while ((c = in.get()) != EOF) {
-    if (c == '\n') return true;
-    line.push_back(static_cast<char>(c));
-    if (line.size() > kMaxLine)
-      throw InputError("--fe-results",
-                       fmt::format("{}:{}: line longer than {} bytes", path, lineno, kMaxLine));
-  }
-  return !line.empty();
-}
-
-/// A whole cell as a finite number, or InputError naming file and line.
-double finite_number(const std::string& cell, const std::string& where) {
-  std::size_t b = cell.find_first_not_of(" \t"), e = cell.find_last_not_of(" \t");
-  const std::string c = b == std::string::npos ? "" : cell.substr(b, e - b + 1);
-  char* end = nullptr;
-  const double v = std::strtod(c.c_str(), &end);
-  // decimal only: strtod would also take hex floats (0x2A.C39) and "infinity"
-  const bool decimal = c.find_first_not_of("0123456789+-.eE") == std::string::npos;
-  if (c.empty() || !decimal || end != c.c_str() + c.size() || !std::isfinite(v))
-    throw InputError("--fe-results", fmt::format("{}: '{}' is not a finite number", where, cell));
-  return v;
-}
 
 /// The version line, required first: "# tbeam-fe-history 1" exactly.
 void check_version_line(const std::string& line, const std::string& where) {
@@ -124,29 +101,6 @@ Columns header_columns(const std::vector<std::string>& cells, const std::string&
     throw InputError("--fe-results",
                      fmt::format("{}: header must name columns t, x, w (theta optional)", where));
   return c;
-}
-
-using Rows = std::map<double, std::vector<std::array<double, 5>>>;  // t → (x, w, θ, M, V)
-
-/// Rows grouped by time, sorted by x, no node twice at one time.
-void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
-  for (auto& [t, r] : rows) {
-    std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
-    for (std::size_t i = 1; i < r.size(); ++i)
-      if (r[i][0] == r[i - 1][0])
-        throw InputError("--fe-results", fmt::format("{}: node x = {} m appears twice at t = {} s",
-                                                     path, r[i][0], t));
-    h.times.push_back(t);
-    std::vector<double> x, w, th, m, v;
-    for (const auto& e : r)
-      x.push_back(e[0]), w.push_back(e[1]), th.push_back(e[2]), m.push_back(e[3]),
-          v.push_back(e[4]);
-    h.x.push_back(std::move(x));
-    h.w.push_back(std::move(w));
-    h.theta.push_back(std::move(th));
-    h.M.push_back(std::move(m));
-    h.V.push_back(std::move(v));
-  }
 }
 
 }  // namespace
@@ -218,6 +172,14 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
 
 namespace {
 
+/// Each quantity's scale for the evidence: max |Q| over the window.
+std::array<double, kQuantities> amplitudes(const Series& s) {
+  std::array<double, kQuantities> scale = {0, 0, 0, 0};
+  for (int k = 0; k < kQuantities; ++k)
+    for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  return scale;
+}
+
 /// The second pass over the fitted window: offsets and residuals against the fit.
 template <class InWindow, class Sample>
 SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
@@ -225,9 +187,7 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
                                const Series& s, const InWindow& in_window, const Sample& sample,
                                double exclude) {
   SteadyEvidence e;
-  std::array<double, kQuantities> scale = {0, 0, 0, 0};
-  for (int k = 0; k < kQuantities; ++k)
-    for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  const auto scale = amplitudes(s);
   std::vector<std::array<double, 4>> offsets(x1.size());  // one 3 × 3 solve per point
   for (std::size_t j = 0; j < x1.size(); ++j) {
     offsets[j] = fit.offset(j);
@@ -256,18 +216,13 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
   return e;
 }
 
-}  // namespace
-
-namespace {
-
 /// The largest |Q_first − Q_second| / scale over x1 (outside `exclude`); NaN
 /// when a half holds fewer than kMinHalfSamples samples.
 std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const PeriodFit<4>& second,
                                            const Series& s, const std::vector<double>& x1,
                                            double exclude) {
-  std::array<double, kQuantities> drift = {0, 0, 0, 0}, scale = {0, 0, 0, 0};
-  for (int k = 0; k < kQuantities; ++k)
-    for (const auto& z : s.q[k]) scale[k] = std::max(scale[k], std::abs(z));
+  std::array<double, kQuantities> drift = {0, 0, 0, 0};
+  const auto scale = amplitudes(s);
   if (first.samples() < kMinHalfSamples || second.samples() < kMinHalfSamples) {
     drift.fill(std::numeric_limits<double>::quiet_NaN());  // not measured: never a pass
     return drift;

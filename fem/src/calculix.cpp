@@ -42,12 +42,22 @@ void check_modelable(const Model& md, const MovingLoad& L, const FemSetup& s) {
                                             "(B31 nodes carry no rotation of their own)",
                                             L.M0));
   if (!(L.v > 0.0)) throw InputError("load.v", "the CalculiX export needs a moving load (v > 0)");
+  if (!(s.dt > 0.0 && s.t_end > 0.0)) throw NumericalError("the plan has no time step");
+}
+
+/// The rail as ccx's rectangle of the case's A and I, of an isotropic material.
+struct Section {
+  double nu, height, width, density;
+};
+
+Section section(const Model& md) {
   const double nu = md.E / (2.0 * md.G) - 1.0;
   if (!(nu > -1.0 && nu < 0.5))
     throw InputError("beam.G", fmt::format("E/(2G) - 1 = {} is not a Poisson ratio in (-1, 0.5): "
                                            "an isotropic material cannot have this E and G",
                                            nu));
-  if (!(s.dt > 0.0 && s.t_end > 0.0)) throw NumericalError("the plan has no time step");
+  const double height = std::sqrt(12.0 * md.I / md.A);
+  return {nu, height, md.A / height, md.m / md.A};
 }
 
 /// Nodes 1 … n on the beam, n+1 … 2n the ground below them.
@@ -59,14 +69,13 @@ void write_nodes(std::ostream& out, int n, double h) {
 }
 
 /// The rail: B31 along x, the rectangle's height along y (local 1 axis).
-void write_rail(std::ostream& out, const Model& md, int n) {
+void write_rail(std::ostream& out, const Model& md, const Section& r, int n) {
   out << "*ELEMENT, TYPE=B31, ELSET=EBEAM\n";
   for (int e = 1; e < n; ++e) fmt::print(out, "{}, {}, {}\n", e, e, e + 1);
-  const double nu = md.E / (2.0 * md.G) - 1.0, height = std::sqrt(12.0 * md.I / md.A);
   fmt::print(out,
              "*MATERIAL, NAME=RAIL\n*ELASTIC\n{}, {}\n*DENSITY\n{}\n"
              "*BEAM SECTION, ELSET=EBEAM, MATERIAL=RAIL, SECTION=RECT\n{}, {}\n0., 1., 0.\n",
-             num(md.E), num(nu), num(md.m / md.A), num(height), num(md.A / height));
+             num(md.E), num(r.nu), num(r.density), num(r.height), num(r.width));
 }
 
 /// One element set per distinct value; `value(i)` for node i (0-based).
@@ -95,9 +104,8 @@ void write_connectors(std::ostream& out, const char* type, const char* keyword, 
 void write_foundation(std::ostream& out, const Model& md, const BeamLayout& b, int n,
                       const FemOptions& o) {
   const auto trib = [&](int i) { return (i == 0 || i == n - 1) ? 0.5 * b.h : b.h; };
-  const double ks =
-      o.defect == Defect::foundation_stiffness ? kDefectStiffnessFactor * md.ks : md.ks;
-  const double cd = o.defect == Defect::foundation_damping_sign ? -md.cd : md.cd;
+  const Model fe = with_defect(md, o.defect);
+  const double ks = fe.ks, cd = fe.cd;
   out << "** foundation: k_s and c_d times each node's tributary length\n";
   write_connectors(out, "SPRINGA", "SPRING", "ESPRING", n, n, [&](int i) { return ks * trib(i); });
   write_connectors(out, "DASHPOTA", "DASHPOT", "EDASH", n, 2 * n,
@@ -109,9 +117,9 @@ void write_foundation(std::ostream& out, const Model& md, const BeamLayout& b, i
 
 /// Per loaded node: its hat function at x_L(t) × cos ωt × r(t) at every
 /// increment, zero just outside (ccx interpolates linearly and holds the ends).
-/// Returns the loaded nodes (0-based); `rows` counts the table rows.
+/// Returns the loaded nodes (0-based).
 std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const FemSetup& s, int n,
-                                  long steps, long& rows) {
+                                  long steps) {
   const BeamLayout& b = s.layout;
   std::vector<int> loaded;
   for (int i = 0; i < n; ++i) {
@@ -130,7 +138,6 @@ std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const 
       fmt::print(out, "{}, {}\n", num(t), num(hat * std::cos(L.omega * t) * ramp_factor(b, t)));
     }
     fmt::print(out, "{}, 0.\n", num(static_cast<double>(k1 + 1) * s.dt));
-    rows += k1 - k0 + 3;
   }
   return loaded;
 }
@@ -162,8 +169,7 @@ void write_step(std::ostream& out, const MovingLoad& L, const FemSetup& s,
   fmt::print(out,
              "** one step for the whole run: a second *STEP restarts the integrator\n"
              "*STEP, INC={}\n*DYNAMIC, DIRECT, ALPHA={}\n{}, {}\n",
-             info.increments + 100, num(info.hht_alpha), num(s.dt),
-             num(static_cast<double>(info.increments) * s.dt));
+             info.increments + 100, num(info.hht_alpha), num(s.dt), num(info.t_end));
   out << "*BOUNDARY\nNGROUND, 1, 3\n";
   for (int i : loaded)
     fmt::print(out, "*CLOAD, AMPLITUDE=A{}\n{}, 2, {}\n", i + 1, i + 1, num(L.F0));
@@ -181,7 +187,7 @@ void write_step(std::ostream& out, const MovingLoad& L, const FemSetup& s,
 }
 
 void write_header(std::ostream& out, const Model& md, const MovingLoad& L, const FemSetup& s,
-                  const std::string& title, const CalculixDeckInfo& info) {
+                  const std::string& title, const CalculixDeckInfo& info, const Section& r) {
   const BeamLayout& b = s.layout;
   fmt::print(out,
              "** {}\n"
@@ -205,8 +211,8 @@ void write_header(std::ostream& out, const Model& md, const MovingLoad& L, const
              num(b.length), info.beam_nodes, num(b.absorb_length), num(b.absorb_strength),
              num(b.x_start), num(s.dt), num(info.t_end), info.increments, num(b.ramp),
              num(s.t_sample), kCalculixB31Kappa, num(md.kappa), num(md.m * md.I / md.A), num(md.J),
-             kCalculixB31Kappa, num(info.height), num(info.width), num(md.E), num(info.nu),
-             num(info.density), title);
+             kCalculixB31Kappa, num(r.height), num(r.width), num(md.E), num(r.nu), num(r.density),
+             title);
 }
 
 }  // namespace
@@ -238,13 +244,11 @@ CalculixDeckInfo deck_info(const Model& md, const MovingLoad& L, const FemSetup&
   info.output_stride = s.sample_dt > 0 ? std::max(1L, std::lround(s.sample_dt / s.dt)) : 1L;
   const double strides = std::ceil(s.t_end / s.dt / static_cast<double>(info.output_stride) - 1e-9);
   info.increments = info.output_stride * static_cast<long>(strides);
-  info.output_times = info.increments / info.output_stride;
   info.t_end = static_cast<double>(info.increments) * s.dt;
   info.hht_alpha = hht_alpha(o);
-  info.nu = md.E / (2.0 * md.G) - 1.0;
-  info.height = std::sqrt(12.0 * md.I / md.A);
-  info.width = md.A / info.height;
-  info.density = md.m / md.A;
+  (void)section(md);  // its refusal (beam.G) before anything is written
+  info.predicted_seconds =
+      kCalculixSecondsPerNodeIncrement * info.beam_nodes * static_cast<double>(info.increments);
   // an estimate before writing: two nodes loaded per increment, plus the ends
   const double rows = 2.0 * static_cast<double>(info.increments) + 3.0 * info.beam_nodes;
   if (!(rows <= kMaxCalculixAmplitudeRows))
@@ -268,11 +272,12 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const M
   CalculixDeckInfo info = deck_info(md, L, s, o);
   const BeamLayout& b = s.layout;
   const int n = info.beam_nodes;
-  write_header(out, md, L, s, title, info);
+  const Section rail = section(md);
+  write_header(out, md, L, s, title, info, rail);
   write_nodes(out, n, b.h);
-  write_rail(out, md, n);
+  write_rail(out, md, rail, n);
   write_foundation(out, md, b, n, o);
-  const auto loaded = write_amplitudes(out, L, s, n, info.increments, info.amplitude_rows);
+  const auto loaded = write_amplitudes(out, L, s, n, info.increments);
   info.output_nodes = write_output_set(out, L, s, o, n, info.t_end);
   write_step(out, L, s, loaded, info, section_forces);
   return info;

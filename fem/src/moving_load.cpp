@@ -475,10 +475,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
         "a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps at the measured "
         "{:g} ns per planned DOF-step, {})",
         s.work.predicted_seconds, s.work.dofs, s.work.steps,
-        (o.integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
-                                             : kSecondsPerPlannedDofStepIda) *
-            1e9,
-        to_string(o.integrator)));
+        seconds_per_planned_dof_step(o.integrator) * 1e9, to_string(o.integrator)));
   return s;
 }
 
@@ -486,9 +483,7 @@ PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
   PlannedWork w;
   w.dofs = 2.0 * (std::round(s.layout.length / s.layout.h) + 1.0);
   w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
-  w.predicted_seconds = w.dofs * w.steps *
-                        (integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
-                                                           : kSecondsPerPlannedDofStepIda);
+  w.predicted_seconds = w.dofs * w.steps * seconds_per_planned_dof_step(integrator);
   return w;
 }
 
@@ -560,7 +555,7 @@ class Observer {
       // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
       const double x = xl + x1_[j] + (x1_[j] == 0.0 ? 1e-9 * s_.layout.h : 0.0);
       double q[4] = {0, 0, 0, 0};
-      if (filter_.sigma > 0 && std::abs(x1_[j]) >= 4.0 * filter_.sigma) {
+      if (filter_.sigma > 0 && std::abs(x1_[j]) >= filter_.u.back() * filter_.sigma) {
         for (std::size_t i = 0; i < filter_.u.size(); ++i) {  // the kernel stays off the load
           double qi[4];
           quantities(x + filter_.sigma * filter_.u[i], qi);
@@ -728,10 +723,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   FemResult res;
   res.setup = plan(md, L, o);
   const FemSetup& s = res.setup;
-  Model fe_model = md;
-  if (o.defect == Defect::foundation_damping_sign) fe_model.cd = -md.cd;  // test only: a wrong sign
-  if (o.defect == Defect::foundation_stiffness) fe_model.ks = kDefectStiffnessFactor * md.ks;
-  const FeBeam beam(fe_model, L, s.layout);
+  const FeBeam beam(with_defect(md, o.defect), L, s.layout);
   res.stats.dofs = beam.dofs();
   res.stats.integrator = to_string(s.integrator);
   const std::vector<double> outputs = output_times(o, s);

@@ -70,6 +70,12 @@ OptionTable<FemOptions> make_table() {
 
 }  // namespace
 
+Model with_defect(Model model, Defect defect) {
+  if (defect == Defect::foundation_damping_sign) model.cd = -model.cd;  // test only: a wrong sign
+  if (defect == Defect::foundation_stiffness) model.ks *= kDefectStiffnessFactor;
+  return model;
+}
+
 const OptionTable<FemOptions>& options_table() {
   static const OptionTable<FemOptions> table = make_table();
   return table;

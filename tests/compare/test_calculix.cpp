@@ -78,9 +78,9 @@ TEST(CalculixResults, FrdValuesSignsAndTimesComeBack) {
       EXPECT_NEAR(h.x[k][i], 0.1 * static_cast<double>(i), 1e-12);
       // 6 printed digits: 5e-6 relative
       EXPECT_NEAR(h.w[k][i], w_of(id, static_cast<long>(k) + 1), 5e-6 * 1e-4);
-      EXPECT_NEAR(h.M[k][i], 3.0 * static_cast<double>(id),
-                  1e-12 * 3.0 * static_cast<double>(id) + 1e-4);
-      EXPECT_NEAR(h.V[k][i], -2.0 * static_cast<double>(id), 1e-4);
+      // whole numbers print exactly in 6 digits (3.60000E+01): M = SZX, V = −SXX exact
+      EXPECT_EQ(h.M[k][i], 3.0 * static_cast<double>(id));
+      EXPECT_EQ(h.V[k][i], -2.0 * static_cast<double>(id));
     }
   }
 }

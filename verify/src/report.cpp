@@ -132,8 +132,8 @@ std::string steady_lines(const VerifyRun& r) {
                        st["offset"][q].get<double>(), st["residual"][q].get<double>());
   }
   out += fmt::format(
-      "  (drift: between the window's two halves, allowed <= {:g} x tol; constant and "
-      "residual: allowed <= tol)\n",
+      "  (drift: between the window's two halves, allowed <= {:g} x tol for Phi and Psi, "
+      "tol for M and V; constant and residual: allowed <= tol)\n",
       compare::kMaxDriftShareOfTolerance);
   if (r.fem.contains("model_form")) {
     const auto& f = r.fem["model_form"];
@@ -142,17 +142,20 @@ std::string steady_lines(const VerifyRun& r) {
         "case's k' = {:.4g})\n",
         f["best_kappa"].get<double>(), f["Phi_rel_l2_at_best"].get<double>(),
         f["Phi_rel_l2_at_case"].get<double>(), f["case_kappa"].get<double>());
-    if (f.contains("kappa_within_tol_min"))
+    // A range wider than a factor of 2 (say 0.5 … 1) spans the shear
+    // coefficients beam elements are built with (5/6, 1): no verdict on k'.
+    constexpr double kWideKappaRange = 2.0;
+    if (f.contains("kappa_within_tol_min")) {
+      const double lo = f["kappa_within_tol_min"].get<double>(),
+                   hi = f["kappa_within_tol_max"].get<double>();
+      out += fmt::format("    k' in [{:.3g}, {:.3g}] keeps Phi's rel_l2 within tol_Phi{}\n", lo, hi,
+                         hi / lo > kWideKappaRange ? " (this case hardly tells k' apart)" : "");
+    } else {
       out += fmt::format(
-          "    k' in [{:.3g}, {:.3g}] keeps Phi's rel_l2 within tol_Phi{}\n",
-          f["kappa_within_tol_min"].get<double>(), f["kappa_within_tol_max"].get<double>(),
-          f["kappa_within_tol_max"].get<double>() / f["kappa_within_tol_min"].get<double>() > 2
-              ? " (this case hardly tells k' apart)"
-              : "");
-    else
-      out +=
-          "    no k' in [0.05, 5] brings Phi within tol_Phi: not a matter of the shear "
-          "coefficient\n";
+          "    no k' in [{:g}, {:g}] brings Phi within tol_Phi: not a matter of the shear "
+          "coefficient\n",
+          f["kappa_scan_min"].get<double>(), f["kappa_scan_max"].get<double>());
+    }
   }
   return out;
 }

@@ -52,14 +52,13 @@ nlohmann::json kappa_fit(const ResolvedCase& rc, const compare::Verification& v,
   const auto error_at = [&](double log_kappa) {
     Model m = rc.c.model;
     m.kappa = std::exp(log_kappa);
-    if (!(m.kAG() - m.N - m.m * rc.load.v * rc.load.v > 0)) return 1e300;  // past the shear speed
     try {
       const auto ref = compare::closed_form(m, rc.load, rc.formulation, v.fe.x1);
       const double e = compare::errors(v.fe, ref, v.away.exclude).q[0].rel_l2;
       return std::isfinite(e) ? e : 1e300;
     } catch (const NumericalError&) {  // a degenerate k' (a critical speed): not a fit
       return 1e300;
-    } catch (const InputError&) {  // a k' the closed form refuses (validate): not a fit
+    } catch (const InputError&) {  // a k' the closed form refuses (past the shear speed)
       return 1e300;
     }
   };
@@ -85,7 +84,9 @@ nlohmann::json kappa_fit(const ResolvedCase& rc, const compare::Verification& v,
   nlohmann::json j = {{"best_kappa", best},
                       {"Phi_rel_l2_at_best", error_at(std::log(best))},
                       {"case_kappa", rc.c.model.kappa},
-                      {"Phi_rel_l2_at_case", v.away.q[0].rel_l2}};
+                      {"Phi_rel_l2_at_case", v.away.q[0].rel_l2},
+                      {"kappa_scan_min", kMinKappaFit},
+                      {"kappa_scan_max", kMaxKappaFit}};
   if (e[static_cast<std::size_t>(ib)] <= tol) {
     j["kappa_within_tol_min"] = std::exp(lo + i0 * step);
     j["kappa_within_tol_max"] = std::exp(lo + i1 * step);

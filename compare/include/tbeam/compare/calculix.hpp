@@ -57,6 +57,8 @@ void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info);
 
 /// The run-information file next to a .frd or .dat: <stem>.tbeam.json.
 std::string calculix_run_info_path(const std::string& results_path);
+/// The deck next to a .frd or .dat: <stem>.inp (node coordinates; its age).
+std::string calculix_deck_path(const std::string& results_path);
 /// True for a path ending in .frd, or in .dat unless the file is a tbeam FE
 /// history (case-insensitive).
 bool is_calculix_results(const std::string& path);

@@ -35,17 +35,16 @@
 
 namespace tbeam::fem {
 
-/// How the deck's output is read back (compare/calculix.hpp keeps the reader).
+/// The deck's size, and how its output is read back (compare/calculix.hpp
+/// keeps the reader).
 struct CalculixDeckInfo {
-  int beam_nodes = 0;       ///< ids 1 … beam_nodes at x = (id − 1) h
-  int output_nodes = 0;     ///< nodes in the output set
-  long increments = 0;      ///< the run's end / dt (t_end rounded up to whole strides)
-  long output_stride = 1;   ///< output every this many increments (the sample spacing)
-  long output_times = 0;    ///< increments / output_stride
-  double t_end = 0.0;       ///< increments × dt [s]
-  long amplitude_rows = 0;  ///< (time, value) pairs over all load amplitudes
-  double hht_alpha = 0.0;   ///< *DYNAMIC ALPHA
-  double nu = 0.0, height = 0.0, width = 0.0, density = 0.0;
+  int beam_nodes = 0;              ///< ids 1 … beam_nodes at x = (id − 1) h
+  int output_nodes = 0;            ///< nodes in the output set
+  long increments = 0;             ///< the run's end / dt (t_end rounded up to whole strides)
+  long output_stride = 1;          ///< output every this many increments (the sample spacing)
+  double t_end = 0.0;              ///< increments × dt [s]
+  double hht_alpha = 0.0;          ///< *DYNAMIC ALPHA
+  double predicted_seconds = 0.0;  ///< beam nodes × increments × kCalculixSecondsPerNodeIncrement
 };
 
 /// The effective shear coefficient of ccx's B31 (expanded to C3D8I bricks):

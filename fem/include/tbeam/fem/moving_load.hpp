@@ -92,6 +92,10 @@ FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& opti
 /// 0.6–1.1× the planned one there, but 3.6× for the moment load, 132 ns).
 inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
 inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
+inline constexpr double seconds_per_planned_dof_step(Integrator integrator) {
+  return integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
+                                           : kSecondsPerPlannedDofStepIda;
+}
 
 PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
 

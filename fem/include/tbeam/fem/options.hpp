@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/core/model.hpp"
 #include "tbeam/core/options.hpp"
 
 namespace tbeam::fem {
@@ -39,6 +40,11 @@ inline constexpr Choice<Defect> kDefects[] = {
     {"foundation_stiffness", Defect::foundation_stiffness}};
 /// Defect::foundation_stiffness: k_s × 1.03.
 inline constexpr double kDefectStiffnessFactor = 1.03;
+
+/// The model an FE run (or an exported deck) is built from under `defect`:
+/// c_d negated or k_s × kDefectStiffnessFactor; the model itself otherwise
+/// (linear_load_split is in the load, not the model).
+Model with_defect(Model model, Defect defect);
 
 inline const char* to_string(Integrator x) {
   return choice_name(kIntegrators, x);
