@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
@@ -48,6 +49,26 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   M_.setFromTriplets(tm.begin(), tm.end());
   C_.setFromTriplets(tc.begin(), tc.end());
   K_.setFromTriplets(tk.begin(), tk.end());
+  if (layout.shift_elements > 0) clamp_last_node();
+}
+
+// A moving beam's front end is held at rest (w = θ = 0), the state the nodes
+// added there by shift() start in: with a free end, each shift would put a
+// new element between a moving node and one at rest — energy the shift adds —
+// and Newmark (ρ∞ = 1, no numerical damping) grew that into an instability
+// localised at the end node (measured: v = 200 m/s, ω = 4 ω_r, ×400 per
+// 0.01 s). Held, the element added ahead is at rest and the shift only drops
+// energy behind. The rows and columns become the identity's in K and M (zero
+// in C), the pattern unchanged, so the held DOFs stay zero.
+void FeBeam::clamp_last_node() {
+  const int n = dofs();
+  for (SparseMatrix* A : {&M_, &C_, &K_}) {
+    const double diagonal = A == &C_ ? 0.0 : 1.0;
+    for (int j = 0; j < n; ++j)
+      for (SparseMatrix::InnerIterator it(*A, j); it; ++it)
+        if (it.row() >= n - 2 || it.col() >= n - 2)
+          it.valueRef() = it.row() == it.col() ? diagonal : 0.0;
+  }
 }
 
 double absorbing_rate(const BeamLayout& layout, double x) {
@@ -76,12 +97,13 @@ void FeBeam::load_vector(double t, Vector& f) const {
 bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
   const double r = ramp(t);
   if (r == 0.0) return false;
-  const double x = load_position(t);
+  const double x = load_position(t) - origin();
   const double ne = nodes_ - 1;
   const double xi_global = x / layout_.h;
   if (!(xi_global >= 0.0 && xi_global <= ne))
-    throw NumericalError(fmt::format(
-        "the load left the beam at t = {} s (x = {} m, beam [0, {}] m)", t, x, layout_.length));
+    throw NumericalError(
+        fmt::format("the load left the beam at t = {} s (x = {} m, beam [{}, {}] m)", t,
+                    x + origin(), origin(), origin() + layout_.length));
   const int e = std::min(static_cast<int>(std::floor(xi_global)), nodes_ - 2);
   const double xi = xi_global - e;
   const double c = std::cos(load_.omega * t) * r;
@@ -98,7 +120,7 @@ bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
 }
 
 FeBeam::Field FeBeam::field(const Vector& u, double x) const {
-  const double xi_global = x / layout_.h;
+  const double xi_global = (x - origin()) / layout_.h;
   const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
   const double xi = xi_global - e;
   const Vector4 ue = u.segment<4>(2 * e);
@@ -111,6 +133,25 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   }
   return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue),
           element_.rotation_slope(xi).dot(ue), element_.deflection_slope(xi).dot(ue), gamma};
+}
+
+double FeBeam::next_shift_time(double t) const {
+  if (layout_.shift_elements <= 0 || !(load_.v > 0)) return INFINITY;
+  // The k-th shift is due when the load has run k shift lengths: v t = k L_s.
+  const double Ls = layout_.shift_elements * layout_.h;
+  const double k = std::floor(load_.v * t / Ls + 1e-9) + 1.0;
+  return k * Ls / load_.v;
+}
+
+void shift_state(double* x, int dofs, int elements) {
+  const int s = 2 * elements;
+  if (s <= 0) return;
+  if (s >= dofs) {
+    std::fill(x, x + dofs, 0.0);
+    return;
+  }
+  std::copy(x + s, x + dofs, x);
+  std::fill(x + dofs - s, x + dofs, 0.0);
 }
 
 }  // namespace tbeam::fem

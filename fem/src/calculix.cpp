@@ -218,6 +218,7 @@ void write_header(std::ostream& out, const Model& md, const MovingLoad& L, const
 }  // namespace
 
 FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) {
+  o.domain = Domain::fixed;  // the deck is one mesh the load crosses
   if (o.samples_per_period != 0) return o;
   const FemSetup first = plan(md, L, o);
   const double h = first.layout.h;

@@ -214,7 +214,8 @@ IdaSolver::IdaSolver(int n, Residual residual, LinearSolver linear, Weights weig
 IdaSolver::~IdaSolver() = default;
 
 IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
-                          const std::vector<double>& outputs, const Observer& observer) {
+                          const std::vector<double>& outputs, const Observer& observer,
+                          double init_step) {
   Impl& s = *impl_;
   void* mem = s.mem.get();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
@@ -238,7 +239,8 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
   check(IDASetMaxNumSteps(mem, s.options.max_steps_between_outputs), "IDASetMaxNumSteps");
   check(IDASetDeltaCjLSetup(mem, s.options.delta_cj_lsetup), "IDASetDeltaCjLSetup");
   if (s.options.max_step > 0) check(IDASetMaxStep(mem, s.options.max_step), "IDASetMaxStep");
-  if (s.options.init_step > 0) check(IDASetInitStep(mem, s.options.init_step), "IDASetInitStep");
+  const double first_step = init_step > 0 ? init_step : s.options.init_step;
+  check(IDASetInitStep(mem, std::max(first_step, 0.0)), "IDASetInitStep");  // 0: IDA's estimate
   s.error = nullptr;
   double t = t0;
   for (double tout : outputs) {

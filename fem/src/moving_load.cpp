@@ -413,25 +413,57 @@ void check_size_and_work(const FemOptions& o, double ne, double length, const Fe
                     o.work_limit * 30e-9 / 60.0));
 }
 
-/// The integrator that runs: the one asked for, or for "auto" the one the
-/// load frequency calls for (kAutoNewmarkAbove), with the note that says why.
-Integrator chosen_integrator(const FemOptions& o, const Model& md, const MovingLoad& L,
-                             FemSetup& s) {
-  if (o.integrator != Integrator::automatic) return o.integrator;
-  // A Newmark setting given is a choice of Newmark: never silently unused.
-  if (!std::isnan(o.dt) || o.rho_inf != 1.0) {
-    s.notes.push_back(fmt::format("fem.integrator = \"newmark\" (auto): {} is given",
-                                  !std::isnan(o.dt) ? "fem.dt" : "fem.rho_inf"));
-    return Integrator::newmark;
+/// fem.domain: the moving beam's shift in elements (FeBeam::shift), 0 for a
+/// fixed beam, with the note that says which and why.
+int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run, FemSetup& s) {
+  Domain d = o.domain;
+  if (d == Domain::automatic)
+    d = L.v > 0 && o.history_x.empty() && std::isnan(o.length) ? Domain::moving : Domain::fixed;
+  if (d == Domain::moving) {
+    if (!(L.v > 0))
+      throw InputError("fem.domain",
+                       "\"moving\" follows the load and needs load.v > 0; "
+                       "allowed: \"fixed\" or \"auto\"");
+    if (!o.history_x.empty())
+      throw InputError("fem.domain",
+                       "\"moving\" drops the beam behind the load, so fixed points (--history-x) "
+                       "leave it; allowed with --history-x: \"fixed\" or \"auto\"");
+    if (!std::isnan(o.length))
+      throw InputError("fem.length",
+                       "sets the length of a fixed beam; with fem.domain = "
+                       "\"moving\" the length follows from the window");
   }
-  const double w0 = std::sqrt(md.ks / md.m), limit = kAutoNewmarkAbove * w0;
-  const bool newmark = L.omega > limit;
+  if (d == Domain::fixed) {
+    s.notes.push_back(fmt::format("fem.domain = \"fixed\"{}: one beam the load crosses",
+                                  o.domain == Domain::automatic ? " (auto)" : ""));
+    return 0;
+  }
+  // Newmark shifts by one element at the first step past each crossing: no
+  // cost but a copy. IDA restarts after each shift (order 1, its last step
+  // size), so it shifts by kIdaShiftElements at once.
+  const int chunk = o.integrator == Integrator::newmark ? 1 : kIdaShiftElements;
+  if (chunk >= std::ceil(run / h)) {
+    s.notes.push_back(fmt::format(
+        "fem.domain = \"fixed\" (auto): the load runs {:.4g} m, not more than one shift of {} "
+        "elements",
+        run, chunk));
+    return 0;
+  }
   s.notes.push_back(fmt::format(
-      "fem.integrator = \"{}\" (auto): omega = {:.4g} rad/s is {} {:g} sqrt(k_s/m) = {:.4g} "
-      "rad/s{}",
-      newmark ? "newmark" : "ida", L.omega, newmark ? "above" : "at or below", kAutoNewmarkAbove,
-      limit, newmark ? ", where IDA at its default rtol lags in phase" : ""));
-  return newmark ? Integrator::newmark : Integrator::ida;
+      "fem.domain = \"moving\"{}: the beam follows the load, {} "
+      "element{} dropped behind and added ahead every {:.4g} m",
+      o.domain == Domain::automatic ? " (auto)" : "", chunk, chunk == 1 ? "" : "s", chunk * h));
+  return chunk;
+}
+
+/// The integrator that runs: the one asked for, or for "auto" Newmark
+/// (kAutoIntegrator's reasons), with the note that says so.
+Integrator chosen_integrator(const FemOptions& o, FemSetup& s) {
+  if (o.integrator != Integrator::automatic) return o.integrator;
+  s.notes.push_back(
+      "fem.integrator = \"newmark\" (auto): a planned step count, the moving domain's shift at "
+      "no cost, and the lower error per second on the paper's rail (docs/fem.md)");
+  return Integrator::newmark;
 }
 
 }  // namespace
@@ -441,7 +473,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   check(options);
   FemSetup s;
   FemOptions o = options;
-  o.integrator = s.integrator = chosen_integrator(options, md, L, s);
+  o.integrator = s.integrator = chosen_integrator(options, s);
   const Scales c = wave_scales(md, L);
   s.deflection_scale = deflection_scale(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
@@ -464,7 +496,11 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
   b.linear_load_split = o.defect == Defect::linear_load_split;
-  const double length = beam_length(o, La, rear, front, L.v * s.t_end);
+  b.shift_elements = domain_shift(o, L, h, L.v * s.t_end, s);
+  // A moving beam carries the load across one shift length (plus one element:
+  // Newmark shifts at the first step past the crossing, up to v dt late).
+  const double run = b.shift_elements > 0 ? (b.shift_elements + 1) * h : L.v * s.t_end;
+  const double length = beam_length(o, La, rear, front, run);
   const double ne = std::ceil(length / h - 1e-9);
   check_size_and_work(o, ne, length, s);
   b.length = ne * h;
@@ -600,10 +636,14 @@ class Observer {
   }
   void export_nodes(double t, double xl) {
     const double h = s_.layout.h;
-    const int i0 = std::max(0, static_cast<int>(std::floor((xl + o_.x1_min) / h)) - 4);
-    const int i1 =
-        std::min(beam_.nodes() - 1, static_cast<int>(std::ceil((xl + o_.x1_max) / h)) + 4);
-    for (int i = i0; i <= i1; ++i) history_.nodes.push_back({t, i * h, u_(2 * i), u_(2 * i + 1)});
+    const long first = beam_.first_node();  // the beam's node i is node first + i of the line
+    const long i0 = std::max(first, static_cast<long>(std::floor((xl + o_.x1_min) / h)) - 4);
+    const long i1 =
+        std::min(first + beam_.nodes() - 1, static_cast<long>(std::ceil((xl + o_.x1_max) / h)) + 4);
+    for (long i = i0; i <= i1; ++i) {
+      const long k = 2 * (i - first);
+      history_.nodes.push_back({t, static_cast<double>(i) * h, u_(k), u_(k + 1)});
+    }
   }
 
   const Model& md_;
@@ -619,17 +659,76 @@ class Observer {
 
 using Progress = std::function<void(double)>;
 
-void run_newmark(const FeBeam& beam, const FemOptions& o, const FemSetup& s,
+/// A moving beam's shift, due when the load has crossed its shift length:
+/// moves each of `states` (nodal vectors of beam.dofs() values) and the beam.
+/// Returns whether it shifted.
+bool shift_if_due(FeBeam& beam, double t, double& due, std::initializer_list<double*> states) {
+  if (t < due * (1 - 1e-12)) return false;
+  const int e = beam.layout().shift_elements;
+  for (double* x : states) shift_state(x, beam.dofs(), e);
+  beam.shift(e);
+  due = beam.next_shift_time(t);
+  return true;
+}
+
+void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
                  const std::vector<double>& outputs, Observer& observe, const Progress& progress,
                  FemStats& stats) {
+  double due = beam.next_shift_time(0.0);
   const NewmarkProblem problem{beam.M(), beam.C(), beam.K(),
-                               [&](double t, Vector& out) { beam.load_vector(t, out); }};
+                               [&](double t, Vector& out) { beam.load_vector(t, out); },
+                               [&](double t, Vector& u, Vector& v, Vector& a) {
+                                 return shift_if_due(beam, t, due, {u.data(), v.data(), a.data()});
+                               }};
   const auto st = integrate_newmark(
       problem, {s.dt, outputs.back(), o.rho_inf}, outputs,
       [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);
   stats.rho_inf = o.rho_inf;
   stats.steps = st.steps;
   stats.residual_evals = st.load_evals;
+}
+
+/// IDA from rest over `outputs`. A moving beam is integrated shift by shift:
+/// IDA stops at each shift time, the state (u, u̇ and their derivatives) is
+/// shifted, and IDA restarts there (IDAReInit, order 1, the last step size).
+void integrate_ida(IdaSolver& solver, FeBeam& beam, const std::vector<double>& outputs,
+                   Observer& observe, const Progress& progress, FemStats& stats) {
+  const int n = beam.dofs();
+  std::vector<double> y(2 * static_cast<std::size_t>(n), 0.0), yp(y.size(), 0.0), segment;
+  double t0 = 0.0, step = 0.0;
+  std::size_t next = 0;
+  while (next < outputs.size()) {
+    double due = beam.next_shift_time(t0);
+    segment.clear();
+    while (next < outputs.size() && outputs[next] <= due * (1 + 1e-12))
+      segment.push_back(outputs[next++]);
+    const bool shifts = next < outputs.size();  // the run goes on past this shift
+    const std::size_t observed = segment.size();
+    if (shifts && (segment.empty() || segment.back() < due)) segment.push_back(due);
+    std::size_t k = 0;
+    const IdaStats st = solver.solve(
+        t0, y, yp, segment,
+        [&](double t, const double* yt, const double* ypt) {
+          if (k++ < observed) observe(t, yt);
+          progress(t);
+          if (k == segment.size()) {
+            std::copy(yt, yt + y.size(), y.begin());
+            std::copy(ypt, ypt + yp.size(), yp.begin());
+          }
+        },
+        step);
+    stats.steps += st.steps;
+    stats.residual_evals += st.residual_evals;
+    stats.jacobian_evals += st.jacobian_evals;
+    stats.linear_setups += st.linear_setups;
+    stats.nonlinear_iters += st.nonlinear_iters;
+    stats.nonlinear_conv_fails += st.nonlinear_conv_fails;
+    stats.error_test_fails += st.error_test_fails;
+    if (!shifts) break;
+    step = st.last_step;
+    t0 = segment.back();
+    shift_if_due(beam, t0, due, {y.data(), y.data() + n, yp.data(), yp.data() + n});
+  }
 }
 
 /// IDA's error weights: constant global scales (not |y_i|), computed once;
@@ -650,7 +749,7 @@ std::vector<double> ida_weights(const Model& md, const FemOptions& o, const FemS
   return ewt;
 }
 
-void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup& s,
+void run_ida(FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup& s,
              const std::vector<double>& outputs, Observer& observe, const Progress& progress,
              FemStats& stats) {
   const FirstOrderBeam dae(beam);
@@ -690,13 +789,8 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
     solver = std::make_unique<IdaSolver>(dae.pattern(), residual, jacobian, weights, io);
   }
   stats.ida_linear_solver = to_string(o.ida_linear_solver);
-  std::vector<double> zero(2 * n, 0.0);
-  IdaStats st;
   try {
-    st = solver->solve(0.0, zero, zero, outputs, [&](double t, const double* y, const double*) {
-      observe(t, y);
-      progress(t);
-    });
+    integrate_ida(*solver, beam, outputs, observe, progress, stats);
   } catch (const NumericalError& e) {
     if (std::string(e.what()).find("IDA_TOO_MUCH_WORK") == std::string::npos) throw;
     const bool at_cap = io.max_steps_between_outputs >= static_cast<long>(kMaxSteps);
@@ -708,13 +802,6 @@ void run_ida(const FeBeam& beam, const Model& md, const FemOptions& o, const Fem
                : fmt::format("fem.work_limit = {:g} DOF-steps over {} DOFs", o.work_limit, n),
         at_cap ? "" : "raise fem.work_limit, or "));
   }
-  stats.steps = st.steps;
-  stats.residual_evals = st.residual_evals;
-  stats.jacobian_evals = st.jacobian_evals;
-  stats.linear_setups = st.linear_setups;
-  stats.nonlinear_iters = st.nonlinear_iters;
-  stats.nonlinear_conv_fails = st.nonlinear_conv_fails;
-  stats.error_test_fails = st.error_test_fails;
 }
 
 }  // namespace
@@ -723,7 +810,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
   FemResult res;
   res.setup = plan(md, L, o);
   const FemSetup& s = res.setup;
-  const FeBeam beam(with_defect(md, o.defect), L, s.layout);
+  FeBeam beam(with_defect(md, o.defect), L, s.layout);
   res.stats.dofs = beam.dofs();
   res.stats.integrator = to_string(s.integrator);
   const std::vector<double> outputs = output_times(o, s);

@@ -26,9 +26,9 @@ OptionTable<FemOptions> make_table() {
            "8 ln(1e6) c_shear / absorb_length");
   t.choice("fem.integrator", &O::integrator, kIntegrators,
            "time integrator: SUNDIALS IDA (BDF order <= 2, KLU) or Newmark (average "
-           "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark above "
-           "1.5 sqrt(k_s/m), where IDA at its default rtol lags in phase, IDA below, Newmark when "
-           "fem.dt or fem.rho_inf is given (docs/fem.md)");
+           "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark (a "
+           "planned step count, the lower error per second measured; IDA is the independent "
+           "check, docs/fem.md)");
   t.choice("fem.ida_linear_solver", &O::ida_linear_solver, kIdaLinearSolvers,
            "IDA's Newton systems: velocities eliminated (n x n KLU) or the 2n x 2n Jacobian "
            "(SUNLinSol_KLU); same answer to round-off, \"reduced\" is faster");
@@ -63,6 +63,11 @@ OptionTable<FemOptions> make_table() {
            "width sigma, in element sizes, of the x1 filter (Gaussian, exact to second order) "
            "that removes the mesh-scale wave trailing a fast load; points within 4 sigma of the "
            "load are not filtered; 0 = off (docs/fem.md)");
+  t.choice("fem.domain", &O::domain, kDomains,
+           "the mesh: \"moving\" follows the load (elements dropped behind it and added at rest "
+           "ahead, so the beam is as long as the window, its buffers and layers), \"fixed\" is "
+           "one beam the load crosses; \"auto\": moving, fixed when the load stands still or "
+           "fixed-point histories are asked for (docs/fem.md)");
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

@@ -216,3 +216,132 @@ TEST(WaveFilter, RemovesTheMeshWaveBehindAFastLoad) {
   EXPECT_GT(unfiltered, 1e-2);  // the defect this filter exists for (else the test is moot)
   EXPECT_LT(filtered, 0.5e-2);  // with margin: half the gate
 }
+
+namespace {
+
+/// max |Q_a − Q_b| / max |Q_b| over the window, the largest of Φ, Ψ, M, V.
+double largest_difference(const fem::FemResult& a, const fem::FemResult& b) {
+  double worst = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    auto q = [k](const fem::SteadyPoint& p) {
+      const std::complex<double> all[4] = {p.Phi, p.Psi, p.M, p.V};
+      return all[k];
+    };
+    double num = 0.0, den = 0.0;
+    for (std::size_t j = 0; j < a.points.size(); ++j) {
+      num = std::max(num, std::abs(q(a.points[j]) - q(b.points[j])));
+      den = std::max(den, std::abs(q(b.points[j])));
+    }
+    worst = std::max(worst, num / den);
+  }
+  return worst;
+}
+
+fem::FemOptions on_domain(fem::FemOptions o, fem::Domain d) {
+  o.domain = d;
+  return o;
+}
+
+/// ½ u̇ᵀ M u̇ + ½ uᵀ K u.
+double energy(const fem::FeBeam& beam, const fem::Vector& u, const fem::Vector& v) {
+  return 0.5 * v.dot(beam.M() * v) + 0.5 * u.dot(beam.K() * u);
+}
+
+}  // namespace
+
+// The moving domain against the long fixed beam, with the same Newmark steps.
+// The shift is an exact re-indexing except at the two ends, so what differs
+// is what the ends change; measured 7.3e-8 (all four quantities). The bound,
+// kDomainTolerance, is 1e-3 of the gate's 1e-2.
+TEST(MovingDomain, SameAnswerAsTheLongBeam) {
+  constexpr double kDomainTolerance = 1e-5;
+  const Model m = rail(0.1);
+  const MovingLoad L = load(omega_r());
+  const auto moving =
+      fem::run_moving_load(m, L, on_domain(window5("newmark"), fem::Domain::moving));
+  const auto fixed = fem::run_moving_load(m, L, on_domain(window5("newmark"), fem::Domain::fixed));
+  EXPECT_EQ(moving.setup.layout.shift_elements, 1);
+  EXPECT_EQ(fixed.setup.layout.shift_elements, 0);
+  EXPECT_LT(moving.stats.dofs, 0.85 * fixed.stats.dofs);  // the load runs 42 m of 174
+  EXPECT_EQ(moving.stats.steps, fixed.stats.steps);
+  const double d = largest_difference(moving, fixed);
+  RecordProperty("moving_vs_fixed", std::to_string(d));
+  EXPECT_LT(d, kDomainTolerance);
+}
+
+// IDA stops at each shift (200 elements here, two in the run) and restarts
+// from the shifted state. Its answer moves by IDA's own time error, not by
+// the domain: measured 3.0e-4 against the fixed beam under IDA, where IDA's
+// error against the closed form is 3.9e-4 (fixed) and 1.0e-4 (moving). The
+// bound is the acceptance bar of this file.
+TEST(MovingDomain, IdaRestartsAtEachShiftAndStaysRight) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(omega_r());
+  const auto moving = fem::run_moving_load(m, L, on_domain(window5("ida"), fem::Domain::moving));
+  EXPECT_EQ(moving.setup.layout.shift_elements, fem::kIdaShiftElements);
+  EXPECT_LT(phi_error(moving, m, L, analytic::Formulation::corrected), kPhiTolerance);
+  const auto fixed = fem::run_moving_load(m, L, on_domain(window5("ida"), fem::Domain::fixed));
+  EXPECT_LT(largest_difference(moving, fixed), kPhiTolerance);
+}
+
+// Why the moving beam's front end is held (FeBeam::clamp_last_node): with a
+// free end, a shift puts an element between the moving last node and a new
+// one at rest, and adds its energy; held, the element added ahead is at rest
+// and the shift adds nothing (to round-off). A state that moves only near the
+// front end, so that nothing is dropped behind.
+TEST(MovingDomain, ShiftAddsNoEnergyAheadWhenTheFrontEndIsHeld) {
+  const Model m = rail(0.1);
+  fem::BeamLayout b;
+  b.h = 0.1;
+  b.length = 5.0;
+  b.absorb_length = 1.0;
+  b.absorb_strength = 100.0;
+  b.x_start = 2.0;
+  auto shifted_energy_ratio = [&](int shift_elements) {
+    b.shift_elements = shift_elements;
+    const fem::FeBeam beam(m, load(0.0), b);
+    const int n = beam.dofs();
+    fem::Vector u = fem::Vector::Zero(n), v = fem::Vector::Zero(n);
+    for (int i = n - 8; i < n - 2; ++i) u(i) = v(i) = 1e-3 * (1 + i % 3);  // held: the last node
+    if (shift_elements == 0) u(n - 2) = v(n - 2) = 1e-3;  // free: the last node moves too
+    const double before = energy(beam, u, v);
+    fem::shift_state(u.data(), n, 1);
+    fem::shift_state(v.data(), n, 1);
+    return energy(beam, u, v) / before;
+  };
+  EXPECT_NEAR(shifted_energy_ratio(1), 1.0, 1e-12);  // held front end: round-off
+  EXPECT_GT(shifted_energy_ratio(0), 1.01);          // free end: the shift adds energy
+  // Held means decoupled: the last node's rows are the identity's in M and K
+  // and zero in C, and no other row sees it, so a node at rest stays at rest.
+  b.shift_elements = 1;
+  const fem::FeBeam beam(m, load(0.0), b);
+  const int n = beam.dofs();
+  fem::Vector u = fem::Vector::LinSpaced(n, 1.0, 2.0);
+  const fem::Vector Mu = beam.M() * u, Ku = beam.K() * u, Cu = beam.C() * u;
+  for (int i = n - 2; i < n; ++i) {
+    EXPECT_EQ(Mu(i), u(i));
+    EXPECT_EQ(Ku(i), u(i));
+    EXPECT_EQ(Cu(i), 0.0);
+  }
+  fem::Vector e = fem::Vector::Zero(n);
+  e.tail(2).setOnes();
+  EXPECT_EQ((beam.K() * e).head(n - 2).norm(), 0.0);
+  EXPECT_EQ((beam.M() * e).head(n - 2).norm(), 0.0);
+}
+
+TEST(MovingDomain, RefusedWhereItCannotApplyAndAutoFallsBack) {
+  const Model m = rail(0.1);
+  auto o = on_domain(window5("newmark"), fem::Domain::moving);
+  MovingLoad still = load(0.0);
+  still.v = 0.0;
+  expect_input_error([&] { fem::plan(m, still, o); }, "fem.domain");
+  o.history_x = {10.0};
+  expect_input_error([&] { fem::plan(m, load(0.0), o); }, "fem.domain");
+  o.history_x.clear();
+  o.length = 500.0;
+  expect_input_error([&] { fem::plan(m, load(0.0), o); }, "fem.length");
+  auto a = window5("newmark");  // auto: fixed for fixed-point histories, moving otherwise
+  EXPECT_EQ(fem::plan(m, load(0.0), a).layout.shift_elements, 1);
+  a.history_x = {10.0};
+  EXPECT_EQ(fem::plan(m, load(0.0), a).layout.shift_elements, 0);
+}

@@ -104,7 +104,8 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "compare.periods",
                             "compare.t_min",
                             "fem.elements_per_wave",
-                            "fem.wave_filter"};
+                            "fem.wave_filter",
+                            "fem.domain"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 
@@ -190,15 +191,16 @@ TEST(CaseKeys, AutoIntegratorFollowsTheKeysGiven) {
   EXPECT_EQ(integrator({"fem.ida_linear_solver=full"}), fem::Integrator::ida);
   EXPECT_EQ(integrator({"fem.integrator=newmark", "fem.rtol=1e-6"}), fem::Integrator::newmark);
   EXPECT_EQ(field_of_error({"fem.rtol=1e-6", "fem.rho_inf=0.5"}), "fem.integrator");
-  // The planner: Newmark above 1.5 sqrt(k_s/m) or with a Newmark key, IDA below.
+  // The planner: Newmark, unless an IDA key was given.
   const auto rc = verify::resolve(kCase, {});
   const auto plan_of = [&](const std::vector<std::string>& sets) {
     const auto r = verify::resolve(kCase, sets);
     return fem::plan(r.c.model, r.load, verify::fem_options(r.c)).integrator;
   };
-  EXPECT_EQ(plan_of({}), fem::Integrator::ida);  // omega_r = 391.5 < 772 rad/s
+  EXPECT_EQ(plan_of({}), fem::Integrator::newmark);
   EXPECT_EQ(plan_of({"load.omega_ratio=4"}), fem::Integrator::newmark);
   EXPECT_EQ(plan_of({"fem.dt=2e-5"}), fem::Integrator::newmark);
+  EXPECT_EQ(plan_of({"fem.rtol=1e-6"}), fem::Integrator::ida);
 }
 
 TEST(CaseKeys, EveryBundledCaseResolves) {

@@ -36,6 +36,10 @@ struct BeamLayout {
   /// Test only (FemOptions::defect): the point force split linearly onto the two
   /// deflection DOFs, a deliberately worse load model for the gate's own test.
   bool linear_load_split = false;
+  /// A domain that follows the load (fem.domain): each time the load has
+  /// crossed this many elements the beam drops as many behind it and adds as
+  /// many, at rest, ahead (FeBeam::shift); 0: a fixed beam.
+  int shift_elements = 0;
 };
 
 /// Absorbing-layer damping rate a(x) [1/s] of the layout (a_max s³, s the
@@ -58,17 +62,31 @@ class FeBeam {
   const Model& model() const { return model_; }
   const MovingLoad& load() const { return load_; }
 
+  /// The load's position at t, in the fixed frame (x = 0 the beam's first
+  /// node at t = 0).
   double load_position(double t) const { return layout_.x_start + load_.v * t; }
+  /// Where the beam's first node is now [m]: 0 until shift() moves it.
+  double origin() const { return static_cast<double>(origin_elements_) * layout_.h; }
+  /// The node of the fixed-frame line (x = i h) that is the beam's first now.
+  long first_node() const { return origin_elements_; }
+  /// Moves the beam `elements` forward: node i now stands where node
+  /// i + elements stood. The matrices are the same (whole elements); the
+  /// caller moves the state (shift_state).
+  void shift(int elements) { origin_elements_ += elements; }
+  /// When the load has crossed layout().shift_elements elements since the
+  /// last shift (+inf for a fixed beam): the time of the next shift after t.
+  double next_shift_time(double t) const;
   double ramp(double t) const { return ramp_factor(layout_, t); }
   /// f(t) into `f` (resized to dofs() and zeroed first).
   void load_vector(double t, Vector& f) const;
   /// The non-zero part of f(t): entries first_dof … first_dof + 3 are `fe`.
   /// Returns false (and leaves the outputs alone) while the ramp is still zero.
   bool element_load(double t, int& first_dof, Vector4& fe) const;
-  /// Absorbing-layer damping rate a(x) [1/s].
+  /// Absorbing-layer damping rate a(x) [1/s], x from the beam's first node.
   double absorbing_rate(double x) const { return fem::absorbing_rate(layout_, x); }
 
-  /// Field values at x from the nodal vector u: w, θ, θ' and w' (element interpolation).
+  /// Field values at x (fixed frame) from the nodal vector u: w, θ, θ' and w'
+  /// (element interpolation).
   struct Field {
     double w, theta, dtheta, dw;
     double gamma;  ///< shear strain w' − θ recovered from element midpoints (see field())
@@ -84,8 +102,16 @@ class FeBeam {
   MovingLoad load_;
   BeamLayout layout_;
   TimoshenkoElement element_;
+  void clamp_last_node();
+
   int nodes_;
+  long origin_elements_ = 0;
   SparseMatrix M_, C_, K_;
 };
+
+/// The state's move for FeBeam::shift(elements), on one nodal vector of
+/// `dofs` values (called for u, u̇ and ü each): x_i ← x_{i + 2 elements}, the
+/// last 2 elements values zero (the beam ahead is at rest).
+void shift_state(double* x, int dofs, int elements);
 
 }  // namespace tbeam::fem

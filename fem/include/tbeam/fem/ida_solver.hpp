@@ -79,9 +79,11 @@ class IdaSolver {
   /// the ascending `outputs` (> t0). Throws NumericalError on IDA failure, with
   /// the time reached and IDA's flag. May be called again: each call starts
   /// afresh (IDAReInit) with the same callbacks and options; the statistics
-  /// returned are those of that call.
+  /// returned are those of that call. `init_step` > 0 replaces the options'
+  /// first step for this call (a restart that knows its step size).
   IdaStats solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
-                 const std::vector<double>& outputs, const Observer& observer);
+                 const std::vector<double>& outputs, const Observer& observer,
+                 double init_step = 0.0);
 
   struct Impl;
 

@@ -13,8 +13,7 @@ namespace tbeam::fem {
 
 inline constexpr double kAuto = kAutomatic;  ///< "choose from the case"
 
-/// `automatic` ("auto") is chosen by the planner from the load frequency
-/// (fem::plan: Newmark above kAutoNewmarkAbove × sqrt(k_s/m), IDA below) and
+/// `automatic` ("auto") is Newmark, for the reasons moving_load.hpp states,
 /// reported in the run's notes; the run itself is always IDA or Newmark.
 enum class Integrator { automatic, ida, newmark };
 inline constexpr Choice<Integrator> kIntegrators[] = {
@@ -26,6 +25,16 @@ inline constexpr Choice<Integrator> kIntegrators[] = {
 enum class IdaLinearSolver { reduced, full };
 inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
     {"reduced", IdaLinearSolver::reduced}, {"full", IdaLinearSolver::full}};
+
+/// The mesh: `fixed` is one beam as long as the whole run (the load crosses
+/// it); `moving` keeps only the window's buffers and layers and follows the
+/// load, dropping elements behind it and adding them, at rest, ahead (whole
+/// elements at a time, so the matrices never change; moving_load.hpp);
+/// `auto` is `moving` unless the load stands still or fixed-point histories
+/// (FemOptions::history_x) are asked for.
+enum class Domain { automatic, moving, fixed };
+inline constexpr Choice<Domain> kDomains[] = {
+    {"auto", Domain::automatic}, {"moving", Domain::moving}, {"fixed", Domain::fixed}};
 
 /// Test only: `linear_load_split` distributes the force linearly onto the
 /// deflection DOFs; `foundation_damping_sign` flips c_d in the FE model;
@@ -51,6 +60,9 @@ inline const char* to_string(Integrator x) {
 }
 inline const char* to_string(IdaLinearSolver x) {
   return choice_name(kIdaLinearSolvers, x);
+}
+inline const char* to_string(Domain x) {
+  return choice_name(kDomains, x);
 }
 inline const char* to_string(Defect x) {
   return choice_name(kDefects, x);
@@ -85,6 +97,7 @@ struct FemOptions {
   /// Width σ (in element sizes h) of the moving-frame filter that removes the
   /// mesh-scale wave trailing a fast load (moving_load.hpp); 0: off.
   double wave_filter = 0.7;
+  Domain domain = Domain::automatic;
   Defect defect = Defect::none;
 
   // Not case keys: set by commands.
