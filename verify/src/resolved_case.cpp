@@ -151,7 +151,8 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                  {"absorb_length", L.absorb_length},
                  {"absorb_strength", L.absorb_strength},
                  {"x_start", L.x_start},
-                 {"ramp", L.ramp}};
+                 {"ramp", L.ramp},
+                 {"shift_elements", L.shift_elements}};
   j["time"] = {{"t_sample", r.setup.t_sample},
                {"t_end", r.setup.t_end},
                {"sample_dt", r.setup.sample_dt},
