@@ -141,11 +141,13 @@ void announce_plan(const fem::FemSetup& s) {
   for (const auto& w : s.warnings) std::cerr << "tbeam: warning: " << w << '\n';
   std::string why;  // the note of fem.integrator = auto, if it chose
   for (const auto& n : s.notes)
-    if (n.find("(auto)") != std::string::npos) why = " — " + n;
+    if (n.rfind("fem.integrator = ", 0) == 0 && n.find("(auto)") != std::string::npos)
+      why = " — " + n;
   std::cerr << fmt::format(
-      "tbeam: FE plan: {}, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted ~{:.1f} s of FE "
-      "time{}\n",
-      to_string(s.integrator), s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds, why);
+      "tbeam: FE plan: {}, {} beam, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
+      "~{:.1f} s of FE time{}\n",
+      to_string(s.integrator), s.layout.shift_elements > 0 ? "moving" : "fixed", s.work.dofs,
+      s.work.steps, s.t_end, s.work.predicted_seconds, why);
 }
 
 bool progress_wanted() {

@@ -184,10 +184,9 @@ std::array<double, kQuantities> amplitudes(const Series& s) {
 template <class InWindow, class Sample>
 SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
                                const std::vector<double>& x1, const PeriodFit<4>& fit,
-                               const Series& s, const InWindow& in_window, const Sample& sample,
-                               double exclude) {
+                               const Series& s, const std::array<double, kQuantities>& scale,
+                               const InWindow& in_window, const Sample& sample, double exclude) {
   SteadyEvidence e;
-  const auto scale = amplitudes(s);
   std::vector<std::array<double, 4>> offsets(x1.size());  // one 3 × 3 solve per point
   for (std::size_t j = 0; j < x1.size(); ++j) {
     offsets[j] = fit.offset(j);
@@ -219,10 +218,9 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
 /// The largest |Q_first − Q_second| / scale over x1 (outside `exclude`); NaN
 /// when a half holds fewer than kMinHalfSamples samples.
 std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const PeriodFit<4>& second,
-                                           const Series& s, const std::vector<double>& x1,
-                                           double exclude) {
+                                           const std::array<double, kQuantities>& scale,
+                                           const std::vector<double>& x1, double exclude) {
   std::array<double, kQuantities> drift = {0, 0, 0, 0};
-  const auto scale = amplitudes(s);
   if (first.samples() < kMinHalfSamples || second.samples() < kMinHalfSamples) {
     drift.fill(std::numeric_limits<double>::quiet_NaN());  // not measured: never a pass
     return drift;
@@ -282,8 +280,9 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
   }
   s.present = {true, h.has_theta, h.has_M, h.has_V};
   if (evidence) {
-    *evidence = steady_evidence(h, L, x1, fit, s, in_window, sample, exclude);
-    evidence->drift = half_drift(first, second, s, x1, exclude);
+    const auto scale = amplitudes(s);
+    *evidence = steady_evidence(h, L, x1, fit, s, scale, in_window, sample, exclude);
+    evidence->drift = half_drift(first, second, scale, x1, exclude);
   }
   return s;
 }

@@ -444,9 +444,9 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
   const int chunk = o.integrator == Integrator::newmark ? 1 : kIdaShiftElements;
   if (chunk >= std::ceil(run / h)) {
     s.notes.push_back(fmt::format(
-        "fem.domain = \"fixed\" (auto): the load runs {:.4g} m, not more than one shift of {} "
+        "fem.domain = \"fixed\"{}: the load runs {:.4g} m, not more than one shift of {} "
         "elements",
-        run, chunk));
+        o.domain == Domain::automatic ? " (auto)" : " (\"moving\" asked for)", run, chunk));
     return 0;
   }
   s.notes.push_back(fmt::format(
@@ -456,8 +456,8 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
   return chunk;
 }
 
-/// The integrator that runs: the one asked for, or for "auto" Newmark
-/// (kAutoIntegrator's reasons), with the note that says so.
+/// The integrator that runs: the one asked for, or for "auto" Newmark (why:
+/// moving_load.hpp, above kIdaShiftElements), with the note that says so.
 Integrator chosen_integrator(const FemOptions& o, FemSetup& s) {
   if (o.integrator != Integrator::automatic) return o.integrator;
   s.notes.push_back(

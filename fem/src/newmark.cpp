@@ -155,8 +155,8 @@ NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptio
       observer(t, u, v);
       ++next;
     }
-    if (problem.after_step && problem.after_step(t, u, v, a)) {
-      load(t, f);  // f_n in the new indexing, for the next step's balance
+    if (problem.after_step && problem.after_step(t, u, v, a) && af != 0.0) {
+      load(t, f);  // f_n in the new indexing, for the next step's balance (f_old)
       ++st.load_evals;
     }
     if (progress && k % progress_every == 0) progress(t);

@@ -66,8 +66,8 @@ OptionTable<FemOptions> make_table() {
   t.choice("fem.domain", &O::domain, kDomains,
            "the mesh: \"moving\" follows the load (elements dropped behind it and added at rest "
            "ahead, so the beam is as long as the window, its buffers and layers), \"fixed\" is "
-           "one beam the load crosses; \"auto\": moving, fixed when the load stands still or "
-           "fixed-point histories are asked for (docs/fem.md)");
+           "one beam the load crosses; \"auto\": moving, fixed when the load stands still, "
+           "fixed-point histories are asked for or fem.length is given (docs/fem.md)");
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

@@ -161,6 +161,25 @@ TEST(Cli, FemCsvJsonAndHistoryContracts) {
   fs::remove_all(dir);
 }
 
+// The plan line before a run names the integrator, the beam, and why "auto"
+// chose the integrator (not another automatic choice's note: it once quoted
+// the domain's).
+TEST(Cli, ThePlanLineNamesIntegratorBeamAndWhy) {
+  const fs::path dir = scratch_dir();
+  const std::string out = (dir / "fem.csv").string();
+  const auto moving = run("fem " + kCase + " --x1 -2:2:1 --csv " + out);
+  ASSERT_EQ(moving.code, 0) << moving.err;
+  EXPECT_NE(moving.err.find("tbeam: FE plan: newmark, moving beam, "), std::string::npos)
+      << moving.err;
+  EXPECT_NE(moving.err.find(" — fem.integrator = \"newmark\" (auto): "), std::string::npos)
+      << moving.err;
+  const auto fixed = run("fem " + kCase + " --set fem.domain=fixed --x1 -2:2:1 --csv " + out);
+  ASSERT_EQ(fixed.code, 0) << fixed.err;
+  EXPECT_NE(fixed.err.find("tbeam: FE plan: newmark, fixed beam, "), std::string::npos)
+      << fixed.err;
+  fs::remove_all(dir);
+}
+
 TEST(Cli, FemBadInputNamesTheKeyAndWritesNothing) {
   const fs::path dir = scratch_dir();
   const std::string out = (dir / "fem.csv").string();

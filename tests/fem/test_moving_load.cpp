@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
@@ -237,6 +238,13 @@ double largest_difference(const fem::FemResult& a, const fem::FemResult& b) {
   return worst;
 }
 
+/// A figure for RecordProperty, in exponent form (std::to_string prints 0.000000).
+std::string sci(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", x);
+  return text;
+}
+
 fem::FemOptions on_domain(fem::FemOptions o, fem::Domain d) {
   o.domain = d;
   return o;
@@ -251,7 +259,8 @@ double energy(const fem::FeBeam& beam, const fem::Vector& u, const fem::Vector& 
 
 // The moving domain against the long fixed beam, with the same Newmark steps.
 // The shift is an exact re-indexing except at the two ends, so what differs
-// is what the ends change; measured 7.3e-8 (all four quantities). The bound,
+// is what the ends change; measured here 4.2e-8 (|x1| <= 5 m, all four
+// quantities; 7.3e-8 on the default window, docs/fem.md). The bound,
 // kDomainTolerance, is 1e-3 of the gate's 1e-2.
 TEST(MovingDomain, SameAnswerAsTheLongBeam) {
   constexpr double kDomainTolerance = 1e-5;
@@ -265,30 +274,36 @@ TEST(MovingDomain, SameAnswerAsTheLongBeam) {
   EXPECT_LT(moving.stats.dofs, 0.85 * fixed.stats.dofs);  // the load runs 42 m of 174
   EXPECT_EQ(moving.stats.steps, fixed.stats.steps);
   const double d = largest_difference(moving, fixed);
-  RecordProperty("moving_vs_fixed", std::to_string(d));
+  RecordProperty("moving_vs_fixed", sci(d));
   EXPECT_LT(d, kDomainTolerance);
 }
 
 // IDA stops at each shift (200 elements here, two in the run) and restarts
 // from the shifted state. Its answer moves by IDA's own time error, not by
-// the domain: measured 3.0e-4 against the fixed beam under IDA, where IDA's
-// error against the closed form is 3.9e-4 (fixed) and 1.0e-4 (moving). The
-// bound is the acceptance bar of this file.
+// the domain (Newmark's moving and fixed beams agree to 4e-8, above): measured
+// here 1.8e-4 against the fixed beam under IDA, and Φ 1.7e-3 against the
+// closed form (load point included). The bound is the acceptance bar of this
+// file.
 TEST(MovingDomain, IdaRestartsAtEachShiftAndStaysRight) {
   const Model m = rail(0.1);
   const MovingLoad L = load(omega_r());
   const auto moving = fem::run_moving_load(m, L, on_domain(window5("ida"), fem::Domain::moving));
   EXPECT_EQ(moving.setup.layout.shift_elements, fem::kIdaShiftElements);
-  EXPECT_LT(phi_error(moving, m, L, analytic::Formulation::corrected), kPhiTolerance);
+  const double e = phi_error(moving, m, L, analytic::Formulation::corrected);
+  RecordProperty("phi_error_moving", sci(e));
+  EXPECT_LT(e, kPhiTolerance);
   const auto fixed = fem::run_moving_load(m, L, on_domain(window5("ida"), fem::Domain::fixed));
-  EXPECT_LT(largest_difference(moving, fixed), kPhiTolerance);
+  const double d = largest_difference(moving, fixed);
+  RecordProperty("moving_vs_fixed", sci(d));
+  EXPECT_LT(d, kPhiTolerance);
 }
 
 // Why the moving beam's front end is held (FeBeam::clamp_last_node): with a
 // free end, a shift puts an element between the moving last node and a new
 // one at rest, and adds its energy; held, the element added ahead is at rest
 // and the shift adds nothing (to round-off). A state that moves only near the
-// front end, so that nothing is dropped behind.
+// front end, so that nothing is dropped behind. (The energy ratios show the
+// mechanism; what fails without the hold is the decoupling checked last.)
 TEST(MovingDomain, ShiftAddsNoEnergyAheadWhenTheFrontEndIsHeld) {
   const Model m = rail(0.1);
   fem::BeamLayout b;

@@ -192,7 +192,6 @@ TEST(CaseKeys, AutoIntegratorFollowsTheKeysGiven) {
   EXPECT_EQ(integrator({"fem.integrator=newmark", "fem.rtol=1e-6"}), fem::Integrator::newmark);
   EXPECT_EQ(field_of_error({"fem.rtol=1e-6", "fem.rho_inf=0.5"}), "fem.integrator");
   // The planner: Newmark, unless an IDA key was given.
-  const auto rc = verify::resolve(kCase, {});
   const auto plan_of = [&](const std::vector<std::string>& sets) {
     const auto r = verify::resolve(kCase, sets);
     return fem::plan(r.c.model, r.load, verify::fem_options(r.c)).integrator;

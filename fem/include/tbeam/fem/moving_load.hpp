@@ -76,20 +76,21 @@ struct FemSetup {
   Integrator integrator = Integrator::ida;  ///< the one that runs (never automatic)
 };
 
-/// fem.integrator = "auto" is Newmark (average acceleration). Measured on the
-/// paper's rail (docs/fem.md): its step count is planned (IDA's is not, and at
-/// low damping it ran out of steps), a moving domain shifts under it at no
-/// cost (IDA restarts at each shift), a DOF-step costs about half IDA's, and
-/// at the defaults its error is lower (default case: Φ 8.0e-5 against 3.9e-4
-/// with IDA at rtol 1e-5; above 1.5 sqrt(k_s/m) IDA also lags in phase). The
-/// reason IDA had been the choice below that frequency — the mesh-scale wave
-/// trailing a fast load in V — is removed by fem.wave_filter (v = 500 m/s,
-/// ω = 4 ω_r: V 1.07e-3 with Newmark, 8.9e-4 with IDA). IDA stays the
-/// independent check of the time integration (fem.integrator = "ida").
+// Why fem.integrator = "auto" is Newmark (average acceleration). Measured on the
+// paper's rail (docs/fem.md): its step count is planned (IDA's is not, and at
+// low damping it ran out of steps), a moving domain shifts under it at no
+// cost (IDA restarts at each shift), a DOF-step costs about half IDA's, and
+// at the defaults its error is lower (default case: Φ 8.0e-5 against 3.9e-4
+// with IDA at rtol 1e-5; above 1.5 sqrt(k_s/m) IDA also lags in phase). The
+// reason IDA had been the choice below that frequency — the mesh-scale wave
+// trailing a fast load in V — is removed by fem.wave_filter (v = 500 m/s,
+// ω = 4 ω_r: V 1.07e-3 with Newmark, 8.9e-4 with IDA). IDA stays the
+// independent check of the time integration (fem.integrator = "ida").
 
-/// fem.domain = "moving" with IDA: elements shifted at once (IDA restarts
-/// after each shift, so a shift is a few dozen steps of overhead; Newmark
-/// shifts one element at a time at no cost but a copy). docs/fem.md.
+/// fem.domain = "moving" with IDA: elements shifted at once. IDA restarts
+/// after each shift at order 1, and a restart cost ~600 steps on the default
+/// case (9106 steps with two shifts against 7898 on the fixed beam); Newmark
+/// shifts one element at a time at no cost but a copy. docs/fem.md.
 inline constexpr int kIdaShiftElements = 200;
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);

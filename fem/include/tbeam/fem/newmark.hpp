@@ -45,8 +45,10 @@ struct NewmarkProblem {
   /// Optional, after each step and its outputs: after_step(t, u, u̇, ü) may
   /// move the state (a mesh that follows the load re-indexes it; the matrices
   /// must be the same in the new indexing) and returns true when it did, so
-  /// that f(t) is evaluated again in the new indexing.
-  std::function<bool(double, Eigen::VectorXd&, Eigen::VectorXd&, Eigen::VectorXd&)> after_step;
+  /// that f(t), where the next step reads it (α_f ≠ 0), is evaluated again in
+  /// the new indexing.
+  std::function<bool(double, Eigen::VectorXd&, Eigen::VectorXd&, Eigen::VectorXd&)> after_step =
+      nullptr;
 };
 
 struct NewmarkOptions {

@@ -30,8 +30,8 @@ inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
 /// it); `moving` keeps only the window's buffers and layers and follows the
 /// load, dropping elements behind it and adding them, at rest, ahead (whole
 /// elements at a time, so the matrices never change; moving_load.hpp);
-/// `auto` is `moving` unless the load stands still or fixed-point histories
-/// (FemOptions::history_x) are asked for.
+/// `auto` is `moving` unless the load stands still, fixed-point histories
+/// (FemOptions::history_x) are asked for, or fem.length is given.
 enum class Domain { automatic, moving, fixed };
 inline constexpr Choice<Domain> kDomains[] = {
     {"auto", Domain::automatic}, {"moving", Domain::moving}, {"fixed", Domain::fixed}};
