@@ -9,36 +9,82 @@
 
 namespace tbeam::fem {
 
+namespace {
+
+/// Whole elements of `h_name` = h in `what` = length (at least `min`), or an
+/// InputError naming fem.h.
+long whole_elements(double length, double h, const char* what, const char* h_name, double min) {
+  const double ne_real = length / h;
+  if (!(ne_real >= min && ne_real < 1e9))
+    throw InputError("fem.h", fmt::format("{} = {} m over {} = {} m is {} elements; allowed range "
+                                          "[{}, 1e9)",
+                                          what, length, h_name, h, ne_real, min));
+  const long ne = std::lround(ne_real);
+  if ((min > 0 && ne < 1) || std::abs(ne_real - static_cast<double>(ne)) > 1e-9 * ne_real)
+    throw InputError("fem.h", fmt::format("{} = {} m must be a whole number of elements of {} = "
+                                          "{} m",
+                                          what, length, h_name, h));
+  return ne;
+}
+
+}  // namespace
+
+long layout_nodes(const BeamLayout& b) {
+  const int r = std::max(b.coarse_factor, 1);
+  const long coarse = b.coarse_length > 0 ? std::lround(b.coarse_length / (r * b.h)) : 0;
+  return coarse + std::lround((b.length - b.coarse_length) / b.h) + 1;
+}
+
 FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout)
-    : model_(model), load_(load), layout_(layout), element_(model, layout.h) {
-  const double ne_real = layout.length / layout.h;
-  if (!(ne_real >= 1.0 && ne_real < 1e9))
-    throw InputError("fem.h", fmt::format("fem.length = {} m over fem.h = {} m is {} elements; "
-                                          "allowed range [1, 1e9)",
-                                          layout.length, layout.h, ne_real));
-  const auto ne = static_cast<int>(std::llround(ne_real));
-  if (ne < 1 || std::abs(ne_real - ne) > 1e-9 * ne_real)
-    throw InputError(
-        "fem.h", fmt::format("fem.length = {} m must be a whole number of elements of fem.h = {} m",
-                             layout.length, layout.h));
-  nodes_ = ne + 1;
-  const Matrix4 Ke =
-      element_.stiffness() + model.ks * element_.winkler() - model.N * element_.geometric();
-  const Matrix4 Me = element_.mass();
-  const Matrix4 Wm = model.m * element_.winkler() + model.J * element_.rotary();  // m, J weighted
+    : model_(model),
+      load_(load),
+      layout_(layout),
+      element_(model, layout.h),
+      coarse_(model, std::max(layout.coarse_factor, 1) * layout.h) {
+  const int r = layout.coarse_factor;
+  if (r < 1 || (r > 1 && layout.shift_elements % r != 0) || !(layout.coarse_length >= 0.0) ||
+      !(layout.coarse_length < layout.length))
+    throw std::logic_error(
+        "FeBeam: a graded layout needs coarse_factor >= 1, shift_elements a "
+        "multiple of it and 0 <= coarse_length < length");
+  const long coarse = whole_elements(layout.coarse_length, r * layout.h, "the coarse zone",
+                                     "coarse_factor × fem.h", 0.0);
+  const long fine =
+      whole_elements(layout.length - layout.coarse_length, layout.h, "fem.length", "fem.h", 1.0);
+  coarse_elements_ = static_cast<int>(coarse);
+  nodes_ = static_cast<int>(coarse + fine + 1);
+  assemble();
+  if (layout.shift_elements > 0) clamp_last_node();
+}
+
+// Element matrices of each zone scattered onto DOFs 2e … 2e + 3.
+void FeBeam::assemble() {
+  const Model& model = model_;
+  auto stiffness = [&](const TimoshenkoElement& el) -> Matrix4 {
+    return el.stiffness() + model.ks * el.winkler() - model.N * el.geometric();
+  };
+  auto weighted = [&](const TimoshenkoElement& el) -> Matrix4 {  // m, J weighted
+    return model.m * el.winkler() + model.J * el.rotary();
+  };
+  const Matrix4 Ke[2] = {stiffness(element_), stiffness(coarse_)};
+  const Matrix4 Me[2] = {element_.mass(), coarse_.mass()};
+  const Matrix4 Wm[2] = {weighted(element_), weighted(coarse_)};
+  const Matrix4 We[2] = {element_.winkler(), coarse_.winkler()};
   std::vector<Eigen::Triplet<double>> tm, tc, tk;
+  const int ne = elements();
   const auto entries = 16 * static_cast<std::size_t>(ne);
   tm.reserve(entries);
   tc.reserve(entries);
   tk.reserve(entries);
   for (int e = 0; e < ne; ++e) {
-    const double a = absorbing_rate((e + 0.5) * layout.h);
-    const Matrix4 Ce = model.cd * element_.winkler() + a * Wm;
+    const int z = e < coarse_elements_ ? 1 : 0;
+    const double a = absorbing_rate(node_x(e) + 0.5 * element(e).length());
+    const Matrix4 Ce = model.cd * We[z] + a * Wm[z];
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const int gi = 2 * e + i, gj = 2 * e + j;
-        tm.emplace_back(gi, gj, Me(i, j));
-        tk.emplace_back(gi, gj, Ke(i, j));
+        tm.emplace_back(gi, gj, Me[z](i, j));
+        tk.emplace_back(gi, gj, Ke[z](i, j));
         tc.emplace_back(gi, gj, Ce(i, j));  // kept even where zero: one pattern for all three
       }
   }
@@ -49,7 +95,24 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   M_.setFromTriplets(tm.begin(), tm.end());
   C_.setFromTriplets(tc.begin(), tc.end());
   K_.setFromTriplets(tk.begin(), tk.end());
-  if (layout.shift_elements > 0) clamp_last_node();
+}
+
+double FeBeam::node_x(int i) const {
+  if (i <= coarse_elements_) return i * coarse_.length();
+  return layout_.coarse_length + (i - coarse_elements_) * layout_.h;
+}
+
+int FeBeam::element_at(double x, double& xi) const {
+  if (coarse_elements_ > 0 && x < layout_.coarse_length) {
+    const double g = x / coarse_.length();
+    const int e = std::clamp(static_cast<int>(std::floor(g)), 0, coarse_elements_ - 1);
+    xi = g - e;
+    return e;
+  }
+  const double g = (x - layout_.coarse_length) / layout_.h;
+  const int k = std::clamp(static_cast<int>(std::floor(g)), 0, elements() - coarse_elements_ - 1);
+  xi = g - k;
+  return coarse_elements_ + k;
 }
 
 // A moving beam's front end is held at rest (w = θ = 0), the state the nodes
@@ -72,12 +135,17 @@ void FeBeam::clamp_last_node() {
 }
 
 double absorbing_rate(const BeamLayout& layout, double x) {
-  const double La = layout.absorb_length;
-  if (!(La > 0.0)) return 0.0;
-  const double depth = std::max(La - x, x - (layout.length - La));
-  if (depth <= 0.0) return 0.0;
-  const double s = std::min(depth / La, 1.0);
-  return layout.absorb_strength * s * s * s;
+  // Each layer a_max s³ over its own length, a_max scaled by rear/front so that
+  // both attenuate alike (∫a dx = a_max La/4).
+  const double rear = layout.absorb_length;
+  const double front = layout.absorb_length_front > 0 ? layout.absorb_length_front : rear;
+  if (!(rear > 0.0)) return 0.0;
+  auto rate = [&](double depth, double La) {
+    if (depth <= 0.0) return 0.0;
+    const double s = std::min(depth / La, 1.0);
+    return layout.absorb_strength * (rear / La) * s * s * s;
+  };
+  return std::max(rate(rear - x, rear), rate(x - (layout.length - front), front));
 }
 
 double ramp_factor(const BeamLayout& layout, double t) {
@@ -98,41 +166,63 @@ bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
   const double r = ramp(t);
   if (r == 0.0) return false;
   const double x = load_position(t) - origin();
-  const double ne = nodes_ - 1;
-  const double xi_global = x / layout_.h;
-  if (!(xi_global >= 0.0 && xi_global <= ne))
+  if (!(x >= 0.0 && x <= node_x(nodes_ - 1)))
     throw NumericalError(
         fmt::format("the load left the beam at t = {} s (x = {} m, beam [{}, {}] m)", t,
                     x + origin(), origin(), origin() + layout_.length));
-  const int e = std::min(static_cast<int>(std::floor(xi_global)), nodes_ - 2);
-  const double xi = xi_global - e;
+  double xi = 0.0;
+  const int e = element_at(x, xi);
+  const TimoshenkoElement& el = element(e);
   const double c = std::cos(load_.omega * t) * r;
   if (layout_.linear_load_split) {
     fe.setZero();
     fe(0) = load_.F0 * c * (1.0 - xi);
     fe(2) = load_.F0 * c * xi;
   } else {
-    fe = load_.F0 * c * element_.deflection(xi);
+    fe = load_.F0 * c * el.deflection(xi);
   }
-  fe += load_.M0 * c * element_.rotation(xi);
+  fe += load_.M0 * c * el.rotation(xi);
   first_dof = 2 * e;
   return true;
 }
 
 FeBeam::Field FeBeam::field(const Vector& u, double x) const {
-  const double xi_global = (x - origin()) / layout_.h;
-  const int e = std::clamp(static_cast<int>(std::floor(xi_global)), 0, nodes_ - 2);
-  const double xi = xi_global - e;
+  const double xb = x - origin();
+  double xi = 0.0;
+  const int e = element_at(xb, xi);
+  const TimoshenkoElement& el = element(e);
   const Vector4 ue = u.segment<4>(2 * e);
-  auto midpoint_gamma = [&](int k) { return element_.midpoint_shear().dot(u.segment<4>(2 * k)); };
-  const int other = xi < 0.5 ? std::max(e - 1, 0) : std::min(e + 1, nodes_ - 2);
+  auto midpoint = [&](int k) { return node_x(k) + 0.5 * element(k).length(); };
+  auto midpoint_gamma = [&](int k) { return element(k).midpoint_shear().dot(u.segment<4>(2 * k)); };
+  const int other = xi < 0.5 ? std::max(e - 1, 0) : std::min(e + 1, elements() - 1);
   double gamma = midpoint_gamma(e);
   if (other != e) {
-    const double s = std::abs(xi - 0.5);  // distance to e's midpoint, in elements
+    const double s = (xb - midpoint(e)) / (midpoint(other) - midpoint(e));
     gamma = (1.0 - s) * gamma + s * midpoint_gamma(other);
   }
-  return {element_.deflection(xi).dot(ue), element_.rotation(xi).dot(ue),
-          element_.rotation_slope(xi).dot(ue), element_.deflection_slope(xi).dot(ue), gamma};
+  return {el.deflection(xi).dot(ue), el.rotation(xi).dot(ue), el.rotation_slope(xi).dot(ue),
+          el.deflection_slope(xi).dot(ue), gamma};
+}
+
+int FeBeam::node_at(double x) const {
+  double xi = 0.0;
+  const int e = element_at(x, xi);
+  const double tol = 0.1 * layout_.h;
+  if (std::abs(x - node_x(e)) <= tol) return e;
+  if (std::abs(x - node_x(e + 1)) <= tol) return e + 1;
+  return -1;
+}
+
+void FeBeam::shift_state(double* x, int elements) const {
+  if (coarse_elements_ == 0) return fem::shift_state(x, dofs(), elements);
+  // Node i now stands where the old beam had node_x(i) + elements h: a node
+  // of the old beam stands there (whole coarse elements), ahead of i, so the
+  // copy runs forward in place; beyond the old beam's end the state is zero.
+  const double d = elements * layout_.h;
+  for (int i = 0; i < nodes_; ++i) {
+    const int j = node_at(node_x(i) + d);
+    for (int k = 0; k < 2; ++k) x[2 * i + k] = j >= 0 ? x[2 * j + k] : 0.0;
+  }
 }
 
 double FeBeam::next_shift_time(double t) const {

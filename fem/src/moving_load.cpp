@@ -156,19 +156,52 @@ std::vector<cplx> pde_wave_numbers(const Model& md, const MovingLoad& L) {
 namespace {
 
 /// The moving-frame wave numbers' scales that size the run.
+/// (A root with Re p < 0 decays ahead of the load, x1 → +∞: the front's;
+/// Re p > 0 behind it: the rear's.)
 struct Scales {
   double pmax = 0, kmin = 1e300, decay_front = 1e300, decay_rear = 1e300;
+  double pmax_rear = 0;       ///< max |p| of the rear's roots
+  double kmin_front = 1e300;  ///< the front's longest wave, min |Im p|
 };
 
 Scales wave_scales(const Model& md, const MovingLoad& L) {
   Scales c;
   for (cplx q : pde_wave_numbers(md, L)) {
     c.pmax = std::max(c.pmax, std::abs(q));
-    if (std::abs(q.imag()) > 1e-12 * std::abs(q)) c.kmin = std::min(c.kmin, std::abs(q.imag()));
-    if (q.real() < 0) c.decay_front = std::min(c.decay_front, -q.real());
-    if (q.real() > 0) c.decay_rear = std::min(c.decay_rear, q.real());
+    const bool wave = std::abs(q.imag()) > 1e-12 * std::abs(q);
+    if (wave) c.kmin = std::min(c.kmin, std::abs(q.imag()));
+    if (q.real() < 0) {
+      c.decay_front = std::min(c.decay_front, -q.real());
+      if (wave) c.kmin_front = std::min(c.kmin_front, std::abs(q.imag()));
+    } else {
+      c.decay_rear = std::min(c.decay_rear, q.real());
+      c.pmax_rear = std::max(c.pmax_rear, std::abs(q));
+    }
   }
   return c;
+}
+
+/// The smallest wavenumber [1/m] of a free wave of the undamped beam (fixed
+/// frame, lower branch) whose group velocity reaches v: the longest wave that
+/// can outrun the load and so reach a moving beam's front end. Lower branch of
+///   (S k² + k_s − m ω²)(EI k² + k'AG − J ω²) = (k'AG k)²,  S = k'AG − N,
+/// its group velocity rising from 0 (k → 0) towards the shear-wave speed; a
+/// log-spaced scan of k, 0 when even k = 1e-3 1/m outruns v. (The upper,
+/// rotational branch starts at √(k'AG/J) ≈ 2e4 rad/s on the rail, far above
+/// the load and the ramp; its waves are not counted.)
+double outrunning_wavenumber(const Model& md, double v) {
+  const double S = md.kAG() - md.N, G = md.kAG(), EI = md.EI();
+  auto omega = [&](double k) {
+    const double a = md.m * md.J, b = -(md.m * (EI * k * k + G) + md.J * (S * k * k + md.ks));
+    const double c0 = (S * k * k + md.ks) * (EI * k * k + G) - G * G * k * k;
+    const double d = std::sqrt(std::max(b * b - 4 * a * c0, 0.0));
+    return std::sqrt(std::max((-b - d) / (2 * a), 0.0));  // the lower root in ω²
+  };
+  for (double k = 1e-3; k < 1e4; k *= 1.01) {
+    const double dk = 1e-4 * k;
+    if ((omega(k + dk) - omega(k - dk)) / (2 * dk) >= v) return k / 1.01;
+  }
+  return 1e4;
 }
 
 /// |F0| β/(2k_s) + |M0| β²/k_s, the static deflection scale of the tolerances.
@@ -242,6 +275,23 @@ double absorb_length(const FemOptions& o, const Scales& c, FemSetup& s) {
   s.notes.push_back(
       fmt::format("fem.absorb_length = {:.4g} m: 3 × longest wavelength {:.4g} m", La, lambda_max));
   return La;
+}
+
+/// A moving beam's front layer: only waves faster than the load reach its
+/// front end — the front's steady waves and free waves whose group velocity
+/// exceeds v — so 3 × the longest of those, within [10, La] m; La (both ends
+/// alike) for a fixed beam or a given fem.absorb_length. Its peak damping is
+/// raised by La / front so that both layers attenuate alike (a_max La/4).
+double front_absorb_length(const FemOptions& o, const Model& md, const MovingLoad& L,
+                           const Scales& c, double La, bool moving, FemSetup& s) {
+  if (!moving || !std::isnan(o.absorb_length)) return La;
+  const double k = std::min(c.kmin_front, outrunning_wavenumber(md, L.v));
+  const double front = std::clamp(3.0 * 2 * M_PI / k, 10.0, La);
+  if (front < La)
+    s.notes.push_back(
+        fmt::format("front layer {:.4g} m: 3 × the longest wave that outruns the load, {:.4g} m",
+                    front, 2 * M_PI / k));
+  return front;
 }
 
 /// Attenuation e^{−∫a/(2 c) dx} over the layer for waves up to the shear-wave
@@ -371,8 +421,9 @@ void check_ramp_and_export(const FemOptions& o, double h, int nsamples, const Fe
 }
 
 /// Layers, buffers and the run, or fem.length (at least that long).
-double beam_length(const FemOptions& o, double La, double rear, double front, double run) {
-  const double length = La + rear + run + front + La;
+double beam_length(const FemOptions& o, double La, double La_front, double rear, double front,
+                   double run) {
+  const double length = La + rear + run + front + La_front;
   if (std::isnan(o.length)) return length;
   if (o.length < length)
     throw InputError(
@@ -401,7 +452,8 @@ void check_size_and_work(const FemOptions& o, double ne, double length, const Fe
                                            "numbers and damping)"
                                          : ""));
   }
-  const double work = 2.0 * (ne + 1.0) * (s.t_end / s.dt);
+  const double dofs = 2.0 * static_cast<double>(layout_nodes(s.layout));
+  const double work = dofs * (s.t_end / s.dt);
   if (!(work <= o.work_limit))
     throw InputError(
         "fem.work_limit",
@@ -409,13 +461,13 @@ void check_size_and_work(const FemOptions& o, double ne, double length, const Fe
                     "more than fem.work_limit = {:g} (~{:.0f} min at the measured 15-50 ns per "
                     "DOF-step): raise fem.work_limit to run it, or coarsen fem.h / shorten the "
                     "travel",
-                    work, 2.0 * (ne + 1.0), s.t_end / s.dt, s.dt, o.work_limit,
-                    o.work_limit * 30e-9 / 60.0));
+                    work, dofs, s.t_end / s.dt, s.dt, o.work_limit, o.work_limit * 30e-9 / 60.0));
 }
 
 /// fem.domain: the moving beam's shift in elements (FeBeam::shift), 0 for a
 /// fixed beam, with the note that says which and why.
-int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run, FemSetup& s) {
+int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run, int coarse,
+                 FemSetup& s) {
   Domain d = o.domain;
   if (d == Domain::automatic)
     d = L.v > 0 && o.history_x.empty() && std::isnan(o.length) ? Domain::moving : Domain::fixed;
@@ -441,7 +493,9 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
   // Newmark shifts by one element at the first step past each crossing: no
   // cost but a copy. IDA restarts after each shift (order 1, its last step
   // size), so it shifts by kIdaShiftElements at once.
-  const int chunk = o.integrator == Integrator::newmark ? 1 : kIdaShiftElements;
+  // A graded beam shifts by whole coarse elements (coarse of h).
+  const int base = o.integrator == Integrator::newmark ? 1 : kIdaShiftElements;
+  const int chunk = coarse * ((base + coarse - 1) / coarse);
   if (chunk >= std::ceil(run / h)) {
     s.notes.push_back(fmt::format(
         "fem.domain = \"fixed\"{}: the load runs {:.4g} m, not more than one shift of {} "
@@ -454,6 +508,41 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
       "element{} dropped behind and added ahead every {:.4g} m",
       o.domain == Domain::automatic ? " (auto)" : "", chunk, chunk == 1 ? "" : "s", chunk * h));
   return chunk;
+}
+
+/// A moving beam's coarse factor (fem.coarse_factor): the automatic one is
+/// the rear's automatic element size over the window's, both as element_size
+/// takes them, so that it follows the case, not a given fem.h (a convergence
+/// study in fem.h refines both zones alike).
+int coarse_factor(const FemOptions& o, const Scales& c) {
+  if (o.coarse_factor > 0) return o.coarse_factor;
+  const double fine = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax));
+  const double rear = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax_rear));
+  return std::clamp(static_cast<int>(std::floor(rear / fine + 1e-9)), 1, 64);
+}
+
+/// The graded beam's junction, where the coarse zone ends, behind the
+/// window's rear edge by ln(1/kJunctionAttenuation) / (the front's slowest
+/// decay rate), at least 10 coarse elements; on a whole coarse element. A
+/// shift turns r fine elements there into one coarse one, a small disturbance
+/// each time, and what of it reaches the load travels as the front's waves,
+/// e^{p x1} with Re p < 0, decaying forward at least that fast (measured at
+/// v = 1000 m/s, ω_r: a junction 10 m behind the window edge moved the window's
+/// answer by 5e-5 of its max, 40 m by 1e-6). 0 (no coarse zone) for a factor
+/// 1, a front that does not decay, or no room.
+double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, int factor,
+                     FemSetup& s) {
+  if (factor <= 1) return 0.0;
+  const double hc = factor * b.h;
+  if (!(c.decay_front > 1e-9)) return 0.0;
+  const double margin = std::max(std::log(1.0 / kJunctionAttenuation) / c.decay_front, 10 * hc);
+  const double junction = b.x_start + o.x1_min - margin;
+  if (!(junction >= 10 * hc)) return 0.0;
+  s.notes.push_back(
+      fmt::format("the graded beam's junction {:.4g} m behind the window: the front "
+                  "decays by {:g} over it",
+                  margin, kJunctionAttenuation));
+  return std::floor(junction / hc) * hc;
 }
 
 /// The integrator that runs: the one asked for, or for "auto" Newmark (why:
@@ -496,15 +585,28 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
   b.linear_load_split = o.defect == Defect::linear_load_split;
-  b.shift_elements = domain_shift(o, L, h, L.v * s.t_end, s);
+  const int factor = coarse_factor(o, c);
+  b.shift_elements = domain_shift(o, L, h, L.v * s.t_end, factor, s);
+  const bool moving = b.shift_elements > 0;
+  const double La_front = front_absorb_length(o, md, L, c, La, moving, s);
+  if (La_front < La) b.absorb_length_front = La_front;
   // A moving beam carries the load across one shift length (plus one element:
   // Newmark shifts at the first step past the crossing, up to v dt late).
-  const double run = b.shift_elements > 0 ? (b.shift_elements + 1) * h : L.v * s.t_end;
-  const double length = beam_length(o, La, rear, front, run);
+  const double run = moving ? (b.shift_elements + 1) * h : L.v * s.t_end;
+  const double length = beam_length(o, La, La_front, rear, front, run);
   const double ne = std::ceil(length / h - 1e-9);
-  check_size_and_work(o, ne, length, s);
   b.length = ne * h;
   b.x_start = La + rear;
+  if (moving) b.coarse_length = coarse_length(o, b, c, factor, s);
+  if (b.coarse_length > 0) {
+    b.coarse_factor = factor;
+    s.notes.push_back(fmt::format(
+        "fem.coarse_factor = {}{}: the rear {:.4g} m (from {:.4g} m behind the load) in elements "
+        "of {:.4g} m",
+        factor, o.coarse_factor > 0 ? "" : " (auto)", b.coarse_length, b.x_start - b.coarse_length,
+        factor * h));
+  }
+  check_size_and_work(o, ne, length, s);
   s.work = planned_work(s, o.integrator);
   if (s.work.predicted_seconds > kLongRunSeconds)
     s.warnings.push_back(fmt::format(
@@ -517,7 +619,7 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
 
 PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
   PlannedWork w;
-  w.dofs = 2.0 * (std::round(s.layout.length / s.layout.h) + 1.0);
+  w.dofs = 2.0 * static_cast<double>(layout_nodes(s.layout));
   w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
   w.predicted_seconds = w.dofs * w.steps * seconds_per_planned_dof_step(integrator);
   return w;
@@ -634,15 +736,16 @@ class Observer {
     for (std::size_t i = 0; i < o_.history_x1.size(); ++i)
       history_.moving[i].push_back(beam_.field(u_, beam_.load_position(t) + o_.history_x1[i]).w);
   }
+  /// The nodes within 4 elements of the window, at their fixed-frame x: node
+  /// i of the line x = i h (a moving beam's fine nodes stand on it too).
   void export_nodes(double t, double xl) {
     const double h = s_.layout.h;
-    const long first = beam_.first_node();  // the beam's node i is node first + i of the line
-    const long i0 = std::max(first, static_cast<long>(std::floor((xl + o_.x1_min) / h)) - 4);
-    const long i1 =
-        std::min(first + beam_.nodes() - 1, static_cast<long>(std::ceil((xl + o_.x1_max) / h)) + 4);
+    const long i0 = static_cast<long>(std::floor((xl + o_.x1_min) / h)) - 4;
+    const long i1 = static_cast<long>(std::ceil((xl + o_.x1_max) / h)) + 4;
     for (long i = i0; i <= i1; ++i) {
-      const long k = 2 * (i - first);
-      history_.nodes.push_back({t, static_cast<double>(i) * h, u_(k), u_(k + 1)});
+      const int k = beam_.node_at(static_cast<double>(i) * h - beam_.origin());
+      if (k >= 0)
+        history_.nodes.push_back({t, static_cast<double>(i) * h, u_(2 * k), u_(2 * k + 1)});
     }
   }
 
@@ -665,7 +768,7 @@ using Progress = std::function<void(double)>;
 bool shift_if_due(FeBeam& beam, double t, double& due, std::initializer_list<double*> states) {
   if (t < due * (1 - 1e-12)) return false;
   const int e = beam.layout().shift_elements;
-  for (double* x : states) shift_state(x, beam.dofs(), e);
+  for (double* x : states) beam.shift_state(x, e);
   beam.shift(e);
   due = beam.next_shift_time(t);
   return true;

@@ -68,6 +68,13 @@ OptionTable<FemOptions> make_table() {
            "ahead, so the beam is as long as the window, its buffers and layers), \"fixed\" is "
            "one beam the load crosses; \"auto\": moving, fixed when the load stands still, "
            "fixed-point histories are asked for or fem.length is given (docs/fem.md)");
+  t.integer("fem.coarse_factor", &O::coarse_factor, 1, 64,
+            "a moving beam's rear zone (its rear buffer and layer, behind the window, where "
+            "only the rear's longer waves live) in elements this many times fem.h; 1: one "
+            "element size throughout",
+            0,
+            "automatic: the rear waves' fem.elements_per_wave size over the window's, rounded "
+            "down (1 at low speed; docs/fem.md)");
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

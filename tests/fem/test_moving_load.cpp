@@ -259,8 +259,9 @@ double energy(const fem::FeBeam& beam, const fem::Vector& u, const fem::Vector& 
 
 // The moving domain against the long fixed beam, with the same Newmark steps.
 // The shift is an exact re-indexing except at the two ends, so what differs
-// is what the ends change; measured here 4.2e-8 (|x1| <= 5 m, all four
-// quantities; 7.3e-8 on the default window, docs/fem.md). The bound,
+// is what the ends change (the moving beam's front layer is also shorter,
+// 10 m against 25 m: only waves faster than the load reach it); measured here
+// 4.9e-8 (|x1| <= 5 m, all four quantities; docs/fem.md). The bound,
 // kDomainTolerance, is 1e-3 of the gate's 1e-2.
 TEST(MovingDomain, SameAnswerAsTheLongBeam) {
   constexpr double kDomainTolerance = 1e-5;
@@ -276,6 +277,81 @@ TEST(MovingDomain, SameAnswerAsTheLongBeam) {
   const double d = largest_difference(moving, fixed);
   RecordProperty("moving_vs_fixed", sci(d));
   EXPECT_LT(d, kDomainTolerance);
+}
+
+// A graded moving beam (fem.coarse_factor): the rear zone in elements r h.
+// A shift by r elements moves each node's state to the node that now stands
+// where it stood: exactly the values at x + r h (the fine nodes the junction
+// passes are dropped), zero beyond the old end. Exact arithmetic on node
+// positions, so the check is equality.
+TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
+  fem::BeamLayout b;
+  b.h = 0.1;
+  b.length = 10.0;
+  b.absorb_length = 1.0;
+  b.absorb_strength = 100.0;
+  b.x_start = 5.0;
+  b.coarse_factor = 3;
+  b.coarse_length = 3.0;  // 10 coarse elements, then 70 fine ones
+  b.shift_elements = 3;
+  const fem::FeBeam beam(rail(0.1), load(0.0), b);
+  ASSERT_EQ(beam.nodes(), 81);
+  EXPECT_EQ(fem::layout_nodes(b), 81);
+  EXPECT_DOUBLE_EQ(beam.node_x(10), 3.0);
+  EXPECT_DOUBLE_EQ(beam.node_x(11), 3.1);
+  double xi = 0;
+  EXPECT_EQ(beam.element_at(2.95, xi), 9);
+  EXPECT_NEAR(xi, 2.95 / 0.3 - 9, 1e-12);
+  EXPECT_EQ(beam.element_at(3.05, xi), 10);
+  EXPECT_EQ(beam.node_at(3.3), 13);
+  EXPECT_EQ(beam.node_at(3.15), -1);
+  auto w = [](double x) { return 1.0 + x * x; };
+  auto theta = [](double x) { return std::sin(x); };
+  fem::Vector u(beam.dofs());
+  for (int i = 0; i < beam.nodes(); ++i) {
+    u(2 * i) = w(beam.node_x(i));
+    u(2 * i + 1) = theta(beam.node_x(i));
+  }
+  beam.shift_state(u.data(), 3);
+  for (int i = 0; i < beam.nodes(); ++i) {
+    const double x = beam.node_x(i) + 0.3;
+    const bool inside = x <= 10.0 + 1e-9;
+    EXPECT_NEAR(u(2 * i), inside ? w(x) : 0.0, 1e-12) << "node " << i;
+    EXPECT_NEAR(u(2 * i + 1), inside ? theta(x) : 0.0, 1e-12) << "node " << i;
+  }
+}
+
+// The graded beam against the uniform moving beam, same steps: fast enough
+// (v = 900 m/s, xi = 0.3) that the rear's waves are several times longer than
+// the front's, so the rear zone is coarse. Two things differ. The junction's
+// disturbance at each shift reaches the window decayed by kJunctionAttenuation.
+// And the start-up's short waves, which the coarse zone cannot carry, are
+// reflected at the junction instead of entering the rear layer, and catch up
+// with the load: a transient, decayed by the travel like every other one (to
+// the plan's 1e-4), but not the same transient. Measured here 2.7e-4 (M, at
+// x1 = -3 m; Phi 2.9e-5); with the junction 3x farther M still 1.3e-4, so it
+// is the transient; shifting the uniform beam 3 elements at a time instead of
+// 1 changes it by 3e-7. The bound, kGradingTolerance, is what grading may
+// cost: a tenth of the gate's 1e-2.
+TEST(MovingDomain, GradedBeamGivesTheUniformBeamsAnswer) {
+  constexpr double kGradingTolerance = 1e-3;
+  const Model m = rail(0.3);
+  MovingLoad L = load(0.0);
+  L.v = 900;
+  fem::FemOptions o = window5("newmark");
+  const auto graded = fem::run_moving_load(m, L, o);
+  o.coarse_factor = 1;
+  const auto uniform = fem::run_moving_load(m, L, o);
+  EXPECT_GE(graded.setup.layout.coarse_factor, 2);
+  EXPECT_GT(graded.setup.layout.coarse_length, 0.0);
+  EXPECT_EQ(uniform.setup.layout.coarse_length, 0.0);
+  EXPECT_LT(graded.stats.dofs, 0.85 * uniform.stats.dofs);
+  EXPECT_EQ(graded.stats.steps, uniform.stats.steps);
+  const double d = largest_difference(graded, uniform);
+  RecordProperty("graded_vs_uniform", sci(d));
+  RecordProperty("dofs_graded", std::to_string(graded.stats.dofs));
+  RecordProperty("dofs_uniform", std::to_string(uniform.stats.dofs));
+  EXPECT_LT(d, kGradingTolerance);
 }
 
 // IDA stops at each shift (200 elements here, two in the run) and restarts

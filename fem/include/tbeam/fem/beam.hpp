@@ -27,9 +27,12 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 using Vector = Eigen::VectorXd;
 
 struct BeamLayout {
-  double length = 0.0;           ///< total length [m]
-  double h = 0.0;                ///< element size [m]
-  double absorb_length = 0.0;    ///< each end [m]
+  double length = 0.0;         ///< total length [m]
+  double h = 0.0;              ///< element size [m]
+  double absorb_length = 0.0;  ///< the rear end's layer, and the front's unless below [m]
+  /// The front end's layer [m] when it is shorter than the rear's (a moving
+  /// beam: only waves faster than the load reach its front end); 0: absorb_length.
+  double absorb_length_front = 0.0;
   double absorb_strength = 0.0;  ///< a_max [1/s]
   double x_start = 0.0;          ///< load position at t = 0 [m]
   double ramp = 0.0;             ///< ramp duration [s]
@@ -40,10 +43,20 @@ struct BeamLayout {
   /// crossed this many elements the beam drops as many behind it and adds as
   /// many, at rest, ahead (FeBeam::shift); 0: a fixed beam.
   int shift_elements = 0;
+  /// A graded moving beam: the rear part [0, coarse_length) — the rear buffer
+  /// and layer, behind the window, where only the rear's longer waves live — is
+  /// meshed with elements coarse_factor × h; the rest with h. coarse_length is
+  /// a whole number of coarse elements; shift_elements a multiple of
+  /// coarse_factor (a shift moves the junction by whole coarse elements).
+  int coarse_factor = 1;
+  double coarse_length = 0.0;
 };
 
+/// The node count of the layout (both zones).
+long layout_nodes(const BeamLayout& layout);
+
 /// Absorbing-layer damping rate a(x) [1/s] of the layout (a_max s³, s the
-/// depth into the layer over its length).
+/// depth into the layer over its length, each end its own length).
 double absorbing_rate(const BeamLayout& layout, double x);
 /// The load's ramp r(t) = sin²(π t / 2 t_ramp) for t < t_ramp, 1 after.
 double ramp_factor(const BeamLayout& layout, double t);
@@ -54,11 +67,23 @@ class FeBeam {
 
   int nodes() const { return nodes_; }
   int dofs() const { return 2 * nodes_; }
+  int elements() const { return nodes_ - 1; }
+  /// Node i's position on the beam (from its first node) [m].
+  double node_x(int i) const;
+  /// The element containing x (from the beam's first node; the last element
+  /// for its right end) and the local coordinate ξ ∈ [0, 1] in it.
+  int element_at(double x, double& xi) const;
+  /// The node at x (from the beam's first node, within a tenth of an
+  /// element), or −1 where there is none.
+  int node_at(double x) const;
+  /// Element e's interpolation (the coarse zone's or the fine one's).
+  const TimoshenkoElement& element(int e) const {
+    return e < coarse_elements_ ? coarse_ : element_;
+  }
   const SparseMatrix& M() const { return M_; }
   const SparseMatrix& C() const { return C_; }
   const SparseMatrix& K() const { return K_; }
   const BeamLayout& layout() const { return layout_; }
-  const TimoshenkoElement& element() const { return element_; }
   const Model& model() const { return model_; }
   const MovingLoad& load() const { return load_; }
 
@@ -67,12 +92,16 @@ class FeBeam {
   double load_position(double t) const { return layout_.x_start + load_.v * t; }
   /// Where the beam's first node is now [m]: 0 until shift() moves it.
   double origin() const { return static_cast<double>(origin_elements_) * layout_.h; }
-  /// The node of the fixed-frame line (x = i h) that is the beam's first now.
-  long first_node() const { return origin_elements_; }
-  /// Moves the beam `elements` forward: node i now stands where node
-  /// i + elements stood. The matrices are the same (whole elements); the
-  /// caller moves the state (shift_state).
+  /// Moves the beam `elements` (of size h) forward: node i now stands where
+  /// node i + elements stood (in a graded beam, where the node at that place
+  /// stood: the fine nodes the junction passes are dropped). The matrices are
+  /// the same (whole elements); the state is moved by shift_state.
   void shift(int elements) { origin_elements_ += elements; }
+  /// The state's move for shift(elements), on one nodal vector of dofs()
+  /// values (called for u, u̇ and ü each): each node takes the values of the
+  /// node that stood where it now stands, a node beyond the old beam's end
+  /// zero (the beam ahead is at rest).
+  void shift_state(double* x, int elements) const;
   /// When the load has crossed layout().shift_elements elements since the
   /// last shift (+inf for a fixed beam): the time of the next shift after t.
   double next_shift_time(double t) const;
@@ -93,25 +122,26 @@ class FeBeam {
   };
   /// w, θ, θ' and w' interpolate within the element containing x. The element's
   /// shear strain is constant and exact to O(h²) only at its midpoint, so γ is
-  /// interpolated linearly between the midpoints of the two nearest elements
-  /// (superconvergent recovery; O(h²) instead of O(h)).
+  /// interpolated linearly (in x) between the midpoints of the two nearest
+  /// elements (superconvergent recovery; O(h²) instead of O(h)).
   Field field(const Vector& u, double x) const;
 
  private:
   Model model_;
   MovingLoad load_;
   BeamLayout layout_;
-  TimoshenkoElement element_;
+  TimoshenkoElement element_, coarse_;
+  void assemble();
   void clamp_last_node();
 
-  int nodes_;
+  int nodes_, coarse_elements_ = 0;
   long origin_elements_ = 0;
   SparseMatrix M_, C_, K_;
 };
 
-/// The state's move for FeBeam::shift(elements), on one nodal vector of
-/// `dofs` values (called for u, u̇ and ü each): x_i ← x_{i + 2 elements}, the
-/// last 2 elements values zero (the beam ahead is at rest).
+/// The state's move for a uniform beam's shift(elements), on one nodal vector
+/// of `dofs` values: x_i ← x_{i + 2 elements}, the last 2 elements values zero
+/// (the beam ahead is at rest).
 void shift_state(double* x, int dofs, int elements);
 
 }  // namespace tbeam::fem

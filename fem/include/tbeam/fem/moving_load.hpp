@@ -92,6 +92,11 @@ struct FemSetup {
 /// case (9106 steps with two shifts against 7898 on the fixed beam); Newmark
 /// shifts one element at a time at no cost but a copy. docs/fem.md.
 inline constexpr int kIdaShiftElements = 200;
+/// A graded moving beam's junction lies so far behind the window that the
+/// front's slowest-decaying wave falls by this factor over the way (the
+/// disturbance a shift makes there reaches the window as the front's waves;
+/// moving_load.cpp, coarse_length).
+inline constexpr double kJunctionAttenuation = 1e-2;
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 

@@ -98,6 +98,10 @@ struct FemOptions {
   /// mesh-scale wave trailing a fast load (moving_load.hpp); 0: off.
   double wave_filter = 0.7;
   Domain domain = Domain::automatic;
+  /// A moving beam's rear zone (behind the window: rear buffer and layer) in
+  /// elements this many times fem.h; 0: automatic (the rear waves' element size
+  /// over the window's, moving_load.hpp), 1: one element size throughout.
+  int coarse_factor = 0;
   Defect defect = Defect::none;
 
   // Not case keys: set by commands.
