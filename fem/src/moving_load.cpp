@@ -162,10 +162,29 @@ struct Scales {
   double pmax = 0, kmin = 1e300, decay_front = 1e300, decay_rear = 1e300;
   double pmax_rear = 0;       ///< max |p| of the rear's roots
   double kmin_front = 1e300;  ///< the front's longest wave, min |Im p|
+  double beta = 0;            ///< v / shear-wave speed
+  double speed_factor = 1;    ///< more elements per wave near the shear-wave speed
 };
+
+/// Near the shear-wave speed the moving-frame equation's w'' coefficient
+/// S = k'AG − N − m v² = (k'AG − N)(1 − β²) vanishes and the element's error
+/// at a given elements-per-wave grows: measured on the rail at 60 per wave,
+/// the worst error over its tolerance grew as (1 − β²)^−n with n = 3.7 from
+/// v = 700 to 1000 m/s and 2.0 from 1000 to 1300 m/s (ω_r, ξ = 0.1: 0.11,
+/// 0.54, 6.5), and fell as h^1.9 at 1000 m/s, ω = 0 (60 → 80 per wave: 0.78 →
+/// 0.48). So the elements per wave grow as 1/(1 − β²) above kSpeedAnchor
+/// (continuous there), which holds the error near its value at the anchor;
+/// within kMaxSpeedFactor (a guard for β → 1: fem.work_limit refuses first).
+double speed_factor(double beta) {
+  const double b2 = std::min(beta * beta, 1.0 - 1e-6);
+  const double factor = (1.0 - kSpeedAnchor * kSpeedAnchor) / (1.0 - b2);
+  return std::clamp(factor, 1.0, kMaxSpeedFactor);
+}
 
 Scales wave_scales(const Model& md, const MovingLoad& L) {
   Scales c;
+  c.beta = md.shear_wave_speed() > 0 ? std::abs(L.v) / md.shear_wave_speed() : 0.0;
+  c.speed_factor = speed_factor(c.beta);
   for (cplx q : pde_wave_numbers(md, L)) {
     c.pmax = std::max(c.pmax, std::abs(q));
     const bool wave = std::abs(q.imag()) > 1e-12 * std::abs(q);
@@ -226,14 +245,19 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
 
 /// fem.elements_per_wave (60) elements per shortest wavelength/decay length
 /// 2π/|p|max (measured on the rail: 0.08 m gives < 0.1 % error in Φ away from
-/// the load), or fem.h; checked
+/// the load), times the speed factor (speed_factor), or fem.h; checked
 /// against the window and the shortest wave.
 double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
   double h = o.h;
   if (std::isnan(h)) {
-    h = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax));
-    s.notes.push_back(fmt::format("fem.h = {:.4g} m: 2π/({:g} max|p|), max|p| = {:.4g} 1/m", h,
-                                  o.elements_per_wave, c.pmax));
+    const double per_wave = o.elements_per_wave * c.speed_factor;
+    h = std::min(0.1, 2 * M_PI / (per_wave * c.pmax));
+    s.notes.push_back(fmt::format(
+        "fem.h = {:.4g} m: 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, per_wave, c.pmax,
+        c.speed_factor > 1 ? fmt::format(" ({:g} elements per wave × {:.3g} for the "
+                                         "speed, v/c_shear = {:.3g})",
+                                         o.elements_per_wave, c.speed_factor, c.beta)
+                           : ""));
   }
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
     throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
@@ -359,25 +383,33 @@ double sampling(const FemOptions& o, const MovingLoad& L, double h, double T, Fe
 }
 
 /// Newmark's automatic step: ≥ 64 steps per load period (phase error
-/// (ωdt)²/12 < 1e-3) and ≥ 4 per element crossing, scaled down at low damping.
+/// (ωdt)²/12 < 1e-3), that period criterion scaled down at low damping, and
+/// ≥ 4 per element crossing.
 double automatic_step(const Model& md, const MovingLoad& L, double h, double T, FemSetup& s) {
-  double target = 1e300;
-  if (T > 0) target = std::min(target, T / 64);
-  if (L.v > 0) target = std::min(target, h / (4 * L.v));
-  if (target > 1e299) target = 1e-3;
   // Near a resonance the response is sensitive to frequency errors by ~1/ξ, and
-  // Newmark's period error grows like (Ω dt)²: measured Φ error 1.2e-3 at
-  // ξ = 0.1 and 1.3e-2 at ξ = 0.01 with the same dt. Keep (Ω dt)²/ξ fixed below
-  // ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005).
+  // Newmark's period error grows like (ω dt)²: measured Φ error 1.2e-3 at
+  // ξ = 0.1 and 1.3e-2 at ξ = 0.01 with the same dt = T/64. Keep (ω dt)²/ξ
+  // fixed below ξ = 0.1, with the factor floored at √0.05 (ξ = 0.005). The
+  // crossing criterion is not scaled: the sampling step (16 per crossing,
+  // which the run takes whenever it is finer) already keeps the phase error of
+  // any resolved wave, ω_f = k v ≤ 2π v/(60 h), at (2π/960)²/12 = 3.6e-6,
+  // 3.6e-4 even at the resonant 1/(2ξ) = 100 of ξ = 0.005. (Scaling it too
+  // halved the step at ω = 0 and ξ ≤ 0.006: h/(4v) × 0.22 fell just below the
+  // sampling step h/(16v), and a whole number of steps per sample made it
+  // h/(32v).)
   const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
+  double target = 1e300;
+  if (T > 0) target = std::min(target, T / 64 * damping_factor);
+  if (L.v > 0) target = std::min(target, h / (4 * L.v));
+  if (target > 1e299) target = 1e-3 * damping_factor;
   if (damping_factor < 1.0)
-    s.notes.push_back(fmt::format("Newmark dt scaled by sqrt(xi/0.1) = {:.3g} for the low damping",
-                                  damping_factor));
+    s.notes.push_back(fmt::format(
+        "Newmark's T/64 scaled by sqrt(xi/0.1) = {:.3g} for the low damping", damping_factor));
   if (md.xi() < 0.005)
     s.warnings.push_back(
         "damping ratio below 0.005: the response near resonance is sensitive to the time step; "
         "check convergence in fem.dt");
-  return target * damping_factor;
+  return target;
 }
 
 /// One step for the whole run, a whole number of steps per sample. (The steady
@@ -516,14 +548,16 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
 /// study in fem.h refines both zones alike).
 int coarse_factor(const FemOptions& o, const Scales& c) {
   if (o.coarse_factor > 0) return o.coarse_factor;
-  const double fine = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax));
-  const double rear = std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.pmax_rear));
+  const double per_wave = o.elements_per_wave * c.speed_factor;
+  const double fine = std::min(0.1, 2 * M_PI / (per_wave * c.pmax));
+  const double rear = std::min(0.1, 2 * M_PI / (per_wave * c.pmax_rear));
   return std::clamp(static_cast<int>(std::floor(rear / fine + 1e-9)), 1, 64);
 }
 
 /// The graded beam's junction, where the coarse zone ends, behind the
 /// window's rear edge by ln(1/kJunctionAttenuation) / (the front's slowest
-/// decay rate), at least 10 coarse elements; on a whole coarse element. A
+/// decay rate), at least kJunctionMinMargin and 10 coarse elements; on a whole
+/// coarse element. A
 /// shift turns r fine elements there into one coarse one, a small disturbance
 /// each time, and what of it reaches the load travels as the front's waves,
 /// e^{p x1} with Re p < 0, decaying forward at least that fast (measured at
@@ -535,7 +569,8 @@ double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, 
   if (factor <= 1) return 0.0;
   const double hc = factor * b.h;
   if (!(c.decay_front > 1e-9)) return 0.0;
-  const double margin = std::max(std::log(1.0 / kJunctionAttenuation) / c.decay_front, 10 * hc);
+  const double margin =
+      std::max({std::log(1.0 / kJunctionAttenuation) / c.decay_front, kJunctionMinMargin, 10 * hc});
   const double junction = b.x_start + o.x1_min - margin;
   if (!(junction >= 10 * hc)) return 0.0;
   s.notes.push_back(

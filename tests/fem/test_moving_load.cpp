@@ -328,11 +328,12 @@ TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
 // And the start-up's short waves, which the coarse zone cannot carry, are
 // reflected at the junction instead of entering the rear layer, and catch up
 // with the load: a transient, decayed by the travel like every other one (to
-// the plan's 1e-4), but not the same transient. Measured here 2.7e-4 (M, at
-// x1 = -3 m; Phi 2.9e-5); with the junction 3x farther M still 1.3e-4, so it
-// is the transient; shifting the uniform beam 3 elements at a time instead of
-// 1 changes it by 3e-7. The bound, kGradingTolerance, is what grading may
-// cost: a tenth of the gate's 1e-2.
+// the plan's 1e-4), but not the same transient. Measured here 1.7e-4 (the
+// junction kJunctionMinMargin = 20 m behind the window); 2.7e-4 with it 15 m
+// behind (M at x1 = -3 m, Phi 2.9e-5), and still 1.3e-4 at 46 m, so what is
+// left is the transient; shifting the uniform beam 3 elements at a time
+// instead of 1 changes it by 3e-7. The bound, kGradingTolerance, is what
+// grading may cost: a tenth of the gate's 1e-2.
 TEST(MovingDomain, GradedBeamGivesTheUniformBeamsAnswer) {
   constexpr double kGradingTolerance = 1e-3;
   const Model m = rail(0.3);

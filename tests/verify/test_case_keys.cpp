@@ -105,7 +105,8 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "compare.t_min",
                             "fem.elements_per_wave",
                             "fem.wave_filter",
-                            "fem.domain"};
+                            "fem.domain",
+                            "fem.coarse_factor"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 

@@ -97,6 +97,20 @@ inline constexpr int kIdaShiftElements = 200;
 /// disturbance a shift makes there reaches the window as the front's waves;
 /// moving_load.cpp, coarse_length).
 inline constexpr double kJunctionAttenuation = 1e-2;
+/// ... and at least this far [m]: not all of the junction's disturbance comes
+/// as the front's steady waves. Measured at v = 1300 m/s, ω = 0, ξ = 0.3
+/// (front decay 0.87 1/m, so ln(100)/decay = 5.3 m), graded against uniform:
+/// M 1.4e-3 with the junction 5.3 m behind the window, 6.7e-4 at 10 m,
+/// 5.1e-4 at 20 m, 1.9e-4 at 40 m.
+inline constexpr double kJunctionMinMargin = 20.0;
+/// The automatic fem.h takes fem.elements_per_wave × (1 − β0²)/(1 − β²)
+/// elements per wave above β = v/c_shear = β0 = kSpeedAnchor (moving_load.cpp,
+/// speed_factor): below it 60 per wave kept the worst error within ~0.3 of the
+/// tolerance on the rail (0.11–0.19 at 700 m/s, β = 0.5; 0.29 at 900 m/s,
+/// ω_r, β = 0.64); at it, 1000 m/s (β = 0.71) gets 1.45 × 60 = 87 per wave,
+/// which the measured h^1.9 puts at ~0.4 of the tolerance, at twice the cost.
+inline constexpr double kSpeedAnchor = 0.55;
+inline constexpr double kMaxSpeedFactor = 16.0;
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 
