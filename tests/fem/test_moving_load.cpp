@@ -144,6 +144,39 @@ TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
       "fem.ida_linear_solver");
 }
 
+// The automatic h near the shear-wave speed: 60 elements per shortest wave up
+// to beta = v/c_shear = kSpeedAnchor, times (1 - beta0^2)/(1 - beta^2) above
+// (the rule and its measurements: moving_load.hpp). The expected h is the
+// rule's own arithmetic on the PDE's wave numbers; the plan must follow it,
+// and at speed also grade the rear and shorten the front layer.
+TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
+  const Model m = rail(0.1);
+  auto planned_h = [&](double v, double& expected, fem::FemSetup& s) {
+    MovingLoad L = load(0.0);
+    L.v = v;
+    double pmax = 0;
+    for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
+    const double beta = v / m.shear_wave_speed();
+    const double b0 = fem::kSpeedAnchor;
+    const double factor = std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
+    expected = std::min(0.1, 2 * M_PI / (60.0 * factor * pmax));
+    s = fem::plan(m, L, fem::FemOptions{});
+    return s.layout.h;
+  };
+  double expected = 0;
+  fem::FemSetup s;
+  const double h700 = planned_h(700, expected, s);
+  EXPECT_DOUBLE_EQ(h700, expected);  // beta = 0.5: 60 per wave
+  EXPECT_LT(700 / m.shear_wave_speed(), fem::kSpeedAnchor);
+  const double h1000 = planned_h(1000, expected, s);
+  EXPECT_DOUBLE_EQ(h1000, expected);
+  EXPECT_GT(1000 / m.shear_wave_speed(), fem::kSpeedAnchor);  // the factor applies: 1.45
+  EXPECT_GE(s.layout.coarse_factor, 2);
+  EXPECT_GT(s.layout.coarse_length, 0.0);
+  EXPECT_GT(s.layout.absorb_length_front, 0.0);
+  EXPECT_LT(s.layout.absorb_length_front, s.layout.absorb_length);
+}
+
 TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
   // A fem.dt coarser than the sample spacing is kept (Newmark interpolates the
   // samples), with a note; the automatic step and finer user steps still divide
