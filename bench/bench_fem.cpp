@@ -3,6 +3,11 @@
 // (v = 200 m/s, ω = ω_r, ξ = 0.1, Φ on |x1| ≤ 5 m). Runs take seconds, so this is
 // a plain timing program (each configuration once), not a Google Benchmark loop.
 //   build/bench/bench_fem [all|steps|accuracy]   (about nine minutes for all)
+//   build/bench/bench_fem hard   the FE hard points of docs/fem.md with the
+//   defaults: worst gated error over tolerance against the 0.5 margin, FE time
+//   against its target (120 s at v <= 0.75 c_shear, xi >= 0.01; 600 s at
+//   xi = 0.005; 1 s for the paper's case), side by side (about 15 minutes)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -11,6 +16,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/compare/verify.hpp"
+#include "tbeam/core/error.hpp"
 #include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
@@ -27,12 +33,74 @@ double phi_error(const fem::FemResult& r, const compare::Series& exact) {
   return compare::errors(compare::from_fem(r), exact, 0.0).q[0].rel_max;
 }
 
+/// One hard point: the paper's rail with these values changed.
+struct HardPoint {
+  const char* name;
+  double v, omega_ratio, xi, F0, M0, ks;
+};
+
+/// The hard points with the defaults, side by side with their targets. A
+/// refused plan (fem.work_limit) is printed as refused, not timed.
+int run_hard_points() {
+  const HardPoint points[] = {
+      {"paper's case", 200, 1, 0.1, -1e4, 0, 1.6e7},
+      {"v 700, omega_r", 700, 1, 0.1, -1e4, 0, 1.6e7},
+      {"v 700, omega 0", 700, 0, 0.1, -1e4, 0, 1.6e7},
+      {"M0 alone, v 700, omega 0", 700, 0, 0.1, 0, 1e3, 1.6e7},
+      {"v 1000, omega 0", 1000, 0, 0.1, -1e4, 0, 1.6e7},
+      {"v 1000, omega_r", 1000, 1, 0.1, -1e4, 0, 1.6e7},
+      {"v 1300, omega_r", 1300, 1, 0.1, -1e4, 0, 1.6e7},
+      {"3 omega_r", 200, 3, 0.1, -1e4, 0, 1.6e7},
+      {"4 omega_r", 200, 4, 0.1, -1e4, 0, 1.6e7},
+      {"v 900, omega 0, xi 0.3", 900, 0, 0.3, -1e4, 0, 1.6e7},
+      {"k_s 1e8, v 870, omega 0", 870, 0, 0.1, -1e4, 0, 1e8},
+      {"xi 0.02, omega_r", 200, 1, 0.02, -1e4, 0, 1.6e7},
+      {"xi 0.02, v 548, omega 0", 548, 0, 0.02, -1e4, 0, 1.6e7},
+      {"xi 0.005, omega_r", 200, 1, 0.005, -1e4, 0, 1.6e7},
+      {"xi 0.005, v 570, omega 0", 570, 0, 0.005, -1e4, 0, 1.6e7},
+  };
+  std::printf("%-26s %9s %7s %9s %9s %7s  %s\n", "point", "worst/tol", "/0.5", "FE [s]", "target",
+              "ratio", "DOFs");
+  for (const HardPoint& p : points) {
+    Model m = uic60_rail(Moduli::printed, p.ks, p.xi);
+    Model und = m;
+    und.cd = 0;
+    MovingLoad L;
+    L.F0 = p.F0;
+    L.M0 = p.M0;
+    L.v = p.v;
+    L.omega = p.omega_ratio * analytic::lowest_resonant_frequency(und, p.v);
+    const double target = p.v == 200 && p.omega_ratio == 1 && p.xi == 0.1 ? 1.0
+                          : p.xi < 0.01                                   ? 600.0
+                          : p.v <= 0.75 * m.shear_wave_speed()            ? 120.0
+                                                                          : 0.0;
+    fem::FemResult r;
+    try {
+      r = fem::run_moving_load(m, L, fem::FemOptions{});
+    } catch (const InputError& e) {
+      std::printf("%-26s refused: %.100s\n", p.name, e.what());
+      continue;
+    }
+    const auto v =
+        compare::verify(m, L, compare::from_fem(r), r.setup.layout.h, compare::GateOptions{});
+    double worst = 0.0;
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, v.away.q[k].rel_max / 1e-2);
+    const double t = r.stats.wall_seconds;
+    std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s  %d\n", p.name, worst, worst / 0.5, t,
+                target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",
+                target > 0 ? std::to_string(t / target).substr(0, 5).c_str() : "-", r.stats.dofs);
+  }
+  std::printf("(targets: worst/tol <= 0.5 and FE time <= target: ratios <= 1)\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "all";
+  if (part == "hard") return run_hard_points();
   if (part != "all" && part != "steps" && part != "accuracy") {
-    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy]\n");
+    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy|hard]\n");
     return 2;
   }
   const Model m = rail();

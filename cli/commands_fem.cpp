@@ -146,8 +146,11 @@ void announce_plan(const fem::FemSetup& s) {
   std::cerr << fmt::format(
       "tbeam: FE plan: {}, {} beam, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
       "~{:.1f} s of FE time{}\n",
-      to_string(s.integrator), s.layout.shift_elements > 0 ? "moving" : "fixed", s.work.dofs,
-      s.work.steps, s.t_end, s.work.predicted_seconds, why);
+      to_string(s.integrator),
+      s.layout.shift_elements == 0 ? "fixed"
+      : s.layout.coarse_length > 0 ? "graded moving"
+                                   : "moving",
+      s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds, why);
 }
 
 bool progress_wanted() {

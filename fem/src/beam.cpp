@@ -43,7 +43,7 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
       coarse_(model, std::max(layout.coarse_factor, 1) * layout.h) {
   const int r = layout.coarse_factor;
   if (r < 1 || (r > 1 && layout.shift_elements % r != 0) || !(layout.coarse_length >= 0.0) ||
-      !(layout.coarse_length < layout.length))
+      (layout.coarse_length > 0 && !(layout.coarse_length < layout.length)))
     throw std::logic_error(
         "FeBeam: a graded layout needs coarse_factor >= 1, shift_elements a "
         "multiple of it and 0 <= coarse_length < length");

@@ -205,7 +205,8 @@ Scales wave_scales(const Model& md, const MovingLoad& L) {
 /// can outrun the load and so reach a moving beam's front end. Lower branch of
 ///   (S k² + k_s − m ω²)(EI k² + k'AG − J ω²) = (k'AG k)²,  S = k'AG − N,
 /// its group velocity rising from 0 (k → 0) towards the shear-wave speed; a
-/// log-spaced scan of k, 0 when even k = 1e-3 1/m outruns v. (The upper,
+/// log-spaced scan of k from 1e-3 1/m (steps of 1 %), 1e4 1/m when no wave
+/// outruns v. (The upper,
 /// rotational branch starts at √(k'AG/J) ≈ 2e4 rad/s on the rail, far above
 /// the load and the ramp; its waves are not counted.)
 double outrunning_wavenumber(const Model& md, double v) {
@@ -557,13 +558,12 @@ int coarse_factor(const FemOptions& o, const Scales& c) {
 /// The graded beam's junction, where the coarse zone ends, behind the
 /// window's rear edge by ln(1/kJunctionAttenuation) / (the front's slowest
 /// decay rate), at least kJunctionMinMargin and 10 coarse elements; on a whole
-/// coarse element. A
-/// shift turns r fine elements there into one coarse one, a small disturbance
-/// each time, and what of it reaches the load travels as the front's waves,
-/// e^{p x1} with Re p < 0, decaying forward at least that fast (measured at
-/// v = 1000 m/s, ω_r: a junction 10 m behind the window edge moved the window's
-/// answer by 5e-5 of its max, 40 m by 1e-6). 0 (no coarse zone) for a factor
-/// 1, a front that does not decay, or no room.
+/// coarse element. A shift turns r fine elements there into one coarse one, a
+/// small disturbance each time, and what of it reaches the load travels as
+/// the front's waves, e^{p x1} with Re p < 0, decaying forward at least that
+/// fast (measured at v = 1000 m/s, ω_r: a junction 10 m behind the window edge
+/// moved the window's answer by 5e-5 of its max, 40 m by 1e-6). 0 (no coarse
+/// zone) for a factor 1, a front that does not decay, or no room.
 double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, int factor,
                      FemSetup& s) {
   if (factor <= 1) return 0.0;

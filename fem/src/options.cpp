@@ -17,8 +17,9 @@ OptionTable<FemOptions> make_table() {
            "the shortest moving-frame wavelength or decay length / 60 (docs/fem.md)");
   t.number("fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
            "the automatic fem.h: this many elements per shortest moving-frame wavelength or "
-           "decay length 2 pi/max|p| (60 keeps Phi within 0.1 % on the rail; V near and above the "
-           "critical speed needs more, docs/sweeps.md)");
+           "decay length 2 pi/max|p| (60 keeps Phi within 0.1 % on the rail), times "
+           "(1 - 0.55^2)/(1 - (v/c_shear)^2) above v = 0.55 c_shear, where the element's error "
+           "grows (docs/fem.md)");
   t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");
   t.number("fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
