@@ -293,7 +293,7 @@ double energy(const fem::FeBeam& beam, const fem::Vector& u, const fem::Vector& 
 // The moving domain against the long fixed beam, with the same Newmark steps.
 // The shift is an exact re-indexing except at the two ends, so what differs
 // is what the ends change (the moving beam's front layer is also shorter,
-// 10 m against 25 m: only waves faster than the load reach it); measured here
+// 23.5 m against 33.7 m: only waves faster than the load reach it); measured here
 // 4.9e-8 (|x1| <= 5 m, all four quantities; docs/fem.md). The bound,
 // kDomainTolerance, is 1e-3 of the gate's 1e-2.
 TEST(MovingDomain, SameAnswerAsTheLongBeam) {
