@@ -81,10 +81,14 @@ int run_hard_points() {
       std::printf("%-26s refused: %.100s\n", p.name, e.what());
       continue;
     }
-    const auto v =
-        compare::verify(m, L, compare::from_fem(r), r.setup.layout.h, compare::GateOptions{});
-    double worst = 0.0;
-    for (int k = 0; k < 4; ++k) worst = std::max(worst, v.away.q[k].rel_max / 1e-2);
+    const compare::GateOptions gate;
+    const auto v = compare::verify(m, L, compare::from_fem(r), r.setup.layout.h, gate);
+    if (v.gate.verdict == compare::Verdict::cannot_judge) {
+      std::printf("%-26s cannot judge: %s\n", p.name, v.gate.reason.c_str());
+      continue;
+    }
+    double worst = 0.0;  // the gated norm over its tolerance, the worst quantity
+    for (int k = 0; k < 4; ++k) worst = std::max(worst, v.gate.value[k] / gate.tol[k]);
     const double t = r.stats.wall_seconds;
     std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s  %d\n", p.name, worst, worst / 0.5, t,
                 target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",

@@ -35,6 +35,10 @@ long layout_nodes(const BeamLayout& b) {
   return coarse + std::lround((b.length - b.coarse_length) / b.h) + 1;
 }
 
+double front_layer_length(const BeamLayout& b) {
+  return b.absorb_length_front > 0 ? b.absorb_length_front : b.absorb_length;
+}
+
 FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& layout)
     : model_(model),
       load_(load),
@@ -138,7 +142,7 @@ double absorbing_rate(const BeamLayout& layout, double x) {
   // Each layer a_max s³ over its own length, a_max scaled by rear/front so that
   // both attenuate alike (∫a dx = a_max La/4).
   const double rear = layout.absorb_length;
-  const double front = layout.absorb_length_front > 0 ? layout.absorb_length_front : rear;
+  const double front = front_layer_length(layout);
   if (!(rear > 0.0)) return 0.0;
   auto rate = [&](double depth, double La) {
     if (depth <= 0.0) return 0.0;

@@ -206,9 +206,8 @@ Scales wave_scales(const Model& md, const MovingLoad& L) {
 ///   (S k² + k_s − m ω²)(EI k² + k'AG − J ω²) = (k'AG k)²,  S = k'AG − N,
 /// its group velocity rising from 0 (k → 0) towards the shear-wave speed; a
 /// log-spaced scan of k from 1e-3 1/m (steps of 1 %), 1e4 1/m when no wave
-/// outruns v. (The upper,
-/// rotational branch starts at √(k'AG/J) ≈ 2e4 rad/s on the rail, far above
-/// the load and the ramp; its waves are not counted.)
+/// outruns v. (The upper, rotational branch starts at √(k'AG/J) ≈ 2e4 rad/s
+/// on the rail, far above the load and the ramp; its waves are not counted.)
 double outrunning_wavenumber(const Model& md, double v) {
   const double S = md.kAG() - md.N, G = md.kAG(), EI = md.EI();
   auto omega = [&](double k) {
@@ -244,15 +243,21 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
   return scale;
 }
 
-/// fem.elements_per_wave (60) elements per shortest wavelength/decay length
-/// 2π/|p|max (measured on the rail: 0.08 m gives < 0.1 % error in Φ away from
-/// the load), times the speed factor (speed_factor), or fem.h; checked
-/// against the window and the shortest wave.
+/// The automatic element size for waves up to |p| = pmax: fem.elements_per_wave
+/// (60) elements per wavelength/decay length 2π/pmax (measured on the rail:
+/// 0.08 m gives < 0.1 % error in Φ away from the load), times the speed factor
+/// (speed_factor), at most 0.1 m.
+double automatic_h(const FemOptions& o, const Scales& c, double pmax) {
+  return std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.speed_factor * pmax));
+}
+
+/// The automatic h for the shortest wave, 2π/|p|max (automatic_h), or fem.h;
+/// checked against the window and the shortest wave.
 double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
   double h = o.h;
   if (std::isnan(h)) {
     const double per_wave = o.elements_per_wave * c.speed_factor;
-    h = std::min(0.1, 2 * M_PI / (per_wave * c.pmax));
+    h = automatic_h(o, c, c.pmax);
     s.notes.push_back(fmt::format(
         "fem.h = {:.4g} m: 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, per_wave, c.pmax,
         c.speed_factor > 1 ? fmt::format(" ({:g} elements per wave × {:.3g} for the "
@@ -549,10 +554,8 @@ int domain_shift(const FemOptions& o, const MovingLoad& L, double h, double run,
 /// study in fem.h refines both zones alike).
 int coarse_factor(const FemOptions& o, const Scales& c) {
   if (o.coarse_factor > 0) return o.coarse_factor;
-  const double per_wave = o.elements_per_wave * c.speed_factor;
-  const double fine = std::min(0.1, 2 * M_PI / (per_wave * c.pmax));
-  const double rear = std::min(0.1, 2 * M_PI / (per_wave * c.pmax_rear));
-  return std::clamp(static_cast<int>(std::floor(rear / fine + 1e-9)), 1, 64);
+  const double ratio = automatic_h(o, c, c.pmax_rear) / automatic_h(o, c, c.pmax);
+  return std::clamp(static_cast<int>(std::floor(ratio + 1e-9)), 1, 64);
 }
 
 /// The graded beam's junction, where the coarse zone ends, behind the
@@ -564,20 +567,14 @@ int coarse_factor(const FemOptions& o, const Scales& c) {
 /// fast (measured at v = 1000 m/s, ω_r: a junction 10 m behind the window edge
 /// moved the window's answer by 5e-5 of its max, 40 m by 1e-6). 0 (no coarse
 /// zone) for a factor 1, a front that does not decay, or no room.
-double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, int factor,
-                     FemSetup& s) {
+double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, int factor) {
   if (factor <= 1) return 0.0;
   const double hc = factor * b.h;
   if (!(c.decay_front > 1e-9)) return 0.0;
   const double margin =
       std::max({std::log(1.0 / kJunctionAttenuation) / c.decay_front, kJunctionMinMargin, 10 * hc});
   const double junction = b.x_start + o.x1_min - margin;
-  if (!(junction >= 10 * hc)) return 0.0;
-  s.notes.push_back(
-      fmt::format("the graded beam's junction {:.4g} m behind the window: the front "
-                  "decays by {:g} over it",
-                  margin, kJunctionAttenuation));
-  return std::floor(junction / hc) * hc;
+  return junction >= 10 * hc ? std::floor(junction / hc) * hc : 0.0;
 }
 
 /// The integrator that runs: the one asked for, or for "auto" Newmark (why:
@@ -620,9 +617,22 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
   b.linear_load_split = o.defect == Defect::linear_load_split;
+  b.x_start = La + rear;
+  // A graded beam (if the domain moves) shifts by whole coarse elements.
   const int factor = coarse_factor(o, c);
-  b.shift_elements = domain_shift(o, L, h, L.v * s.t_end, factor, s);
+  const double graded = coarse_length(o, b, c, factor);
+  b.shift_elements = domain_shift(o, L, h, L.v * s.t_end, graded > 0 ? factor : 1, s);
   const bool moving = b.shift_elements > 0;
+  if (moving && graded > 0) {
+    b.coarse_factor = factor;
+    b.coarse_length = graded;
+    s.notes.push_back(fmt::format(
+        "fem.coarse_factor = {}{}: the rear {:.4g} m (from {:.4g} m behind the load) in elements "
+        "of {:.4g} m; the junction {:.4g} m behind the window, over which the front decays by at "
+        "least {:g}",
+        factor, o.coarse_factor > 0 ? "" : " (auto)", graded, b.x_start - graded, factor * h,
+        b.x_start + o.x1_min - graded, kJunctionAttenuation));
+  }
   const double La_front = front_absorb_length(o, md, L, c, La, moving, s);
   if (La_front < La) b.absorb_length_front = La_front;
   // A moving beam carries the load across one shift length (plus one element:
@@ -631,16 +641,6 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   const double length = beam_length(o, La, La_front, rear, front, run);
   const double ne = std::ceil(length / h - 1e-9);
   b.length = ne * h;
-  b.x_start = La + rear;
-  if (moving) b.coarse_length = coarse_length(o, b, c, factor, s);
-  if (b.coarse_length > 0) {
-    b.coarse_factor = factor;
-    s.notes.push_back(fmt::format(
-        "fem.coarse_factor = {}{}: the rear {:.4g} m (from {:.4g} m behind the load) in elements "
-        "of {:.4g} m",
-        factor, o.coarse_factor > 0 ? "" : " (auto)", b.coarse_length, b.x_start - b.coarse_length,
-        factor * h));
-  }
   check_size_and_work(o, ne, length, s);
   s.work = planned_work(s, o.integrator);
   if (s.work.predicted_seconds > kLongRunSeconds)

@@ -283,6 +283,17 @@ fem::FemOptions on_domain(fem::FemOptions o, fem::Domain d) {
   return o;
 }
 
+/// A short beam with 1 m layers, for tests of its matrices and shifts.
+fem::BeamLayout short_layout(double length, double x_start) {
+  fem::BeamLayout b;
+  b.h = 0.1;
+  b.length = length;
+  b.absorb_length = 1.0;
+  b.absorb_strength = 100.0;
+  b.x_start = x_start;
+  return b;
+}
+
 /// ½ u̇ᵀ M u̇ + ½ uᵀ K u.
 double energy(const fem::FeBeam& beam, const fem::Vector& u, const fem::Vector& v) {
   return 0.5 * v.dot(beam.M() * v) + 0.5 * u.dot(beam.K() * u);
@@ -315,15 +326,11 @@ TEST(MovingDomain, SameAnswerAsTheLongBeam) {
 // A graded moving beam (fem.coarse_factor): the rear zone in elements r h.
 // A shift by r elements moves each node's state to the node that now stands
 // where it stood: exactly the values at x + r h (the fine nodes the junction
-// passes are dropped), zero beyond the old end. Exact arithmetic on node
-// positions, so the check is equality.
+// passes are dropped), zero beyond the old end. The values are copies; the
+// expected ones are evaluated at node_x(i) + 0.3, which is the source node's
+// position to round-off, hence 1e-12 on values of order 1–100.
 TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
-  fem::BeamLayout b;
-  b.h = 0.1;
-  b.length = 10.0;
-  b.absorb_length = 1.0;
-  b.absorb_strength = 100.0;
-  b.x_start = 5.0;
+  fem::BeamLayout b = short_layout(10.0, 5.0);
   b.coarse_factor = 3;
   b.coarse_length = 3.0;  // 10 coarse elements, then 70 fine ones
   b.shift_elements = 3;
@@ -416,12 +423,7 @@ TEST(MovingDomain, IdaRestartsAtEachShiftAndStaysRight) {
 // mechanism; what fails without the hold is the decoupling checked last.)
 TEST(MovingDomain, ShiftAddsNoEnergyAheadWhenTheFrontEndIsHeld) {
   const Model m = rail(0.1);
-  fem::BeamLayout b;
-  b.h = 0.1;
-  b.length = 5.0;
-  b.absorb_length = 1.0;
-  b.absorb_strength = 100.0;
-  b.x_start = 2.0;
+  fem::BeamLayout b = short_layout(5.0, 2.0);
   auto shifted_energy_ratio = [&](int shift_elements) {
     b.shift_elements = shift_elements;
     const fem::FeBeam beam(m, load(0.0), b);

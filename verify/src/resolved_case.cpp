@@ -146,17 +146,16 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   j["error_test_fails"] = s.error_test_fails;
   j["wall_seconds"] = s.wall_seconds;
   const auto& L = r.setup.layout;
-  j["layout"] = {
-      {"length", L.length},
-      {"h", L.h},
-      {"absorb_length", L.absorb_length},
-      {"absorb_strength", L.absorb_strength},
-      {"x_start", L.x_start},
-      {"ramp", L.ramp},
-      {"shift_elements", L.shift_elements},
-      {"absorb_length_front", L.absorb_length_front > 0 ? L.absorb_length_front : L.absorb_length},
-      {"coarse_factor", L.coarse_length > 0 ? L.coarse_factor : 1},
-      {"coarse_length", L.coarse_length}};
+  j["layout"] = {{"length", L.length},
+                 {"h", L.h},
+                 {"absorb_length", L.absorb_length},
+                 {"absorb_strength", L.absorb_strength},
+                 {"x_start", L.x_start},
+                 {"ramp", L.ramp},
+                 {"shift_elements", L.shift_elements},
+                 {"absorb_length_front", fem::front_layer_length(L)},
+                 {"coarse_factor", L.coarse_factor},
+                 {"coarse_length", L.coarse_length}};
   j["time"] = {{"t_sample", r.setup.t_sample},
                {"t_end", r.setup.t_end},
                {"sample_dt", r.setup.sample_dt},

@@ -54,6 +54,8 @@ struct BeamLayout {
 
 /// The node count of the layout (both zones).
 long layout_nodes(const BeamLayout& layout);
+/// The front end's layer length [m]: absorb_length_front, or absorb_length.
+double front_layer_length(const BeamLayout& layout);
 
 /// Absorbing-layer damping rate a(x) [1/s] of the layout (a_max s³, s the
 /// depth into the layer over its length, each end its own length).
