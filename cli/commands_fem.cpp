@@ -144,12 +144,14 @@ void announce_plan(const fem::FemSetup& s) {
     if (n.rfind("fem.integrator = ", 0) == 0 && n.find("(auto)") != std::string::npos)
       why = " — " + n;
   std::cerr << fmt::format(
-      "tbeam: FE plan: {}, {} beam, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
+      "tbeam: FE plan: {}, {} beam{}, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
       "~{:.1f} s of FE time{}\n",
       to_string(s.integrator),
       s.layout.shift_elements == 0 ? "fixed"
       : s.layout.coarse_length > 0 ? "graded moving"
                                    : "moving",
+      s.layout.element_order > 1 ? fmt::format(" of order-{} elements", s.layout.element_order)
+                                 : "",
       s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds, why);
 }
 

@@ -32,7 +32,7 @@ long whole_elements(double length, double h, const char* what, const char* h_nam
 long layout_nodes(const BeamLayout& b) {
   const int r = std::max(b.coarse_factor, 1);
   const long coarse = b.coarse_length > 0 ? std::lround(b.coarse_length / (r * b.h)) : 0;
-  return coarse + std::lround((b.length - b.coarse_length) / b.h) + 1;
+  return (coarse + std::lround((b.length - b.coarse_length) / b.h)) * b.element_order + 1;
 }
 
 double front_layer_length(const BeamLayout& b) {
@@ -43,9 +43,11 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
     : model_(model),
       load_(load),
       layout_(layout),
-      element_(model, layout.h),
-      coarse_(model, std::max(layout.coarse_factor, 1) * layout.h) {
+      element_(model, layout.h, layout.element_order),
+      coarse_(model, std::max(layout.coarse_factor, 1) * layout.h, layout.element_order) {
   const int r = layout.coarse_factor;
+  if (layout.element_order < 1 || layout.element_order > kMaxElementOrder)
+    throw std::logic_error("FeBeam: element_order must be 1, 2 or 3");
   if (r < 1 || (r > 1 && layout.shift_elements % r != 0) || !(layout.coarse_length >= 0.0) ||
       (layout.coarse_length > 0 && !(layout.coarse_length < layout.length)))
     throw std::logic_error(
@@ -56,37 +58,37 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
   const long fine =
       whole_elements(layout.length - layout.coarse_length, layout.h, "fem.length", "fem.h", 1.0);
   coarse_elements_ = static_cast<int>(coarse);
-  nodes_ = static_cast<int>(coarse + fine + 1);
+  nodes_ = static_cast<int>((coarse + fine) * layout.element_order + 1);
   assemble();
   if (layout.shift_elements > 0) clamp_last_node();
 }
 
-// Element matrices of each zone scattered onto DOFs 2e … 2e + 3.
+// Element matrices of each zone scattered onto DOFs first_dof(e) … (2 (p + 1) each).
 void FeBeam::assemble() {
   const Model& model = model_;
-  auto stiffness = [&](const TimoshenkoElement& el) -> Matrix4 {
+  auto stiffness = [&](const TimoshenkoElement& el) -> ElementMatrix {
     return el.stiffness() + model.ks * el.winkler() - model.N * el.geometric();
   };
-  auto weighted = [&](const TimoshenkoElement& el) -> Matrix4 {  // m, J weighted
+  auto weighted = [&](const TimoshenkoElement& el) -> ElementMatrix {  // m, J weighted
     return model.m * el.winkler() + model.J * el.rotary();
   };
-  const Matrix4 Ke[2] = {stiffness(element_), stiffness(coarse_)};
-  const Matrix4 Me[2] = {element_.mass(), coarse_.mass()};
-  const Matrix4 Wm[2] = {weighted(element_), weighted(coarse_)};
-  const Matrix4 We[2] = {element_.winkler(), coarse_.winkler()};
+  const ElementMatrix Ke[2] = {stiffness(element_), stiffness(coarse_)};
+  const ElementMatrix Me[2] = {element_.mass(), coarse_.mass()};
+  const ElementMatrix Wm[2] = {weighted(element_), weighted(coarse_)};
+  const ElementMatrix We[2] = {element_.winkler(), coarse_.winkler()};
   std::vector<Eigen::Triplet<double>> tm, tc, tk;
-  const int ne = elements();
-  const auto entries = 16 * static_cast<std::size_t>(ne);
+  const int ne = elements(), nd = element_.dofs();
+  const auto entries = static_cast<std::size_t>(nd * nd) * static_cast<std::size_t>(ne);
   tm.reserve(entries);
   tc.reserve(entries);
   tk.reserve(entries);
   for (int e = 0; e < ne; ++e) {
     const int z = e < coarse_elements_ ? 1 : 0;
-    const double a = absorbing_rate(node_x(e) + 0.5 * element(e).length());
-    const Matrix4 Ce = model.cd * We[z] + a * Wm[z];
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const int gi = 2 * e + i, gj = 2 * e + j;
+    const double a = absorbing_rate(node_x(order() * e) + 0.5 * element(e).length());
+    const ElementMatrix Ce = model.cd * We[z] + a * Wm[z];
+    for (int i = 0; i < nd; ++i)
+      for (int j = 0; j < nd; ++j) {
+        const int gi = first_dof(e) + i, gj = first_dof(e) + j;
         tm.emplace_back(gi, gj, Me[z](i, j));
         tk.emplace_back(gi, gj, Ke[z](i, j));
         tc.emplace_back(gi, gj, Ce(i, j));  // kept even where zero: one pattern for all three
@@ -102,8 +104,13 @@ void FeBeam::assemble() {
 }
 
 double FeBeam::node_x(int i) const {
-  if (i <= coarse_elements_) return i * coarse_.length();
-  return layout_.coarse_length + (i - coarse_elements_) * layout_.h;
+  const int p = order(), coarse_nodes = coarse_elements_ * p;
+  if (p == 1) {  // the same arithmetic as before orders 2 and 3 existed
+    if (i <= coarse_elements_) return i * coarse_.length();
+    return layout_.coarse_length + (i - coarse_elements_) * layout_.h;
+  }
+  if (i <= coarse_nodes) return i * coarse_.length() / p;
+  return layout_.coarse_length + (i - coarse_nodes) * layout_.h / p;
 }
 
 int FeBeam::element_at(double x, double& xi) const {
@@ -162,11 +169,11 @@ double ramp_factor(const BeamLayout& layout, double t) {
 void FeBeam::load_vector(double t, Vector& f) const {
   f.setZero(dofs());
   int first = 0;
-  Vector4 fe;
-  if (element_load(t, first, fe)) f.segment<4>(first) = fe;
+  ElementVector fe;
+  if (element_load(t, first, fe)) f.segment(first, fe.size()) = fe;
 }
 
-bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
+bool FeBeam::element_load(double t, int& first_dof, ElementVector& fe) const {
   const double r = ramp(t);
   if (r == 0.0) return false;
   const double x = load_position(t) - origin();
@@ -178,15 +185,15 @@ bool FeBeam::element_load(double t, int& first_dof, Vector4& fe) const {
   const int e = element_at(x, xi);
   const TimoshenkoElement& el = element(e);
   const double c = std::cos(load_.omega * t) * r;
-  if (layout_.linear_load_split) {
-    fe.setZero();
+  if (layout_.linear_load_split) {  // the end nodes only (orders > 1: the defect's test)
+    fe.setZero(el.dofs());
     fe(0) = load_.F0 * c * (1.0 - xi);
-    fe(2) = load_.F0 * c * xi;
+    fe(el.dofs() - 2) = load_.F0 * c * xi;
   } else {
     fe = load_.F0 * c * el.deflection(xi);
   }
   fe += load_.M0 * c * el.rotation(xi);
-  first_dof = 2 * e;
+  first_dof = this->first_dof(e);
   return true;
 }
 
@@ -195,30 +202,40 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   double xi = 0.0;
   const int e = element_at(xb, xi);
   const TimoshenkoElement& el = element(e);
-  const Vector4 ue = u.segment<4>(2 * e);
+  const int nd = el.dofs();
+  const ElementVector ue = u.segment(first_dof(e), nd);
+  if (order() > 1) {
+    double q[5];
+    el.interpolate(xi, ue.data(), q);
+    return {q[0], q[1], q[2], q[3], q[4]};
+  }
+  // Order 1 in fixed-size vectors: the same reductions, so the same digits.
   auto midpoint = [&](int k) { return node_x(k) + 0.5 * element(k).length(); };
-  auto midpoint_gamma = [&](int k) { return element(k).midpoint_shear().dot(u.segment<4>(2 * k)); };
+  auto midpoint_gamma = [&](int k) {
+    return Vector4(element(k).midpoint_shear()).dot(u.segment<4>(first_dof(k)));
+  };
   const int other = xi < 0.5 ? std::max(e - 1, 0) : std::min(e + 1, elements() - 1);
   double gamma = midpoint_gamma(e);
   if (other != e) {
     const double s = (xb - midpoint(e)) / (midpoint(other) - midpoint(e));
     gamma = (1.0 - s) * gamma + s * midpoint_gamma(other);
   }
-  return {el.deflection(xi).dot(ue), el.rotation(xi).dot(ue), el.rotation_slope(xi).dot(ue),
-          el.deflection_slope(xi).dot(ue), gamma};
+  const Vector4 u4 = ue;
+  return {Vector4(el.deflection(xi)).dot(u4), Vector4(el.rotation(xi)).dot(u4),
+          Vector4(el.rotation_slope(xi)).dot(u4), Vector4(el.deflection_slope(xi)).dot(u4), gamma};
 }
 
 int FeBeam::node_at(double x) const {
   double xi = 0.0;
-  const int e = element_at(x, xi);
-  const double tol = 0.1 * layout_.h;
-  if (std::abs(x - node_x(e)) <= tol) return e;
-  if (std::abs(x - node_x(e + 1)) <= tol) return e + 1;
+  const int e = element_at(x, xi), p = order();
+  const double tol = 0.1 * layout_.h / p;
+  for (int j = 0; j <= p; ++j)
+    if (std::abs(x - node_x(p * e + j)) <= tol) return p * e + j;
   return -1;
 }
 
 void FeBeam::shift_state(double* x, int elements) const {
-  if (coarse_elements_ == 0) return fem::shift_state(x, dofs(), elements);
+  if (coarse_elements_ == 0) return fem::shift_state(x, dofs(), elements * order());
   // Node i now stands where the old beam had node_x(i) + elements h: a node
   // of the old beam stands there (whole coarse elements), ahead of i, so the
   // copy runs forward in place; beyond the old beam's end the state is zero.
@@ -237,8 +254,8 @@ double FeBeam::next_shift_time(double t) const {
   return k * Ls / load_.v;
 }
 
-void shift_state(double* x, int dofs, int elements) {
-  const int s = 2 * elements;
+void shift_state(double* x, int dofs, int nodes) {
+  const int s = 2 * nodes;
   if (s <= 0) return;
   if (s >= dofs) {
     std::fill(x, x + dofs, 0.0);

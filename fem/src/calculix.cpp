@@ -219,6 +219,13 @@ void write_header(std::ostream& out, const Model& md, const MovingLoad& L, const
 
 FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) {
   o.domain = Domain::fixed;  // the deck is one mesh the load crosses
+  // The deck's beam is two-node B31 elements on tbeam's node line.
+  if (o.element_order > 1)
+    throw InputError("fem.element_order",
+                     fmt::format("{}: the CalculiX deck is two-node B31 elements; allowed 1 or 0 "
+                                 "(automatic) for an export",
+                                 o.element_order));
+  o.element_order = 1;
   if (o.samples_per_period != 0) return o;
   const FemSetup first = plan(md, L, o);
   const double h = first.layout.h;

@@ -62,9 +62,9 @@ void FirstOrderBeam::residual(double t, const double* y, const double* yp, doubl
       rw[row[k]] += kv[k] * uj + cv[k] * wj + mv[k] * wpj;
   }
   int first = 0;
-  Vector4 fe;
+  ElementVector fe;
   if (beam_.element_load(t, first, fe))
-    for (int i = 0; i < 4; ++i) rw[first + i] -= fe(i);
+    for (int i = 0; i < fe.size(); ++i) rw[first + i] -= fe(i);
 }
 
 void FirstOrderBeam::jacobian(double cj, double* values) const {
@@ -102,10 +102,10 @@ FirstOrderBeam::ReducedSolver::ReducedSolver(const FirstOrderBeam& dae)
   const SparseMatrix& K = dae.beam_.K();
   klu_->s_values.resize(static_cast<std::size_t>(K.nonZeros()));
   klu_->a1_values.resize(static_cast<std::size_t>(K.nonZeros()));
-  // The mesh numbers DOFs along the beam, so S is banded (half-bandwidth 3) and
-  // the natural order has no fill; KLU's default AMD ordering costs ~2x in
-  // every solve here (measured). No BTF: a beam is one irreducible block.
-  // KLU's interface takes non-const pointers but does not write the pattern.
+  // The mesh numbers DOFs along the beam, so S is banded (half-bandwidth 2p + 1, p the element
+  // order) and the natural order has no fill; KLU's default AMD ordering costs ~2x in every solve
+  // here (measured). No BTF: a beam is one irreducible block. KLU's interface takes non-const
+  // pointers but does not write the pattern.
   klu_->common.btf = 0;
   klu_->symbolic =
       klu_analyze_given(dae.n_, const_cast<int*>(K.outerIndexPtr()),

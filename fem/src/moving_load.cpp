@@ -243,26 +243,48 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
   return scale;
 }
 
+/// Order 1's elements per wave: fem.elements_per_wave, automatic 60.
+double elements_per_wave(const FemOptions& o) {
+  return std::isnan(o.elements_per_wave) ? 60.0 : o.elements_per_wave;
+}
+
 /// The automatic element size for waves up to |p| = pmax: fem.elements_per_wave
 /// (60) elements per wavelength/decay length 2π/pmax (measured on the rail:
 /// 0.08 m gives < 0.1 % error in Φ away from the load), times the speed factor
 /// (speed_factor), at most 0.1 m.
 double automatic_h(const FemOptions& o, const Scales& c, double pmax) {
-  return std::min(0.1, 2 * M_PI / (o.elements_per_wave * c.speed_factor * pmax));
+  return std::min(0.1, 2 * M_PI / (elements_per_wave(o) * c.speed_factor * pmax));
+}
+
+/// Orders ≥ 2: the automatic node spacing, kNodeSpacingsPerWave (or
+/// fem.elements_per_wave, in node spacings) × √(speed factor) per 2π/pmax, at
+/// most 0.1 m; the element spans `order` of them.
+double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order) {
+  const double per_wave =
+      std::isnan(o.elements_per_wave) ? kNodeSpacingsPerWave : o.elements_per_wave;
+  return order * std::min(0.1, 2 * M_PI / (per_wave * std::sqrt(c.speed_factor) * c.pmax));
 }
 
 /// The automatic h for the shortest wave, 2π/|p|max (automatic_h), or fem.h;
 /// checked against the window and the shortest wave.
-double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
+double element_size(const FemOptions& o, const Scales& c, int order, FemSetup& s) {
   double h = o.h;
-  if (std::isnan(h)) {
-    const double per_wave = o.elements_per_wave * c.speed_factor;
+  if (std::isnan(h) && order > 1) {
+    h = automatic_h_higher_order(o, c, order);
+    s.notes.push_back(fmt::format(
+        "fem.h = {:.4g} m: {} node spacings of 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, order,
+        2 * M_PI / (h / order * c.pmax), c.pmax,
+        c.speed_factor > 1
+            ? fmt::format(" (× √{:.3g} for the speed, v/c_shear = {:.3g})", c.speed_factor, c.beta)
+            : ""));
+  } else if (std::isnan(h)) {
+    const double per_wave = elements_per_wave(o) * c.speed_factor;
     h = automatic_h(o, c, c.pmax);
     s.notes.push_back(fmt::format(
         "fem.h = {:.4g} m: 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, per_wave, c.pmax,
         c.speed_factor > 1 ? fmt::format(" ({:g} elements per wave × {:.3g} for the "
                                          "speed, v/c_shear = {:.3g})",
-                                         o.elements_per_wave, c.speed_factor, c.beta)
+                                         elements_per_wave(o), c.speed_factor, c.beta)
                            : ""));
   }
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
@@ -270,13 +292,14 @@ double element_size(const FemOptions& o, const Scales& c, FemSetup& s) {
                                           o.x1_min, o.x1_max));
   // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
   // than 10 gives errors of several per cent (the element converges at O(h²)).
+  // (In node spacings h/p for an element of order p.)
   const double shortest = 2 * M_PI / c.pmax;
-  if (h > shortest / 4)
+  if (h / order > shortest / 4)
     throw InputError(
         "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
-                             "(allowed range (0, {:.4g}] m, 4 elements per wave)",
-                             h, shortest, shortest / 4));
-  if (h > shortest / 10)
+                             "(allowed range (0, {:.4g}] m, 4 node spacings per wave)",
+                             h, shortest, order * shortest / 4));
+  if (order == 1 && h > shortest / 10)
     s.warnings.push_back(
         fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
                     "elements: expect errors of several per cent",
@@ -476,7 +499,7 @@ double beam_length(const FemOptions& o, double La, double La_front, double rear,
 /// estimate, its steps being of the order of the planned ones) within their caps.
 void check_size_and_work(const FemOptions& o, double ne, double length, const FemSetup& s) {
   const double h = s.layout.h;
-  if (!(ne <= kMaxElements)) {
+  if (!(ne * s.layout.element_order <= kMaxElements)) {  // node spacings: the memory
     const char* key = !std::isnan(o.h)        ? "fem.h"
                       : !std::isnan(o.length) ? "fem.length"
                       : !std::isnan(o.travel) ? "fem.travel"
@@ -577,6 +600,30 @@ double coarse_length(const FemOptions& o, const BeamLayout& b, const Scales& c, 
   return junction >= 10 * hc ? std::floor(junction / hc) * hc : 0.0;
 }
 
+/// The element order that runs: fem.element_order, or for 0 (automatic) 2
+/// above kSpeedAnchor (moving_load.hpp, why), 1 below, with the note.
+int element_order(const FemOptions& o, const Scales& c, FemSetup& s) {
+  if (o.element_order > 0) return o.element_order;
+  if (!(c.beta > kSpeedAnchor)) return 1;
+  s.notes.push_back(fmt::format(
+      "fem.element_order = 2 (auto): v/c_shear = {:.3g} > {:g}, where the two-node element's "
+      "h^2 error grows; the three-node element's falls as h^4",
+      c.beta, kSpeedAnchor));
+  return 2;
+}
+
+/// Orders ≥ 2: the step also keeps max|p| v dt ≤ kPhasePerStep (moving_load.hpp).
+double phase_limited_step(const MovingLoad& L, const Scales& c, double dt, FemSetup& s) {
+  if (!(L.v > 0) || !(c.pmax > 0)) return dt;
+  const double limit = kPhasePerStep / (c.pmax * L.v);
+  if (!(limit < dt)) return dt;
+  s.notes.push_back(
+      fmt::format("Newmark's step {:.4g} s: max|p| v dt = {:g} for the element of order > 1 (the "
+                  "shortest wave's phase per step)",
+                  limit, kPhasePerStep));
+  return limit;
+}
+
 /// The integrator that runs: the one asked for, or for "auto" Newmark (why:
 /// moving_load.hpp, above kIdaShiftElements), with the note that says so.
 Integrator chosen_integrator(const FemOptions& o, FemSetup& s) {
@@ -598,21 +645,28 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   const Scales c = wave_scales(md, L);
   s.deflection_scale = deflection_scale(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
-  const double h = element_size(o, c, s);
+  const int order = element_order(o, c, s);
+  const double h = element_size(o, c, order, s);
+  const double hn = h / order;  // the node spacing: what the load crosses
   const double front = buffer_length(c.decay_front, o.x1_max, "front", s);
   const double rear = buffer_length(c.decay_rear, -o.x1_min, "rear", s);
   const double La = absorb_length(o, c, s);
   const double a_max = absorb_strength(o, md, La, s);
   const double t_travel = travel_time(o, md, L, s);
-  const double window_time = sampling(o, L, h, T, s);
+  const double window_time = sampling(o, L, hn, T, s);
   const int nsamples = o.periods * s.samples_per_period;
-  const double dt = std::isnan(o.dt) ? automatic_step(md, L, h, T, s) : o.dt;
+  double dt = o.dt;
+  if (std::isnan(dt)) {
+    dt = automatic_step(md, L, hn, T, s);
+    if (order > 1) dt = phase_limited_step(L, c, dt, s);
+  }
   check_time_step(o, md, L.v, dt, t_travel, window_time, T);
   time_grid(o, dt, t_travel, nsamples, s);
-  check_ramp_and_export(o, h, nsamples, s);
+  check_ramp_and_export(o, hn, nsamples, s);
 
   BeamLayout& b = s.layout;
   b.h = h;
+  b.element_order = order;
   b.absorb_length = La;
   b.absorb_strength = a_max;
   b.ramp = std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
@@ -648,7 +702,8 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
         "a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps at the measured "
         "{:g} ns per planned DOF-step, {})",
         s.work.predicted_seconds, s.work.dofs, s.work.steps,
-        seconds_per_planned_dof_step(o.integrator) * 1e9, to_string(o.integrator)));
+        seconds_per_planned_dof_step(o.integrator, b.element_order) * 1e9,
+        to_string(o.integrator)));
   return s;
 }
 
@@ -656,7 +711,8 @@ PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
   PlannedWork w;
   w.dofs = 2.0 * static_cast<double>(layout_nodes(s.layout));
   w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
-  w.predicted_seconds = w.dofs * w.steps * seconds_per_planned_dof_step(integrator);
+  w.predicted_seconds =
+      w.dofs * w.steps * seconds_per_planned_dof_step(integrator, s.layout.element_order);
   return w;
 }
 
@@ -771,10 +827,10 @@ class Observer {
     for (std::size_t i = 0; i < o_.history_x1.size(); ++i)
       history_.moving[i].push_back(beam_.field(u_, beam_.load_position(t) + o_.history_x1[i]).w);
   }
-  /// The nodes within 4 elements of the window, at their fixed-frame x: node
-  /// i of the line x = i h (a moving beam's fine nodes stand on it too).
+  /// The nodes within 4 node spacings of the window, at their fixed-frame x:
+  /// node i of the line x = i h/p (a moving beam's fine nodes stand on it too).
   void export_nodes(double t, double xl) {
-    const double h = s_.layout.h;
+    const double h = s_.layout.h / s_.layout.element_order;
     const long i0 = static_cast<long>(std::floor((xl + o_.x1_min) / h)) - 4;
     const long i1 = static_cast<long>(std::ceil((xl + o_.x1_max) / h)) + 4;
     for (long i = i0; i <= i1; ++i) {

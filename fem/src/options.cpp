@@ -16,10 +16,11 @@ OptionTable<FemOptions> make_table() {
   t.number("fem.h", &O::h, kPositive, "m", "element size",
            "the shortest moving-frame wavelength or decay length / 60 (docs/fem.md)");
   t.number("fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
-           "the automatic fem.h: this many elements per shortest moving-frame wavelength or "
-           "decay length 2 pi/max|p| (60 keeps Phi within 0.1 % on the rail), times "
+           "the automatic fem.h: this many elements (of order 1; node spacings for orders 2 and "
+           "3) per shortest moving-frame wavelength or decay length 2 pi/max|p|, times "
            "(1 - 0.55^2)/(1 - (v/c_shear)^2) above v = 0.55 c_shear, where the element's error "
-           "grows (docs/fem.md)");
+           "grows (its square root for orders 2 and 3; docs/fem.md)",
+           "60 for order 1 (keeps Phi within 0.1 % on the rail), 24 for orders 2 and 3");
   t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");
   t.number("fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
@@ -76,6 +77,11 @@ OptionTable<FemOptions> make_table() {
             0,
             "automatic: the rear waves' fem.elements_per_wave size over the window's, rounded "
             "down (1 at low speed; docs/fem.md)");
+  t.integer("fem.element_order", &O::element_order, 1, 3,
+            "the element: 1 = two-node Friedman-Kosmatka (exact static stiffness; error falls "
+            "as h^2), 2 or 3 = three- or four-node Lagrange (error falls as h^4 or h^6); fem.h "
+            "is the element's length, which spans element_order node spacings",
+            0, "automatic: 2 above v = 0.55 c_shear, 1 below (docs/fem.md)");
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

@@ -14,10 +14,11 @@ inline Model rail_beam(double ks = 0.0) {
   return uic60_rail(Moduli::printed, ks, 0.0);
 }
 
-inline fem::FeBeam finite_beam(const Model& m, double length, int elements) {
+inline fem::FeBeam finite_beam(const Model& m, double length, int elements, int order = 1) {
   fem::BeamLayout b;
   b.length = length;
   b.h = length / elements;
+  b.element_order = order;
   MovingLoad L;
   return fem::FeBeam(m, L, b);
 }

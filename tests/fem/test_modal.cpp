@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "small_beam.hpp"
 
@@ -20,8 +23,8 @@ double exact_omega(const Model& m, double ell, int mode) {
   return std::sqrt(X);
 }
 
-double fe_omega(const Model& m, double ell, int ne, int mode) {
-  const auto beam = test::finite_beam(m, ell, ne);
+double fe_omega(const Model& m, double ell, int ne, int mode, int order = 1) {
+  const auto beam = test::finite_beam(m, ell, ne, order);
   const int n = beam.dofs();
   const std::vector<int> fixed = {0, n - 2};  // w = 0 at both ends
   const Eigen::MatrixXd K = test::reduce(beam.K(), fixed), M = test::reduce(beam.M(), fixed);
@@ -59,3 +62,33 @@ TEST_P(Modal, FrequenciesConvergeAtTheElementsOrder) {
 
 INSTANTIATE_TEST_SUITE_P(Foundation, Modal, ::testing::Values(0.0, 1.6e7),
                          [](const auto& i) { return i.param == 0.0 ? "free" : "on_winkler"; });
+
+// The Lagrange elements (orders 2, 3, shear with p Gauss points): eigenvalue
+// errors of a conforming element of degree p fall as h^2p, so the frequencies'
+// as h^2p too (δω/ω = δλ/2λ). Measured (free and on the Winkler foundation,
+// modes 1 and 3, ne = 2 → 4 → 8 elements on 6 m, h = 3 → 0.75 m): order 2
+// 3.89–4.11 on the coarser pair, 3.80–3.97 on the finer; order 3 5.32–5.91,
+// 5.79–5.98. Bands [2p − 0.3, 2p + 1] on the finer pair.
+class ModalHigherOrder : public ::testing::TestWithParam<std::tuple<int, double>> {};
+
+TEST_P(ModalHigherOrder, FrequenciesConvergeAtTwiceTheDegree) {
+  const auto [order, ks] = GetParam();
+  const Model m = test::rail_beam(ks);
+  const double ell = 6.0;
+  for (int mode : {1, 3}) {
+    const double exact = exact_omega(m, ell, mode);
+    std::vector<double> err;
+    for (int ne : {2, 4, 8})
+      err.push_back(std::abs(fe_omega(m, ell, ne, mode, order) - exact) / exact);
+    const double observed = std::log2(err[1] / err[2]);
+    EXPECT_GT(observed, 2 * order - 0.3) << "order " << order << " mode " << mode;
+    EXPECT_LT(observed, 2 * order + 1.0) << "order " << order << " mode " << mode;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, ModalHigherOrder,
+                         ::testing::Combine(::testing::Values(2, 3), ::testing::Values(0.0, 1.6e7)),
+                         [](const auto& i) {
+                           return "order" + std::to_string(std::get<0>(i.param)) +
+                                  (std::get<1>(i.param) == 0.0 ? "_free" : "_on_winkler");
+                         });

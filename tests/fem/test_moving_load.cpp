@@ -151,6 +151,8 @@ TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
 // and at speed also grade the rear and shorten the front layer.
 TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
   const Model m = rail(0.1);
+  fem::FemOptions o;
+  o.element_order = 1;  // the two-node element's rule (the automatic order: the next test)
   auto planned_h = [&](double v, double& expected, fem::FemSetup& s) {
     MovingLoad L = load(0.0);
     L.v = v;
@@ -160,7 +162,7 @@ TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
     const double b0 = fem::kSpeedAnchor;
     const double factor = std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
     expected = std::min(0.1, 2 * M_PI / (60.0 * factor * pmax));
-    s = fem::plan(m, L, fem::FemOptions{});
+    s = fem::plan(m, L, o);
     return s.layout.h;
   };
   double expected = 0;
@@ -175,6 +177,37 @@ TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
   EXPECT_GT(s.layout.coarse_length, 0.0);
   EXPECT_GT(s.layout.absorb_length_front, 0.0);
   EXPECT_LT(s.layout.absorb_length_front, s.layout.absorb_length);
+}
+
+// Above kSpeedAnchor the automatic element is the three-node one: its h spans
+// 2 node spacings of 2π/(24 √factor max|p|), and its step keeps max|p| v dt
+// within kPhasePerStep (the rules and their measurements: moving_load.hpp).
+// Below the anchor the automatic element stays the two-node one.
+TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {
+  const Model m = rail(0.1);
+  for (double v : {700.0, 1000.0, 1300.0}) {
+    MovingLoad L = load(0.0);
+    L.v = v;
+    double pmax = 0;
+    for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
+    const double beta = v / m.shear_wave_speed();
+    const double b0 = fem::kSpeedAnchor;
+    const double factor = std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
+    const fem::FemSetup s = fem::plan(m, L, fem::FemOptions{});
+    if (beta <= b0) {
+      EXPECT_EQ(s.layout.element_order, 1) << v;
+      continue;
+    }
+    EXPECT_EQ(s.layout.element_order, 2) << v;
+    EXPECT_DOUBLE_EQ(
+        s.layout.h,
+        2 * std::min(0.1, 2 * M_PI / (fem::kNodeSpacingsPerWave * std::sqrt(factor) * pmax)))
+        << v;
+    EXPECT_LE(pmax * v * s.dt, fem::kPhasePerStep * (1 + 1e-12)) << v;
+    // and a graded moving beam of these elements: 2 (coarse + fine) + 1 nodes
+    EXPECT_GT(s.layout.coarse_length, 0.0) << v;
+    EXPECT_EQ(fem::layout_nodes(s.layout) % 2, 1) << v;
+  }
 }
 
 TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
@@ -361,6 +394,45 @@ TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
   }
 }
 
+// The same with three-node elements: twice the nodes, the mid-nodes on the
+// same line (a node every h/2 in the fine zone, every 3h/2 in the coarse one).
+TEST(MovingDomain, GradedShiftOfThreeNodeElements) {
+  fem::BeamLayout b = short_layout(10.0, 5.0);
+  b.element_order = 2;
+  b.coarse_factor = 3;
+  b.coarse_length = 3.0;
+  b.shift_elements = 3;
+  const fem::FeBeam beam(rail(0.1), load(0.0), b);
+  ASSERT_EQ(beam.nodes(), 161);
+  EXPECT_EQ(fem::layout_nodes(b), 161);
+  EXPECT_EQ(beam.elements(), 80);
+  EXPECT_DOUBLE_EQ(beam.node_x(20), 3.0);
+  EXPECT_DOUBLE_EQ(beam.node_x(21), 3.05);
+  EXPECT_EQ(beam.first_dof(10), 40);
+  EXPECT_EQ(beam.node_at(3.15), 23);
+  EXPECT_EQ(beam.node_at(2.85), 19);
+  EXPECT_EQ(beam.node_at(2.9), -1);  // inside a coarse element, between its nodes
+  auto w = [](double x) { return 1.0 + x * x; };
+  auto theta = [](double x) { return std::sin(x); };
+  fem::Vector u(beam.dofs());
+  for (int i = 0; i < beam.nodes(); ++i) {
+    u(2 * i) = w(beam.node_x(i));
+    u(2 * i + 1) = theta(beam.node_x(i));
+  }
+  beam.shift_state(u.data(), 3);
+  for (int i = 0; i < beam.nodes(); ++i) {
+    const double x = beam.node_x(i) + 0.3;
+    const bool inside = x <= 10.0 + 1e-9;
+    EXPECT_NEAR(u(2 * i), inside ? w(x) : 0.0, 1e-12) << "node " << i;
+    EXPECT_NEAR(u(2 * i + 1), inside ? theta(x) : 0.0, 1e-12) << "node " << i;
+  }
+  // the field interpolates the quadratic w exactly inside an element
+  fem::Vector q(beam.dofs());
+  for (int i = 0; i < beam.nodes(); ++i) q(2 * i) = w(beam.node_x(i)), q(2 * i + 1) = 0.0;
+  EXPECT_NEAR(beam.field(q, 5.123).w, w(5.123), 1e-12);
+  EXPECT_NEAR(beam.field(q, 5.123).dw, 2 * 5.123, 1e-10);
+}
+
 // The graded beam against the uniform moving beam, same steps: fast enough
 // (v = 900 m/s, xi = 0.3) that the rear's waves are several times longer than
 // the front's, so the rear zone is coarse. Two things differ. The junction's
@@ -368,31 +440,37 @@ TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
 // And the start-up's short waves, which the coarse zone cannot carry, are
 // reflected at the junction instead of entering the rear layer, and catch up
 // with the load: a transient, decayed by the travel like every other one (to
-// the plan's 1e-4), but not the same transient. Measured here 1.7e-4 (the
-// junction kJunctionMinMargin = 20 m behind the window); 2.7e-4 with it 15 m
-// behind (M at x1 = -3 m, Phi 2.9e-5), and still 1.3e-4 at 46 m, so what is
-// left is the transient; shifting the uniform beam 3 elements at a time
-// instead of 1 changes it by 3e-7. The bound, kGradingTolerance, is what
-// grading may cost: a tenth of the gate's 1e-2.
+// the plan's 1e-4), but not the same transient. Measured here 6.6e-5 with
+// two-node elements and 1.3e-4 with three-node ones (the automatic order at
+// this speed), the junction kJunctionMinMargin = 20 m behind the window; with
+// two-node elements earlier 2.7e-4 with it 15 m behind (M at x1 = -3 m, Phi
+// 2.9e-5) and still 1.3e-4 at 46 m, so what is left is the transient;
+// shifting the uniform beam 3 elements at a time instead of 1 changed it by
+// 3e-7. The bound, kGradingTolerance, is what grading may cost: a tenth of
+// the gate's 1e-2.
 TEST(MovingDomain, GradedBeamGivesTheUniformBeamsAnswer) {
   constexpr double kGradingTolerance = 1e-3;
   const Model m = rail(0.3);
   MovingLoad L = load(0.0);
   L.v = 900;
-  fem::FemOptions o = window5("newmark");
-  const auto graded = fem::run_moving_load(m, L, o);
-  o.coarse_factor = 1;
-  const auto uniform = fem::run_moving_load(m, L, o);
-  EXPECT_GE(graded.setup.layout.coarse_factor, 2);
-  EXPECT_GT(graded.setup.layout.coarse_length, 0.0);
-  EXPECT_EQ(uniform.setup.layout.coarse_length, 0.0);
-  EXPECT_LT(graded.stats.dofs, 0.85 * uniform.stats.dofs);
-  EXPECT_EQ(graded.stats.steps, uniform.stats.steps);
-  const double d = largest_difference(graded, uniform);
-  RecordProperty("graded_vs_uniform", sci(d));
-  RecordProperty("dofs_graded", std::to_string(graded.stats.dofs));
-  RecordProperty("dofs_uniform", std::to_string(uniform.stats.dofs));
-  EXPECT_LT(d, kGradingTolerance);
+  for (int order : {1, 2}) {  // 2 is the automatic order at this speed
+    fem::FemOptions o = window5("newmark");
+    o.element_order = order;
+    const auto graded = fem::run_moving_load(m, L, o);
+    o.coarse_factor = 1;
+    const auto uniform = fem::run_moving_load(m, L, o);
+    EXPECT_GE(graded.setup.layout.coarse_factor, 2) << order;
+    EXPECT_GT(graded.setup.layout.coarse_length, 0.0) << order;
+    EXPECT_EQ(uniform.setup.layout.coarse_length, 0.0) << order;
+    EXPECT_LT(graded.stats.dofs, 0.85 * uniform.stats.dofs) << order;
+    EXPECT_EQ(graded.stats.steps, uniform.stats.steps) << order;
+    const double d = largest_difference(graded, uniform);
+    const std::string tag = "_order" + std::to_string(order);
+    RecordProperty("graded_vs_uniform" + tag, sci(d));
+    RecordProperty("dofs_graded" + tag, std::to_string(graded.stats.dofs));
+    RecordProperty("dofs_uniform" + tag, std::to_string(uniform.stats.dofs));
+    EXPECT_LT(d, kGradingTolerance) << order;
+  }
 }
 
 // IDA stops at each shift (200 elements here, two in the run) and restarts

@@ -106,7 +106,8 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "fem.elements_per_wave",
                             "fem.wave_filter",
                             "fem.domain",
-                            "fem.coarse_factor"};
+                            "fem.coarse_factor",
+                            "fem.element_order"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 

@@ -155,7 +155,8 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                  {"shift_elements", L.shift_elements},
                  {"absorb_length_front", fem::front_layer_length(L)},
                  {"coarse_factor", L.coarse_factor},
-                 {"coarse_length", L.coarse_length}};
+                 {"coarse_length", L.coarse_length},
+                 {"element_order", L.element_order}};
   j["time"] = {{"t_sample", r.setup.t_sample},
                {"t_end", r.setup.t_end},
                {"sample_dt", r.setup.sample_dt},

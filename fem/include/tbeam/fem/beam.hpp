@@ -1,7 +1,8 @@
 // tbeam/fem/beam.hpp — the long fixed-frame beam: mesh, global matrices, loads.
 //
 // Semi-discrete equations (fixed frame, eqs 1–2 of the paper):
-//   M ü + C u̇ + K u = f(t),  u = (w_0, θ_0, w_1, θ_1, …)
+//   M ü + C u̇ + K u = f(t),  u = (w_0, θ_0, w_1, θ_1, …) node by node
+// (element e of order p has the nodes p e … p e + p; tbeam/fem/element.hpp)
 //   M = Σ ∫ m N_wᵀN_w + J N_θᵀN_θ
 //   K = Σ ∫ EI θ'θ' + k'AG γγ + k_s N_wᵀN_w − N N_w'ᵀN_w'      (N > 0 compression)
 //   C = Σ ∫ c_d N_wᵀN_w + a(x) (m N_wᵀN_w + J N_θᵀN_θ)
@@ -28,7 +29,8 @@ using Vector = Eigen::VectorXd;
 
 struct BeamLayout {
   double length = 0.0;         ///< total length [m]
-  double h = 0.0;              ///< element size [m]
+  double h = 0.0;              ///< element size [m] (an element of order p spans p node spacings)
+  int element_order = 1;       ///< 1: Friedman–Kosmatka; 2, 3: Lagrange (element.hpp)
   double absorb_length = 0.0;  ///< the rear end's layer, and the front's unless below [m]
   /// The front end's layer [m] when it is shorter than the rear's (a moving
   /// beam: only waves faster than the load reach its front end); 0: absorb_length.
@@ -69,14 +71,17 @@ class FeBeam {
 
   int nodes() const { return nodes_; }
   int dofs() const { return 2 * nodes_; }
-  int elements() const { return nodes_ - 1; }
+  int order() const { return layout_.element_order; }
+  int elements() const { return (nodes_ - 1) / order(); }
+  /// Element e's first DOF (its DOFs are first … first + element(e).dofs() − 1).
+  int first_dof(int e) const { return 2 * order() * e; }
   /// Node i's position on the beam (from its first node) [m].
   double node_x(int i) const;
   /// The element containing x (from the beam's first node; the last element
   /// for its right end) and the local coordinate ξ ∈ [0, 1] in it.
   int element_at(double x, double& xi) const;
-  /// The node at x (from the beam's first node, within a tenth of an
-  /// element), or −1 where there is none.
+  /// The node at x (from the beam's first node, within a tenth of a node
+  /// spacing), or −1 where there is none.
   int node_at(double x) const;
   /// Element e's interpolation (the coarse zone's or the fine one's).
   const TimoshenkoElement& element(int e) const {
@@ -110,9 +115,10 @@ class FeBeam {
   double ramp(double t) const { return ramp_factor(layout_, t); }
   /// f(t) into `f` (resized to dofs() and zeroed first).
   void load_vector(double t, Vector& f) const;
-  /// The non-zero part of f(t): entries first_dof … first_dof + 3 are `fe`.
-  /// Returns false (and leaves the outputs alone) while the ramp is still zero.
-  bool element_load(double t, int& first_dof, Vector4& fe) const;
+  /// The non-zero part of f(t): entries first_dof … first_dof + fe.size() − 1
+  /// are `fe`. Returns false (and leaves the outputs alone) while the ramp is
+  /// still zero.
+  bool element_load(double t, int& first_dof, ElementVector& fe) const;
   /// Absorbing-layer damping rate a(x) [1/s], x from the beam's first node.
   double absorbing_rate(double x) const { return fem::absorbing_rate(layout_, x); }
 
@@ -122,10 +128,11 @@ class FeBeam {
     double w, theta, dtheta, dw;
     double gamma;  ///< shear strain w' − θ recovered from element midpoints (see field())
   };
-  /// w, θ, θ' and w' interpolate within the element containing x. The element's
-  /// shear strain is constant and exact to O(h²) only at its midpoint, so γ is
-  /// interpolated linearly (in x) between the midpoints of the two nearest
-  /// elements (superconvergent recovery; O(h²) instead of O(h)).
+  /// w, θ, θ' and w' interpolate within the element containing x. Order 1:
+  /// the element's shear strain is constant and exact to O(h²) only at its
+  /// midpoint, so γ is interpolated linearly (in x) between the midpoints of
+  /// the two nearest elements (superconvergent recovery; O(h²) instead of
+  /// O(h)). Orders 2, 3: γ is the element's own (TimoshenkoElement::shear).
   Field field(const Vector& u, double x) const;
 
  private:
@@ -141,9 +148,9 @@ class FeBeam {
   SparseMatrix M_, C_, K_;
 };
 
-/// The state's move for a uniform beam's shift(elements), on one nodal vector
-/// of `dofs` values: x_i ← x_{i + 2 elements}, the last 2 elements values zero
-/// (the beam ahead is at rest).
-void shift_state(double* x, int dofs, int elements);
+/// The state's move for a uniform beam's shift by `nodes` node spacings, on one
+/// nodal vector of `dofs` values: x_i ← x_{i + 2 nodes}, the last 2 nodes
+/// values zero (the beam ahead is at rest).
+void shift_state(double* x, int dofs, int nodes);
 
 }  // namespace tbeam::fem

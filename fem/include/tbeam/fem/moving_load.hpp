@@ -111,6 +111,26 @@ inline constexpr double kJunctionMinMargin = 20.0;
 /// which the measured h^1.9 puts at ~0.4 of the tolerance, at twice the cost.
 inline constexpr double kSpeedAnchor = 0.55;
 inline constexpr double kMaxSpeedFactor = 16.0;
+/// Above kSpeedAnchor the automatic fem.element_order is 2 (the three-node
+/// Lagrange element, error ∝ h⁴), below it 1: near the shear-wave speed the
+/// two-node element's (kh)² error, amplified, needs (1 − β²)^−1 more elements
+/// (5.1 × at 1300 m/s: 2.4e11 DOF-steps, refused), while the order-2 element's
+/// needs only the square root of that. Measured on the rail, ω_r, ξ = 0.1,
+/// worst error over tolerance and FE time, order 1 → order 2 (docs/fem.md):
+/// 800 m/s 0.14, 23 s → 0.15, 19 s (about equal just above the anchor);
+/// 1000 m/s 0.25, 80 s → 0.07, 38 s; 1300 m/s refused → 0.29.
+/// Its automatic element spans 2 node spacings, kNodeSpacingsPerWave per
+/// shortest wave (fem.elements_per_wave counts node spacings for orders ≥ 2)
+/// times √(speed factor): at 800 m/s 12 per wave gave 0.57, 24 gave 0.15 and
+/// 36 gave 0.04 (spatial: a 4 × finer step changed nothing).
+inline constexpr double kNodeSpacingsPerWave = 24.0;
+/// For orders ≥ 2 the automatic step is no longer tied to h/(4v) of a fine
+/// two-node mesh, and the trapezoidal rule's frequency error (Ω dt)²/12 is
+/// what is left: the step keeps the fixed-frame phase advance of the shortest
+/// moving-frame wave, max|p| v dt, at most this. Measured at 1300 m/s, ω_r
+/// (time-limited: 61 and 71 node spacings per wave gave the same answer):
+/// 0.0153 gave V 2.9e-3 (0.29 of the tolerance), 0.031 gave 1.16e-2.
+inline constexpr double kPhasePerStep = 0.015;
 
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 
@@ -120,9 +140,15 @@ FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& opti
 /// 0.6–1.1× the planned one there, but 3.6× for the moment load, 132 ns).
 inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
 inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
-inline constexpr double seconds_per_planned_dof_step(Integrator integrator) {
-  return integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
-                                           : kSecondsPerPlannedDofStepIda;
+/// Elements of order p couple each DOF to more (8 nonzeros per row on
+/// average for order 2, 10 for order 3, against 6): measured Newmark 22.7–27.6
+/// ns per planned DOF-step with order 2 (v = 800 and 1000 m/s, 4.9–12.9 k
+/// DOFs), 1.3–1.6 × the two-node figure; order 3 scaled by its nonzeros.
+inline constexpr double kOrder2CostFactor = 1.5;
+inline constexpr double seconds_per_planned_dof_step(Integrator integrator, int order = 1) {
+  const double base = integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
+                                                        : kSecondsPerPlannedDofStepIda;
+  return order == 1 ? base : base * kOrder2CostFactor * (order == 2 ? 1.0 : 10.0 / 8.0);
 }
 
 PlannedWork planned_work(const FemSetup& setup, Integrator integrator);

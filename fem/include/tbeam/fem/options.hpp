@@ -73,7 +73,7 @@ inline const char* to_string(Defect x) {
 struct FemOptions {
   double length = kAuto;
   double h = kAuto;
-  double elements_per_wave = 60.0;
+  double elements_per_wave = kAuto;  ///< 60 (order 1), kNodeSpacingsPerWave (orders ≥ 2)
   double absorb_length = kAuto;
   double absorb_strength = kAuto;
   Integrator integrator = Integrator::automatic;
@@ -102,6 +102,9 @@ struct FemOptions {
   /// elements this many times fem.h; 0: automatic (the rear waves' element size
   /// over the window's, moving_load.hpp), 1: one element size throughout.
   int coarse_factor = 0;
+  /// The element (tbeam/fem/element.hpp): 1 Friedman–Kosmatka (2 nodes), 2 or
+  /// 3 Lagrange (3 or 4 nodes); 0: automatic (moving_load.hpp).
+  int element_order = 0;
   Defect defect = Defect::none;
 
   // Not case keys: set by commands.
