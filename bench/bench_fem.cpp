@@ -6,7 +6,10 @@
 //   build/bench/bench_fem hard   the FE hard points of docs/fem.md with the
 //   defaults: worst gated error over tolerance against the 0.5 margin, FE time
 //   against its target (120 s at v <= 0.75 c_shear, xi >= 0.01; 600 s at
-//   xi = 0.005; 1 s for the paper's case), side by side (about 15 minutes)
+//   xi = 0.005; 1 s for the paper's case), side by side (about 17 minutes)
+//   build/bench/bench_fem orders   the two-node and the three-node element
+//   above the speed anchor, each with its automatic mesh and step, side by
+//   side (about 8 minutes)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -39,6 +42,44 @@ struct HardPoint {
   double v, omega_ratio, xi, F0, M0, ks;
 };
 
+/// One hard point's run with these options: the worst gated error over its
+/// tolerance, the FE time, DOFs and the element order; false (and `why`) when
+/// the plan is refused or the gate cannot judge.
+struct PointRun {
+  double worst = 0, seconds = 0;
+  int dofs = 0, order = 0;
+  std::string why;
+};
+bool run_point(const HardPoint& p, const fem::FemOptions& o, PointRun& out) {
+  Model m = uic60_rail(Moduli::printed, p.ks, p.xi);
+  Model und = m;
+  und.cd = 0;
+  MovingLoad L;
+  L.F0 = p.F0;
+  L.M0 = p.M0;
+  L.v = p.v;
+  L.omega = p.omega_ratio * analytic::lowest_resonant_frequency(und, p.v);
+  fem::FemResult r;
+  try {
+    r = fem::run_moving_load(m, L, o);
+  } catch (const InputError& e) {
+    out.why = std::string("refused: ") + std::string(e.what()).substr(0, 100);
+    return false;
+  }
+  const compare::GateOptions gate;
+  const auto v = compare::verify(m, L, compare::from_fem(r), r.setup.layout.h, gate);
+  if (v.gate.verdict == compare::Verdict::cannot_judge) {
+    out.why = "cannot judge: " + v.gate.reason;
+    return false;
+  }
+  out.worst = 0.0;  // the gated norm over its tolerance, the worst quantity
+  for (int k = 0; k < 4; ++k) out.worst = std::max(out.worst, v.gate.value[k] / gate.tol[k]);
+  out.seconds = r.stats.wall_seconds;
+  out.dofs = r.stats.dofs;
+  out.order = r.setup.layout.element_order;
+  return true;
+}
+
 /// The hard points with the defaults, side by side with their targets. A
 /// refused plan (fem.work_limit) is printed as refused, not timed.
 int run_hard_points() {
@@ -58,43 +99,65 @@ int run_hard_points() {
       {"xi 0.02, v 548, omega 0", 548, 0, 0.02, -1e4, 0, 1.6e7},
       {"xi 0.005, omega_r", 200, 1, 0.005, -1e4, 0, 1.6e7},
       {"xi 0.005, v 570, omega 0", 570, 0, 0.005, -1e4, 0, 1.6e7},
+      {"v 1050, omega 0", 1050, 0, 0.1, -1e4, 0, 1.6e7},
+      {"v 1050, omega_r", 1050, 1, 0.1, -1e4, 0, 1.6e7},
   };
-  std::printf("%-26s %9s %7s %9s %9s %7s  %s\n", "point", "worst/tol", "/0.5", "FE [s]", "target",
-              "ratio", "DOFs");
+  std::printf("%-26s %9s %7s %9s %9s %7s %5s  %s\n", "point", "worst/tol", "/0.5", "FE [s]",
+              "target", "ratio", "order", "DOFs");
   for (const HardPoint& p : points) {
-    Model m = uic60_rail(Moduli::printed, p.ks, p.xi);
-    Model und = m;
-    und.cd = 0;
-    MovingLoad L;
-    L.F0 = p.F0;
-    L.M0 = p.M0;
-    L.v = p.v;
-    L.omega = p.omega_ratio * analytic::lowest_resonant_frequency(und, p.v);
+    const double c_shear = uic60_rail(Moduli::printed, p.ks, p.xi).shear_wave_speed();
     const double target = p.v == 200 && p.omega_ratio == 1 && p.xi == 0.1 ? 1.0
                           : p.xi < 0.01                                   ? 600.0
-                          : p.v <= 0.75 * m.shear_wave_speed()            ? 120.0
+                          : p.v <= 0.75 * c_shear                         ? 120.0
                                                                           : 0.0;
-    fem::FemResult r;
-    try {
-      r = fem::run_moving_load(m, L, fem::FemOptions{});
-    } catch (const InputError& e) {
-      std::printf("%-26s refused: %.100s\n", p.name, e.what());
+    PointRun r;
+    if (!run_point(p, fem::FemOptions{}, r)) {
+      std::printf("%-26s %s\n", p.name, r.why.c_str());
       continue;
     }
-    const compare::GateOptions gate;
-    const auto v = compare::verify(m, L, compare::from_fem(r), r.setup.layout.h, gate);
-    if (v.gate.verdict == compare::Verdict::cannot_judge) {
-      std::printf("%-26s cannot judge: %s\n", p.name, v.gate.reason.c_str());
-      continue;
-    }
-    double worst = 0.0;  // the gated norm over its tolerance, the worst quantity
-    for (int k = 0; k < 4; ++k) worst = std::max(worst, v.gate.value[k] / gate.tol[k]);
-    const double t = r.stats.wall_seconds;
-    std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s  %d\n", p.name, worst, worst / 0.5, t,
-                target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",
-                target > 0 ? std::to_string(t / target).substr(0, 5).c_str() : "-", r.stats.dofs);
+    std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s %5d  %d\n", p.name, r.worst, r.worst / 0.5,
+                r.seconds, target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",
+                target > 0 ? std::to_string(r.seconds / target).substr(0, 5).c_str() : "-", r.order,
+                r.dofs);
   }
   std::printf("(targets: worst/tol <= 0.5 and FE time <= target: ratios <= 1)\n");
+  return 0;
+}
+
+/// The two-node element against the automatic three-node one above the speed
+/// anchor, each with its own automatic mesh and step, side by side.
+int run_orders() {
+  const HardPoint points[] = {
+      {"v 800, omega_r", 800, 1, 0.1, -1e4, 0, 1.6e7},
+      {"v 900, omega 0, xi 0.3", 900, 0, 0.3, -1e4, 0, 1.6e7},
+      {"v 1000, omega 0", 1000, 0, 0.1, -1e4, 0, 1.6e7},
+      {"v 1000, omega_r", 1000, 1, 0.1, -1e4, 0, 1.6e7},
+      {"v 1300, omega_r", 1300, 1, 0.1, -1e4, 0, 1.6e7},
+  };
+  std::printf("%-24s %17s %17s %13s %9s\n", "point", "order 1: worst, s", "order 2: worst, s",
+              "time 2/1", "DOFs 2/1");
+  for (const HardPoint& p : points) {
+    PointRun r[2];
+    bool ran[2];
+    for (int k = 0; k < 2; ++k) {
+      fem::FemOptions o;
+      o.element_order = k + 1;
+      ran[k] = run_point(p, o, r[k]);
+    }
+    auto cell = [](bool ok, const PointRun& x) {
+      if (!ok) return x.why.substr(0, 7);  // "refused" or "cannot "
+      char b[64];
+      std::snprintf(b, sizeof b, "%.3f, %.1f", x.worst, x.seconds);
+      return std::string(b);
+    };
+    const bool both = ran[0] && ran[1];
+    std::printf(
+        "%-24s %17s %17s %13s %9s\n", p.name, cell(ran[0], r[0]).c_str(),
+        cell(ran[1], r[1]).c_str(),
+        both ? std::to_string(r[1].seconds / r[0].seconds).substr(0, 5).c_str() : "-",
+        both ? std::to_string(static_cast<double>(r[1].dofs) / r[0].dofs).substr(0, 5).c_str()
+             : "-");
+  }
   return 0;
 }
 
@@ -103,8 +166,9 @@ int run_hard_points() {
 int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "all";
   if (part == "hard") return run_hard_points();
+  if (part == "orders") return run_orders();
   if (part != "all" && part != "steps" && part != "accuracy") {
-    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy|hard]\n");
+    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy|hard|orders]\n");
     return 2;
   }
   const Model m = rail();

@@ -180,7 +180,7 @@ TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
 }
 
 // Above kSpeedAnchor the automatic element is the three-node one: its h spans
-// 2 node spacings of 2π/(24 √factor max|p|), and its step keeps max|p| v dt
+// 2 node spacings of 2π/(36 √factor max|p|), and its step keeps max|p| v dt
 // within kPhasePerStep (the rules and their measurements: moving_load.hpp).
 // Below the anchor the automatic element stays the two-node one.
 TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {

@@ -103,8 +103,10 @@ inline constexpr double kJunctionAttenuation = 1e-2;
 /// M 1.4e-3 with the junction 5.3 m behind the window, 6.7e-4 at 10 m,
 /// 5.1e-4 at 20 m, 1.9e-4 at 40 m.
 inline constexpr double kJunctionMinMargin = 20.0;
-/// The automatic fem.h takes fem.elements_per_wave × (1 − β0²)/(1 − β²)
-/// elements per wave above β = v/c_shear = β0 = kSpeedAnchor (moving_load.cpp,
+/// The two-node element's automatic fem.h takes fem.elements_per_wave ×
+/// (1 − β0²)/(1 − β²) elements per wave above β = v/c_shear = β0 =
+/// kSpeedAnchor (the three-node element, automatic there, the square root of
+/// that factor: kNodeSpacingsPerWave below) (moving_load.cpp,
 /// speed_factor): below it 60 per wave kept the worst error within ~0.3 of the
 /// tolerance on the rail (0.11–0.19 at 700 m/s, β = 0.5; 0.29 at 900 m/s,
 /// ω_r, β = 0.64); at it, 1000 m/s (β = 0.71) gets 1.45 × 60 = 87 per wave,
@@ -121,9 +123,11 @@ inline constexpr double kMaxSpeedFactor = 16.0;
 /// 1000 m/s 0.25, 80 s → 0.07, 38 s; 1300 m/s refused → 0.29.
 /// Its automatic element spans 2 node spacings, kNodeSpacingsPerWave per
 /// shortest wave (fem.elements_per_wave counts node spacings for orders ≥ 2)
-/// times √(speed factor): at 800 m/s 12 per wave gave 0.57, 24 gave 0.15 and
-/// 36 gave 0.04 (spatial: a 4 × finer step changed nothing).
-inline constexpr double kNodeSpacingsPerWave = 24.0;
+/// times √(speed factor). Measured (spatial: a 4 × finer step changed
+/// nothing): at 800 m/s, ω_r 12 per wave gave 0.57, 24 gave 0.15, 36 gave
+/// 0.05; at k_s = 1e8, v = 870 m/s (2 % above its critical speed), ω = 0, 24
+/// gave 0.75, 36 gave 0.18, 48 gave 0.08.
+inline constexpr double kNodeSpacingsPerWave = 36.0;
 /// For orders ≥ 2 the automatic step is no longer tied to h/(4v) of a fine
 /// two-node mesh, and the trapezoidal rule's frequency error (Ω dt)²/12 is
 /// what is left: the step keeps the fixed-frame phase advance of the shortest
