@@ -257,12 +257,14 @@ double automatic_h(const FemOptions& o, const Scales& c, double pmax) {
 }
 
 /// Orders ≥ 2: the automatic node spacing, kNodeSpacingsPerWave (or
-/// fem.elements_per_wave, in node spacings) × √(speed factor) per 2π/pmax, at
+/// fem.elements_per_wave, in node spacings) × (speed factor)^kHigherOrderSpeedExponent
+/// per 2π/pmax, at
 /// most 0.1 m; the element spans `order` of them.
 double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order) {
   const double per_wave =
       std::isnan(o.elements_per_wave) ? kNodeSpacingsPerWave : o.elements_per_wave;
-  return order * std::min(0.1, 2 * M_PI / (per_wave * std::sqrt(c.speed_factor) * c.pmax));
+  const double factor = std::pow(c.speed_factor, kHigherOrderSpeedExponent);
+  return order * std::min(0.1, 2 * M_PI / (per_wave * factor * c.pmax));
 }
 
 /// The automatic h for the shortest wave, 2π/|p|max (automatic_h), or fem.h;
@@ -274,9 +276,9 @@ double element_size(const FemOptions& o, const Scales& c, int order, FemSetup& s
     s.notes.push_back(fmt::format(
         "fem.h = {:.4g} m: {} node spacings of 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, order,
         2 * M_PI / (h / order * c.pmax), c.pmax,
-        c.speed_factor > 1
-            ? fmt::format(" (× √{:.3g} for the speed, v/c_shear = {:.3g})", c.speed_factor, c.beta)
-            : ""));
+        c.speed_factor > 1 ? fmt::format(" (× {:.3g}^{:g} for the speed, v/c_shear = {:.3g})",
+                                         c.speed_factor, kHigherOrderSpeedExponent, c.beta)
+                           : ""));
   } else if (std::isnan(h)) {
     const double per_wave = elements_per_wave(o) * c.speed_factor;
     h = automatic_h(o, c, c.pmax);

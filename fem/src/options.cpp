@@ -19,7 +19,7 @@ OptionTable<FemOptions> make_table() {
            "the automatic fem.h: this many elements (of order 1; node spacings for orders 2 and "
            "3) per shortest moving-frame wavelength or decay length 2 pi/max|p|, times "
            "(1 - 0.55^2)/(1 - (v/c_shear)^2) above v = 0.55 c_shear, where the element's error "
-           "grows (its square root for orders 2 and 3; docs/fem.md)",
+           "grows (its fourth root for orders 2 and 3; docs/fem.md)",
            "60 for order 1 (keeps Phi within 0.1 % on the rail), 36 for orders 2 and 3");
   t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");

@@ -180,7 +180,7 @@ TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
 }
 
 // Above kSpeedAnchor the automatic element is the three-node one: its h spans
-// 2 node spacings of 2π/(36 √factor max|p|), and its step keeps max|p| v dt
+// 2 node spacings of 2π/(36 factor^(1/4) max|p|), and its step keeps max|p| v dt
 // within kPhasePerStep (the rules and their measurements: moving_load.hpp).
 // Below the anchor the automatic element stays the two-node one.
 TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {
@@ -201,7 +201,7 @@ TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {
     EXPECT_EQ(s.layout.element_order, 2) << v;
     EXPECT_DOUBLE_EQ(
         s.layout.h,
-        2 * std::min(0.1, 2 * M_PI / (fem::kNodeSpacingsPerWave * std::sqrt(factor) * pmax)))
+        2 * std::min(0.1, 2 * M_PI / (fem::kNodeSpacingsPerWave * std::pow(factor, 0.25) * pmax)))
         << v;
     EXPECT_LE(pmax * v * s.dt, fem::kPhasePerStep * (1 + 1e-12)) << v;
     // and a graded moving beam of these elements: 2 (coarse + fine) + 1 nodes

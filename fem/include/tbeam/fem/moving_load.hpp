@@ -105,8 +105,8 @@ inline constexpr double kJunctionAttenuation = 1e-2;
 inline constexpr double kJunctionMinMargin = 20.0;
 /// The two-node element's automatic fem.h takes fem.elements_per_wave ×
 /// (1 − β0²)/(1 − β²) elements per wave above β = v/c_shear = β0 =
-/// kSpeedAnchor (the three-node element, automatic there, the square root of
-/// that factor: kNodeSpacingsPerWave below) (moving_load.cpp,
+/// kSpeedAnchor (the three-node element, automatic there, a root of that
+/// factor: kNodeSpacingsPerWave below) (moving_load.cpp,
 /// speed_factor): below it 60 per wave kept the worst error within ~0.3 of the
 /// tolerance on the rail (0.11–0.19 at 700 m/s, β = 0.5; 0.29 at 900 m/s,
 /// ω_r, β = 0.64); at it, 1000 m/s (β = 0.71) gets 1.45 × 60 = 87 per wave,
@@ -117,17 +117,23 @@ inline constexpr double kMaxSpeedFactor = 16.0;
 /// Lagrange element, error ∝ h⁴), below it 1: near the shear-wave speed the
 /// two-node element's (kh)² error, amplified, needs (1 − β²)^−1 more elements
 /// (5.1 × at 1300 m/s: 2.4e11 DOF-steps, refused), while the order-2 element's
-/// needs only the square root of that. Measured on the rail, ω_r, ξ = 0.1,
-/// worst error over tolerance and FE time, order 1 → order 2 (docs/fem.md):
-/// 800 m/s 0.14, 23 s → 0.15, 19 s (about equal just above the anchor);
-/// 1000 m/s 0.25, 80 s → 0.07, 38 s; 1300 m/s refused → 0.29.
+/// needs far less. Measured on the rail, worst error over tolerance and FE
+/// time, order 1 → order 2, docs/fem.md: 800 m/s, ω_r 0.14, 23 s → 0.05,
+/// 15 s; 1000 m/s, ω_r 0.25, 80 s → 0.05, 42 s; 1300 m/s refused → 0.27.
 /// Its automatic element spans 2 node spacings, kNodeSpacingsPerWave per
 /// shortest wave (fem.elements_per_wave counts node spacings for orders ≥ 2)
-/// times √(speed factor). Measured (spatial: a 4 × finer step changed
-/// nothing): at 800 m/s, ω_r 12 per wave gave 0.57, 24 gave 0.15, 36 gave
-/// 0.05; at k_s = 1e8, v = 870 m/s (2 % above its critical speed), ω = 0, 24
-/// gave 0.75, 36 gave 0.18, 48 gave 0.08.
+/// times (speed factor)^kHigherOrderSpeedExponent. Measured (spatial: a 4 ×
+/// finer step changed nothing): at 800 m/s, ω_r 12 per wave gave 0.57, 24
+/// gave 0.15, 36 gave 0.05; at k_s = 1e8, v = 870 m/s (2 % above its critical
+/// speed), ω = 0, 24 gave 0.75, 36 gave 0.18, 48 gave 0.08.
 inline constexpr double kNodeSpacingsPerWave = 36.0;
+/// The exponent is measured, not derived: an error ∝ h⁴ amplified as the
+/// two-node element's was, (1 − β²)^−2, would call for ½, but at 1300 m/s
+/// (factor 5.1) 54, 61 and 71 node spacings per wave gave the same answer
+/// (0.27, 0.28, 0.29 of the tolerance, the step's error), while ½ asks for 81
+/// (2.1e10 DOF-steps, over the default fem.work_limit); ¼ gives 54 there and
+/// changes the count by ≤ 10 % below 1000 m/s.
+inline constexpr double kHigherOrderSpeedExponent = 0.25;
 /// For orders ≥ 2 the automatic step is no longer tied to h/(4v) of a fine
 /// two-node mesh, and the trapezoidal rule's frequency error (Ω dt)²/12 is
 /// what is left: the step keeps the fixed-frame phase advance of the shortest
