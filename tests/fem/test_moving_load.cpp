@@ -75,7 +75,8 @@ fem::FemOptions window5(const std::string& integrator) {
 
 struct MovingCase {
   const char* integrator;
-  double omega_factor;  // ω / ω_r
+  double omega_factor;    // ω / ω_r
+  int element_order = 0;  // 0: automatic (1 at this speed)
 };
 
 class PaperRail : public ::testing::TestWithParam<MovingCase> {};
@@ -83,24 +84,34 @@ class PaperRail : public ::testing::TestWithParam<MovingCase> {};
 TEST_P(PaperRail, FeMatchesTheCorrectedClosedFormNotThePrintedOne) {
   const Model m = rail(0.1);
   const MovingLoad L = load(GetParam().omega_factor * omega_r());
-  const auto r = fem::run_moving_load(m, L, window5(GetParam().integrator));
+  fem::FemOptions o = window5(GetParam().integrator);
+  o.element_order = GetParam().element_order;
+  const auto r = fem::run_moving_load(m, L, o);
+  if (o.element_order > 0) {
+    EXPECT_EQ(r.setup.layout.element_order, o.element_order);
+  }
   const double e_corr = phi_error(r, m, L, analytic::Formulation::corrected);
   const double e_paper = phi_error(r, m, L, analytic::Formulation::paper);
   RecordProperty("phi_error_corrected", std::to_string(e_corr));
   RecordProperty("phi_error_paper", std::to_string(e_paper));
   EXPECT_LT(e_corr, kPhiTolerance);
-  // The printed K is 2.04 % off at 200 m/s; the FE model must see that.
+  // The printed K is 2.04 % off at 200 m/s; the FE model must see that, with
+  // every element (orders 2 and 3 forced at this speed, under both integrators
+  // for order 2: the element-generic residual, shift and field).
   EXPECT_GT(e_paper, 1.5e-2);
   EXPECT_GT(e_paper, 3 * e_corr);
 }
 
-INSTANTIATE_TEST_SUITE_P(Runs, PaperRail,
-                         ::testing::Values(MovingCase{"newmark", 0.0}, MovingCase{"newmark", 1.0},
-                                           MovingCase{"ida", 0.0}, MovingCase{"ida", 1.0}),
-                         [](const auto& i) {
-                           return std::string(i.param.integrator) +
-                                  (i.param.omega_factor == 0 ? "_omega0" : "_omega_r");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Runs, PaperRail,
+    ::testing::Values(MovingCase{"newmark", 0.0}, MovingCase{"newmark", 1.0},
+                      MovingCase{"ida", 0.0}, MovingCase{"ida", 1.0}, MovingCase{"newmark", 1.0, 2},
+                      MovingCase{"ida", 1.0, 2}, MovingCase{"newmark", 1.0, 3}),
+    [](const auto& i) {
+      return std::string(i.param.integrator) +
+             (i.param.omega_factor == 0 ? "_omega0" : "_omega_r") +
+             (i.param.element_order > 0 ? "_order" + std::to_string(i.param.element_order) : "");
+    });
 
 TEST(AbsorbingEnds, ReflectionIsSmallAgainstAMuchLongerBeam) {
   // Same case twice: default layers, and layers 3× as long with 4 La + 120 m
