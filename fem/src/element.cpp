@@ -84,14 +84,16 @@ void TimoshenkoElement::lagrange(double xi, double* value, double* slope) const 
   }
 }
 
+ElementVector TimoshenkoElement::lagrange_dofs(double xi, bool slope, int offset) const {
+  double v[kMaxElementOrder + 1], d[kMaxElementOrder + 1];
+  lagrange(xi, v, d);
+  ElementVector N = ElementVector::Zero(dofs());
+  for (int j = 0; j <= order_; ++j) N(2 * j + offset) = slope ? d[j] / h_ : v[j];
+  return N;
+}
+
 ElementVector TimoshenkoElement::deflection(double x) const {
-  if (order_ > 1) {
-    double v[kMaxElementOrder + 1], d[kMaxElementOrder + 1];
-    lagrange(x, v, d);
-    ElementVector N = ElementVector::Zero(dofs());
-    for (int j = 0; j <= order_; ++j) N(2 * j) = v[j];
-    return N;
-  }
+  if (order_ > 1) return lagrange_dofs(x, false, 0);
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
   return Vector4{c * (2 * x * x * x - 3 * x * x - p * x + 1 + p),
                  c * L * (x * x * x - (2 + p / 2) * x * x + (1 + p / 2) * x),
@@ -100,13 +102,7 @@ ElementVector TimoshenkoElement::deflection(double x) const {
 }
 
 ElementVector TimoshenkoElement::deflection_slope(double x) const {
-  if (order_ > 1) {
-    double v[kMaxElementOrder + 1], d[kMaxElementOrder + 1];
-    lagrange(x, v, d);
-    ElementVector N = ElementVector::Zero(dofs());
-    for (int j = 0; j <= order_; ++j) N(2 * j) = d[j] / h_;
-    return N;
-  }
+  if (order_ > 1) return lagrange_dofs(x, true, 0);
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
   return Vector4{c * (6 * x * x - 6 * x - p), c * L * (3 * x * x - (4 + p) * x + (1 + p / 2)),
                  c * (-6 * x * x + 6 * x + p), c * L * (3 * x * x - (2 - p) * x - p / 2)} /
@@ -114,42 +110,32 @@ ElementVector TimoshenkoElement::deflection_slope(double x) const {
 }
 
 ElementVector TimoshenkoElement::rotation(double x) const {
-  if (order_ > 1) {
-    double v[kMaxElementOrder + 1], d[kMaxElementOrder + 1];
-    lagrange(x, v, d);
-    ElementVector N = ElementVector::Zero(dofs());
-    for (int j = 0; j <= order_; ++j) N(2 * j + 1) = v[j];
-    return N;
-  }
+  if (order_ > 1) return lagrange_dofs(x, false, 1);
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
   return Vector4{c * 6.0 / L * (x * x - x), c * (3 * x * x - (4 + p) * x + 1 + p),
                  -c * 6.0 / L * (x * x - x), c * (3 * x * x - (2 - p) * x)};
 }
 
 ElementVector TimoshenkoElement::rotation_slope(double x) const {
-  if (order_ > 1) {
-    double v[kMaxElementOrder + 1], d[kMaxElementOrder + 1];
-    lagrange(x, v, d);
-    ElementVector N = ElementVector::Zero(dofs());
-    for (int j = 0; j <= order_; ++j) N(2 * j + 1) = d[j] / h_;
-    return N;
-  }
+  if (order_ > 1) return lagrange_dofs(x, true, 1);
   const double p = phi_, c = 1.0 / (1.0 + p), L = h_;
   return Vector4{c * 6.0 / L * (2 * x - 1), c * (6 * x - (4 + p)), -c * 6.0 / L * (2 * x - 1),
                  c * (6 * x - (2 - p))} /
          L;
 }
 
+double TimoshenkoElement::shear_weight(int q, double xi) const {
+  double l = 1.0;  // the Lagrange polynomial through the p Gauss points that is 1 at point q
+  for (int m = 0; m < order_; ++m)
+    if (m != q) l *= (xi - shear_points_[m]) / (shear_points_[q] - shear_points_[m]);
+  return l;
+}
+
 ElementVector TimoshenkoElement::shear(double xi) const {
   if (order_ == 1) return midpoint_shear_;
   // Interpolation through the p Gauss points (degree p − 1).
   ElementVector g = ElementVector::Zero(dofs());
-  for (int q = 0; q < order_; ++q) {
-    double l = 1.0;
-    for (int m = 0; m < order_; ++m)
-      if (m != q) l *= (xi - shear_points_[m]) / (shear_points_[q] - shear_points_[m]);
-    g += l * shear_at_[q];
-  }
+  for (int q = 0; q < order_; ++q) g += shear_weight(q, xi) * shear_at_[q];
   return g;
 }
 
@@ -166,12 +152,9 @@ void TimoshenkoElement::interpolate(double xi, const double* ue, double out[5]) 
   out[0] = w, out[1] = th, out[2] = dth / h_, out[3] = dw / h_;
   out[4] = 0.0;
   for (int q = 0; q < order_; ++q) {  // γ_h: through the p Gauss points
-    double l = 1.0;
-    for (int m = 0; m < order_; ++m)
-      if (m != q) l *= (xi - shear_points_[m]) / (shear_points_[q] - shear_points_[m]);
     double g = 0.0;
     for (int i = 0; i < dofs(); ++i) g += shear_at_[q](i) * ue[i];
-    out[4] += l * g;
+    out[4] += shear_weight(q, xi) * g;
   }
 }
 

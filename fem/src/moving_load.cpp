@@ -256,10 +256,10 @@ double automatic_h(const FemOptions& o, const Scales& c, double pmax) {
   return std::min(0.1, 2 * M_PI / (elements_per_wave(o) * c.speed_factor * pmax));
 }
 
-/// Orders ≥ 2: the automatic node spacing, kNodeSpacingsPerWave (or
-/// fem.elements_per_wave, in node spacings) × (speed factor)^kHigherOrderSpeedExponent
-/// per 2π/pmax, at
-/// most 0.1 m; the element spans `order` of them.
+/// Orders ≥ 2: the automatic node spacing, 2π/pmax over kNodeSpacingsPerWave
+/// (or fem.elements_per_wave, counted in node spacings) × (speed
+/// factor)^kHigherOrderSpeedExponent, at most 0.1 m; the element spans
+/// `order` of them.
 double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order) {
   const double per_wave =
       std::isnan(o.elements_per_wave) ? kNodeSpacingsPerWave : o.elements_per_wave;
