@@ -405,6 +405,52 @@ TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
   }
 }
 
+/// max |q_FE − q| / max |q| of M (k = 2) or V (3) on |x1| ≥ exclude.
+double away_error(const fem::FemResult& r, const Model& m, const MovingLoad& L, int k,
+                  double exclude) {
+  const analytic::MovingLoadSolution s(m, L, analytic::Formulation::corrected);
+  double num = 0, den = 0;
+  for (const auto& p : r.points) {
+    if (std::abs(p.x1) < exclude) continue;
+    const auto a = s.at(p.x1);
+    const std::complex<double> exact = k == 2 ? a.M : a.V, fe = k == 2 ? p.M : p.V;
+    num = std::max(num, std::abs(fe - exact));
+    den = std::max(den, std::abs(exact));
+  }
+  return num / den;
+}
+
+// The three-node element on the moving load converges at its order, (kh)^4,
+// in M and V away from the load (where the solution is smooth): v = 900 m/s,
+// omega = 0, xi = 0.3 (its automatic element there), h = 0.2 -> 0.1 m with a
+// fixed step fine enough that the time error is below both (2e-6 s). Measured
+// (tbeam converge, the gate's own away window): 3.36 -> 4.05 in M, 3.74 ->
+// 3.93 in V for h = 0.4 -> 0.2 -> 0.1 m. Here both runs are judged on the same
+// points, |x1| >= 0.6 m (3 elements of the coarser h): measured 3.89 in M,
+// 4.01 in V. Band [3.3, 4.7]: the
+// order 4 less the pre-asymptotic shortfall measured at the coarser pair.
+TEST(HigherOrderElementOnTheMovingLoad, MAndVConvergeAtFourthOrderAwayFromTheLoad) {
+  const Model m = rail(0.3);
+  MovingLoad L = load(0.0);
+  L.v = 900;
+  double err[2][2];
+  const double hs[2] = {0.2, 0.1};
+  for (int i = 0; i < 2; ++i) {
+    fem::FemOptions o = window5("newmark");
+    o.element_order = 2;
+    o.h = hs[i];
+    o.dt = 2e-6;
+    const auto r = fem::run_moving_load(m, L, o);
+    for (int k = 0; k < 2; ++k) err[i][k] = away_error(r, m, L, 2 + k, 0.6);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double observed = std::log2(err[0][k] / err[1][k]);
+    RecordProperty(k == 0 ? "order_M" : "order_V", sci(observed));
+    EXPECT_GT(observed, 3.3) << (k == 0 ? "M " : "V ") << err[0][k] << " -> " << err[1][k];
+    EXPECT_LT(observed, 4.7) << (k == 0 ? "M " : "V ") << err[0][k] << " -> " << err[1][k];
+  }
+}
+
 // The same with three-node elements: twice the nodes, the mid-nodes on the
 // same line (a node every h/2 in the fine zone, every 3h/2 in the coarse one).
 TEST(MovingDomain, GradedShiftOfThreeNodeElements) {
