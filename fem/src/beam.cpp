@@ -45,9 +45,7 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
       layout_(layout),
       element_(model, layout.h, layout.element_order),
       coarse_(model, std::max(layout.coarse_factor, 1) * layout.h, layout.element_order) {
-  const int r = layout.coarse_factor;
-  if (layout.element_order < 1 || layout.element_order > kMaxElementOrder)
-    throw std::logic_error("FeBeam: element_order must be 1, 2 or 3");
+  const int r = layout.coarse_factor;  // (element_order: checked by the elements above)
   if (r < 1 || (r > 1 && layout.shift_elements % r != 0) || !(layout.coarse_length >= 0.0) ||
       (layout.coarse_length > 0 && !(layout.coarse_length < layout.length)))
     throw std::logic_error(
@@ -104,11 +102,8 @@ void FeBeam::assemble() {
 }
 
 double FeBeam::node_x(int i) const {
+  // (For order 1 the division by p = 1 is exact: the positions are unchanged.)
   const int p = order(), coarse_nodes = coarse_elements_ * p;
-  if (p == 1) {  // the same arithmetic as before orders 2 and 3 existed
-    if (i <= coarse_elements_) return i * coarse_.length();
-    return layout_.coarse_length + (i - coarse_elements_) * layout_.h;
-  }
   if (i <= coarse_nodes) return i * coarse_.length() / p;
   return layout_.coarse_length + (i - coarse_nodes) * layout_.h / p;
 }
@@ -185,7 +180,7 @@ bool FeBeam::element_load(double t, int& first_dof, ElementVector& fe) const {
   const int e = element_at(x, xi);
   const TimoshenkoElement& el = element(e);
   const double c = std::cos(load_.omega * t) * r;
-  if (layout_.linear_load_split) {  // the end nodes only (orders > 1: the defect's test)
+  if (layout_.linear_load_split) {  // the element's end nodes only, for any order
     fe.setZero(el.dofs());
     fe(0) = load_.F0 * c * (1.0 - xi);
     fe(el.dofs() - 2) = load_.F0 * c * xi;
@@ -202,11 +197,9 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
   double xi = 0.0;
   const int e = element_at(xb, xi);
   const TimoshenkoElement& el = element(e);
-  const int nd = el.dofs();
-  const ElementVector ue = u.segment(first_dof(e), nd);
   if (order() > 1) {
     double q[5];
-    el.interpolate(xi, ue.data(), q);
+    el.interpolate(xi, u.data() + first_dof(e), q);
     return {q[0], q[1], q[2], q[3], q[4]};
   }
   // Order 1 in fixed-size vectors: the same reductions, so the same digits.
@@ -220,7 +213,7 @@ FeBeam::Field FeBeam::field(const Vector& u, double x) const {
     const double s = (xb - midpoint(e)) / (midpoint(other) - midpoint(e));
     gamma = (1.0 - s) * gamma + s * midpoint_gamma(other);
   }
-  const Vector4 u4 = ue;
+  const Vector4 u4 = u.segment<4>(first_dof(e));
   return {Vector4(el.deflection(xi)).dot(u4), Vector4(el.rotation(xi)).dot(u4),
           Vector4(el.rotation_slope(xi)).dot(u4), Vector4(el.deflection_slope(xi)).dot(u4), gamma};
 }

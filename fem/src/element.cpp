@@ -41,10 +41,10 @@ TimoshenkoElement::TimoshenkoElement(const Model& model, double h, int order)
   // Order p: integrands of degree ≤ 2p, p + 1 points exact; the shear term
   // with p points (its projection onto degree p − 1).
   const int nq = order == 1 ? 4 : order + 1;
-  const int ns = order;
+  const int ns = order == 1 ? 0 : order;  // order 1's shear is in the loop below
   double xq[4], wq[4], xs[4], ws[4];
   gauss(nq, xq, wq);
-  gauss(ns, xs, ws);
+  if (ns > 0) gauss(ns, xs, ws);
   for (int q = 0; q < nq; ++q) {
     const double xi = xq[q], w = wq[q] * h;
     const ElementVector Nw = deflection(xi), Nt = rotation(xi), dNw = deflection_slope(xi),
@@ -60,7 +60,7 @@ TimoshenkoElement::TimoshenkoElement(const Model& model, double h, int order)
     R_ += w * Nt * Nt.transpose();
     G_ += w * dNw * dNw.transpose();
   }
-  for (int q = 0; q < ns && order > 1; ++q) {
+  for (int q = 0; q < ns; ++q) {
     const ElementVector gamma = deflection_slope(xs[q]) - rotation(xs[q]);  // w' − θ
     K_ += ws[q] * h * model.kAG() * gamma * gamma.transpose();
     shear_points_[q] = xs[q];
@@ -124,18 +124,16 @@ ElementVector TimoshenkoElement::rotation_slope(double x) const {
          L;
 }
 
-double TimoshenkoElement::shear_weight(int q, double xi) const {
-  double l = 1.0;  // the Lagrange polynomial through the p Gauss points that is 1 at point q
-  for (int m = 0; m < order_; ++m)
-    if (m != q) l *= (xi - shear_points_[m]) / (shear_points_[q] - shear_points_[m]);
-  return l;
-}
-
 ElementVector TimoshenkoElement::shear(double xi) const {
   if (order_ == 1) return midpoint_shear_;
   // Interpolation through the p Gauss points (degree p − 1).
   ElementVector g = ElementVector::Zero(dofs());
-  for (int q = 0; q < order_; ++q) g += shear_weight(q, xi) * shear_at_[q];
+  for (int q = 0; q < order_; ++q) {
+    double l = 1.0;  // the Lagrange polynomial through the Gauss points that is 1 at point q
+    for (int m = 0; m < order_; ++m)
+      if (m != q) l *= (xi - shear_points_[m]) / (shear_points_[q] - shear_points_[m]);
+    g += l * shear_at_[q];
+  }
   return g;
 }
 
@@ -150,12 +148,7 @@ void TimoshenkoElement::interpolate(double xi, const double* ue, double out[5]) 
     dth += d[j] * ue[2 * j + 1];
   }
   out[0] = w, out[1] = th, out[2] = dth / h_, out[3] = dw / h_;
-  out[4] = 0.0;
-  for (int q = 0; q < order_; ++q) {  // γ_h: through the p Gauss points
-    double g = 0.0;
-    for (int i = 0; i < dofs(); ++i) g += shear_at_[q](i) * ue[i];
-    out[4] += shear_weight(q, xi) * g;
-  }
+  out[4] = shear(xi).dot(Eigen::Map<const Eigen::VectorXd>(ue, dofs()));
 }
 
 Matrix4 TimoshenkoElement::closed_form_stiffness() const {

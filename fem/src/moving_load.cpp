@@ -243,9 +243,11 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
   return scale;
 }
 
-/// Order 1's elements per wave: fem.elements_per_wave, automatic 60.
-double elements_per_wave(const FemOptions& o) {
-  return std::isnan(o.elements_per_wave) ? 60.0 : o.elements_per_wave;
+/// fem.elements_per_wave, automatic: 60 elements for order 1,
+/// kNodeSpacingsPerWave node spacings for orders ≥ 2.
+double elements_per_wave(const FemOptions& o, int order = 1) {
+  if (!std::isnan(o.elements_per_wave)) return o.elements_per_wave;
+  return order == 1 ? 60.0 : kNodeSpacingsPerWave;
 }
 
 /// The automatic element size for waves up to |p| = pmax: fem.elements_per_wave
@@ -261,10 +263,8 @@ double automatic_h(const FemOptions& o, const Scales& c, double pmax) {
 /// factor)^kHigherOrderSpeedExponent, at most 0.1 m; the element spans
 /// `order` of them.
 double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order) {
-  const double per_wave =
-      std::isnan(o.elements_per_wave) ? kNodeSpacingsPerWave : o.elements_per_wave;
   const double factor = std::pow(c.speed_factor, kHigherOrderSpeedExponent);
-  return order * std::min(0.1, 2 * M_PI / (per_wave * factor * c.pmax));
+  return order * std::min(0.1, 2 * M_PI / (elements_per_wave(o, order) * factor * c.pmax));
 }
 
 /// The automatic h for the shortest wave, 2π/|p|max (automatic_h), or fem.h;

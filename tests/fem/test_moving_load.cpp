@@ -160,6 +160,19 @@ TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
 // (the rule and its measurements: moving_load.hpp). The expected h is the
 // rule's own arithmetic on the PDE's wave numbers; the plan must follow it,
 // and at speed also grade the rear and shorten the front layer.
+namespace {
+
+/// The documented speed factor max(1, (1 − β0²)/(1 − β²)), β = v/c_shear,
+/// β0 = kSpeedAnchor, and (in pmax) the largest |p| of the PDE's wave numbers.
+double documented_speed_factor(const Model& m, const MovingLoad& L, double& pmax) {
+  pmax = 0;
+  for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
+  const double beta = L.v / m.shear_wave_speed(), b0 = fem::kSpeedAnchor;
+  return std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
+}
+
+}  // namespace
+
 TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
   const Model m = rail(0.1);
   fem::FemOptions o;
@@ -168,10 +181,7 @@ TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
     MovingLoad L = load(0.0);
     L.v = v;
     double pmax = 0;
-    for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
-    const double beta = v / m.shear_wave_speed();
-    const double b0 = fem::kSpeedAnchor;
-    const double factor = std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
+    const double factor = documented_speed_factor(m, L, pmax);
     expected = std::min(0.1, 2 * M_PI / (60.0 * factor * pmax));
     s = fem::plan(m, L, o);
     return s.layout.h;
@@ -200,12 +210,9 @@ TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {
     MovingLoad L = load(0.0);
     L.v = v;
     double pmax = 0;
-    for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
-    const double beta = v / m.shear_wave_speed();
-    const double b0 = fem::kSpeedAnchor;
-    const double factor = std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
+    const double factor = documented_speed_factor(m, L, pmax);
     const fem::FemSetup s = fem::plan(m, L, fem::FemOptions{});
-    if (beta <= b0) {
+    if (v / m.shear_wave_speed() <= fem::kSpeedAnchor) {
       EXPECT_EQ(s.layout.element_order, 1) << v;
       continue;
     }
@@ -367,28 +374,25 @@ TEST(MovingDomain, SameAnswerAsTheLongBeam) {
   EXPECT_LT(d, kDomainTolerance);
 }
 
-// A graded moving beam (fem.coarse_factor): the rear zone in elements r h.
-// A shift by r elements moves each node's state to the node that now stands
-// where it stood: exactly the values at x + r h (the fine nodes the junction
-// passes are dropped), zero beyond the old end. The values are copies; the
-// expected ones are evaluated at node_x(i) + 0.3, which is the source node's
-// position to round-off, hence 1e-12 on values of order 1–100.
-TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
+namespace {
+
+/// The graded layout of the shift tests: 10 m of h = 0.1 m, the first 3 m in
+/// elements of 3 h (10 coarse elements, then 70 fine ones), shifted 3 at a time.
+fem::BeamLayout graded_layout(int order) {
   fem::BeamLayout b = short_layout(10.0, 5.0);
+  b.element_order = order;
   b.coarse_factor = 3;
-  b.coarse_length = 3.0;  // 10 coarse elements, then 70 fine ones
+  b.coarse_length = 3.0;
   b.shift_elements = 3;
-  const fem::FeBeam beam(rail(0.1), load(0.0), b);
-  ASSERT_EQ(beam.nodes(), 81);
-  EXPECT_EQ(fem::layout_nodes(b), 81);
-  EXPECT_DOUBLE_EQ(beam.node_x(10), 3.0);
-  EXPECT_DOUBLE_EQ(beam.node_x(11), 3.1);
-  double xi = 0;
-  EXPECT_EQ(beam.element_at(2.95, xi), 9);
-  EXPECT_NEAR(xi, 2.95 / 0.3 - 9, 1e-12);
-  EXPECT_EQ(beam.element_at(3.05, xi), 10);
-  EXPECT_EQ(beam.node_at(3.3), 13);
-  EXPECT_EQ(beam.node_at(3.15), -1);
+  return b;
+}
+
+/// A shift by r = 3 elements moves each node's state to the node that now
+/// stands where it stood: exactly the values at x + 3 h (the fine nodes the
+/// junction passes are dropped), zero beyond the old end. The values are
+/// copies; the expected ones are evaluated at node_x(i) + 0.3, which is the
+/// source node's position to round-off, hence 1e-12 on values of order 1–100.
+void expect_the_shift_takes_the_state_at_the_new_place(const fem::FeBeam& beam) {
   auto w = [](double x) { return 1.0 + x * x; };
   auto theta = [](double x) { return std::sin(x); };
   fem::Vector u(beam.dofs());
@@ -403,6 +407,25 @@ TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
     EXPECT_NEAR(u(2 * i), inside ? w(x) : 0.0, 1e-12) << "node " << i;
     EXPECT_NEAR(u(2 * i + 1), inside ? theta(x) : 0.0, 1e-12) << "node " << i;
   }
+}
+
+}  // namespace
+
+// A graded moving beam (fem.coarse_factor): the rear zone in elements r h.
+TEST(MovingDomain, GradedShiftTakesTheStateAtTheNewPlace) {
+  const fem::BeamLayout b = graded_layout(1);
+  const fem::FeBeam beam(rail(0.1), load(0.0), b);
+  ASSERT_EQ(beam.nodes(), 81);
+  EXPECT_EQ(fem::layout_nodes(b), 81);
+  EXPECT_DOUBLE_EQ(beam.node_x(10), 3.0);
+  EXPECT_DOUBLE_EQ(beam.node_x(11), 3.1);
+  double xi = 0;
+  EXPECT_EQ(beam.element_at(2.95, xi), 9);
+  EXPECT_NEAR(xi, 2.95 / 0.3 - 9, 1e-12);
+  EXPECT_EQ(beam.element_at(3.05, xi), 10);
+  EXPECT_EQ(beam.node_at(3.3), 13);
+  EXPECT_EQ(beam.node_at(3.15), -1);
+  expect_the_shift_takes_the_state_at_the_new_place(beam);
 }
 
 /// max |q_FE − q| / max |q| of M (k = 2) or V (3) on |x1| ≥ exclude.
@@ -427,8 +450,8 @@ double away_error(const fem::FemResult& r, const Model& m, const MovingLoad& L, 
 // (tbeam converge, the gate's own away window): 3.36 -> 4.05 in M, 3.74 ->
 // 3.93 in V for h = 0.4 -> 0.2 -> 0.1 m. Here both runs are judged on the same
 // points, |x1| >= 0.6 m (3 elements of the coarser h): measured 3.89 in M,
-// 4.01 in V. Band [3.3, 4.7]: the
-// order 4 less the pre-asymptotic shortfall measured at the coarser pair.
+// 4.01 in V. Band [3.3, 4.7]: the order 4 less the pre-asymptotic shortfall
+// measured at the coarser pair (3.36), and as much above.
 TEST(HigherOrderElementOnTheMovingLoad, MAndVConvergeAtFourthOrderAwayFromTheLoad) {
   const Model m = rail(0.3);
   MovingLoad L = load(0.0);
@@ -454,11 +477,7 @@ TEST(HigherOrderElementOnTheMovingLoad, MAndVConvergeAtFourthOrderAwayFromTheLoa
 // The same with three-node elements: twice the nodes, the mid-nodes on the
 // same line (a node every h/2 in the fine zone, every 3h/2 in the coarse one).
 TEST(MovingDomain, GradedShiftOfThreeNodeElements) {
-  fem::BeamLayout b = short_layout(10.0, 5.0);
-  b.element_order = 2;
-  b.coarse_factor = 3;
-  b.coarse_length = 3.0;
-  b.shift_elements = 3;
+  const fem::BeamLayout b = graded_layout(2);
   const fem::FeBeam beam(rail(0.1), load(0.0), b);
   ASSERT_EQ(beam.nodes(), 161);
   EXPECT_EQ(fem::layout_nodes(b), 161);
@@ -469,21 +488,9 @@ TEST(MovingDomain, GradedShiftOfThreeNodeElements) {
   EXPECT_EQ(beam.node_at(3.15), 23);
   EXPECT_EQ(beam.node_at(2.85), 19);
   EXPECT_EQ(beam.node_at(2.9), -1);  // inside a coarse element, between its nodes
-  auto w = [](double x) { return 1.0 + x * x; };
-  auto theta = [](double x) { return std::sin(x); };
-  fem::Vector u(beam.dofs());
-  for (int i = 0; i < beam.nodes(); ++i) {
-    u(2 * i) = w(beam.node_x(i));
-    u(2 * i + 1) = theta(beam.node_x(i));
-  }
-  beam.shift_state(u.data(), 3);
-  for (int i = 0; i < beam.nodes(); ++i) {
-    const double x = beam.node_x(i) + 0.3;
-    const bool inside = x <= 10.0 + 1e-9;
-    EXPECT_NEAR(u(2 * i), inside ? w(x) : 0.0, 1e-12) << "node " << i;
-    EXPECT_NEAR(u(2 * i + 1), inside ? theta(x) : 0.0, 1e-12) << "node " << i;
-  }
+  expect_the_shift_takes_the_state_at_the_new_place(beam);
   // the field interpolates the quadratic w exactly inside an element
+  auto w = [](double x) { return 1.0 + x * x; };
   fem::Vector q(beam.dofs());
   for (int i = 0; i < beam.nodes(); ++i) q(2 * i) = w(beam.node_x(i)), q(2 * i + 1) = 0.0;
   EXPECT_NEAR(beam.field(q, 5.123).w, w(5.123), 1e-12);
@@ -498,7 +505,7 @@ TEST(MovingDomain, GradedShiftOfThreeNodeElements) {
 // reflected at the junction instead of entering the rear layer, and catch up
 // with the load: a transient, decayed by the travel like every other one (to
 // the plan's 1e-4), but not the same transient. Measured here 6.6e-5 with
-// two-node elements and 1.3e-4 with three-node ones (the automatic order at
+// two-node elements and 5.9e-5 with three-node ones (the automatic order at
 // this speed), the junction kJunctionMinMargin = 20 m behind the window; with
 // two-node elements earlier 2.7e-4 with it 15 m behind (M at x1 = -3 m, Phi
 // 2.9e-5) and still 1.3e-4 at 46 m, so what is left is the transient;

@@ -126,7 +126,7 @@ class FeBeam {
   /// (element interpolation).
   struct Field {
     double w, theta, dtheta, dw;
-    double gamma;  ///< shear strain w' − θ recovered from element midpoints (see field())
+    double gamma;  ///< shear strain w' − θ as recovered by field() (order 1: from midpoints)
   };
   /// w, θ, θ' and w' interpolate within the element containing x. Order 1:
   /// the element's shear strain is constant and exact to O(h²) only at its

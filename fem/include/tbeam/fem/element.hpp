@@ -83,8 +83,6 @@ class TimoshenkoElement {
   void lagrange(double xi, double* value, double* slope) const;
   /// Orders ≥ 2: the basis (or its d/dx) on the w (offset 0) or θ (1) DOFs.
   ElementVector lagrange_dofs(double xi, bool slope, int offset) const;
-  /// Orders ≥ 2: the weight of the shear's Gauss point q at ξ (degree p − 1).
-  double shear_weight(int q, double xi) const;
   Model model_;
   double h_, phi_;
   int order_;
