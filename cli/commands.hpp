@@ -78,13 +78,15 @@ struct SweepArgs {
   int jobs = 1;
   double point_timeout = 0.0, budget = 0.0;
   bool dry_run = false, retry = false;
+  bool out_given = false, emit_given = false;  ///< --out / --emit on the command line (even '')
 };
 /// `tbeam sweep`: exit 0 when every point passed, 1 when one failed the gate,
 /// 3 when one could not be judged or did not finish, 130 when interrupted.
 int cmd_sweep(const CaseArgs& a, const SweepArgs& s);
 /// `tbeam sweep-point DIR N` (one line of jobs.txt, one Slurm array task):
 /// exit 0 when the point's result is recorded, whatever the point's verdict.
-int cmd_sweep_point(const std::string& dir, int index, bool retry);
+/// N is the text given: a whole number naming one of the sweep's points.
+int cmd_sweep_point(const std::string& dir, const std::string& index, bool retry);
 /// `tbeam collect DIR` of a sweep directory: the outputs, exit as cmd_sweep.
 int cmd_collect_sweep(const std::string& dir, const std::string& map);
 

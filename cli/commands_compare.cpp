@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "tbeam/compare/calculix.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
@@ -65,7 +66,8 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   request.fe_results = fe_results;
   request.progress = progress_wanted();
   request.on_plan = announce_plan;
-  const VerifyRun r = verify::run_verify(rc, request);
+  // Every verdict, exit 3 included, leaves its --json and --junit report.
+  const VerifyRun r = verify::run_verify_reported(rc, request);
   print_warnings(r.warnings);
   // Files first, the table last: a failed write leaves no "RESULT: PASS" on stdout.
   if (!json_path.empty()) write_json(json_path, verify::verify_json(rc, r));
@@ -127,19 +129,22 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
                                                "emit into an empty directory",
                                                emit_dir, e.path().filename().string()));
   std::filesystem::create_directories(emit_dir);
+  // The build that emitted the jobs runs them, whatever is on PATH.
+  const std::string tbeam = verify::shell_word(verify::self_executable());
   std::string jobs_txt;
   for (std::size_t i = 0; i < s.values.size(); ++i) {
     const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
     const std::string text = verify::emit_case(rc, s.param, s.values[i]);
     write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
     const std::string q = verify::shell_word(stem);
-    jobs_txt += fmt::format("tbeam verify {0}.toml --json {0}.json > {0}.log 2>&1\n", q);
+    jobs_txt += fmt::format("{} verify {}.toml --json {}.json > {}.log 2>&1\n", tbeam, q, q, q);
   }
   write_output(emit_dir + "/jobs.txt", [&](std::ostream& o) { o << jobs_txt; });
   fmt::print(
-      "wrote {} case files and {}/jobs.txt (one command per line, e.g. `parallel < "
-      "{}/jobs.txt`); then `tbeam collect {} --param {}`\n",
-      s.values.size(), emit_dir, emit_dir, emit_dir, to_string(s.param));
+      "wrote {} case files and {}/jobs.txt (one command per line, e.g. `parallel < {}`); then "
+      "`{} collect {} --param {}`\n",
+      s.values.size(), emit_dir, verify::shell_word(emit_dir + "/jobs.txt"), tbeam,
+      verify::shell_word(emit_dir), to_string(s.param));
   return 0;
 }
 
@@ -246,10 +251,16 @@ int cmd_converge(const CaseArgs& a, const StudyArgs& study) {
 
 namespace {
 
+/// A study directory's files (jobs.txt, run_NN.toml, run_NN.json) are a few
+/// kB each; anything larger is not one of them.
+constexpr std::size_t kMaxStudyFile = std::size_t{16} << 20;
+
 /// The number of commands in DIR/jobs.txt, or -1 without one.
 int jobs_listed(const std::string& dir) {
-  std::ifstream jobs(std::filesystem::path(dir) / "jobs.txt");
-  if (!jobs) return -1;
+  const auto text = read_regular_file_if_present((std::filesystem::path(dir) / "jobs.txt").string(),
+                                                 kMaxStudyFile, "DIR");
+  if (!text) return -1;
+  std::istringstream jobs(*text);
   int n = 0;
   for (std::string line; std::getline(jobs, line);) ++n;
   return n;
@@ -268,7 +279,9 @@ void check_belongs_to_study(const std::filesystem::path& json, verify::StudyPara
     throw InputError("DIR", fmt::format("{} is not one of the {} runs jobs.txt lists (a result of "
                                         "an earlier study?)",
                                         json.string(), listed));
-  std::ifstream toml(json.parent_path() / (stem + ".toml"));
+  const auto text = read_regular_file_if_present((json.parent_path() / (stem + ".toml")).string(),
+                                                 kMaxStudyFile, "DIR");
+  std::istringstream toml(text.value_or(""));
   std::string header;
   std::getline(toml, header);
   const std::string key = std::string("fem.") + to_string(param) + " = ";
@@ -303,13 +316,8 @@ int cmd_collect(const std::string& dir, verify::StudyParameter param, const std:
   check_distinct_paths(outputs, inputs);
   const int listed = jobs_listed(dir);
   for (const auto& [flag, file] : inputs) {
-    std::ifstream in(file);
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const std::exception& ex) {
-      throw InputError("DIR", fmt::format("{}: not a tbeam verify JSON ({})", file, ex.what()));
-    }
+    const std::string text = read_regular_file(file, kMaxStudyFile, "DIR");
+    const nlohmann::json j = parse_json_text(text, "DIR", file);
     rows.push_back(verify::row_from_json(j, param, file));
     check_belongs_to_study(file, param, rows.back().param, listed);
   }

@@ -66,6 +66,8 @@ int collect_and_print(const std::string& dir, const std::string& map) {
 }  // namespace
 
 int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
+  if (s.out_given && s.out.empty()) throw InputError("--out", "the output directory is empty");
+  if (s.emit_given && s.emit.empty()) throw InputError("--emit", "the output directory is empty");
   if (!s.dry_run && s.out.empty() == s.emit.empty())
     throw InputError("--out",
                      "give exactly one of --out DIR (run here) and --emit DIR (write the "
@@ -75,8 +77,8 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   const std::string flag = s.out.empty() ? "--emit" : "--out";
   const std::string dir = s.out.empty() ? s.emit : s.out;
   if (!s.dry_run) check_output_dir(dir, flag);
-  map_axes(s.map);
   const auto manifest = verify::plan_sweep(request(a, s));
+  verify::check_map_axes(manifest, map_axes(s.map));  // before any point runs
   if (s.dry_run) {
     fmt::print("{}", verify::sweep_plan_table(manifest));
     return 0;
@@ -84,11 +86,12 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   const int finished = verify::write_sweep(manifest, dir, flag);
   const std::size_t n = manifest["points"].size();
   if (!s.emit.empty()) {
+    const auto in_dir = [&](const char* f) { return verify::shell_word(dir + "/" + f); };
     fmt::print(
         "wrote {} points to {} ({} finished already). Run them with GNU parallel "
-        "(`parallel -j N < {}/jobs.txt`) or Slurm (`sbatch {}/sweep.sbatch`), then `tbeam "
-        "collect {}`\n",
-        n, dir, finished, dir, dir, dir);
+        "(`parallel -j N < {}`) or Slurm (`sbatch {}`), then `{} collect {}`\n",
+        n, dir, finished, in_dir("jobs.txt"), in_dir("sweep.sbatch"),
+        verify::shell_word(verify::self_executable()), verify::shell_word(dir));
     return 0;
   }
   fmt::print(stderr, "tbeam sweep: {} points, {} finished already, {} at a time\n", n, finished,
@@ -109,8 +112,14 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   return collect_and_print(dir, s.map);
 }
 
-int cmd_sweep_point(const std::string& dir, int index, bool retry) {
+int cmd_sweep_point(const std::string& dir, const std::string& index_text, bool retry) {
   const auto manifest = verify::read_manifest(dir);
+  const std::size_t n = manifest["points"].size();
+  if (index_text.empty() || index_text.size() > 6 ||
+      index_text.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError("N", fmt::format("'{}' is not a point index: a whole number in [0, {}]",
+                                      index_text, n - 1));
+  const int index = std::stoi(index_text);
   catch_stop_signals();
   verify::SweepRunOptions run;
   run.stop = &g_stop;

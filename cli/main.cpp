@@ -33,7 +33,7 @@ struct Args {
   FemArgs fem;
   StudyArgs study;
   SweepArgs sweep;
-  int point = 0;
+  std::string point;
   std::string export_dir, export_name = "beam", junit;
 };
 
@@ -191,14 +191,19 @@ void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
   sweep->add_option("--jobs", s.jobs, "points in flight at once")->capture_default_str();
   sweep->add_option("--point-timeout", s.point_timeout, "seconds a point may run (0: no limit)");
   sweep->add_option("--budget", s.budget, "points predicted to take longer [s] are not run");
-  sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
-  sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
+  auto* out = sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
+  auto* emit =
+      sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
   sweep->add_flag("--dry-run", s.dry_run, "print each point's planned size and predicted time");
   sweep->add_flag("--retry", s.retry,
                   "run again the points that timed out, crashed or hit I/O errors");
   sweep->add_option("--map", s.map,
                     "the two case keys of the maps, XKEY,YKEY (default: first two)");
-  cmds.emplace_back(sweep, [&g] { return cmd_sweep(g.c, g.sweep); });
+  cmds.emplace_back(sweep, [&g, out, emit] {
+    g.sweep.out_given = out->count() > 0;
+    g.sweep.emit_given = emit->count() > 0;
+    return cmd_sweep(g.c, g.sweep);
+  });
 
   auto* point = app.add_subcommand("sweep-point", "run one point of a sweep directory (jobs.txt)");
   point->add_option("DIR", g.collect_dir, "the sweep directory")->required();

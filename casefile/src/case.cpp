@@ -14,6 +14,7 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
+#include "tbeam/core/text.hpp"
 
 namespace tbeam {
 namespace {
@@ -128,33 +129,15 @@ void flatten(const toml::value& root, const std::string& origin, const Schema& s
   }
 }
 
-/// 0 when `s` is valid UTF-8 (RFC 3629: no overlongs, no surrogates, ≤ U+10FFFF),
-/// else the 1-based line of the first bad byte. toml11 3.7's own check reads
-/// out of bounds on some invalid sequences (found by tests/fuzz/fuzz_case), so
-/// the text is checked before it reaches the parser.
+/// 0 when `s` is valid UTF-8 (core/text.hpp), else the 1-based line of the
+/// first bad byte. toml11 3.7's own check reads out of bounds on some invalid
+/// sequences (found by tests/fuzz/fuzz_case), so the text is checked before it
+/// reaches the parser.
 std::size_t invalid_utf8_line(const std::string& s) {
-  std::size_t line = 1;
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  const std::size_t n = s.size();
-  for (std::size_t i = 0; i < n;) {
-    const unsigned c = p[i];
-    if (c == '\n') ++line;
-    std::size_t len = c < 0x80           ? 1
-                      : (c >> 5) == 0x6  ? 2
-                      : (c >> 4) == 0xE  ? 3
-                      : (c >> 3) == 0x1E ? 4
-                                         : 0;
-    if (len == 0 || i + len > n) return line;
-    unsigned cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
-    for (std::size_t k = 1; k < len; ++k) {
-      if ((p[i + k] & 0xC0) != 0x80) return line;
-      cp = (cp << 6) | (p[i + k] & 0x3F);
-    }
-    const unsigned min[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (cp < min[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return line;
-    i += len;
-  }
-  return 0;
+  const std::size_t at = first_invalid_utf8(s);
+  if (at == std::string::npos) return 0;
+  return 1 +
+         static_cast<std::size_t>(std::count(s.begin(), s.begin() + static_cast<long>(at), '\n'));
 }
 
 void require_utf8(const std::string& text, const std::string& field) {
@@ -248,7 +231,11 @@ toml::value parse_value_text(const std::string& key, const std::string& text) {
   }
 }
 
-void apply_override(const std::string& assignment, const Schema& schema, Flat& flat) {
+/// One override of `layer` (its name in messages: "--set", "the sweep
+/// point"): it replaces the key and an earlier layer's (or the file's)
+/// alternative; both keys of an exclusive pair in one layer are refused.
+void apply_override(const std::string& assignment, const OverrideLayer& layer, const Schema& schema,
+                    Flat& flat) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set", fmt::format("'{}' is not of the form section.key=value", assignment));
@@ -256,9 +243,16 @@ void apply_override(const std::string& assignment, const Schema& schema, Flat& f
   const std::string text = assignment.substr(eq + 1);
   const OptionInfo* spec = schema.find(key);
   if (!spec)
-    throw InputError(key, fmt::format("unknown key in --set; known keys: {}", schema.known_keys()));
-  if (!spec->exclusive_with.empty()) flat.erase(spec->exclusive_with);
-  flat[key] = Entry{parse_value_text(key, text), "--set"};
+    throw InputError(
+        key, fmt::format("unknown key in {}; known keys: {}", layer.origin, schema.known_keys()));
+  if (!spec->exclusive_with.empty()) {
+    const auto other = flat.find(spec->exclusive_with);
+    if (other != flat.end() && other->second.origin == layer.origin)
+      throw InputError(key, fmt::format("{} gives both '{}' and '{}': give exactly one of the two",
+                                        layer.origin, spec->exclusive_with, key));
+    flat.erase(spec->exclusive_with);
+  }
+  flat[key] = Entry{parse_value_text(key, text), layer.origin};
 }
 
 /// A TOML basic string: quotes, backslashes and control characters escaped,
@@ -453,10 +447,16 @@ Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
 }
 
 Case parse_flat(const toml::value& root, const Schema& schema,
-                const std::vector<std::string>& overrides, const std::string& origin) {
+                const std::vector<OverrideLayer>& layers, const std::string& origin) {
   Flat flat;
   flatten(root, origin, schema, flat);
-  for (const auto& o : overrides) apply_override(o, schema, flat);
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    // Two layers of one name would be taken as one; the file's entries are "file".
+    for (std::size_t j = 0; j < i; ++j)
+      if (layers[j].origin == layers[i].origin)
+        throw std::logic_error("parse_case: two override layers named " + layers[i].origin);
+    for (const auto& o : layers[i].assignments) apply_override(o, layers[i], schema, flat);
+  }
   return build(flat, schema, origin);
 }
 
@@ -468,6 +468,11 @@ const std::vector<OptionInfo>& case_own_keys() {
 
 Case parse_case(const std::string& toml_text, const std::vector<OptionInfo>& module_keys,
                 const std::vector<std::string>& overrides, const std::string& origin) {
+  return parse_case_layers(toml_text, module_keys, {{"--set", overrides}}, origin);
+}
+
+Case parse_case_layers(const std::string& toml_text, const std::vector<OptionInfo>& module_keys,
+                       const std::vector<OverrideLayer>& layers, const std::string& origin) {
   require_utf8(toml_text, origin);
   require_shallow(toml_text, origin);
   toml::value root;
@@ -477,11 +482,16 @@ Case parse_case(const std::string& toml_text, const std::vector<OptionInfo>& mod
   } catch (const toml::exception& e) {
     throw InputError(origin, std::string("TOML syntax error: ") + e.what());
   }
-  return parse_flat(root, Schema(module_keys), overrides, origin);
+  return parse_flat(root, Schema(module_keys), layers, origin);
 }
 
 Case load_case(const std::string& path, const std::vector<OptionInfo>& module_keys,
                const std::vector<std::string>& overrides) {
+  return load_case_layers(path, module_keys, {{"--set", overrides}});
+}
+
+Case load_case_layers(const std::string& path, const std::vector<OptionInfo>& module_keys,
+                      const std::vector<OverrideLayer>& layers) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError("CASE", fmt::format("'{}' is a directory, not a case file (TOML)", path));
@@ -495,7 +505,7 @@ Case load_case(const std::string& path, const std::vector<OptionInfo>& module_ke
   text.resize(static_cast<std::size_t>(in.gcount()));
   if (static_cast<std::streamsize>(text.size()) > kMaxCaseBytes)
     throw InputError("CASE", fmt::format("'{}' is larger than 1 MiB: not a case file", path));
-  return parse_case(text, module_keys, overrides, path);
+  return parse_case_layers(text, module_keys, layers, path);
 }
 
 }  // namespace tbeam

@@ -264,13 +264,12 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     }
   }
   if (fit.samples() < 2 * kMinHalfSamples)  // ω = 0 too: the drift needs both halves
-    throw InputError("--fe-results",
-                     fmt::format("only {} time samples in the {}; need >= {} (the steady-state "
-                                 "evidence compares the window's two halves)",
-                                 fit.samples(),
-                                 L.omega > 0 ? fmt::format("last {} load period(s)", periods)
-                                             : std::string("file"),
-                                 2 * kMinHalfSamples));
+    throw CannotJudge(fmt::format(
+        "only {} time samples in the {}; need >= {} (the steady-state "
+        "evidence compares the window's two halves)",
+        fit.samples(),
+        L.omega > 0 ? fmt::format("last {} load period(s)", periods) : std::string("file"),
+        2 * kMinHalfSamples));
   Series s;
   s.x1 = x1;
   for (auto& q : s.q) q.resize(x1.size());

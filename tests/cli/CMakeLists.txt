@@ -4,6 +4,10 @@ tbeam_add_test(test_gate_integrity unit SOURCES test_gate_integrity.cpp LIBS tbe
 add_dependencies(test_gate_integrity tbeam)
 tbeam_add_test(test_sweep unit SOURCES test_sweep.cpp LIBS tbeam_core)
 add_dependencies(test_sweep tbeam)
+tbeam_add_test(test_sweep_integrity unit SOURCES test_sweep_integrity.cpp LIBS tbeam_core)
+add_dependencies(test_sweep_integrity tbeam)
+tbeam_add_test(test_verify_reports unit SOURCES test_verify_reports.cpp LIBS tbeam_core)
+add_dependencies(test_verify_reports tbeam)
 
 # The Slurm path against a real single-node Slurm started by the test's own
 # script (root; Debian slurm-wlm + munge): label `slurm`.

@@ -8,6 +8,7 @@
 #include "tbeam/compare/external.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
+#include "tbeam/core/text.hpp"
 #include "tbeam/verify/plots.hpp"
 #include "tbeam/verify/verification.hpp"
 
@@ -47,6 +48,7 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   j["pass"] = r.v.gate.pass;
   j["verdict"] = compare::to_string(r.v.gate.verdict);
   if (!r.v.gate.reason.empty()) j["cannot_judge"] = r.v.gate.reason;
+  if (!r.error_kind.empty()) j["error_kind"] = r.error_kind;
   j["reference"] = analytic::to_string(r.v.reference);
   j["case"] = {{"name", rc.c.name},
                {"file", rc.c.source},
@@ -55,9 +57,12 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
                {"v", rc.load.v}};
   j["source"] = r.source;
   j["h"] = r.v.h;
+  const auto changed = non_default_gate(r);
   j["gate"] = {{"norm", to_string(r.gate.norm)},
                {"window", to_string(r.gate.window)},
-               {"exclude", r.v.away.exclude}};
+               {"exclude", r.v.away.exclude},
+               {"default_settings", changed.empty()},
+               {"non_default", changed}};
   nlohmann::json q = nlohmann::json::object();  // {} even when nothing was judged
   for (int k = 0; k < kQuantities; ++k) {
     if (!r.v.fe.present[k]) continue;
@@ -87,9 +92,24 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   return j;
 }
 
+namespace {
+
+/// " under non-default gate settings (compare.tol_Phi = 0.05 (default 0.01))",
+/// or "" under the defaults: a verdict says what it was reached under.
+std::string settings_note(const VerifyRun& r) {
+  const auto changed = non_default_gate(r);
+  if (changed.empty()) return "";
+  std::string list;
+  for (const auto& c : changed) list += (list.empty() ? "" : "; ") + c;
+  return fmt::format(" under non-default gate settings ({})", list);
+}
+
+}  // namespace
+
 std::string result_line(const VerifyRun& r) {
   const auto& v = r.v;
   if (v.gate.verdict == compare::Verdict::cannot_judge) return "CANNOT JUDGE — " + v.gate.reason;
+  const std::string note = settings_note(r);
   std::string failed;
   for (int k = 0; k < kQuantities; ++k)
     if (v.fe.present[k] && !v.gate.quantity_pass[k])
@@ -110,8 +130,8 @@ std::string result_line(const VerifyRun& r) {
                         e_paper, e_corr);
   else
     which = "here the two formulations are within the FE accuracy of each other";
-  if (v.gate.pass) return "PASS — " + which;
-  return fmt::format("FAIL — {} above tolerance against the {} closed form; {}", failed,
+  if (v.gate.pass) return "PASS" + note + " — " + which;
+  return fmt::format("FAIL{} — {} above tolerance against the {} closed form; {}", note, failed,
                      formulation_word(v.reference), which);
 }
 
@@ -181,7 +201,9 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
         "m)\n",
         v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
         v.h);
-  say("  gate: {} on the {} window\n\n", to_string(r.gate.norm), to_string(r.gate.window));
+  say("  gate: {} on the {} window\n", to_string(r.gate.norm), to_string(r.gate.window));
+  for (const auto& c : non_default_gate(r)) say("  NOTE: non-default gate setting {}\n", c);
+  say("\n");
   say("  {:<5} {:>12} {:>12} {:>12} {:>12} {:>10} {:>10}  {:<6} {:>14}\n", "", "rel_max", "rel_l2",
       "rel_max", "phase [deg]", "", "", "",
       v.reference == analytic::Formulation::paper ? "vs corrected K" : "vs printed K");
@@ -207,10 +229,12 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
 
 namespace {
 
-/// Text as XML attribute content (also valid as element content).
+/// Text as XML attribute content (also valid as element content): valid
+/// UTF-8 (core/text.hpp), markup escaped, control characters XML 1.0 forbids
+/// shown as '?'.
 std::string xml_escaped(const std::string& text) {
   std::string out;
-  for (const unsigned char c : text) {
+  for (const unsigned char c : valid_utf8(text)) {
     switch (c) {
       case '&':
         out += "&amp;";
@@ -243,7 +267,11 @@ std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
   const auto& v = r.v;
   const bool cannot = v.gate.verdict == compare::Verdict::cannot_judge;
   int failures = 0, errors = 0, skipped = 0;
-  std::string cases;
+  std::string cases, gate_settings;
+  for (const auto& c : non_default_gate(r))
+    gate_settings += (gate_settings.empty() ? "" : "; ") + c;
+  if (gate_settings.empty()) gate_settings = "defaults";
+  const std::string note = settings_note(r);
   for (int k = 0; k < kQuantities; ++k) {
     const std::string q = kQuantityNames[k];
     cases += fmt::format("    <testcase classname=\"tbeam.verify.{}\" name=\"{}\">\n",
@@ -251,18 +279,21 @@ std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
     const std::string figures =
         v.fe.present[k]
             ? fmt::format(
-                  "{} = {:.4e} (tolerance {:g}); rel_max away {:.4e}, rel_l2 away {:.4e}, "
+                  "{} = {:.4e} (tolerance {:g}){}; rel_max away {:.4e}, rel_l2 away {:.4e}, "
                   "rel_max full {:.4e}, phase {:.3f} deg",
-                  to_string(r.gate.norm), v.gate.value[k], r.gate.tol[k], v.away.q[k].rel_max,
+                  to_string(r.gate.norm), v.gate.value[k], r.gate.tol[k], note, v.away.q[k].rel_max,
                   v.away.q[k].rel_l2, v.full.q[k].rel_max, v.away.q[k].phase_max_deg)
             : "";
-    if (!v.fe.present[k]) {
+    // A run that cannot be judged is an error in every test case, given or
+    // not: a CI report must never show it as skipped (often read as fine).
+    if (cannot) {
+      ++errors;
+      cases += fmt::format("      <error type=\"{}\" message=\"{}\"/>\n",
+                           r.error_kind.empty() ? "cannot_judge" : r.error_kind,
+                           xml_escaped("cannot judge: " + v.gate.reason));
+    } else if (!v.fe.present[k]) {
       ++skipped;
       cases += "      <skipped message=\"not given by the FE results\"/>\n";
-    } else if (cannot) {
-      ++errors;
-      cases += fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",
-                           xml_escaped("cannot judge: " + v.gate.reason));
     } else if (!v.gate.quantity_pass[k]) {
       ++failures;
       cases += fmt::format("      <failure type=\"gate\" message=\"{}\"/>\n",
@@ -280,9 +311,10 @@ std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
       "    <properties>\n"
       "      <property name=\"source\" value=\"{5}\"/>\n"
       "      <property name=\"result\" value=\"{6}\"/>\n"
+      "      <property name=\"gate_settings\" value=\"{8}\"/>\n"
       "    </properties>\n{7}  </testsuite>\n</testsuites>\n",
       kQuantities, failures, errors, skipped, xml_escaped(rc.c.name), xml_escaped(r.source),
-      xml_escaped(result_line(r)), cases);
+      xml_escaped(result_line(r)), cases, xml_escaped(gate_settings));
 }
 
 std::vector<std::string> report_files() {

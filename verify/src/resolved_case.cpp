@@ -54,6 +54,10 @@ ResolvedCase resolve(const std::string& path, const std::vector<std::string>& se
   return resolve_case(load_case(path, module_keys(), sets));
 }
 
+ResolvedCase resolve_layers(const std::string& path, const std::vector<OverrideLayer>& layers) {
+  return resolve_case(load_case_layers(path, module_keys(), layers));
+}
+
 ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
                           const std::string& origin) {
   return resolve_case(parse_case(toml, module_keys(), sets, origin));

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "sweep_files.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
@@ -61,19 +62,13 @@ Row read_row(const std::string& dir, const nlohmann::json& p) {
     r.planned_steps = number(p["planned"], "steps");
     r.predicted = number(p["planned"], "predicted_seconds");
   }
-  std::ifstream in(fmt::format("{}/points/p{:05d}.json", dir, r.index));
-  if (!in) return r;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    r.message = "the result file is not JSON";
+  std::string why;
+  const auto found = read_point_result(fmt::format("{}/points/p{:05d}.json", dir, r.index), p, why);
+  if (!found) {  // none yet, or not a result of this point: not run, with the reason
+    r.message = why;
     return r;
   }
-  if (j.value("set", nlohmann::json()) != p["set"]) {
-    r.message = "the result file belongs to another point";
-    return r;
-  }
+  const nlohmann::json& j = *found;
   r.status = j.value("status", "not_run");
   r.message = j.value("message", "");
   r.exit_code = number(j, "exit_code");
@@ -218,13 +213,23 @@ std::vector<std::string> sweep_output_files() {
   return {"results.csv", "results.json", "report.md", "map_status.png", "map_error.png"};
 }
 
+void check_map_axes(const nlohmann::json& m, const std::vector<std::string>& map_axes) {
+  const auto keys = grid_keys(m);
+  for (const auto& a : map_axes)
+    if (std::find(keys.begin(), keys.end(), a) == keys.end()) {
+      std::string known;
+      for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
+      throw InputError("--map", fmt::format("'{}' is not a key of the sweep (its keys: {})", a,
+                                            known.empty() ? "none" : known));
+    }
+}
+
 std::string collect_sweep(const std::string& dir, const std::vector<std::string>& map_axes,
                           int& exit_code, std::vector<std::string>& warnings) {
   const nlohmann::json m = read_manifest(dir);
   const auto keys = grid_keys(m);
-  for (const auto& a : map_axes)
-    if (std::find(keys.begin(), keys.end(), a) == keys.end())
-      throw InputError("--map", fmt::format("'{}' is not a key of the sweep", a));
+  check_map_axes(m, map_axes);
+  for (const auto& f : sweep_output_files()) require_own_file(dir + "/" + f);
   std::vector<Row> rows;
   for (const auto& p : m["points"]) rows.push_back(read_row(dir, p));
   write_csv(dir + "/results.csv", keys, rows);

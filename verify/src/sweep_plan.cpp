@@ -8,9 +8,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
+#include "tbeam/core/text.hpp"
 #include "tbeam/fem/moving_load.hpp"
 #include "tbeam/verify/case_keys.hpp"
 #include "tbeam/verify/process.hpp"
@@ -40,6 +43,16 @@ void require_case_key(const std::string& key, const std::string& field) {
   throw InputError(field, fmt::format("'{}' is not a case key (`tbeam keys` lists them)", key));
 }
 
+/// A grid or points value: one TOML scalar as --set takes it, UTF-8 (the
+/// manifest is JSON). A bracket means an array split at its commas.
+void require_point_value(const std::string& v, const std::string& field) {
+  require_utf8_text(v, field, "a sweep's values are kept in its manifest, which is JSON");
+  if (v.find_first_of("[]{}") != std::string::npos)
+    throw InputError(field, fmt::format("'{}' is not a value: a list is KEY=V1,V2,… of single "
+                                        "values, without brackets",
+                                        v));
+}
+
 /// KEY=V1,V2,… or KEY=FROM:TO:STEP.
 Axis parse_grid(const std::string& text) {
   const auto eq = text.find('=');
@@ -56,6 +69,7 @@ Axis parse_grid(const std::string& text) {
     for (std::string item; std::getline(ss, item, ',');)
       if (!trim(item).empty()) a.values.push_back(trim(item));
   }
+  for (const auto& v : a.values) require_point_value(v, field);
   if (a.values.empty()) throw InputError(field, "gives no value");
   if (a.values.size() > kMaxSweepPoints)
     throw InputError(field, fmt::format("more than {} values", kMaxSweepPoints));
@@ -74,17 +88,31 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 /// keeps the base value). Values are TOML value text without commas.
 /// The file's text: a regular file of at most 1 MiB (10 000 rows of a few
 /// values; a device or a huge file is refused before it is read).
+/// A UTF-8 byte-order mark (spreadsheets write one) is dropped.
 std::string points_text(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw InputError("--points", fmt::format("'{}' is not a regular file", path));
-  if (fs::file_size(path, ec) > (1u << 20))
-    throw InputError("--points", fmt::format("'{}' is larger than 1 MiB", path));
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (!in && !in.eof()) throw InputError("--points", fmt::format("cannot read '{}'", path));
-  return ss.str().substr(0, 1u << 20);
+  std::string text = read_regular_file(path, std::size_t{1} << 20, "--points");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  return text;
+}
+
+/// The key that `key` is exclusive with ("load.omega" ↔ "load.omega_ratio"), or "".
+std::string alternative_of(const std::string& key) {
+  for (const auto& k : all_case_keys())
+    if (k.key == key) return k.exclusive_with;
+  return "";
+}
+
+/// One point's values are one layer of overrides (casefile OverrideLayer):
+/// both keys of an exclusive pair in it are refused, naming both.
+void require_one_of_each_pair(const KeyValues& set, const std::string& field) {
+  for (const auto& [k, v] : set) {
+    const std::string other = alternative_of(k);
+    if (!other.empty() &&
+        std::any_of(set.begin(), set.end(), [&](const auto& kv) { return kv.first == other; }))
+      throw InputError(field, fmt::format("gives both '{}' and '{}' to one point: give exactly one "
+                                          "of the two",
+                                          other, k));
+  }
 }
 
 std::vector<KeyValues> read_points(const std::string& path) {
@@ -93,7 +121,10 @@ std::vector<KeyValues> read_points(const std::string& path) {
   std::vector<std::string> header;
   std::vector<KeyValues> rows;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
-    if (line.size() > 4096) throw InputError("--points", fmt::format("line {} is too long", n));
+    const std::string where = fmt::format("{}:{}", path, n);
+    if (line.size() > 4096) throw InputError("--points", fmt::format("{}: line too long", where));
+    require_utf8_text(line, "--points " + where,
+                      "a sweep's values are kept in its manifest (JSON)");
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const auto cells = split_csv_line(line);
     if (header.empty()) {
@@ -111,7 +142,11 @@ std::vector<KeyValues> read_points(const std::string& path) {
                                                cells.size(), header.size()));
     KeyValues row;
     for (std::size_t i = 0; i < cells.size(); ++i)
-      if (!cells[i].empty()) row.emplace_back(header[i], cells[i]);
+      if (!cells[i].empty()) {
+        require_point_value(cells[i], fmt::format("--points {} ({})", where, header[i]));
+        row.emplace_back(header[i], cells[i]);
+      }
+    require_one_of_each_pair(row, "--points " + where);
     rows.push_back(row);
     if (rows.size() > kMaxSweepPoints)
       throw InputError("--points", fmt::format("more than {} points", kMaxSweepPoints));
@@ -147,27 +182,37 @@ std::string substitute(std::string pattern, int index, const KeyValues& set) {
     for (auto at = pattern.find(from); at != std::string::npos; at = pattern.find(from, at))
       pattern.replace(at, from.size(), to), at += to.size();
   };
+  const std::string given = pattern;
   replace("{index}", fmt::format("{:05d}", index));
   for (const auto& [k, v] : set) replace("{" + k + "}", v);
-  if (pattern.find('{') != std::string::npos)
-    throw InputError("--fe-results-pattern",
-                     fmt::format("'{}' names a key that is not one of the point's", pattern));
+  if (const auto open = pattern.find('{'); open != std::string::npos) {
+    const auto close = pattern.find('}', open);
+    throw InputError(
+        "--fe-results-pattern",
+        fmt::format("'{}': '{}' is not {{index}} nor a key of the point's (its keys: {})", given,
+                    pattern.substr(open, close == std::string::npos ? close : close - open + 1),
+                    [&] {
+                      std::string keys;
+                      for (const auto& kv : set) keys += (keys.empty() ? "" : ", ") + kv.first;
+                      return keys.empty() ? std::string("none") : keys;
+                    }()));
+  }
   return pattern;
 }
 
 nlohmann::json plan_point(const SweepRequest& r, int index, const KeyValues& set) {
   nlohmann::json p = {{"index", index}, {"set", nlohmann::json::array()}};
-  std::vector<std::string> sets = r.sets;
+  OverrideLayer point{"the sweep point", {}};
   std::string what;
   for (const auto& [k, v] : set) {
     p["set"].push_back({k, v});
-    sets.push_back(k + "=" + v);
+    point.assignments.push_back(k + "=" + v);
     what += (what.empty() ? "" : ", ") + k + " = " + v;
   }
   if (!r.fe_results_pattern.empty())
     p["fe_results"] = fs::absolute(substitute(r.fe_results_pattern, index, set)).string();
   try {
-    const ResolvedCase rc = resolve(r.case_path, sets);
+    const ResolvedCase rc = resolve_layers(r.case_path, {{"--set", r.sets}, point});
     p["case"] = case_text(rc.c, {},
                           fmt::format("tbeam sweep point {} of {}: {}", index, r.case_path,
                                       what.empty() ? "the base" : what));
@@ -201,6 +246,15 @@ void check(const SweepRequest& r) {
     throw InputError("--fe-results-pattern",
                      "judges another code's files: only with --what verify");
   if (r.tbeam.empty()) throw InputError("tbeam", "the path of the tbeam executable is unknown");
+  // The manifest (JSON) keeps these and the points run from them: each must
+  // read back as given.
+  const std::string why = "a sweep keeps it in its manifest, which is JSON";
+  require_utf8_text(r.case_path, "CASE", why);
+  for (const auto& set : r.sets) require_utf8_text(set, "--set", why);
+  require_utf8_text(r.points_csv, "--points", why);
+  require_utf8_text(r.fe_results_pattern, "--fe-results-pattern", why);
+  require_utf8_text(r.tbeam, "tbeam", why + " (the tbeam executable's path)");
+  for (const auto& g : r.grids) require_utf8_text(g, "--grid", why);
 }
 
 nlohmann::json plan_sweep(const SweepRequest& r) {
@@ -213,11 +267,21 @@ nlohmann::json plan_sweep(const SweepRequest& r) {
         throw InputError("--grid", fmt::format("{} is given twice", axes.back().key));
   }
   const auto rows = r.points_csv.empty() ? std::vector<KeyValues>{{}} : read_points(r.points_csv);
-  for (const auto& a : axes)
+  for (const auto& a : axes) {
+    for (const auto& b : axes)
+      if (b.key == alternative_of(a.key))
+        throw InputError("--grid", fmt::format("gives both '{}' and '{}': a point takes exactly "
+                                               "one of the two",
+                                               b.key, a.key));
     for (const auto& row : rows)
       for (const auto& kv : row)
         if (kv.first == a.key)
           throw InputError("--grid", fmt::format("{} is also a column of --points", a.key));
+        else if (kv.first == alternative_of(a.key))
+          throw InputError("--grid", fmt::format("{} is a grid axis and {} a column of --points: "
+                                                 "a point takes exactly one of the two",
+                                                 a.key, kv.first));
+  }
   const auto points = product(rows, axes);
   (void)resolve(r.case_path, r.sets);  // the base case itself must be good
   nlohmann::json m = {{"tbeam_sweep", 1},
@@ -291,30 +355,16 @@ nlohmann::json identity(nlohmann::json m) {
 
 }  // namespace
 
-nlohmann::json read_manifest(const std::string& dir) {
-  std::ifstream in(fs::path(dir) / "manifest.json");
-  if (!in)
-    throw InputError("DIR", fmt::format("'{}' is not a sweep directory (no manifest.json)", dir));
-  try {
-    auto m = nlohmann::json::parse(in);
-    if (m.value("tbeam_sweep", 0) != 1) throw InputError("DIR", "manifest.json: not tbeam_sweep 1");
-    return m;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError("DIR",
-                     fmt::format("{}/manifest.json is not a sweep manifest: {}", dir, e.what()));
-  }
-}
-
 int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::string& flag) {
   if (dir_in.find_first_of("\n\r") != std::string::npos)
     throw InputError(flag, "the directory name contains a line break");
   const std::string dir = fs::absolute(dir_in).lexically_normal().string();
   std::error_code ec;
   if (fs::exists(fs::path(dir) / "manifest.json", ec)) {
-    const auto old = identity(read_manifest(dir));
-    if (old != identity(m)) {
+    const auto old = identity(read_manifest(dir)), now = identity(m);
+    if (old != now) {
       std::string what;
-      for (const auto& [k, v] : identity(m).items())
+      for (const auto& [k, v] : now.items())
         if (!old.contains(k) || old[k] != v) what += (what.empty() ? "" : ", ") + k;
       throw InputError(flag, fmt::format("'{}' holds a different sweep (its manifest.json differs "
                                          "in: {}); give a new directory",
@@ -325,6 +375,10 @@ int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::s
                                        "empty directory",
                                        dir_in));
   }
+  for (const char* f : {"manifest.json", "jobs.txt", "sweep.sbatch"})
+    require_own_file(dir + "/" + f);
+  for (const auto& p : m["points"])
+    require_own_file(dir + "/" + point_stem(p["index"].get<int>()) + ".toml");
   fs::create_directories(fs::path(dir) / "points");
   write_output(dir + "/manifest.json", [&](std::ostream& o) { o << m.dump(1) << '\n'; });
   std::string jobs;

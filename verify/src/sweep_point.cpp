@@ -11,7 +11,9 @@
 #include <sstream>
 #include <thread>
 
+#include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/process.hpp"
 #include "tbeam/verify/sweep.hpp"
@@ -40,6 +42,8 @@ std::vector<std::string> point_command(const nlohmann::json& m, const nlohmann::
 /// The last "tbeam: …" line of the point's log that is not the plan or a
 /// warning: the error it ended with (empty for a run that ended well).
 std::string last_message(const std::string& log) {
+  std::error_code ec;
+  if (!fs::is_regular_file(log, ec)) return "";
   std::ifstream in(log);
   std::string line, last;
   while (std::getline(in, line))
@@ -68,7 +72,9 @@ std::string status_of(const ChildResult& c, const nlohmann::json& out, bool fem_
     case 2:
       return "bad_input";
     case 3:
-      return verdict == "cannot_judge" ? "cannot_judge" : "numerical_error";
+      return verdict == "cannot_judge" && out.value("error_kind", "") != "numerical_error"
+                 ? "cannot_judge"
+                 : "numerical_error";
     case 4:
       return "io_error";
     default:
@@ -76,12 +82,14 @@ std::string status_of(const ChildResult& c, const nlohmann::json& out, bool fem_
   }
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
+/// The child's own --json output: its JSON, or null when it wrote none or
+/// something that is not JSON (the status then says so).
+nlohmann::json read_child_json(const std::string& path) {
+  constexpr std::size_t kMaxChildJson = std::size_t{16} << 20;  // one verify JSON, ~10 kB
   try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
+    const auto text = read_regular_file_if_present(path, kMaxChildJson, "DIR");
+    return text ? parse_sweep_json(*text, path) : nlohmann::json();
+  } catch (const InputError&) {
     return nullptr;
   }
 }
@@ -141,7 +149,7 @@ nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
   o.stop = opt.stop;
   const std::string stamp = p.contains("fe_results") ? file_stamp(p["fe_results"]) : "";
   const ChildResult c = run_child(point_command(m, p, base, out), o);
-  const nlohmann::json result = read_json_file(out);
+  const nlohmann::json result = read_child_json(out);
   fs::remove(out);
   if (c.stopped) return {{"status", "interrupted"}};
   std::string why;
@@ -176,11 +184,12 @@ std::string executable_id(const std::string& path) {
 }
 
 bool point_finished(const std::string& dir, const nlohmann::json& m, int index, bool retry) {
-  const auto j = read_json_file(stem(dir, index) + ".json");
-  if (!j.is_object()) return false;  // none, or not one of ours: run the point (again)
   const auto& p = m["points"][static_cast<std::size_t>(index)];
-  if (j.value("index", -1) != index || j.value("set", nlohmann::json()) != p["set"]) return false;
-  const std::string status = j.value("status", "");
+  std::string why;
+  const auto found = read_point_result(stem(dir, index) + ".json", p, why);
+  if (!found) return false;  // none, or not one of this point's: run the point (again)
+  const nlohmann::json& j = *found;
+  const std::string status = j["status"].get<std::string>();
   if (j.contains("result") && j.value("tbeam_id", "") != m.value("tbeam_id", "")) return false;
   if (p.contains("fe_results") && j.value("fe_results_stamp", "") != file_stamp(p["fe_results"]))
     return false;  // the other code's file changed since
@@ -194,9 +203,13 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
         "N", fmt::format("point {} is not in the sweep (0 … {})", index, m["points"].size() - 1));
   const auto& p = m["points"][static_cast<std::size_t>(index)];
   const std::string base = stem(dir, index);
+  for (const char* ext : {".json", ".toml", ".log", ".lock"}) require_own_file(base + ext);
   const PointLock lock(base + ".lock");
   if (!lock.held()) return {{"status", "busy"}};
-  if (point_finished(dir, m, index, opt.retry)) return read_json_file(base + ".json");
+  if (point_finished(dir, m, index, opt.retry)) {
+    std::string why;
+    return *read_point_result(base + ".json", p, why);
+  }
   nlohmann::json r;
   if (p.contains("refused")) {
     r = not_run(p, "bad_input", p["refused"]["message"].get<std::string>());

@@ -8,6 +8,7 @@
 #include "tbeam/compare/calculix.hpp"
 #include "tbeam/compare/external.hpp"
 #include "tbeam/compare/metrics.hpp"
+#include "tbeam/compare/options.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
 
@@ -134,8 +135,7 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
     const double spacing = n > 1 ? (h.times.back() - h.times.front()) / (n - 1) : 0.0;
     const double span = spacing * n, T = 2 * M_PI / rc.load.omega;
     if (span < T * (1 - 1e-6))
-      throw InputError(
-          "--fe-results",
+      throw CannotJudge(
           fmt::format("the file spans {:.6g} s, less than one load period of {:.6g} s: "
                       "a steady state cannot be fitted from it",
                       span, T));
@@ -175,7 +175,39 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
     r.fem["model_form"] = kappa_fit(rc, r.v, r.gate.tol[0]);
 }
 
+/// A run with no FE series, judged cannot_judge for `reason`.
+VerifyRun not_judged(const ResolvedCase& rc, std::string reason, std::string source) {
+  VerifyRun r;
+  r.gate = gate_options(rc.c);
+  r.v.reference = rc.formulation;
+  r.v.fe.present = {false, false, false, false};
+  r.v.gate.reason = std::move(reason);
+  r.source = std::move(source);
+  return r;
+}
+
 }  // namespace
+
+VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& request) {
+  try {
+    return run_verify(rc, request);
+  } catch (const NumericalError& e) {
+    const bool cannot = dynamic_cast<const CannotJudge*>(&e) != nullptr;
+    const std::string& file = request.fe_results;
+    VerifyRun r = not_judged(
+        rc,
+        file.empty() ? fmt::format("numerical error: {}", e.what())
+                     : fmt::format("{}{}: {}", cannot ? "" : "numerical error: ", file, e.what()),
+        file.empty() ? "tbeam fem: ended in numerical trouble (no result)"
+                     : fmt::format("external results {} (not judged)", file));
+    r.error_kind = cannot ? "cannot_judge" : "numerical_error";
+    return r;
+  }
+}
+
+std::vector<std::string> non_default_gate(const VerifyRun& r) {
+  return compare::gate_options_table().differences(r.gate);
+}
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const std::string& fe_results = request.fe_results;
@@ -186,13 +218,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
   const auto reason = compare::reference_cannot_judge_reason(
       compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
-  if (!reason.empty()) {
-    r.v.reference = rc.formulation;
-    r.v.fe.present = {false, false, false, false};
-    r.v.gate.reason = reason;
-    r.source = "not run: nothing to judge";
-    return r;
-  }
+  if (!reason.empty()) return not_judged(rc, reason, "not run: nothing to judge");
   if (fe_results.empty()) {
     o.progress = request.progress;
     if (request.on_plan) request.on_plan(fem::plan(rc.c.model, rc.load, o));

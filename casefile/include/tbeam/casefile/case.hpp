@@ -12,7 +12,8 @@
 //
 // "a | b" (OptionInfo::exclusive_with) means exactly one of the two.
 // `--set section.key=value` overrides a value; setting one key of an exclusive
-// pair drops the other from the file. Unknown sections or keys, wrong types
+// pair drops the other from the file (OverrideLayer: both in one layer are
+// refused). Unknown sections or keys, wrong types
 // and out-of-range values throw tbeam::InputError naming the key and its
 // allowed range.
 #pragma once
@@ -48,6 +49,16 @@ struct Case {
   bool has_omega_ratio() const { return !std::isnan(omega_ratio); }
 };
 
+/// Overrides given together, as one layer: "section.key=value" each, in
+/// order, named `origin` in messages ("--set", "the sweep point"). Layers
+/// are applied in order over the file. Within one layer (as within the file)
+/// both keys of an exclusive pair are refused, naming both; a later layer's
+/// key replaces an earlier layer's or the file's alternative.
+struct OverrideLayer {
+  std::string origin;
+  std::vector<std::string> assignments;
+};
+
 /// The keys this module reads itself, in echo order.
 const std::vector<OptionInfo>& case_own_keys();
 
@@ -56,9 +67,16 @@ const std::vector<OptionInfo>& case_own_keys();
 Case load_case(const std::string& path, const std::vector<OptionInfo>& module_keys,
                const std::vector<std::string>& overrides = {});
 
+/// The same with the overrides in layers (OverrideLayer); `overrides` above is
+/// the one layer "--set".
+Case load_case_layers(const std::string& path, const std::vector<OptionInfo>& module_keys,
+                      const std::vector<OverrideLayer>& layers);
+
 /// Same, from TOML text (for tests and generated cases); `origin` names it in errors.
 Case parse_case(const std::string& toml_text, const std::vector<OptionInfo>& module_keys,
                 const std::vector<std::string>& overrides = {},
                 const std::string& origin = "<string>");
+Case parse_case_layers(const std::string& toml_text, const std::vector<OptionInfo>& module_keys,
+                       const std::vector<OverrideLayer>& layers, const std::string& origin);
 
 }  // namespace tbeam

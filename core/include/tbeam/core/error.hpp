@@ -8,6 +8,9 @@
 //    gave up, confluent roots that cannot be resolved. It carries context
 //    (speed, frequency, what failed) and is never replaced by a silent NaN.
 //    The CLI maps it to exit code 3.
+//  * CannotJudge (a NumericalError): the input is well formed but holds too
+//    little to judge — another code's file shorter than one load period, too
+//    few samples to show it is steady. Exit code 3, verdict cannot_judge.
 //  * IoError: reading or writing a file or a stream failed (disk full, a
 //    closed standard output, a file-size limit). It names the path the user
 //    gave, never a temporary file; the CLI maps it to exit code 4.
@@ -31,6 +34,11 @@ class InputError : public std::runtime_error {
 class NumericalError : public std::runtime_error {
  public:
   explicit NumericalError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class CannotJudge : public NumericalError {
+ public:
+  explicit CannotJudge(const std::string& message) : NumericalError(message) {}
 };
 
 class IoError : public std::runtime_error {

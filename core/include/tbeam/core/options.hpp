@@ -91,11 +91,15 @@ struct Choice {
 };
 
 /// The name of `value` in `choices` ("?" if absent, which a table never builds).
+template <class E>
+const char* choice_name(const Choice<E>* first, const Choice<E>* last, E value) {
+  for (const auto* c = first; c != last; ++c)
+    if (c->value == value) return c->name;
+  return "?";
+}
 template <class E, std::size_t N>
 const char* choice_name(const Choice<E> (&choices)[N], E value) {
-  for (const auto& c : choices)
-    if (c.value == value) return c.name;
-  return "?";
+  return choice_name(choices, choices + N, value);
 }
 
 /// "\"ida\", \"newmark\"".
@@ -137,8 +141,12 @@ class OptionTable {
         option_info(std::move(key), OptionKind::number, std::move(unit), std::move(help),
                     allowed.text(), std::isnan(d) ? std::move(automatic) : option_number_text(d));
     const bool may_be_auto = std::isnan(d);
-    Entry e{info, {}, {}};
+    Entry e{info, {}, {}, {}};
     e.set = [field, key = info.key](const OptionValue& v, O& o) { field(o) = as_number(key, v); };
+    e.text = [field](const O& o) {
+      O copy = o;
+      return option_number_text(field(copy));
+    };
     e.check = [field, allowed, may_be_auto, key = info.key](const O& o) {
       O copy = o;
       const double x = field(copy);
@@ -174,7 +182,8 @@ class OptionTable {
         std::move(key), OptionKind::integer, "", std::move(help), allowed,
         special_default ? (settable ? fmt::format("{} ({})", *special, special_text) : special_text)
                         : std::to_string(defaults.*field));
-    Entry e{info, {}, {}};
+    Entry e{info, {}, {}, {}};
+    e.text = [field](const O& o) { return std::to_string(o.*field); };
     e.set = [field, key = info.key, allowed, lo, hi, special, settable](const OptionValue& v,
                                                                         O& o) {
       const double x = as_number(key, v);
@@ -206,7 +215,10 @@ class OptionTable {
         option_info(std::move(key), OptionKind::choice, "", std::move(help), quoted_list(names),
                     fmt::format("\"{}\"", choice_name(choices, defaults.*field)));
     info.choices = names;
-    Entry e{info, {}, {}};
+    Entry e{info, {}, {}, {}};
+    e.text = [field, list](const O& o) {
+      return fmt::format("\"{}\"", choice_name(list.data(), list.data() + list.size(), o.*field));
+    };
     e.set = [field, list, key = info.key, allowed = info.allowed](const OptionValue& v, O& o) {
       const auto* s = std::get_if<std::string>(&v);
       if (!s) throw InputError(key, fmt::format("must be a string, one of {}", allowed));
@@ -232,6 +244,19 @@ class OptionTable {
     check(o);
   }
 
+  /// "key = value (default D)" for every field of `o` that differs from the
+  /// field's default, in declaration order (a report says when a result was
+  /// reached under settings other than the documented ones).
+  std::vector<std::string> differences(const O& o) const {
+    const O defaults{};
+    std::vector<std::string> out;
+    for (const auto& e : entries_) {
+      const std::string now = e.text(o), was = e.text(defaults);
+      if (now != was) out.push_back(fmt::format("{} = {} (default {})", e.info.key, now, was));
+    }
+    return out;
+  }
+
   /// Throws InputError naming the first field out of its declared range.
   void check(const O& o) const {
     for (const auto& e : entries_) e.check(o);
@@ -242,6 +267,7 @@ class OptionTable {
     OptionInfo info;
     std::function<void(const OptionValue&, O&)> set;
     std::function<void(const O&)> check;
+    std::function<std::string(const O&)> text;  ///< the field's value as a case gives it
   };
   static double as_number(const std::string& key, const OptionValue& v) {
     if (const auto* x = std::get_if<double>(&v)) return *x;

@@ -28,6 +28,8 @@ std::vector<OptionInfo> module_keys();
 
 /// Reads `path` with the `sets` overrides and resolves it (InputError on bad input).
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
+/// The same with the overrides in layers (casefile OverrideLayer).
+ResolvedCase resolve_layers(const std::string& path, const std::vector<OverrideLayer>& layers);
 /// The same from TOML text (`origin` names it in messages).
 ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
                           const std::string& origin);

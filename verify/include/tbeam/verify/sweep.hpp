@@ -112,6 +112,10 @@ std::string executable_id(const std::string& path);
 std::string collect_sweep(const std::string& dir, const std::vector<std::string>& map_axes,
                           int& exit_code, std::vector<std::string>& warnings);
 
+/// Throws InputError("--map", …) unless each of `map_axes` is a key of the
+/// sweep's points (checked before a sweep runs, and by collect_sweep).
+void check_map_axes(const nlohmann::json& manifest, const std::vector<std::string>& map_axes);
+
 /// The file names collect_sweep writes into the directory.
 std::vector<std::string> sweep_output_files();
 

@@ -33,11 +33,26 @@ struct VerifyRun {
   nlohmann::json fem;                 ///< run statistics (ours) or the external file's description
   std::string source;                 ///< "tbeam fem (ida, …)" or the external file
   std::vector<std::string> warnings;  ///< from planning the FE run
+  /// "" when the run was judged (or had nothing to judge); "numerical_error"
+  /// or "cannot_judge" when run_verify_reported turned the exception that
+  /// ended it into a cannot_judge verdict.
+  std::string error_kind;
 };
 
 /// One cross-validation. With nothing to judge (e.g. no load) the FE run is
 /// not made and the verdict is cannot_judge with the reason.
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request = {});
+
+/// run_verify, with numerical trouble reported instead of thrown: a
+/// NumericalError (singular K, an FE run that failed) or CannotJudge (a file
+/// too short to judge) becomes a cannot_judge verdict whose reason is the
+/// error's message and whose error_kind names it, so that the JSON and JUnit
+/// reports exist for every verdict. Bad input (InputError) is still thrown.
+VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& request = {});
+
+/// The gate settings of `r` that differ from the documented defaults,
+/// "compare.tol_Phi = 0.05 (default 0.01)"; empty under the defaults.
+std::vector<std::string> non_default_gate(const VerifyRun& r);
 
 /// The JSON of `tbeam verify --json` (keys are a contract: add, never rename).
 nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r);

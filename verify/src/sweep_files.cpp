@@ -1,0 +1,227 @@
+// A sweep directory's files read back: the manifest and the point results,
+// each a regular file of bounded size (core/input.hpp), strict JSON of bounded
+// depth, checked field by field before anything uses a field. A file that is
+// not what tbeam wrote is refused (the manifest: InputError naming the file
+// and the field) or not taken as a result (a point file: the point is run
+// again, or collected as not run with the reason) — never a pass.
+#include "sweep_files.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
+#include "tbeam/core/json.hpp"
+#include "tbeam/verify/sweep.hpp"
+
+namespace tbeam::verify {
+namespace {
+
+using json = nlohmann::json;
+
+/// Far above tbeam's own nesting (a manifest is 5 deep, a point result 6).
+constexpr int kMaxJsonDepth = 32;
+
+/// A manifest holds each point's case text (~2.5 kB) and plan: ~30 MB at
+/// kMaxSweepPoints; the cap leaves room without reading an unbounded file.
+constexpr std::size_t kMaxManifestBytes = std::size_t{128} << 20;
+/// A point result holds the verify JSON of one run (~10 kB).
+constexpr std::size_t kMaxPointResultBytes = std::size_t{16} << 20;
+
+/// The statuses a point result can carry (docs/sweeps.md).
+const std::vector<std::string> kStatuses = {
+    "pass",     "fail",    "ok",        "bad_input",  "cannot_judge", "numerical_error",
+    "io_error", "crashed", "timed_out", "over_budget"};
+
+/// `what` at `field` is wrong: the problem as text.
+std::string wrong(const std::string& field, const std::string& what) {
+  return fmt::format("\"{}\" {}", field, what);
+}
+
+bool is_string_pair(const json& kv) {
+  return kv.is_array() && kv.size() == 2 && kv[0].is_string() && kv[1].is_string();
+}
+
+/// "" when `p` is the manifest's point `i`, else the problem.
+std::string point_problem(const json& p, std::size_t i) {
+  const std::string at = fmt::format("points[{}]", i);
+  if (!p.is_object()) return wrong(at, "is not an object");
+  if (!p.contains("index") || !p["index"].is_number_integer() ||
+      p["index"].get<long>() != static_cast<long>(i))
+    return wrong(at + ".index", fmt::format("must be the integer {}", i));
+  if (!p.contains("set") || !p["set"].is_array() ||
+      !std::all_of(p["set"].begin(), p["set"].end(), is_string_pair))
+    return wrong(at + ".set", "must be a list of [key, value] strings");
+  for (const char* key : {"case", "fe_results"})
+    if (p.contains(key) && !p[key].is_string()) return wrong(at + "." + key, "must be a string");
+  if (!p.contains("case") && !p.contains("refused"))
+    return wrong(at, "has neither \"case\" nor \"refused\"");
+  if (p.contains("refused") && (!p["refused"].is_object() || !p["refused"].contains("message") ||
+                                !p["refused"]["message"].is_string()))
+    return wrong(at + ".refused", "must be an object with a \"message\" string");
+  if (p.contains("over_budget") && !p["over_budget"].is_boolean())
+    return wrong(at + ".over_budget", "must be true or false");
+  if (p.contains("planned")) {
+    const auto& w = p["planned"];
+    if (!w.is_object()) return wrong(at + ".planned", "is not an object");
+    for (const char* key : {"dofs", "steps", "predicted_seconds"})
+      if (!w.contains(key) || !w[key].is_number() || !(w[key].get<double>() >= 0))
+        return wrong(at + ".planned." + key, "must be a number >= 0");
+    if (!w.contains("integrator") || !w["integrator"].is_string())
+      return wrong(at + ".planned.integrator", "must be a string");
+  }
+  return "";
+}
+
+/// "" when `m` has every field of a sweep manifest, of its type, else the problem.
+std::string manifest_problem(const json& m) {
+  if (!m.is_object()) return "is not a JSON object";
+  if (m.value("tbeam_sweep", json()) != 1) return wrong("tbeam_sweep", "must be 1");
+  for (const char* key : {"case", "points_file", "tbeam", "tbeam_id"})
+    if (!m.contains(key) || !m[key].is_string()) return wrong(key, "must be a string");
+  if (!m.contains("what") || !(m["what"] == "verify" || m["what"] == "fem"))
+    return wrong("what", "must be \"verify\" or \"fem\"");
+  for (const char* key : {"point_timeout", "budget"})
+    if (!m.contains(key) || !m[key].is_number() || !(m[key].get<double>() >= 0))
+      return wrong(key, "must be a number >= 0");
+  if (!m.contains("sets") || !m["sets"].is_array() ||
+      !std::all_of(m["sets"].begin(), m["sets"].end(), [](const json& s) { return s.is_string(); }))
+    return wrong("sets", "must be a list of strings");
+  if (!m.contains("axes") || !m["axes"].is_array()) return wrong("axes", "must be a list");
+  for (const auto& a : m["axes"])
+    if (!a.is_object() || !a.contains("key") || !a["key"].is_string() || !a.contains("values") ||
+        !a["values"].is_array())
+      return wrong("axes", "must hold {\"key\": string, \"values\": list} objects");
+  if (!m.contains("points") || !m["points"].is_array() || m["points"].empty())
+    return wrong("points", "must be a non-empty list");
+  if (m["points"].size() > kMaxSweepPoints)
+    return wrong("points",
+                 fmt::format("holds {} points, more than {}", m["points"].size(), kMaxSweepPoints));
+  for (std::size_t i = 0; i < m["points"].size(); ++i)
+    if (auto why = point_problem(m["points"][i], i); !why.empty()) return why;
+  return "";
+}
+
+/// The status a result file may carry given how the child ended and what
+/// it wrote (sweep_point.cpp status_of): "" when consistent, else why not.
+std::string status_problem(const json& j, const std::string& status) {
+  const json& code = j["exit_code"];
+  const json& out = j.contains("result") ? j["result"] : json();
+  const std::string verdict =
+      out.is_object() && out.contains("verdict") && out["verdict"].is_string()
+          ? out["verdict"].get<std::string>()
+          : "";
+  if (status == "pass" && !(code == 0 && verdict == "pass" && out.value("pass", json()) == true))
+    return "says pass without an exit code 0 and a result whose verdict is pass";
+  if (status == "fail" && !(code == 1 && verdict == "fail"))
+    return "says fail without an exit code 1 and a result whose verdict is fail";
+  if (status == "ok" && !(code == 0 && out.is_object()))
+    return "says ok without an exit code 0 and a result";
+  return "";
+}
+
+/// The result object's parts that collect reads, of their types.
+std::string result_shape_problem(const json& out) {
+  if (out.is_null()) return "";
+  if (!out.is_object()) return wrong("result", "is not an object");
+  if (out.contains("gate")) {
+    const auto& g = out["gate"];
+    if (!g.is_object()) return wrong("result.gate", "is not an object");
+    for (const char* key : {"norm", "window"})
+      if (g.contains(key) && !g[key].is_string())
+        return wrong("result.gate." + std::string(key), "must be a string");
+  }
+  if (out.contains("quantities")) {
+    if (!out["quantities"].is_object()) return wrong("result.quantities", "is not an object");
+    for (const auto& [q, e] : out["quantities"].items())
+      if (!e.is_object()) return wrong("result.quantities." + q, "is not an object");
+  }
+  if (out.contains("fem") && !out["fem"].is_object())
+    return wrong("result.fem", "is not an object");
+  if (out.contains("integrator") && !out["integrator"].is_string())
+    return wrong("result.integrator", "must be a string");
+  if (out.contains("fem") && out["fem"].contains("integrator") &&
+      !out["fem"]["integrator"].is_string())
+    return wrong("result.fem.integrator", "must be a string");
+  return "";
+}
+
+}  // namespace
+
+json parse_sweep_json(const std::string& text, const std::string& where) {
+  return parse_json_text(text, "DIR", where, kMaxJsonDepth);
+}
+
+json parse_manifest(const std::string& text, const std::string& where) {
+  json m = parse_sweep_json(text, where);
+  if (const auto why = manifest_problem(m); !why.empty())
+    throw InputError("DIR", fmt::format("{} is not a tbeam sweep manifest: {}", where, why));
+  return m;
+}
+
+json read_manifest(const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / "manifest.json").string();
+  const auto text = read_regular_file_if_present(path, kMaxManifestBytes, "DIR");
+  if (!text)
+    throw InputError("DIR", fmt::format("'{}' is not a sweep directory (no manifest.json)", dir));
+  return parse_manifest(*text, path);
+}
+
+std::string point_result_problem(const json& j, const json& point) {
+  if (!j.is_object()) return "is not a JSON object";
+  if (!j.contains("index") || j["index"] != point["index"])
+    return wrong("index", "is not the point's");
+  if (!j.contains("set") || j["set"] != point["set"])
+    return "belongs to another point (its \"set\" differs)";
+  if (!j.contains("status") || !j["status"].is_string() ||
+      std::find(kStatuses.begin(), kStatuses.end(), j["status"].get<std::string>()) ==
+          kStatuses.end())
+    return wrong("status", "is not one of tbeam's point statuses");
+  if (!j.contains("exit_code") || !(j["exit_code"].is_null() || j["exit_code"].is_number_integer()))
+    return wrong("exit_code", "must be an integer or null");
+  if (!j.contains("message") || !j["message"].is_string())
+    return wrong("message", "must be a string");
+  if (!j.contains("wall_seconds") || !j["wall_seconds"].is_number())
+    return wrong("wall_seconds", "must be a number");
+  for (const char* key : {"tbeam_id", "fe_results_stamp"})
+    if (j.contains(key) && !j[key].is_string()) return wrong(key, "must be a string");
+  if (const auto why = result_shape_problem(j.contains("result") ? j["result"] : json());
+      !why.empty())
+    return why;
+  return status_problem(j, j["status"].get<std::string>());
+}
+
+std::optional<json> read_point_result(const std::string& path, const json& point,
+                                      std::string& why) {
+  why.clear();
+  try {
+    const auto text = read_regular_file_if_present(path, kMaxPointResultBytes, "DIR");
+    if (!text) return std::nullopt;
+    json j = parse_sweep_json(*text, path);
+    why = point_result_problem(j, point);
+    if (!why.empty()) {
+      why = fmt::format("{} {}", path, why);
+      return std::nullopt;
+    }
+    return j;
+  } catch (const InputError& e) {
+    why = e.what();
+    return std::nullopt;
+  }
+}
+
+void require_own_file(const std::string& path) {
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);  // links followed
+  if (ec || st.type() == std::filesystem::file_type::not_found ||
+      st.type() == std::filesystem::file_type::regular)
+    return;
+  throw InputError("DIR", fmt::format("'{}' is not a regular file, where tbeam keeps one of its "
+                                      "own: remove it",
+                                      path));
+}
+
+}  // namespace tbeam::verify
