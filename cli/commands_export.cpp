@@ -40,6 +40,7 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
   info.dt = s.dt;
   info.t_min = s.t_sample;
   info.t_end = deck.t_end;
+  info.output_dt = static_cast<double>(deck.output_stride) * s.dt;
   info.v = rc.load.v;
   info.omega = rc.load.omega;
   if (section_forces) {

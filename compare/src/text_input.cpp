@@ -38,6 +38,27 @@ double finite_number(const std::string& cell, const std::string& where) {
   return v;
 }
 
+std::vector<double> finite_row(const std::vector<std::string>& cells, const std::string& where,
+                               int first_column) {
+  std::vector<double> v;
+  v.reserve(cells.size());
+  for (const auto& c : cells)
+    v.push_back(finite_number(
+        c, fmt::format("{}: column {}", where, first_column + static_cast<int>(v.size()))));
+  return v;
+}
+
+std::vector<std::string> blank_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::size_t b = 0;
+  while ((b = line.find_first_not_of(" \t", b)) != std::string::npos) {
+    const std::size_t e = std::min(line.find_first_of(" \t", b), line.size());
+    f.push_back(line.substr(b, e - b));
+    b = e;
+  }
+  return f;
+}
+
 void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
   for (auto& [t, r] : rows) {
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });

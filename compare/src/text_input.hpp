@@ -28,6 +28,14 @@ std::string trimmed(const std::string& s);
 /// naming `where`: strtod alone would also take hex floats and "infinity".
 double finite_number(const std::string& cell, const std::string& where);
 
+/// Every cell of a row as a finite number (finite_number): the InputError
+/// names `where` and the cell's column, `first_column` for cells[0].
+std::vector<double> finite_row(const std::vector<std::string>& cells, const std::string& where,
+                               int first_column);
+
+/// The blank- (or tab-) separated fields of a line.
+std::vector<std::string> blank_fields(const std::string& line);
+
 /// Rows per time: (x, w, θ, M, V) for each node.
 using Rows = std::map<double, std::vector<std::array<double, 5>>>;
 

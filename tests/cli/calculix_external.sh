@@ -5,7 +5,9 @@
 #      (python3's xml.etree) with Phi passed and Psi, M, V skipped;
 #   2. the deck with the foundation 3 % too stiff (fem.defect) fails (exit 1);
 #   3. the deck split into two *STEPs at the start of sampling (ccx restarts its
-#      integrator, the kick) is refused as not steady (exit 3).
+#      integrator, the kick) is refused as not steady (exit 3);
+#   4. the good run's .dat with NaN in a column tbeam does not use (vx) is
+#      refused naming file:line and the column (exit 2).
 # ~30 s of ccx each, the first two side by side. Skipped (77) without ccx.
 set -euo pipefail
 tbeam="$1"
@@ -43,6 +45,19 @@ verify "$work/good" 0
 verify "$work/defect" 1
 verify "$work/restart" 3
 grep -q "not steady" "$work/restart/verify.err" || { echo "FAIL: restart not called unsteady"; exit 1; }
+
+mkdir "$work/nan"
+cp -p "$work/good/beam.inp" "$work/good/beam.tbeam.json" "$work/nan/"
+awk '!done && NF == 4 && $1 ~ /^[0-9]+$/ { $2 = "NaN"; done = 1 } 1' "$work/good/beam.dat" \
+  > "$work/nan/beam.dat"
+set +e
+"$tbeam" verify "$case_file" --fe-results "$work/nan/beam.dat" > /dev/null 2> "$work/nan/verify.err"
+code=$?
+set -e
+cat "$work/nan/verify.err"
+if [ "$code" -ne 2 ]; then echo "FAIL: .dat with NaN in vx: exit $code, expected 2"; exit 1; fi
+grep -q "beam.dat:[0-9]*: column 2: 'NaN' is not a finite number" "$work/nan/verify.err" ||
+  { echo "FAIL: the NaN refusal does not name file:line and the column"; exit 1; }
 
 python3 - "$work" <<'PY'
 import json, sys, xml.etree.ElementTree as ET

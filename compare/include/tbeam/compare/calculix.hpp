@@ -13,6 +13,8 @@
 //                           exported deck writes from the start; sampling begins here)
 //    "t_end": 0.2108,       optional: the run's end [s]; the results must end there
 //    "v": 200, "omega": 391.5,   optional: checked against the case judged
+//    "output_dt": 2.5e-4,   optional: the output interval [s], a whole number of
+//                           dt; the times read must be every one of them
 //    "section_forces": {"M": "SZX", "V": "-SXX"}}   optional: which components of
 //                           the .frd's section-force block (*EL FILE, SECTION
 //                           FORCES) are tbeam's M and V, with a sign
@@ -23,9 +25,17 @@
 //     that they agree), w from DISP (component 2, +y), M and V from the
 //     section forces when named — every (time, node) must carry each of them;
 //   * .dat: w from the "displacements … for set … and time" blocks, node
-//     coordinates from the *NODE lines of the deck <stem>.inp.
+//     coordinates from the *NODE lines of the deck <stem>.inp, the set's
+//     nodes from its *NODE, NSET= and *NSET lines.
 // Results older than their deck, a value given twice for one (time, node),
 // and a time whose printed digits cannot tell increments apart are refused.
+// A file that is not what its format says is refused naming file:line, not
+// partly read: every value of every row read must be a finite number (no
+// column ignored, none extra), a line inside a block must be a row or the
+// block's framing, every block must list the same nodes (.frd: as many as its
+// header declares, the first block's; .dat: the deck's set the header names),
+// and the times must be every output time (each spacing output_dt, or without
+// it the first spacing; no more than one spacing after t_min).
 // Rotations are not read: B31 nodes carry none of their own.
 #pragma once
 
@@ -44,6 +54,7 @@ struct CalculixRunInfo {
   double t_min = kNotGiven;
   double t_end = kNotGiven;
   double v = kNotGiven, omega = kNotGiven;  ///< NaN: not given
+  double output_dt = kNotGiven;             ///< the output interval (whole dt); NaN: not given
   std::string M_component, V_component;     ///< "SZX", "-SXX", …; empty: not read
   static constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 };
@@ -71,7 +82,8 @@ ExternalHistory read_calculix_results(const std::string& path, const CalculixRun
 /// At most this many (time, node) results are read (~2 GB of maps).
 inline constexpr double kMaxCalculixEntries = 2e7;
 
-/// The deck's *NODE lines: id → x (each id once; *INCLUDE is refused).
+/// The deck's *NODE lines: id → x (each id once; *INCLUDE is refused; the
+/// *NSET lines, which the .dat reader resolves, are checked too).
 std::map<long, double> read_deck_nodes(std::istream& deck, const std::string& deck_path);
 
 /// Parsers on streams (`path` names them in errors; `deck` is the .inp for .dat;
