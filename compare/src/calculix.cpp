@@ -69,12 +69,8 @@ std::string component(const nlohmann::json& forces, const char* key, const std::
 }  // namespace
 
 CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, out_of_range (number overflow)
-    throw bad(path, fmt::format("not JSON ({})", e.what()));
-  }
+  // Strict: a NUL byte and what follows it are not ignored (core/json.hpp).
+  const nlohmann::json j = parse_json_text(text, kFlag, path);
   if (!j.is_object()) throw bad(path, "not a JSON object");
   if (!j.contains("format") || j["format"] != kRunFormat)
     throw bad(path, fmt::format("\"format\" must be \"{}\"", kRunFormat));

@@ -112,6 +112,7 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
   Rows rows;
   std::string line;
   long lineno = 0, count = 0;
+  std::size_t header_cells = 0;
   while (bounded_getline(in, line, path, lineno + 1)) {
     ++lineno;
     if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
@@ -140,17 +141,18 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
     if (!have_header) {
       col = header_columns(cells, where);
+      header_cells = cells.size();
       h.has_theta = col.theta >= 0;
       h.has_M = col.M >= 0;
       h.has_V = col.V >= 0;
       have_header = true;
       continue;
     }
-    auto num = [&](int c) {
-      if (c >= static_cast<int>(cells.size()))
-        throw InputError("--fe-results", fmt::format("{}: too few columns", where));
-      return finite_number(cells[c], where);
-    };
+    if (!line.empty() && line.back() == ',') cells.emplace_back();  // "1,2," has 3 cells
+    if (cells.size() != header_cells)
+      throw InputError("--fe-results", fmt::format("{}: {} cells, the header names {} columns",
+                                                   where, cells.size(), header_cells));
+    auto num = [&](int c) { return finite_number(cells[static_cast<std::size_t>(c)], where); };
     if (++count > kMaxExternalRows)
       throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
                                                    static_cast<double>(kMaxExternalRows)));

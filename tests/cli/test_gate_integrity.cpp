@@ -309,7 +309,8 @@ TEST(GateIntegrity, EmittedCasesReadBackAsResolved) {
   std::ifstream jobs(d / "jobs.txt");
   std::string line;
   std::getline(jobs, line);
-  EXPECT_EQ(line.rfind("tbeam verify '", 0), 0u) << line;  // the path is one shell word
+  // the build's own path and the case's path are each one shell word
+  EXPECT_EQ(line.rfind(std::string("'") + TBEAM_BINARY + "' verify '", 0), 0u) << line;
   expect_bad_input("converge " + kConstant + " --h 0.16,0.08 --emit \"$(printf 'a\\nb')\"",
                    "--emit");
   // emit + collect must be the study converge runs: an rtol study runs IDA

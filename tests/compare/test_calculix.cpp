@@ -465,6 +465,8 @@ TEST(CalculixRunInformation, RoundTripAndEveryBadFieldNamed) {
             "JSON"},
            {R"({"format": 333E333, "version": 1})", "JSON"},
            {R"({"format": 3, "version": 1})", "format"},
+           // a NUL byte ends nlohmann's parse: what follows it must not be ignored
+           {"{" + ok + R"(, "x_start": 1, "dt": 1e-4})" + std::string(1, '\0') + "JUNK", "NUL"},
            {"{", "JSON"}}) {
     try {
       parse_calculix_run_info(text, "run.tbeam.json");

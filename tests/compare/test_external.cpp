@@ -105,6 +105,10 @@ TEST(External, StrictHeaderAndRowsLenientLineEnds) {
   expect("# x_start = 0\nt,x,w\n0,1,1\n0,1,2\n", "appears twice");
   expect("# x_start = 0\nt,x,w\n0,1,1e999\n", "not a finite number");
   expect("# x_start = 0\nt,x,w\n0,1,1x\n", "not a finite number");
+  // a cell the header does not name is not ignored (it may hold NaN or junk)
+  expect("# x_start = 0\nt,x,w\n0,1,1,nan\n", "mem.csv:4: 4 cells, the header names 3");
+  expect("# x_start = 0\nt,x,w\n0,1,1,\n", "mem.csv:4: 4 cells");
+  expect("# x_start = 0\nt,x,w\n0,1\n", "mem.csv:4: 2 cells");
   const auto crlf = parse("# x_start = 2\r\nt,x,w,theta\r\n0,0,1,2\r\n0,1,3,4\r\n");
   EXPECT_TRUE(crlf.has_theta);
   EXPECT_EQ(crlf.x_start, 2.0);
@@ -211,5 +215,5 @@ TEST(External, TooFewSamplesToCompareTheHalvesCannotBeJudged) {
   L.v = 50;
   L.omega = 0;
   h.times.resize(6), h.x.resize(6), h.w.resize(6), h.theta.resize(6), h.M.resize(6), h.V.resize(6);
-  EXPECT_THROW(extract_steady_state(h, L, {-3, 2}, 2), InputError);  // < 2 × kMinHalfSamples
+  EXPECT_THROW(extract_steady_state(h, L, {-3, 2}, 2), CannotJudge);  // < 2 × kMinHalfSamples
 }
