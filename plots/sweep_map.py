@@ -60,29 +60,47 @@ def panels(rows, x, y):
 
 def grid(rows, x, y, xs, ys, value, worse):
     g = np.full((len(ys), len(xs)), np.nan)
+    row_of, col_of = {v: i for i, v in enumerate(ys)}, {v: j for j, v in enumerate(xs)}
     for r in rows:
-        i, j = ys.index(r[y]), xs.index(r[x])
+        i, j = row_of[r[y]], col_of[r[x]]
         v = value(r)
         if not math.isnan(v) and (math.isnan(g[i, j]) or worse(v, g[i, j])):
             g[i, j] = v
     return g
 
 
+# A map is readable, and cheap to draw, up to this many cells a side with a
+# label in each; larger grids are drawn as colours with thinned tick labels
+# at a bounded figure size (a 100 x 100 sweep drew 2 x 10 000 labels on a
+# 90-inch figure).
+MAX_LABELLED_CELLS = 30
+MAX_TICKS = 25
+MAX_FIGURE_INCHES = 24.0
+
+
+def ticks(ax_set, values, **kw):
+    step = max(1, math.ceil(len(values) / MAX_TICKS))
+    at = range(0, len(values), step)
+    ax_set(list(at), [values[k] for k in at], **kw)
+
+
 def draw(rows, x, y, out, name, value, worse, cmap, norm, label, text):
     xs, ys = ordered([r[x] for r in rows]), ordered([r[y] for r in rows])
     ps = panels(rows, x, y)
-    width = 1.2 + 0.9 * len(xs) * len(ps) + 1.5
-    fig, axes = plt.subplots(1, len(ps), figsize=(width, 1.2 + 0.55 * len(ys) + 1), squeeze=False)
+    labelled = len(xs) <= MAX_LABELLED_CELLS and len(ys) <= MAX_LABELLED_CELLS
+    width = min(MAX_FIGURE_INCHES, 1.2 + 0.9 * min(len(xs), MAX_LABELLED_CELLS) * len(ps) + 1.5)
+    height = min(MAX_FIGURE_INCHES, 1.2 + 0.55 * min(len(ys), MAX_LABELLED_CELLS) + 1)
+    fig, axes = plt.subplots(1, len(ps), figsize=(width, height), squeeze=False)
     fig.subplots_adjust(left=0.9 / width, right=1 - 1.4 / width, bottom=0.25, top=0.88, wspace=0.25)
     for ax, (title, sel) in zip(axes[0], ps):
         g = grid(sel, x, y, xs, ys, value, worse)
         im = ax.imshow(np.ma.masked_invalid(g), cmap=cmap, norm=norm, origin="lower", aspect="auto")
-        for i in range(len(ys)):
+        for i in range(len(ys) if labelled else 0):
             for j in range(len(xs)):
                 if not math.isnan(g[i, j]):
                     ax.text(j, i, text(g[i, j]), ha="center", va="center", fontsize=7)
-        ax.set_xticks(range(len(xs)), xs, rotation=45, fontsize=8)
-        ax.set_yticks(range(len(ys)), ys, fontsize=8)
+        ticks(ax.set_xticks, xs, rotation=45, fontsize=8)
+        ticks(ax.set_yticks, ys, fontsize=8)
         ax.set_xlabel(x)
         ax.set_ylabel(y)
         ax.set_title(title, fontsize=9)

@@ -218,12 +218,36 @@ std::vector<CriticalPoint> DispersionCurves::resonant_frequencies(double v,
   return unique_sorted(keep, false);
 }
 
+namespace {
+
+bool same_model(const Model& a, const Model& b) {
+  return a.E == b.E && a.G == b.G && a.A == b.A && a.I == b.I && a.kappa == b.kappa && a.m == b.m &&
+         a.J == b.J && a.N == b.N && a.ks == b.ks && a.cd == b.cd;
+}
+
+/// The curves of the model last asked about, per thread. They depend on the
+/// model alone, and a sweep resolves thousands of points of one track where
+/// only the load (or the damping, which the undamped curves leave out)
+/// changes: the points then share one set of curves.
+const DispersionCurves& curves_of(const Model& model) {
+  thread_local std::optional<Model> last;
+  thread_local std::optional<DispersionCurves> curves;
+  if (!last || !same_model(*last, model)) {
+    last.reset();  // if the construction throws, nothing stale is kept
+    curves.emplace(model);
+    last = model;
+  }
+  return *curves;
+}
+
+}  // namespace
+
 std::vector<CriticalPoint> critical_velocities(const Model& model, double omega) {
-  return DispersionCurves(model).critical_velocities(omega);
+  return curves_of(model).critical_velocities(omega);
 }
 
 std::vector<CriticalPoint> resonant_frequencies(const Model& model, double v, double omega_max) {
-  return DispersionCurves(model).resonant_frequencies(v, omega_max);
+  return curves_of(model).resonant_frequencies(v, omega_max);
 }
 
 double lowest_resonant_frequency(const Model& model, double v) {

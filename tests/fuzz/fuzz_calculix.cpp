@@ -24,6 +24,7 @@ void extract(const tbeam::compare::ExternalHistory& h, std::size_t size) {
     for (const auto& z : s.q[0])
       if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) std::abort();  // no silent NaN
   } catch (const tbeam::InputError&) {
+  } catch (const tbeam::CannotJudge&) {  // too few samples to show it is steady
   }
 }
 

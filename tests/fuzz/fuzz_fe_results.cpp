@@ -23,6 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& z : s.q[0])
       if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) std::abort();  // no silent NaN
   } catch (const tbeam::InputError&) {
+  } catch (const tbeam::CannotJudge&) {  // too few samples to show it is steady
   }
   return 0;
 }
