@@ -16,9 +16,13 @@ const char* kHeader = R"(# Case files
      edit those, then regenerate this file. A test fails when it drifts. -->
 
 TOML under `cases/`, SI units. Key names are a contract shared with other
-tools: they are added to, never renamed. "Exactly one of" pairs: a `--set` of
-one key of the pair replaces the other. A default that names a rule is chosen
-from the case by the FE planner ([fem.md](fem.md)).
+tools: they are added to, never renamed. "Exactly one of" pairs
+(`load.omega` | `load.omega_ratio`, `foundation.xi` | `foundation.cd`,
+`beam.G` | `beam.nu`): both in one layer — the case file, the `--set` list,
+one sweep grid or one `--points` row — are refused, naming both; a later
+layer's key replaces an earlier layer's alternative (`--set load.omega=0` on a
+case that gives `omega_ratio`). A default that names a rule is chosen from the
+case by the FE planner ([fem.md](fem.md)).
 )";
 
 const char* kFooter = R"(
