@@ -12,6 +12,7 @@
 #include "sweep_files.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/plots.hpp"
 #include "tbeam/verify/sweep.hpp"
@@ -234,7 +235,7 @@ std::string collect_sweep(const std::string& dir, const std::vector<std::string>
   for (const auto& p : m["points"]) rows.push_back(read_row(dir, p));
   write_csv(dir + "/results.csv", keys, rows);
   write_output(dir + "/results.json",
-               [&](std::ostream& o) { o << to_json(m, keys, rows).dump(1) << '\n'; });
+               [&](std::ostream& o) { o << dump_exact(to_json(m, keys, rows), 1); });
   std::vector<std::string> axes = map_axes;
   for (std::size_t i = 0; axes.size() < 2 && i < keys.size(); ++i)
     if (std::find(axes.begin(), axes.end(), keys[i]) == axes.end()) axes.push_back(keys[i]);

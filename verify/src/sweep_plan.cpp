@@ -10,6 +10,7 @@
 
 #include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/json.hpp"
 #include "tbeam/core/input.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
@@ -380,7 +381,7 @@ int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::s
   for (const auto& p : m["points"])
     require_own_file(dir + "/" + point_stem(p["index"].get<int>()) + ".toml");
   fs::create_directories(fs::path(dir) / "points");
-  write_output(dir + "/manifest.json", [&](std::ostream& o) { o << m.dump(1) << '\n'; });
+  write_output(dir + "/manifest.json", [&](std::ostream& o) { o << dump_exact(m, 1); });
   std::string jobs;
   int finished = 0;
   for (const auto& p : m["points"]) {

@@ -13,6 +13,7 @@
 
 #include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/json.hpp"
 #include "tbeam/core/input.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/process.hpp"
@@ -224,7 +225,7 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
     if (r.size() == 1) return r;  // interrupted: nothing recorded
   }
   if (p.contains("planned")) r["planned"] = p["planned"];
-  write_output(base + ".json", [&](std::ostream& o) { o << r.dump(1) << '\n'; });
+  write_output(base + ".json", [&](std::ostream& o) { o << dump_exact(r, 1); });
   return r;
 }
 
