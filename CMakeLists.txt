@@ -56,6 +56,10 @@ if(TBEAM_FUZZ)
   return()
 endif()
 add_subdirectory(cli)
+if(TBEAM_SANITIZE)
+  # cmake/warnings.cmake: these compile at -O0 in the sanitizer build
+  set_target_properties(tbeam_casefile tbeam_verify tbeam PROPERTIES TBEAM_SANITIZE_O0 ON)
+endif()
 
 if(TBEAM_BUILD_TESTS)
   enable_testing()

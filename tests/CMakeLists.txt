@@ -5,10 +5,20 @@ function(tbeam_add_test name label)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tbeam_options)
+  set_target_properties(${name} PROPERTIES TBEAM_SANITIZE_O0 ON)  # cmake/warnings.cmake
   target_compile_definitions(${name} PRIVATE
     TBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TBEAM_BINARY="$<TARGET_FILE:tbeam>")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(label STREQUAL "unit")
+    add_dependencies(tbeam_unit_tests ${name})
+  endif()
 endfunction()
+
+# Every executable of the `unit` tests and tbeam (which the CLI tests run), as
+# one target, so `cmake --build --target tbeam_unit_tests` builds them in
+# parallel (scripts/sanitize.sh).
+add_custom_target(tbeam_unit_tests)
+add_dependencies(tbeam_unit_tests tbeam)
 
 add_subdirectory(core)
 add_subdirectory(casefile)

@@ -135,7 +135,7 @@ TEST(Stiffness, ContinuousAsDampingVanishesThroughTheUndampedLimit) {
   for (auto [v, w] : {std::pair{200.0, 0.0}, std::pair{600.0, 0.0}, std::pair{900.0, 0.0},
                       std::pair{100.0, 400.0}, std::pair{400.0, 400.0}, std::pair{1000.0, 400.0},
                       std::pair{0.0, 700.0}}) {
-    auto K = [&](double xi) {
+    auto K = [v = v, w = w](double xi) {  // C++17 lambdas cannot capture structured bindings
       return stiffness(test::rail(true, 1.6e7, xi), v, w, Formulation::corrected).total;
     };
     const Matrix2c K0 = K(0.0);
