@@ -107,6 +107,21 @@ void validate(const Model& model) {
                     "2 sqrt(k_s EI) - k_s EI/(k'AG) = {} N: the beam buckles and no steady state "
                     "exists at any speed (allowed range (-inf, {}))",
                     model.N, Ncr, Ncr));
+  // The characteristic speeds and frequency the closed form and every report
+  // are built on (eqs 5-6 degenerate at the first two): their squares must be
+  // normal positive doubles, else a speed prints as inf or 0 and the speed
+  // checks compare against garbage.
+  require_finite_derived(
+      "the squared shear-wave speed (k'AG - N)/m", (m.kAG() - m.N) / m.m,
+      {{"beam.kappa", m.kappa}, {"beam.A", m.A}, {"beam.G", m.G}, {"beam.N", m.N}, {"beam.m", m.m}},
+      true);
+  if (m.J > 0.0)
+    require_finite_derived("the squared bar speed EI/J", m.EI() / m.J,
+                           {{"beam.E", m.E}, {"beam.I", m.I}, {"beam.J", m.J}}, true);
+  require_finite_derived("the squared foundation frequency k_s/m", m.ks / m.m,
+                         {{"foundation.ks", m.ks}, {"beam.m", m.m}}, true);
+  require_finite_derived("the damping ratio xi = c_d/(2 sqrt(m k_s))", m.xi(),
+                         {{"foundation.cd", m.cd}, {"beam.m", m.m}, {"foundation.ks", m.ks}});
 }
 
 void validate(const Model& model, const MovingLoad& load) {

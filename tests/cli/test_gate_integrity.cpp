@@ -198,6 +198,9 @@ TEST(GateIntegrity, MessagesNameTheRightKeyOrPath) {
   expect_bad_input("summary " + kCase + " --set foundation.ks=1e308", "foundation.ks");
   expect_bad_input("summary " + kCase + " --set foundation.xi=1e308", "foundation.xi");
   expect_bad_input("summary " + kCase + " --set beam.G=5e-324", "beam.G");
+  // a shear-wave (bar) speed of inf was printed, with exit 0
+  expect_bad_input("summary " + kCase + " --set beam.m=1e-308", "beam.m");
+  expect_bad_input("summary " + kCase + " --set beam.J=1e-308", "beam.J");
   expect_bad_input("fem " + kCase + " --set fem.x1_max=-1", "fem.x1_max");
   expect_bad_input("summary cases", "CASE");
   expect_bad_input("summary " + kCase + " --set analytic.formulation=1", "analytic.formulation");

@@ -43,3 +43,45 @@ TEST(Model, ValidationNamesTheField) {
   L.v = -1.0;
   EXPECT_EQ(field_of(m, L), "load.v");
 }
+
+namespace {
+std::string message_of(const tbeam::Model& m) {
+  try {
+    tbeam::validate(m);
+  } catch (const tbeam::InputError& e) {
+    return e.field() + ": " + e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Model, DerivedSpeedsAndFrequencyMustBeFiniteAndPositive) {
+  // Issue reproducers: beam.m = 1e-308 (subnormal, > 0) passed every product
+  // check, but (k'AG - N)/m overflows, so summary printed a shear-wave speed of
+  // inf and a critical velocity of 0.00 and exited 0; beam.J = 1e-308 gave a
+  // bar speed of inf. Each is refused, naming the key and the quantity.
+  auto m = rail();
+  EXPECT_EQ(message_of(m), "");
+  m.m = 1e-308;
+  EXPECT_EQ(message_of(m).rfind("beam.m: ", 0), 0u) << message_of(m);
+  EXPECT_NE(message_of(m).find("shear-wave speed"), std::string::npos) << message_of(m);
+  EXPECT_NE(message_of(m).find("overflows"), std::string::npos) << message_of(m);
+  m = rail();
+  m.J = 1e-308;
+  EXPECT_EQ(message_of(m).rfind("beam.J: ", 0), 0u) << message_of(m);
+  EXPECT_NE(message_of(m).find("bar speed"), std::string::npos) << message_of(m);
+  // J = 0 (no rotary inertia): the bar speed is infinite by definition, allowed.
+  m = rail();
+  m.J = 0.0;
+  EXPECT_EQ(message_of(m), "");
+  // k_s/m overflows while m k_s and the rest stay in range.
+  m = rail();
+  m.m = 1e-300;
+  m.ks = 1e10;
+  EXPECT_EQ(message_of(m).rfind("beam.m: ", 0), 0u) << message_of(m);
+  // A tension N so large that (k'AG - N)/m overflows names N.
+  m = rail();
+  m.N = -1.7e308;
+  m.m = 1e-3;
+  EXPECT_EQ(message_of(m).rfind("beam.N: ", 0), 0u) << message_of(m);
+}
