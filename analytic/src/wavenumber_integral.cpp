@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "tbeam/core/error.hpp"
 
@@ -236,6 +237,41 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
   for (int i = n0 - 1; i >= 0; --i)
     stack.push_back({-K + 2.0 * K * i / n0, -K + 2.0 * K * (i + 1) / n0, 0});
   const double budget_per_length = opt.rel_tol / (2.0 * K);
+  // e^{iκ x_j} for every x_j: on a uniform grid (a range's), exact every
+  // kPhaseRestart points and by powers of the step's factor e^{iκ Δx} in
+  // between, which replaces most of the sin/cos (the integral's main cost) by
+  // complex products at a phase error of < kPhaseRestart ulp (plus the grid's
+  // own rounding, κ·ulp(x_j)); elsewhere each one exactly.
+  constexpr std::size_t kPhaseRestart = 16;
+  bool uniform = nx >= 3;
+  const double dx = uniform ? (x1[nx - 1] - x1[0]) / static_cast<double>(nx - 1) : 0.0;
+  // uniform: each x_j within 8 ulp of x_0 + j Δx, so the phase differs from
+  // κ x_j's by no more than the rounding of that product itself
+  const double grid_ulp = 8.0 * std::numeric_limits<double>::epsilon() * std::max(xmax, 1e-300);
+  for (std::size_t j = 0; uniform && j < nx; ++j)
+    uniform = std::abs(x1[j] - (x1[0] + static_cast<double>(j) * dx)) <= grid_ulp;
+  auto phases = [&](double kappa, std::vector<cplx>& e) {
+    if (!uniform) {
+      for (std::size_t j = 0; j < nx; ++j) e[j] = std::polar(1.0, kappa * x1[j]);
+      return;
+    }
+    // pw[k] = e^{iκ k Δx}, k < kPhaseRestart, by repeated products; then
+    // e_j = e_{j0} pw[j − j0] with each j0 = multiple of kPhaseRestart exact.
+    std::array<double, kPhaseRestart> pr, pi;
+    pr[0] = 1.0, pi[0] = 0.0;
+    const cplx step = std::polar(1.0, kappa * dx);
+    for (std::size_t k = 1; k < kPhaseRestart; ++k) {
+      pr[k] = pr[k - 1] * step.real() - pi[k - 1] * step.imag();
+      pi[k] = pr[k - 1] * step.imag() + pi[k - 1] * step.real();
+    }
+    for (std::size_t j0 = 0; j0 < nx; j0 += kPhaseRestart) {
+      const cplx base = std::polar(1.0, kappa * (x1[0] + static_cast<double>(j0) * dx));
+      const double br = base.real(), bi = base.imag();
+      const std::size_t n = std::min(kPhaseRestart, nx - j0);
+      for (std::size_t k = 0; k < n; ++k)
+        e[j0 + k] = cplx(br * pr[k] - bi * pi[k], br * pi[k] + bi * pr[k]);
+    }
+  };
   const auto start = std::chrono::steady_clock::now();
   auto over_budget = [&](long evaluations) {
     const double work = static_cast<double>(evaluations) * static_cast<double>(nx);
@@ -263,7 +299,7 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
       const double wk = kWgk[idx] * h;
       const double wg = (idx % 2 == 1) ? kWg[idx / 2] * h : 0.0;
       const auto r = F.remainder(kappa);
-      for (std::size_t j = 0; j < nx; ++j) ex[j] = std::polar(1.0, kappa * x1[j]);
+      phases(kappa, ex);
       for (int q = 0; q < kQ; ++q) {
         const cplx rq = r[static_cast<std::size_t>(q)];
         cplx* K15 = &k15[q * nx];
