@@ -15,11 +15,10 @@ jobs="${TBEAM_JOBS:-$(nproc)}"
 CC=clang CXX=clang++ cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Debug -DTBEAM_SANITIZE=ON \
   -DTBEAM_BUILD_BENCH=OFF >/dev/null
 cmake --build build-san -j"$jobs" --target tbeam_unit_tests
-# Left out, to fit the CI budget: the unit tests that repeat whole FE
-# verifications (each >= 30 s under the sanitizers; their code paths are run
-# by the shorter tests kept), and one the known stack-use-after-scope in
-# verify/src/sweep_plan.cpp write_sweep fails (drop it from this list with
-# that fix).
+# Left out, to bound the run: the unit tests that repeat whole FE
+# verifications (each >= 30 s under the sanitizers; the shorter tests kept run
+# the same code paths), and the one that the known stack-use-after-scope in
+# verify/src/sweep_plan.cpp write_sweep fails (`known`: drop it with that fix).
 slow='GateIntegrity\.ThePrintedFormulationAsReferenceIsGatedAgainst'
 slow+='|GateIntegrity\.ExternalHistoriesMustBeSteadyAtOmega|GateIntegrity\.ExternalHistoriesStrictAndBounded'
 slow+='|GateIntegrity\.TheV600CaseSeparatesTheFormulationsAtARealisticShearCoefficient'
