@@ -73,6 +73,30 @@ void BM_Response401Wavenumber(benchmark::State& state) {
 }
 BENCHMARK(BM_Response401Wavenumber)->Unit(benchmark::kMillisecond);
 
+void BM_WavenumberIntegralThroughput(benchmark::State& state) {
+  // The summary's independent check at omega = 3e4 rad/s (401 points): its
+  // peaks are too sharp to converge, so it runs until its budget. Stopped here
+  // at a fixed 5e7 evaluation-points (wall-clock limit off), a deterministic
+  // amount of work; the summary's own 2.5e8 is five times this.
+  const Model m = rail(0.1);
+  const auto x = window401();
+  MovingLoad L = paper_load();
+  L.omega = 3e4;
+  WavenumberIntegralOptions o;
+  o.max_work = 5e7;
+  o.max_seconds = 1e9;
+  for (auto _ : state) {
+    try {
+      auto r = wavenumber_integral(m, L, x, o);
+      benchmark::DoNotOptimize(r.points.data());
+    } catch (const NotChecked&) {
+    }
+  }
+  state.counters["evaluation-points/s"] = benchmark::Counter(
+      5e7 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_WavenumberIntegralThroughput)->Unit(benchmark::kMillisecond);
+
 void BM_CriticalVelocityMap50x200(benchmark::State& state) {
   for (auto _ : state) {
     std::size_t n = 0;
