@@ -14,7 +14,7 @@ endif()
 option(TBEAM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TBEAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TBEAM_BUILD_BENCH "Build the Google Benchmark programs under bench/" ON)
-option(TBEAM_FUZZ "Build only the libFuzzer targets (tests/fuzz), with ASan + UBSan; needs clang" OFF)
+option(TBEAM_FUZZ "Also build the libFuzzer targets (tests/fuzz), every target instrumented; needs clang" OFF)
 
 if(TBEAM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -25,7 +25,8 @@ if(TBEAM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
                       -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
-  set(TBEAM_BUILD_TESTS OFF)
+  # The tests build in the same tree (scripts/sanitize.sh runs them there, on
+  # the libraries the fuzz targets already compiled); benchmarks do not.
   set(TBEAM_BUILD_BENCH OFF)
 endif()
 
@@ -53,7 +54,6 @@ add_subdirectory(verify)
 if(TBEAM_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
-  return()
 endif()
 add_subdirectory(cli)
 if(TBEAM_SANITIZE)

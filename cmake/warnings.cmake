@@ -11,9 +11,6 @@ if(TBEAM_SANITIZE)
   # numerics), -O0 on targets with TBEAM_SANITIZE_O0 set (the parsing, report
   # and test code, whose instrumented -O1 compile costs far more than it saves
   # at run time). scripts/sanitize.sh builds and runs it.
-  if(TBEAM_FUZZ)
-    message(FATAL_ERROR "TBEAM_SANITIZE and TBEAM_FUZZ are separate builds (build-san/, build-fuzz/)")
-  endif()
   target_compile_options(tbeam_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g1
     $<IF:$<BOOL:$<TARGET_PROPERTY:TBEAM_SANITIZE_O0>>,-O0,-O1>)

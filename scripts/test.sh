@@ -11,6 +11,7 @@ bash scripts/build.sh
 # fixed seed; long campaigns: TBEAM_FUZZ_SECONDS=600 bash scripts/fuzz.sh
 TBEAM_FUZZ_SECONDS="${TBEAM_FUZZ_SECONDS:-15}" bash scripts/fuzz.sh
 # The unit tests (with tbeam's CLI tests) and one bundled case under ASan +
-# UBSan in build-san/ (docs/development.md, "Formatting, sanitizers, fuzzing").
+# UBSan, in the instrumented build the fuzz targets were built in
+# (build-fuzz/; docs/development.md, "Formatting, sanitizers, fuzzing").
 bash scripts/sanitize.sh
 ctest --test-dir build -j"$(nproc)" --output-on-failure -LE "long"

@@ -208,8 +208,8 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
   const PointLock lock(base + ".lock");
   if (!lock.held()) return {{"status", "busy"}};
   if (point_finished(dir, m, index, opt.retry)) {
-    std::string why;
-    return *read_point_result(base + ".json", p, why);
+    std::string why;  // read again: the file may have gone since (then the point runs)
+    if (const auto done = read_point_result(base + ".json", p, why)) return *done;
   }
   nlohmann::json r;
   if (p.contains("refused")) {
