@@ -78,7 +78,6 @@ struct SweepArgs {
   int jobs = 1;
   double point_timeout = 0.0, budget = 0.0;
   bool dry_run = false, retry = false;
-  bool out_given = false, emit_given = false;  ///< --out / --emit on the command line (even '')
 };
 /// `tbeam sweep`: exit 0 when every point passed, 1 when one failed the gate,
 /// 3 when one could not be judged or did not finish, 130 when interrupted.

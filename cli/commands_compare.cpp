@@ -132,8 +132,10 @@ int emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& 
   // The build that emitted the jobs runs them, whatever is on PATH.
   const std::string tbeam = verify::shell_word(verify::self_executable());
   std::string jobs_txt;
+  // Absolute paths: jobs.txt runs from wherever the user starts it.
+  const std::string dir = std::filesystem::absolute(emit_dir).lexically_normal().string();
   for (std::size_t i = 0; i < s.values.size(); ++i) {
-    const std::string stem = fmt::format("{}/run_{:02d}", emit_dir, i);
+    const std::string stem = fmt::format("{}/run_{:02d}", dir, i);
     const std::string text = verify::emit_case(rc, s.param, s.values[i]);
     write_output(stem + ".toml", [&](std::ostream& o) { o << text; });
     const std::string q = verify::shell_word(stem);

@@ -66,8 +66,6 @@ int collect_and_print(const std::string& dir, const std::string& map) {
 }  // namespace
 
 int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
-  if (s.out_given && s.out.empty()) throw InputError("--out", "the output directory is empty");
-  if (s.emit_given && s.emit.empty()) throw InputError("--emit", "the output directory is empty");
   if (!s.dry_run && s.out.empty() == s.emit.empty())
     throw InputError("--out",
                      "give exactly one of --out DIR (run here) and --emit DIR (write the "

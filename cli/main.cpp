@@ -191,19 +191,14 @@ void add_sweep_commands(CLI::App& app, Args& g, Commands& cmds) {
   sweep->add_option("--jobs", s.jobs, "points in flight at once")->capture_default_str();
   sweep->add_option("--point-timeout", s.point_timeout, "seconds a point may run (0: no limit)");
   sweep->add_option("--budget", s.budget, "points predicted to take longer [s] are not run");
-  auto* out = sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
-  auto* emit =
-      sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
+  sweep->add_option("--out", s.out, "run here: the sweep directory (rerun to resume)");
+  sweep->add_option("--emit", s.emit, "do not run: write the jobs (GNU parallel, Slurm) here");
   sweep->add_flag("--dry-run", s.dry_run, "print each point's planned size and predicted time");
   sweep->add_flag("--retry", s.retry,
                   "run again the points that timed out, crashed or hit I/O errors");
   sweep->add_option("--map", s.map,
                     "the two case keys of the maps, XKEY,YKEY (default: first two)");
-  cmds.emplace_back(sweep, [&g, out, emit] {
-    g.sweep.out_given = out->count() > 0;
-    g.sweep.emit_given = emit->count() > 0;
-    return cmd_sweep(g.c, g.sweep);
-  });
+  cmds.emplace_back(sweep, [&g] { return cmd_sweep(g.c, g.sweep); });
 
   auto* point = app.add_subcommand("sweep-point", "run one point of a sweep directory (jobs.txt)");
   point->add_option("DIR", g.collect_dir, "the sweep directory")->required();
@@ -236,6 +231,29 @@ void add_reference_commands(CLI::App& app, Args& g, Commands& cmds) {
   cmds.emplace_back(keys, [&g] { return cmd_keys(g.markdown); });
 }
 
+/// An option given with an empty value (`--fe-results ''`, an unset `$FILE`
+/// in a CI script) is refused, naming it: taken as "not given" it made
+/// `verify --fe-results ''` judge tbeam's own FE model instead and pass.
+void refuse_empty_values(const CLI::App& sub) {
+  for (const CLI::Option* opt : sub.get_options()) {
+    if (opt->count() == 0 || opt->get_type_size_max() == 0) continue;  // not given, or a flag
+    for (const auto& value : opt->results())
+      if (value.empty())
+        throw tbeam::InputError(opt->get_name(),
+                                "the value is empty: give one, or leave the option out");
+  }
+}
+
+/// Control characters of a message (a path may hold ESC sequences) shown as
+/// \xNN: stderr is a terminal as often as a log.
+std::string printable(const std::string& message) {
+  std::string out;
+  for (const unsigned char c : message)
+    out += (c < 0x20 && c != '\t') || c == 0x7F ? fmt::format("\\x{:02X}", c)
+                                                : std::string(1, static_cast<char>(c));
+  return out;
+}
+
 /// Runs the chosen command; every exception becomes its documented exit code.
 int run_mapped(const std::function<int()>& command) {
   try {
@@ -243,19 +261,19 @@ int run_mapped(const std::function<int()>& command) {
     tbeam::finish_stdout();
     return code;
   } catch (const tbeam::InputError& e) {
-    std::cerr << "tbeam: error: " << e.what() << '\n';
+    std::cerr << "tbeam: error: " << printable(e.what()) << '\n';
     return 2;
   } catch (const tbeam::NumericalError& e) {
-    std::cerr << "tbeam: numerical error: " << e.what() << '\n';
+    std::cerr << "tbeam: numerical error: " << printable(e.what()) << '\n';
     return 3;
   } catch (const tbeam::IoError& e) {
-    std::cerr << "tbeam: I/O error: " << e.what() << '\n';
+    std::cerr << "tbeam: I/O error: " << printable(e.what()) << '\n';
     return 4;
   } catch (const std::bad_alloc&) {
     std::cerr << "tbeam: internal error: out of memory\n";
     return 4;
   } catch (const std::exception& e) {
-    std::cerr << "tbeam: internal error: " << e.what() << '\n';
+    std::cerr << "tbeam: internal error: " << printable(e.what()) << '\n';
     return 4;
   }
 }
@@ -288,6 +306,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   for (const auto& [sub, command] : commands)
-    if (*sub) return run_mapped(command);
+    if (*sub)
+      return run_mapped([sub = sub, &command = command] {
+        refuse_empty_values(*sub);
+        return command();
+      });
   return 2;
 }

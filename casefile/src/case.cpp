@@ -13,6 +13,7 @@
 #include <toml.hpp>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/text.hpp"
 
@@ -495,8 +496,8 @@ Case load_case_layers(const std::string& path, const std::vector<OptionInfo>& mo
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError("CASE", fmt::format("'{}' is a directory, not a case file (TOML)", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("CASE", fmt::format("cannot open case file '{}'", path));
+  InputFile file(path, "CASE");  // never waits on a FIFO nobody writes to (core/input.hpp)
+  std::istream& in = file.stream();
   // A case file is a few kB; the cap keeps a wrong path (a device, a huge file) bounded.
   constexpr std::streamsize kMaxCaseBytes = 1 << 20;
   std::string text(static_cast<std::size_t>(kMaxCaseBytes) + 1, '\0');

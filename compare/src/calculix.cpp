@@ -11,10 +11,12 @@
 #include <fstream>
 #include <istream>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/options.hpp"
 #include "text_input.hpp"
@@ -108,19 +110,14 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
 }
 
 CalculixRunInfo read_calculix_run_info(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  constexpr std::size_t kMaxRunInfo = 1 << 20;  // a few hundred bytes in practice
+  const auto text = read_regular_file_if_present(path, kMaxRunInfo, kFlag);
+  if (!text)
     throw InputError(kFlag, fmt::format("cannot open '{}': the run information (x_start, dt) "
                                         "next to the results; `tbeam export calculix` writes "
                                         "it, docs/external-codes.md shows it for your own deck",
                                         path));
-  std::string text;
-  constexpr std::size_t kMaxRunInfo = 1 << 20;  // a few hundred bytes in practice
-  text.resize(kMaxRunInfo + 1);
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxRunInfo) throw bad(path, "larger than 1 MiB: not a run-information file");
-  return parse_calculix_run_info(text, path);
+  return parse_calculix_run_info(*text, path);
 }
 
 void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info) {
@@ -410,7 +407,8 @@ struct FrdBlock {
 
 ExternalHistory read_calculix_frd(std::istream& in, const std::string& path,
                                   const CalculixRunInfo& info, const std::map<long, double>* deck,
-                                  const std::string& deck_path) {
+                                  const std::string& deck_path,
+                                  const std::vector<long>* output_set) {
   using Kind = FrdBlock::Kind;
   std::map<long, double> x_of;
   NodalSeries series;
@@ -421,8 +419,10 @@ ExternalHistory read_calculix_frd(std::istream& in, const std::string& path,
   long lineno = 0, node_blocks = 0;
   double t = std::numeric_limits<double>::quiet_NaN();
   FrdBlock b;
-  std::vector<long> result_nodes;  // the first block read's; every block read lists them
-  std::string result_set;
+  // The deck's output set, else the first block read's: every block read lists them.
+  std::vector<long> result_nodes = output_set ? *output_set : std::vector<long>();
+  std::string result_set =
+      output_set ? fmt::format("the output set of {}'s *NODE FILE", deck_path) : std::string();
   const auto declared = [&](std::size_t at, const std::string& where) {
     if (line.size() < at + 12) throw bad(where, "a block header without its count (I12)");
     return whole_number(line.substr(at, 12), where, "a count");
@@ -562,6 +562,7 @@ struct SetItem {
 struct Deck {
   std::map<long, double> x_of;
   std::map<std::string, std::vector<SetItem>> sets;
+  std::string node_file_set;  ///< NSET= of the *NODE FILE line: the nodes a .frd lists
 };
 
 Deck read_deck(std::istream& deck, const std::string& deck_path) {
@@ -585,6 +586,7 @@ Deck read_deck(std::istream& deck, const std::string& deck_path) {
         throw bad(where, "*INCLUDE is not followed: give the nodes in the deck");
       const auto p = deck_parameters(line);
       const auto name = p.find("NSET");
+      if (key == "NODEFILE" && name != p.end()) d.node_file_set = name->second;
       state = In::other;
       if (key == "NODE" || key == "NSET") {
         state = key == "NODE" ? In::nodes : p.count("GENERATE") ? In::generate : In::nset;
@@ -761,6 +763,10 @@ bool is_calculix_results(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext == ".frd") return true;
   if (ext != ".dat") return false;
+  std::error_code ec;  // a pipe is not read twice: it is read as a tbeam history
+  const auto type = std::filesystem::status(path, ec).type();
+  if (type != std::filesystem::file_type::regular && type != std::filesystem::file_type::not_found)
+    return false;
   std::ifstream in(path, std::ios::binary);  // a tbeam FE history may be named *.dat
   std::string head(32, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
@@ -770,22 +776,30 @@ bool is_calculix_results(const std::string& path) {
 }
 
 ExternalHistory read_calculix_results(const std::string& path, const CalculixRunInfo& info) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(kFlag, fmt::format("cannot open '{}'", path));
+  // Regular files only: their dates are compared, and a FIFO is never waited on.
+  InputFile results(path, kFlag, true);
+  std::istream& in = results.stream();
   const std::string deck_path = calculix_deck_path(path);
-  std::ifstream deck(deck_path, std::ios::binary);
+  std::error_code ec;
+  const bool has_deck = std::filesystem::exists(deck_path, ec);
+  const auto deck = has_deck ? std::make_unique<InputFile>(deck_path, kFlag, true) : nullptr;
   if (lower_extension(path) == ".frd") {
     if (!deck) return read_calculix_frd(in, path, info);
     check_not_older(path, deck_path);
-    const auto nodes = read_deck_nodes(deck, deck_path);
-    return read_calculix_frd(in, path, info, &nodes, deck_path);
+    const Deck d = read_deck(deck->stream(), deck_path);
+    // The .frd must list exactly the nodes the deck asked for (a node taken
+    // out of every block is otherwise a smaller, self-consistent mesh).
+    const auto output =
+        d.node_file_set.empty() ? std::vector<long>() : set_nodes(d, d.node_file_set, deck_path);
+    return read_calculix_frd(in, path, info, &d.x_of, deck_path,
+                             output.empty() ? nullptr : &output);
   }
   if (!deck)
     throw InputError(kFlag, fmt::format("cannot open the deck '{}': a .dat has no node "
                                         "coordinates, they are read from the deck's *NODE lines",
                                         deck_path));
   check_not_older(path, deck_path);
-  return read_calculix_dat(in, path, deck, deck_path, info);
+  return read_calculix_dat(in, path, deck->stream(), deck_path, info);
 }
 
 }  // namespace tbeam::compare

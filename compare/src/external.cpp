@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/input.hpp"
 #include "tbeam/core/period_fit.hpp"
 #include "text_input.hpp"
 
@@ -50,12 +51,8 @@ double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, d
 }  // namespace
 
 ExternalHistory read_external_history(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError("--fe-results", fmt::format("'{}' is a directory", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--fe-results", fmt::format("cannot open '{}'", path));
-  return read_external_history(in, path);
+  InputFile file(path, "--fe-results");  // never waits on a FIFO (core/input.hpp)
+  return read_external_history(file.stream(), path);
 }
 
 namespace {

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ext/stdio_filebuf.h>
 
 #include "tbeam/core/error.hpp"
 
@@ -71,6 +72,38 @@ std::optional<std::string> read_regular_file_if_present(const std::string& path,
     throw InputError(
         field, fmt::format("'{}' is larger than the {} bytes this file can be", path, max_bytes));
   return text;
+}
+
+struct InputFile::Impl {
+  explicit Impl(int fd) : buf(fd, std::ios::in), in(&buf) {}
+  __gnu_cxx::stdio_filebuf<char> buf;  ///< owns (closes) the descriptor
+  std::istream in;
+};
+
+InputFile::InputFile(const std::string& path, const std::string& field, bool regular_only) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    throw InputError(field, fmt::format("cannot open '{}' ({})", path, std::strerror(errno)));
+  struct stat st {};
+  const bool ok = ::fstat(fd, &st) == 0;
+  const bool refused =
+      !ok || (!S_ISREG(st.st_mode) && (regular_only || S_ISDIR(st.st_mode) || S_ISBLK(st.st_mode)));
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (refused || flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+    const int err = errno;
+    ::close(fd);
+    if (!ok || !refused)
+      throw InputError(field, fmt::format("cannot read '{}' ({})", path, std::strerror(err)));
+    throw InputError(field,
+                     fmt::format("'{}' is {}, not a regular file", path, kind_of(st.st_mode)));
+  }
+  impl_ = std::make_unique<Impl>(fd);
+}
+
+InputFile::~InputFile() = default;
+
+std::istream& InputFile::stream() {
+  return impl_->in;
 }
 
 std::string read_regular_file(const std::string& path, std::size_t max_bytes,

@@ -5,9 +5,13 @@
 #      (python3's xml.etree) with Phi passed and Psi, M, V skipped;
 #   2. the deck with the foundation 3 % too stiff (fem.defect) fails (exit 1);
 #   3. the deck split into two *STEPs at the start of sampling (ccx restarts its
-#      integrator, the kick) is refused as not steady (exit 3);
+#      integrator, the kick) is refused as not steady (exit 3), its JUnit an
+#      error in every test case (none skipped: a run not judged is never fine);
 #   4. the good run's .dat with NaN in a column tbeam does not use (vx) is
-#      refused naming file:line and the column (exit 2).
+#      refused naming file:line and the column (exit 2);
+#   5. the good run's .frd with one node taken out of every result block (the
+#      block counts adjusted: a smaller, self-consistent file) is refused
+#      against the deck's output set (exit 2).
 # ~30 s of ccx each, the first two side by side. Skipped (77) without ccx.
 set -euo pipefail
 tbeam="$1"
@@ -59,6 +63,35 @@ if [ "$code" -ne 2 ]; then echo "FAIL: .dat with NaN in vx: exit $code, expected
 grep -q "beam.dat:[0-9]*: column 2: 'NaN' is not a finite number" "$work/nan/verify.err" ||
   { echo "FAIL: the NaN refusal does not name file:line and the column"; exit 1; }
 
+mkdir "$work/less"
+cp -p "$work/good/beam.inp" "$work/good/beam.tbeam.json" "$work/less/"
+python3 - "$work/good/beam.frd" "$work/less/beam.frd" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+out, header, node = [], None, None
+for line in lines:
+    if line.startswith("  100C"):
+        header = len(out)
+    elif line.startswith(" -3"):
+        header = None
+    elif header is not None and line.startswith(" -1"):
+        node = node or line[3:13]
+        if line[3:13] == node:  # the first result node, out of every block
+            h = out[header]
+            out[header] = h[:24] + "%12d" % (int(h[24:36]) - 1) + h[36:]
+            continue
+    out.append(line)
+open(sys.argv[2], "w").write("\n".join(out))
+PY
+set +e
+"$tbeam" verify "$case_file" --fe-results "$work/less/beam.frd" > /dev/null 2> "$work/less/verify.err"
+code=$?
+set -e
+cat "$work/less/verify.err"
+if [ "$code" -ne 2 ]; then echo "FAIL: .frd without a node: exit $code, expected 2"; exit 1; fi
+grep -q "the output set of .*beam.inp's \*NODE FILE" "$work/less/verify.err" ||
+  { echo "FAIL: the missing node is not named against the deck's output set"; exit 1; }
+
 python3 - "$work" <<'PY'
 import json, sys, xml.etree.ElementTree as ET
 work = sys.argv[1]
@@ -76,7 +109,8 @@ root, bad = cases("defect")
 assert root.get("failures") == "1" and bad["Phi"].find("failure") is not None
 assert "Phi failed the gate" in bad["Phi"].find("failure").get("message")
 root, restart = cases("restart")
-assert restart["Phi"].find("error") is not None and root.get("errors") == "1"
+assert all(restart[q].find("error") is not None for q in restart), restart.keys()
+assert root.get("errors") == "4" and root.get("skipped") == "0", root.attrib
 v = json.load(open(f"{work}/good/verify.json"))
 assert v["verdict"] == "pass" and v["fem"]["format"] == "calculix", v["fem"]
 assert v["fem"]["steady"]["drift"]["Phi"] < 1e-3

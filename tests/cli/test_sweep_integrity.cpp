@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
 
@@ -160,7 +161,8 @@ TEST(SweepIntegrity, CraftedManifestsAreRefusedNamingTheField) {
   // Was: internal errors (type_error.305) and exit 4.
   expect_bad_input(with("\"index\": 0", "\"index\": 1.5"), "DIR", "points[0].index");
   expect_bad_input(with("\"what\": \"verify\"", "\"what\": 3"), "DIR", "\"what\"");
-  expect_bad_input(with("\"points\": [", "\"points\": 7, \"x\": ["), "DIR", "\"points\" must be");
+  expect_bad_input(with("\"points\": [", "\"points\": 7, \"x\": ["), "DIR",
+                   "\"x\" is not a field tbeam writes");
   // Was: exit 0 with a NUL byte and junk after the manifest.
   write(dir / "manifest.json", good + std::string(4096, '\0') + "JUNK");
   expect_bad_input(run("collect " + dir.string()), "DIR", "NUL byte");
@@ -233,12 +235,74 @@ TEST(SweepIntegrity, UnclearInputsGetClearMessages) {
   const std::string base = "sweep " + kFast;
   expect_bad_input(run(base + " --grid 'load.v=[1,2]' --dry-run"), "--grid load.v",
                    "without brackets");
-  expect_bad_input(run(base + " --grid load.v=100 --out ''"), "--out",
-                   "the output directory is empty");
+  expect_bad_input(run(base + " --grid load.v=100 --out ''"), "--out", "the value is empty");
+  // An empty value is never "not given": verify would judge its own FE instead.
+  expect_bad_input(run("verify " + kFast + " --fe-results ''"), "--fe-results",
+                   "the value is empty");
+  expect_bad_input(run("converge " + kFast + " --h 0.4,0.2 --emit ''"), "--emit",
+                   "the value is empty");
   expect_bad_input(run(base + " --grid load.v=100 --fe-results-pattern 'r/{load.nope}.csv' "
                               "--dry-run"),
                    "--fe-results-pattern", "'{load.nope}' is not {index} nor a key");
   const auto dir = emitted_sweep(d);
-  expect_bad_input(run("sweep-point " + dir.string() + " ''"), "N", "is not a point index");
+  expect_bad_input(run("sweep-point " + dir.string() + " ''"), "N", "the value is empty");
   expect_bad_input(run("sweep-point " + dir.string() + " 1x"), "N", "is not a point index");
+}
+
+TEST(SweepIntegrity, AResultEditedToPassOrCopiedFromAnotherSweepIsNotTaken) {
+  const auto d = scratch_dir();
+  const std::string grid = " --grid load.v=100 --out ";
+  ASSERT_EQ(run("sweep " + kFast + grid + (d / "A").string()).code, 0);  // passes
+  auto r = run("sweep " + kFast + " --set compare.tol_Phi=1e-6" + grid + (d / "F").string());
+  ASSERT_EQ(r.code, 1) << r.err;  // fails: Phi is far above 1e-6
+  // Every flag a reader might check set to pass, over quantities that failed.
+  auto j = nlohmann::json::parse(read(d / "F/points/p00000.json"));
+  j["status"] = "pass", j["exit_code"] = 0, j["result"]["pass"] = true;
+  j["result"]["verdict"] = "pass";
+  write(d / "F/points/p00000.json", j.dump());
+  r = run("collect " + (d / "F").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(read(d / "F/results.csv").find("says pass over a quantity that failed"),
+            std::string::npos);
+  // A passing result of another sweep (default tolerances) copied in: not this point's.
+  fs::copy_file(d / "A/points/p00000.json", d / "F/points/p00000.json",
+                fs::copy_options::overwrite_existing);
+  r = run("collect " + (d / "F").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(read(d / "F/results.csv").find("another case"), std::string::npos);
+  r = run("sweep " + kFast + " --set compare.tol_Phi=1e-6" + grid + (d / "F").string());
+  EXPECT_EQ(r.code, 1) << r.err;  // run again, and it fails as it should
+}
+
+TEST(SweepIntegrity, LinksWhereASweepKeepsItsFilesAreNotWrittenThrough) {
+  const auto d = scratch_dir();
+  const auto dir = emitted_sweep(d);
+  write(d / "victim", "keep me");
+  fs::create_symlink(d / "victim", dir / "points/p00000.log");
+  auto r = run("sweep-point " + dir.string() + " 0");
+  expect_bad_input(r, "DIR", "a symbolic link");
+  EXPECT_EQ(read(d / "victim"), "keep me");
+  // Checked for every point before any runs (was: point 0 ran, then exit 2).
+  r = run("sweep " + kFast + " --grid load.v=100,150,200 --out " + dir.string());
+  expect_bad_input(r, "DIR", "p00000.log");
+  EXPECT_FALSE(fs::exists(dir / "points/p00001.json"));
+  EXPECT_EQ(read(d / "victim"), "keep me");
+}
+
+TEST(SweepIntegrity, GridsAndMapsThatRepeatThemselvesAreRefused) {
+  const std::string base = "sweep " + kFast + " --dry-run";
+  expect_bad_input(run(base + " --grid load.v=100,100"), "--grid load.v", "twice");
+  expect_bad_input(run(base + " --grid load.v=1e2,100"), "--grid load.v", "twice");
+  expect_bad_input(run(base + " --grid load.v=100,,200"), "--grid load.v", "empty value");
+  const auto d = scratch_dir();
+  expect_bad_input(
+      run("sweep " + kFast + " --grid load.v=100 --map load.v,load.v --out " + (d / "D").string()),
+      "--map", "given twice");
+  // converge's jobs run from any directory: the paths in jobs.txt are absolute.
+  ASSERT_EQ(
+      run("converge " + kFast + " --h 0.4,0.2 --emit rel_study_" + d.filename().string()).code, 0);
+  const fs::path emitted = fs::path(TBEAM_SOURCE_DIR) / ("rel_study_" + d.filename().string());
+  const std::string jobs = read(emitted / "jobs.txt");
+  fs::remove_all(emitted);
+  EXPECT_NE(jobs.find("verify '" + emitted.string() + "/run_00'.toml"), std::string::npos) << jobs;
 }

@@ -2,6 +2,8 @@
 // (exit 3 included, with the reason), valid UTF-8 whatever bytes the names
 // hold, and saying when the verdict was reached under non-default gate
 // settings (docs/verification.md, "Reports").
+#include <sys/stat.h>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
@@ -25,6 +27,10 @@ fs::path short_history(const fs::path& path, int times) {
   for (int k = 0; k < times; ++k)
     for (int i = 0; i < 20; ++i) out << 0.001 * k << ',' << i << ",1e-6\n";
   return path;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
 }
 
 struct Reports {
@@ -115,4 +121,41 @@ TEST(VerifyReports, ANonDefaultToleranceIsSaidInTableJsonAndJunit) {
   EXPECT_EQ(plain.run.out.find("non-default"), std::string::npos) << plain.run.out;
   EXPECT_EQ(plain.json["gate"]["default_settings"], true);
   EXPECT_NE(plain.xml.find("value=\"defaults\""), std::string::npos);
+}
+
+TEST(VerifyReports, HowAnotherCodesFileIsReadIsASettingToo) {
+  // compare.x_start replaces the file's load position: a verdict under it says so.
+  const auto d = scratch_dir();
+  const auto h = d / "h.csv";
+  ASSERT_EQ(run("fem cases/uic60_constant_load.toml --set fem.x1_min=-5 --set fem.x1_max=5 "
+                "--csv /dev/null --export-history " +
+                h.string())
+                .code,
+            0);
+  const auto r = verify_with_reports(
+      "cases/uic60_constant_load.toml --set fem.x1_min=-5 --set "
+      "fem.x1_max=5 --set compare.periods=1 --fe-results " +
+          h.string(),
+      d);
+  EXPECT_NE(r.run.out.find("NOTE: non-default gate setting compare.periods = 1"), std::string::npos)
+      << r.run.out;
+  EXPECT_EQ(r.json["gate"]["default_settings"], false);
+}
+
+TEST(VerifyReports, AFifoAsInputIsNeverWaitedOn) {
+  // A FIFO nobody writes to: opened non-blocking, it reads as empty (was: a hang).
+  const auto d = scratch_dir();
+  ASSERT_EQ(::mkfifo((d / "case.toml").c_str(), 0644), 0);
+  ASSERT_EQ(::mkfifo((d / "h.csv").c_str(), 0644), 0);
+  ASSERT_EQ(::mkfifo((d / "r.frd").c_str(), 0644), 0);
+  auto r = run("summary " + (d / "case.toml").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  r = run("verify " + kCase + " --fe-results " + (d / "h.csv").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("--fe-results"), std::string::npos) << r.err;
+  write_text(d / "r.tbeam.json",
+             R"({"format": "tbeam-calculix-run", "version": 1, "x_start": 0, "dt": 1e-4})");
+  r = run("verify " + kCase + " --fe-results " + (d / "r.frd").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("is a FIFO, not a regular file"), std::string::npos) << r.err;
 }

@@ -216,6 +216,9 @@ std::vector<std::string> sweep_output_files() {
 
 void check_map_axes(const nlohmann::json& m, const std::vector<std::string>& map_axes) {
   const auto keys = grid_keys(m);
+  if (map_axes.size() == 2 && map_axes[0] == map_axes[1])
+    throw InputError("--map",
+                     fmt::format("'{}' is given twice: a map is over two keys", map_axes[0]));
   for (const auto& a : map_axes)
     if (std::find(keys.begin(), keys.end(), a) == keys.end()) {
       std::string known;

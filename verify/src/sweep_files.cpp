@@ -25,9 +25,10 @@ using json = nlohmann::json;
 /// Far above tbeam's own nesting (a manifest is 5 deep, a point result 6).
 constexpr int kMaxJsonDepth = 32;
 
-/// A manifest holds each point's case text (~2.5 kB) and plan: ~30 MB at
-/// kMaxSweepPoints; the cap leaves room without reading an unbounded file.
-constexpr std::size_t kMaxManifestBytes = std::size_t{128} << 20;
+/// A manifest holds each point's case text (0.5-2.5 kB) and plan: 8 MB
+/// measured at kMaxSweepPoints for the paper's rail (docs/sweeps.md); the cap
+/// leaves room for long case texts and keeps the parse within seconds.
+constexpr std::size_t kMaxManifestBytes = std::size_t{48} << 20;
 /// A point result holds the verify JSON of one run (~10 kB).
 constexpr std::size_t kMaxPointResultBytes = std::size_t{16} << 20;
 
@@ -45,10 +46,23 @@ bool is_string_pair(const json& kv) {
   return kv.is_array() && kv.size() == 2 && kv[0].is_string() && kv[1].is_string();
 }
 
+/// "" when every key of `j` is one of `known`, else the first unknown one.
+std::string unknown_key(const json& j, const std::vector<std::string>& known,
+                        const std::string& at) {
+  for (const auto& item : j.items())
+    if (std::find(known.begin(), known.end(), item.key()) == known.end())
+      return wrong(at + item.key(), "is not a field tbeam writes");
+  return "";
+}
+
 /// "" when `p` is the manifest's point `i`, else the problem.
 std::string point_problem(const json& p, std::size_t i) {
   const std::string at = fmt::format("points[{}]", i);
   if (!p.is_object()) return wrong(at, "is not an object");
+  if (auto why = unknown_key(
+          p, {"index", "set", "case", "fe_results", "planned", "over_budget", "refused"}, at + ".");
+      !why.empty())
+    return why;
   if (!p.contains("index") || !p["index"].is_number_integer() ||
       p["index"].get<long>() != static_cast<long>(i))
     return wrong(at + ".index", fmt::format("must be the integer {}", i));
@@ -79,6 +93,12 @@ std::string point_problem(const json& p, std::size_t i) {
 /// "" when `m` has every field of a sweep manifest, of its type, else the problem.
 std::string manifest_problem(const json& m) {
   if (!m.is_object()) return "is not a JSON object";
+  if (auto why = unknown_key(m,
+                             {"tbeam_sweep", "case", "sets", "points_file", "what", "point_timeout",
+                              "budget", "tbeam", "tbeam_id", "axes", "points"},
+                             "");
+      !why.empty())
+    return why;
   if (m.value("tbeam_sweep", json()) != 1) return wrong("tbeam_sweep", "must be 1");
   for (const char* key : {"case", "points_file", "tbeam", "tbeam_id"})
     if (!m.contains(key) || !m[key].is_string()) return wrong(key, "must be a string");
@@ -105,6 +125,27 @@ std::string manifest_problem(const json& m) {
   return "";
 }
 
+/// "" when every quantity of a verify result agrees with `pass` (each judged
+/// quantity's flag, and its gated norm against its tolerance), else why not.
+std::string quantities_problem(const json& out, bool pass) {
+  if (!out.contains("quantities") || !out["quantities"].is_object() || out["quantities"].empty())
+    return "has no judged quantity";
+  const std::string norm = out.contains("gate") && out["gate"].contains("norm")
+                               ? out["gate"]["norm"].get<std::string>()
+                               : "rel_max";
+  bool all = true;
+  for (const auto& [q, e] : out["quantities"].items()) {
+    const bool flag = e.value("pass", json()) == true;
+    const bool within = e.contains(norm) && e[norm].is_number() && e.contains("tol") &&
+                        e["tol"].is_number() && e[norm].get<double>() <= e["tol"].get<double>();
+    if (flag != within) return fmt::format("says {} passed while its {} and tol disagree", q, norm);
+    all = all && flag;
+  }
+  if (all != pass)
+    return pass ? "says pass over a quantity that failed" : "says fail with none failed";
+  return "";
+}
+
 /// The status a result file may carry given how the child ended and what
 /// it wrote (sweep_point.cpp status_of): "" when consistent, else why not.
 std::string status_problem(const json& j, const std::string& status) {
@@ -118,6 +159,7 @@ std::string status_problem(const json& j, const std::string& status) {
     return "says pass without an exit code 0 and a result whose verdict is pass";
   if (status == "fail" && !(code == 1 && verdict == "fail"))
     return "says fail without an exit code 1 and a result whose verdict is fail";
+  if (status == "pass" || status == "fail") return quantities_problem(out, status == "pass");
   if (status == "ok" && !(code == 0 && out.is_object()))
     return "says ok without an exit code 0 and a result";
   return "";
@@ -150,6 +192,12 @@ std::string result_shape_problem(const json& out) {
 }
 
 }  // namespace
+
+std::string case_id(const std::string& case_text) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
+  for (const unsigned char c : case_text) h = (h ^ c) * 1099511628211ULL;
+  return fmt::format("{:016x}", h);
+}
 
 json parse_sweep_json(const std::string& text, const std::string& where) {
   return parse_json_text(text, "DIR", where, kMaxJsonDepth);
@@ -188,6 +236,11 @@ std::string point_result_problem(const json& j, const json& point) {
     return wrong("wall_seconds", "must be a number");
   for (const char* key : {"tbeam_id", "fe_results_stamp"})
     if (j.contains(key) && !j[key].is_string()) return wrong(key, "must be a string");
+  // The case the result was computed from must be the point's (a result
+  // copied from another sweep of other settings is not this point's).
+  if (point.contains("case") &&
+      j.value("case_id", json()) != case_id(point["case"].get<std::string>()))
+    return "was computed from another case than the point's (its \"case_id\" differs)";
   if (const auto why = result_shape_problem(j.contains("result") ? j["result"] : json());
       !why.empty())
     return why;
@@ -197,6 +250,11 @@ std::string point_result_problem(const json& j, const json& point) {
 std::optional<json> read_point_result(const std::string& path, const json& point,
                                       std::string& why) {
   why.clear();
+  std::error_code ec;
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec))) {
+    why = fmt::format("{} is a symbolic link, not a result tbeam wrote", path);
+    return std::nullopt;
+  }
   try {
     const auto text = read_regular_file_if_present(path, kMaxPointResultBytes, "DIR");
     if (!text) return std::nullopt;
@@ -215,13 +273,17 @@ std::optional<json> read_point_result(const std::string& path, const json& point
 
 void require_own_file(const std::string& path) {
   std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);  // links followed
+  const auto st = std::filesystem::symlink_status(path, ec);  // a link is not followed
   if (ec || st.type() == std::filesystem::file_type::not_found ||
       st.type() == std::filesystem::file_type::regular)
     return;
-  throw InputError("DIR", fmt::format("'{}' is not a regular file, where tbeam keeps one of its "
-                                      "own: remove it",
-                                      path));
+  throw InputError("DIR", fmt::format("'{}' is {}, where tbeam keeps one of its own files: "
+                                      "remove it",
+                                      path,
+                                      st.type() == std::filesystem::file_type::symlink
+                                          ? "a symbolic link (written through, it would "
+                                            "replace what it points to)"
+                                          : "not a regular file"));
 }
 
 }  // namespace tbeam::verify

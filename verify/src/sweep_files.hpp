@@ -28,6 +28,10 @@ std::string point_result_problem(const nlohmann::json& j, const nlohmann::json& 
 std::optional<nlohmann::json> read_point_result(const std::string& path,
                                                 const nlohmann::json& point, std::string& why);
 
+/// An identity of a point's case text (FNV-1a 64, hex), kept in its result:
+/// a result is this point's only if it was computed from this case.
+std::string case_id(const std::string& case_text);
+
 /// Refuses (InputError("DIR", …)) anything but a regular file or nothing at
 /// `path`, a file tbeam writes into its own sweep directory: writing into a
 /// FIFO or a device there would block or go elsewhere.

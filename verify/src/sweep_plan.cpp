@@ -6,12 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/json.hpp"
 #include "tbeam/core/input.hpp"
+#include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
 #include "tbeam/core/text.hpp"
@@ -67,8 +68,21 @@ Axis parse_grid(const std::string& text) {
       a.values.push_back(format_exact(x));
   } else {
     std::stringstream ss(list);
-    for (std::string item; std::getline(ss, item, ',');)
-      if (!trim(item).empty()) a.values.push_back(trim(item));
+    for (std::string item; std::getline(ss, item, ',');) {
+      if (trim(item).empty())
+        throw InputError(field, fmt::format("'{}' has an empty value (two commas, or one at an "
+                                            "end)",
+                                            list));
+      a.values.push_back(trim(item));
+    }
+  }
+  std::map<std::string, std::string> seen;  // a value's canonical text → as given
+  for (const auto& v : a.values) {          // 1,1 or 1e2,100: one point twice
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const std::string canonical = *end == '\0' ? format_exact(x) : v;
+    if (const auto [it, fresh] = seen.emplace(canonical, v); !fresh)
+      throw InputError(field, fmt::format("gives one value twice ('{}' and '{}')", it->second, v));
   }
   for (const auto& v : a.values) require_point_value(v, field);
   if (a.values.empty()) throw InputError(field, "gives no value");
@@ -139,7 +153,7 @@ std::vector<KeyValues> read_points(const std::string& path) {
       continue;
     }
     if (cells.size() != header.size())
-      throw InputError("--points", fmt::format("{} line {}: {} cells, the header has {}", path, n,
+      throw InputError("--points", fmt::format("{}: {} cells, the header has {}", where,
                                                cells.size(), header.size()));
     KeyValues row;
     for (std::size_t i = 0; i < cells.size(); ++i)
@@ -378,8 +392,9 @@ int write_sweep(const nlohmann::json& m, const std::string& dir_in, const std::s
   }
   for (const char* f : {"manifest.json", "jobs.txt", "sweep.sbatch"})
     require_own_file(dir + "/" + f);
-  for (const auto& p : m["points"])
-    require_own_file(dir + "/" + point_stem(p["index"].get<int>()) + ".toml");
+  for (const auto& p : m["points"])  // before any file is written or any point runs
+    for (const char* ext : {".toml", ".json", ".log", ".lock"})
+      require_own_file(dir + "/" + point_stem(p["index"].get<int>()) + ext);
   fs::create_directories(fs::path(dir) / "points");
   write_output(dir + "/manifest.json", [&](std::ostream& o) { o << dump_exact(m, 1); });
   std::string jobs;

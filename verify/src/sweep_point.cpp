@@ -13,8 +13,8 @@
 
 #include "sweep_files.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/json.hpp"
 #include "tbeam/core/input.hpp"
+#include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/process.hpp"
 #include "tbeam/verify/sweep.hpp"
@@ -225,6 +225,7 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
     if (r.size() == 1) return r;  // interrupted: nothing recorded
   }
   if (p.contains("planned")) r["planned"] = p["planned"];
+  if (p.contains("case")) r["case_id"] = case_id(p["case"].get<std::string>());
   write_output(base + ".json", [&](std::ostream& o) { o << dump_exact(r, 1); });
   return r;
 }

@@ -175,10 +175,21 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
     r.fem["model_form"] = kappa_fit(rc, r.v, r.gate.tol[0]);
 }
 
+/// The compare.* settings that differ from their defaults: the gate's, and
+/// with another code's file (`external`) how it is read.
+std::vector<std::string> changed_settings(const ResolvedCase& rc, bool external) {
+  auto changed = compare::gate_options_table().differences(gate_options(rc.c));
+  if (external)
+    for (auto& c : compare::external_options_table().differences(external_options(rc.c)))
+      changed.push_back(std::move(c));
+  return changed;
+}
+
 /// A run with no FE series, judged cannot_judge for `reason`.
 VerifyRun not_judged(const ResolvedCase& rc, std::string reason, std::string source) {
   VerifyRun r;
   r.gate = gate_options(rc.c);
+  r.non_default = changed_settings(rc, false);
   r.v.reference = rc.formulation;
   r.v.fe.present = {false, false, false, false};
   r.v.gate.reason = std::move(reason);
@@ -201,18 +212,20 @@ VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& reque
         file.empty() ? "tbeam fem: ended in numerical trouble (no result)"
                      : fmt::format("external results {} (not judged)", file));
     r.error_kind = cannot ? "cannot_judge" : "numerical_error";
+    r.non_default = changed_settings(rc, !file.empty());
     return r;
   }
 }
 
 std::vector<std::string> non_default_gate(const VerifyRun& r) {
-  return compare::gate_options_table().differences(r.gate);
+  return r.non_default;
 }
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const std::string& fe_results = request.fe_results;
   VerifyRun r;
   r.gate = gate_options(rc.c);
+  r.non_default = changed_settings(rc, !fe_results.empty());
   fem::FemOptions o = request.options ? *request.options : fem_options(rc.c);
   const auto x1 = fem::window_points(o);
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.

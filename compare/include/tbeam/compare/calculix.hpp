@@ -87,11 +87,14 @@ inline constexpr double kMaxCalculixEntries = 2e7;
 std::map<long, double> read_deck_nodes(std::istream& deck, const std::string& deck_path);
 
 /// Parsers on streams (`path` names them in errors; `deck` is the .inp for .dat;
-/// for .frd, `deck_nodes` when given replace and check the file's coordinates).
+/// for .frd, `deck_nodes` when given replace and check the file's coordinates,
+/// and `output_set` when given (the sorted ids of the deck's *NODE FILE set)
+/// is the node list every result block must have).
 ExternalHistory read_calculix_frd(std::istream& in, const std::string& path,
                                   const CalculixRunInfo& info,
                                   const std::map<long, double>* deck_nodes = nullptr,
-                                  const std::string& deck_path = "");
+                                  const std::string& deck_path = "",
+                                  const std::vector<long>* output_set = nullptr);
 ExternalHistory read_calculix_dat(std::istream& in, const std::string& path, std::istream& deck,
                                   const std::string& deck_path, const CalculixRunInfo& info);
 

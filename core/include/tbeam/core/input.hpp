@@ -9,6 +9,8 @@
 #pragma once
 
 #include <cstddef>
+#include <istream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -26,5 +28,26 @@ std::string read_regular_file(const std::string& path, std::size_t max_bytes,
 std::optional<std::string> read_regular_file_if_present(const std::string& path,
                                                         std::size_t max_bytes,
                                                         const std::string& field);
+
+/// A file read as a stream (a case, another code's results), opened so that
+/// opening never waits: non-blocking, checked on the descriptor (fstat), then
+/// read blocking. A FIFO no process writes to then reads as empty at once
+/// (instead of open() waiting for a writer for ever); one with a writer (a
+/// shell's `<(…)`) and a character device are left to the reader's own
+/// bounds. A directory or a block device is refused, InputError(field, …)
+/// naming the path; with `regular_only` (files read twice or by date: ccx's
+/// results and deck) anything but a regular file is.
+class InputFile {
+ public:
+  InputFile(const std::string& path, const std::string& field, bool regular_only = false);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  std::istream& stream();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace tbeam

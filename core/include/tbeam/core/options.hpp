@@ -252,7 +252,8 @@ class OptionTable {
     std::vector<std::string> out;
     for (const auto& e : entries_) {
       const std::string now = e.text(o), was = e.text(defaults);
-      if (now != was) out.push_back(fmt::format("{} = {} (default {})", e.info.key, now, was));
+      if (now != was)
+        out.push_back(fmt::format("{} = {} (default {})", e.info.key, now, e.info.default_text));
     }
     return out;
   }

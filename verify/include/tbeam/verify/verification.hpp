@@ -37,6 +37,10 @@ struct VerifyRun {
   /// or "cannot_judge" when run_verify_reported turned the exception that
   /// ended it into a cannot_judge verdict.
   std::string error_kind;
+  /// The compare.* settings this verdict was reached under that differ from
+  /// their documented defaults: the gate's, and for another code's file also
+  /// how it was read (compare.x_start, periods, t_min).
+  std::vector<std::string> non_default;
 };
 
 /// One cross-validation. With nothing to judge (e.g. no load) the FE run is
@@ -50,8 +54,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request = {});
 /// reports exist for every verdict. Bad input (InputError) is still thrown.
 VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& request = {});
 
-/// The gate settings of `r` that differ from the documented defaults,
-/// "compare.tol_Phi = 0.05 (default 0.01)"; empty under the defaults.
+/// VerifyRun::non_default, "compare.tol_Phi = 0.05 (default 0.01)" each;
+/// empty under the defaults.
 std::vector<std::string> non_default_gate(const VerifyRun& r);
 
 /// The JSON of `tbeam verify --json` (keys are a contract: add, never rename).
