@@ -238,17 +238,24 @@ void say_case(Text& say, const ResolvedCase& rc) {
       analytic::to_string(rc.formulation));
 }
 
+/// Two decimals, as a table shows speeds, unless that would show a small
+/// nonzero value as 0.00 (a track of 1e-300 kg/m has a critical speed of
+/// 1e-3 m/s) or a huge one in 150 digits: those in 4 significant digits.
+std::string two_decimals(double x) {
+  const bool plain = x == 0 || (std::abs(x) >= 0.01 && std::abs(x) < 1e7);
+  return plain ? fmt::format("{:.2f}", x) : fmt::format("{:.4g}", x);
+}
+
 void say_characteristic(Text& say, const Model& m, const MovingLoad& L) {
   Model undamped = m;
   undamped.cd = 0.0;
   say("Undamped characteristic speeds and frequencies\n");
-  say("  shear-wave speed sqrt((k'AG-N)/m) = {:.2f} m/s, bar speed sqrt(EI/J) = {:.2f} m/s\n",
-      m.shear_wave_speed(), m.bar_speed());
-  say("  sqrt(k_s/m) = {:.2f} rad/s (v = 0 resonance)\n", m.omega0());
+  say("  shear-wave speed sqrt((k'AG-N)/m) = {} m/s, bar speed sqrt(EI/J) = {} m/s\n",
+      two_decimals(m.shear_wave_speed()), two_decimals(m.bar_speed()));
+  say("  sqrt(k_s/m) = {} rad/s (v = 0 resonance)\n", two_decimals(m.omega0()));
   auto list = [](const std::vector<analytic::CriticalPoint>& pts, bool v) {
     std::string s;
-    for (const auto& p : pts)
-      s += fmt::format("{}{:.2f}", s.empty() ? "" : ", ", v ? p.v : p.omega);
+    for (const auto& p : pts) s += (s.empty() ? "" : ", ") + two_decimals(v ? p.v : p.omega);
     return s.empty() ? std::string("none") : s;
   };
   say("  critical velocity, constant load (omega = 0): {} m/s\n",
