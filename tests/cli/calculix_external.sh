@@ -50,18 +50,21 @@ verify "$work/defect" 1
 verify "$work/restart" 3
 grep -q "not steady" "$work/restart/verify.err" || { echo "FAIL: restart not called unsteady"; exit 1; }
 
+refused() {  # refused FILE PATTERN: verify exits 2 with a message matching PATTERN
+  set +e
+  "$tbeam" verify "$case_file" --fe-results "$1" > /dev/null 2> "$1.err"
+  local code=$?
+  set -e
+  cat "$1.err"
+  if [ "$code" -ne 2 ]; then echo "FAIL: $1: exit $code, expected 2"; exit 1; fi
+  grep -q "$2" "$1.err" || { echo "FAIL: $1: the refusal does not say '$2'"; exit 1; }
+}
+
 mkdir "$work/nan"
 cp -p "$work/good/beam.inp" "$work/good/beam.tbeam.json" "$work/nan/"
 awk '!done && NF == 4 && $1 ~ /^[0-9]+$/ { $2 = "NaN"; done = 1 } 1' "$work/good/beam.dat" \
   > "$work/nan/beam.dat"
-set +e
-"$tbeam" verify "$case_file" --fe-results "$work/nan/beam.dat" > /dev/null 2> "$work/nan/verify.err"
-code=$?
-set -e
-cat "$work/nan/verify.err"
-if [ "$code" -ne 2 ]; then echo "FAIL: .dat with NaN in vx: exit $code, expected 2"; exit 1; fi
-grep -q "beam.dat:[0-9]*: column 2: 'NaN' is not a finite number" "$work/nan/verify.err" ||
-  { echo "FAIL: the NaN refusal does not name file:line and the column"; exit 1; }
+refused "$work/nan/beam.dat" "beam.dat:[0-9]*: column 2: 'NaN' is not a finite number"
 
 mkdir "$work/less"
 cp -p "$work/good/beam.inp" "$work/good/beam.tbeam.json" "$work/less/"
@@ -83,14 +86,7 @@ for line in lines:
     out.append(line)
 open(sys.argv[2], "w").write("\n".join(out))
 PY
-set +e
-"$tbeam" verify "$case_file" --fe-results "$work/less/beam.frd" > /dev/null 2> "$work/less/verify.err"
-code=$?
-set -e
-cat "$work/less/verify.err"
-if [ "$code" -ne 2 ]; then echo "FAIL: .frd without a node: exit $code, expected 2"; exit 1; fi
-grep -q "the output set of .*beam.inp's \*NODE FILE" "$work/less/verify.err" ||
-  { echo "FAIL: the missing node is not named against the deck's output set"; exit 1; }
+refused "$work/less/beam.frd" "the output set of .*beam.inp's \*NODE FILE"
 
 python3 - "$work" <<'PY'
 import json, sys, xml.etree.ElementTree as ET

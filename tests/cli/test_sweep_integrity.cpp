@@ -244,6 +244,9 @@ TEST(SweepIntegrity, UnclearInputsGetClearMessages) {
   expect_bad_input(run(base + " --grid load.v=100 --fe-results-pattern 'r/{load.nope}.csv' "
                               "--dry-run"),
                    "--fe-results-pattern", "'{load.nope}' is not {index} nor a key");
+  write(d / "ctl.csv", std::string("load.v\n1") + '\0' + "0\n");  // a NUL in a cell
+  expect_bad_input(run(base + " --points " + (d / "ctl.csv").string() + " --dry-run"),
+                   "--points " + (d / "ctl.csv").string() + ":2 (load.v)", "control character");
   const auto dir = emitted_sweep(d);
   expect_bad_input(run("sweep-point " + dir.string() + " ''"), "N", "the value is empty");
   expect_bad_input(run("sweep-point " + dir.string() + " 1x"), "N", "is not a point index");

@@ -49,6 +49,10 @@ void require_case_key(const std::string& key, const std::string& field) {
 /// manifest is JSON). A bracket means an array split at its commas.
 void require_point_value(const std::string& v, const std::string& field) {
   require_utf8_text(v, field, "a sweep's values are kept in its manifest, which is JSON");
+  for (const unsigned char c : v)
+    if (c < 0x20 || c == 0x7F)
+      throw InputError(field, fmt::format("a value holds the control character U+{:04X}",
+                                          static_cast<unsigned>(c)));
   if (v.find_first_of("[]{}") != std::string::npos)
     throw InputError(field, fmt::format("'{}' is not a value: a list is KEY=V1,V2,… of single "
                                         "values, without brackets",
