@@ -640,6 +640,11 @@ void collect_set(const Deck& d, const std::string& name, const std::string& deck
     throw bad(deck_path, fmt::format("the node set {} is not defined in the deck", name));
   if (depth > 32) throw bad(deck_path, fmt::format("node set {} nested deeper than 32", name));
   for (const auto& item : it->second) {
+    // Every item counts, a set reference too: sets that name each other
+    // twice over would otherwise visit 2^depth items at no cost.
+    if (static_cast<double>(++visited) > kMaxCalculixEntries)
+      throw bad(deck_path,
+                fmt::format("node set {} has more than {:g} entries", name, kMaxCalculixEntries));
     if (!item.set.empty()) {
       collect_set(d, item.set, at_line(deck_path, item.line), out, visited, depth + 1);
       continue;

@@ -97,7 +97,12 @@ InputFile::InputFile(const std::string& path, const std::string& field, bool reg
     throw InputError(field,
                      fmt::format("'{}' is {}, not a regular file", path, kind_of(st.st_mode)));
   }
-  impl_ = std::make_unique<Impl>(fd);
+  try {
+    impl_ = std::make_unique<Impl>(fd);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
 }
 
 InputFile::~InputFile() = default;

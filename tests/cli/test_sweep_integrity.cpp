@@ -309,3 +309,34 @@ TEST(SweepIntegrity, GridsAndMapsThatRepeatThemselvesAreRefused) {
   fs::remove_all(emitted);
   EXPECT_NE(jobs.find("verify '" + emitted.string() + "/run_00'.toml"), std::string::npos) << jobs;
 }
+
+TEST(SweepIntegrity, AResultIsOnlyTakenForWhatItsPointCanBe) {
+  const auto d = scratch_dir();
+  const std::string grid = " --grid load.v=100 ";
+  ASSERT_EQ(run("sweep " + kFast + grid + "--out " + (d / "V").string()).code, 0);
+  ASSERT_EQ(run("sweep " + kFast + grid + "--what fem --out " + (d / "F").string()).code, 0);
+  // A --what fem result (same case, same case_id) judged nothing: not a verify point's.
+  fs::copy_file(d / "F/points/p00000.json", d / "V/points/p00000.json",
+                fs::copy_options::overwrite_existing);
+  auto r = run("collect " + (d / "V").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(read(d / "V/results.csv").find("which a --what verify sweep's point cannot be"),
+            std::string::npos);
+  // A point refused when planned takes no pass from a sweep where it could run.
+  ASSERT_EQ(
+      run("sweep " + kFast + " --set fem.work_limit=1" + grid + "--emit " + (d / "R").string())
+          .code,
+      0);
+  ASSERT_EQ(run("sweep " + kFast + grid + "--out " + (d / "V2").string()).code, 0);
+  fs::copy_file(d / "V2/points/p00000.json", d / "R/points/p00000.json");
+  r = run("collect " + (d / "R").string());
+  EXPECT_EQ(r.code, 3) << r.out;  // its case differs too (fem.work_limit): either rule refuses it
+  EXPECT_NE(read(d / "R/results.csv").find("\n0,not_run,"), std::string::npos);
+  // A manifest point over the budget must carry its planned cost (was: undefined behaviour).
+  auto m = nlohmann::json::parse(read(d / "R/manifest.json"));
+  m["points"][0].erase("refused");
+  m["points"][0]["over_budget"] = true;
+  write(d / "R/manifest.json", m.dump());
+  expect_bad_input(run("sweep-point " + (d / "R").string() + " 0"), "DIR",
+                   "is true without a \"planned\" cost");
+}

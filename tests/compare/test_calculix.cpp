@@ -426,6 +426,18 @@ TEST(CalculixReadersRefuse, ButTakeFortransThreeDigitExponentsAndTheDecksSets) {
             std::string::npos);
 }
 
+TEST(CalculixReadersRefuse, NodeSetsThatNameEachOtherTwiceOverAreBounded) {
+  // S_k = S_{k-1}, S_{k-1} for k = 1 … 32 over a set of no node: 2^33 items
+  // at no cost before every item counted against the bound (found by review).
+  std::string deck = dat_deck(8) + "*NSET, NSET=S0\n999999\n";
+  for (int k = 1; k <= 32; ++k) deck += fmt::format("*NSET, NSET=S{0}\nS{1}, S{1}\n", k, k - 1);
+  std::istringstream in("\n displacements (vx,vy,vz) for set S32 and time  2.5000000E-04\n\n"),
+      d(deck);
+  const std::string why =
+      refusal([&] { read_calculix_dat(in, "run.dat", d, "run.inp", info_with_forces()); });
+  EXPECT_NE(why.find("more than"), std::string::npos) << why;
+}
+
 TEST(CalculixRunInformation, RoundTripAndEveryBadFieldNamed) {
   auto info = info_with_forces();
   info.t_min = 0.125;

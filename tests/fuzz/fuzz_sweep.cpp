@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)tbeam::verify::sweep_plan_table(m);
   try {
     const auto j = tbeam::verify::parse_sweep_json(point, "fuzz/p00000.json");
-    (void)tbeam::verify::point_result_problem(j, m["points"][0]);
+    (void)tbeam::verify::point_result_problem(j, m, 0);
   } catch (const tbeam::InputError&) {
   }
   return 0;

@@ -233,8 +233,11 @@ namespace {
 /// UTF-8 (core/text.hpp), markup escaped, control characters XML 1.0 forbids
 /// shown as '?'.
 std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const unsigned char c : valid_utf8(text)) {
+  std::string out, utf8 = valid_utf8(text);
+  for (const char* bad : {"\xEF\xBF\xBE", "\xEF\xBF\xBF"})  // U+FFFE, U+FFFF: not XML 1.0
+    for (auto at = utf8.find(bad); at != std::string::npos; at = utf8.find(bad, at))
+      utf8.replace(at, 3, "?");
+  for (const unsigned char c : utf8) {
     switch (c) {
       case '&':
         out += "&amp;";

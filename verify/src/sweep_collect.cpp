@@ -54,7 +54,7 @@ void read_errors(const nlohmann::json& v, Row& r) {
   }
 }
 
-Row read_row(const std::string& dir, const nlohmann::json& p) {
+Row read_row(const std::string& dir, const nlohmann::json& m, const nlohmann::json& p) {
   Row r;
   r.index = p["index"].get<int>();
   for (const auto& kv : p["set"]) r.values[kv[0].get<std::string>()] = kv[1].get<std::string>();
@@ -64,7 +64,8 @@ Row read_row(const std::string& dir, const nlohmann::json& p) {
     r.predicted = number(p["planned"], "predicted_seconds");
   }
   std::string why;
-  const auto found = read_point_result(fmt::format("{}/points/p{:05d}.json", dir, r.index), p, why);
+  const auto found = read_point_result(fmt::format("{}/points/p{:05d}.json", dir, r.index), m,
+                                       static_cast<std::size_t>(r.index), why);
   if (!found) {  // none yet, or not a result of this point: not run, with the reason
     r.message = why;
     return r;
@@ -235,7 +236,7 @@ std::string collect_sweep(const std::string& dir, const std::vector<std::string>
   check_map_axes(m, map_axes);
   for (const auto& f : sweep_output_files()) require_own_file(dir + "/" + f);
   std::vector<Row> rows;
-  for (const auto& p : m["points"]) rows.push_back(read_row(dir, p));
+  for (const auto& p : m["points"]) rows.push_back(read_row(dir, m, p));
   write_csv(dir + "/results.csv", keys, rows);
   write_output(dir + "/results.json",
                [&](std::ostream& o) { o << dump_exact(to_json(m, keys, rows), 1); });

@@ -78,6 +78,8 @@ std::string point_problem(const json& p, std::size_t i) {
     return wrong(at + ".refused", "must be an object with a \"message\" string");
   if (p.contains("over_budget") && !p["over_budget"].is_boolean())
     return wrong(at + ".over_budget", "must be true or false");
+  if (p.value("over_budget", false) && !p.contains("planned"))
+    return wrong(at + ".over_budget", "is true without a \"planned\" cost");
   if (p.contains("planned")) {
     const auto& w = p["planned"];
     if (!w.is_object()) return wrong(at + ".planned", "is not an object");
@@ -218,7 +220,16 @@ json read_manifest(const std::string& dir) {
   return parse_manifest(*text, path);
 }
 
-std::string point_result_problem(const json& j, const json& point) {
+std::string file_stamp(const std::string& path) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return "";
+  const auto t = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  return fmt::format("{}:{}", size, t);
+}
+
+std::string point_result_problem(const json& j, const json& m, std::size_t index) {
+  const json& point = m["points"][index];
   if (!j.is_object()) return "is not a JSON object";
   if (!j.contains("index") || j["index"] != point["index"])
     return wrong("index", "is not the point's");
@@ -244,10 +255,29 @@ std::string point_result_problem(const json& j, const json& point) {
   if (const auto why = result_shape_problem(j.contains("result") ? j["result"] : json());
       !why.empty())
     return why;
-  return status_problem(j, j["status"].get<std::string>());
+  const std::string status = j["status"].get<std::string>();
+  // What the point is decides what its result can be: a refused point only
+  // bad_input, one over the budget only over_budget, a verify sweep's point
+  // no "ok" (a --what fem result of the same case judged nothing).
+  if (point.contains("refused") && status != "bad_input")
+    return fmt::format("says {} for a point refused when planned", status);
+  if (point.value("over_budget", false) && !point.contains("refused") && status != "over_budget")
+    return fmt::format("says {} for a point over the budget", status);
+  const bool fem_only = m["what"] == "fem";
+  if (fem_only ? (status == "pass" || status == "fail" || status == "cannot_judge")
+               : status == "ok")
+    return fmt::format("says {}, which a --what {} sweep's point cannot be", status,
+                       m["what"].get<std::string>());
+  // Made by this sweep's build, from the other code's file as it is now.
+  if (j.contains("result") && j.value("tbeam_id", "") != m["tbeam_id"].get<std::string>())
+    return "was made by another tbeam build";
+  if (point.contains("fe_results") && j.contains("result") &&
+      j.value("fe_results_stamp", "") != file_stamp(point["fe_results"].get<std::string>()))
+    return "judged another code's file that has changed since";
+  return status_problem(j, status);
 }
 
-std::optional<json> read_point_result(const std::string& path, const json& point,
+std::optional<json> read_point_result(const std::string& path, const json& m, std::size_t index,
                                       std::string& why) {
   why.clear();
   std::error_code ec;
@@ -259,7 +289,7 @@ std::optional<json> read_point_result(const std::string& path, const json& point
     const auto text = read_regular_file_if_present(path, kMaxPointResultBytes, "DIR");
     if (!text) return std::nullopt;
     json j = parse_sweep_json(*text, path);
-    why = point_result_problem(j, point);
+    why = point_result_problem(j, m, index);
     if (!why.empty()) {
       why = fmt::format("{} {}", path, why);
       return std::nullopt;

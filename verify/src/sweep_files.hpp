@@ -17,16 +17,23 @@ nlohmann::json parse_sweep_json(const std::string& text, const std::string& wher
 /// naming `where` and the field).
 nlohmann::json parse_manifest(const std::string& text, const std::string& where);
 
-/// "" when `j` is a result of the manifest point `point` whose fields are of
-/// their types and whose status agrees with its exit code and verdict; else
-/// what is wrong.
-std::string point_result_problem(const nlohmann::json& j, const nlohmann::json& point);
+/// "" when `j` is a result of point `index` of the manifest `m`: its index,
+/// values and case are the point's, its fields have their types, its status
+/// is one the point can have (a refused point only bad_input, a verify
+/// sweep's point no fem-only "ok") and agrees with its exit code, verdict
+/// and quantities, it was made by the manifest's build and, for another
+/// code's file, from the file as it is now; else what is wrong.
+std::string point_result_problem(const nlohmann::json& j, const nlohmann::json& m,
+                                 std::size_t index);
+
+/// "size:mtime" of another code's result file ("" if it does not exist).
+std::string file_stamp(const std::string& path);
 
 /// The result file at `path` of `point`: nullopt when there is none (`why`
 /// empty) or it is not a result of this point (`why` says why, naming the
 /// file). A FIFO, a directory or an oversized file there is such a file.
-std::optional<nlohmann::json> read_point_result(const std::string& path,
-                                                const nlohmann::json& point, std::string& why);
+std::optional<nlohmann::json> read_point_result(const std::string& path, const nlohmann::json& m,
+                                                std::size_t index, std::string& why);
 
 /// An identity of a point's case text (FNV-1a 64, hex), kept in its result:
 /// a result is this point's only if it was computed from this case.

@@ -101,15 +101,6 @@ nlohmann::json not_run(const nlohmann::json& p, const std::string& status,
           {"exit_code", nullptr}, {"message", message}, {"wall_seconds", 0.0}};
 }
 
-/// "size:mtime" of another code's result file ("" if it does not exist).
-std::string file_stamp(const std::string& path) {
-  std::error_code ec;
-  const auto size = fs::file_size(path, ec);
-  if (ec) return "";
-  const auto t = fs::last_write_time(path, ec).time_since_epoch().count();
-  return fmt::format("{}:{}", size, t);
-}
-
 /// Holds pNNNNN.lock (flock, released when the process ends however it ends).
 class PointLock {
  public:
@@ -173,7 +164,9 @@ nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
 }  // namespace
 
 std::string executable_id(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  // A regular file only (the manifest's "tbeam" may name /dev/zero or a FIFO).
+  InputFile file(path, "tbeam", true);
+  std::istream& in = file.stream();
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
   char buf[1 << 16];
   while (in.read(buf, sizeof buf) || in.gcount() > 0) {
@@ -185,15 +178,11 @@ std::string executable_id(const std::string& path) {
 }
 
 bool point_finished(const std::string& dir, const nlohmann::json& m, int index, bool retry) {
-  const auto& p = m["points"][static_cast<std::size_t>(index)];
   std::string why;
-  const auto found = read_point_result(stem(dir, index) + ".json", p, why);
+  const auto found =
+      read_point_result(stem(dir, index) + ".json", m, static_cast<std::size_t>(index), why);
   if (!found) return false;  // none, or not one of this point's: run the point (again)
-  const nlohmann::json& j = *found;
-  const std::string status = j["status"].get<std::string>();
-  if (j.contains("result") && j.value("tbeam_id", "") != m.value("tbeam_id", "")) return false;
-  if (p.contains("fe_results") && j.value("fe_results_stamp", "") != file_stamp(p["fe_results"]))
-    return false;  // the other code's file changed since
+  const std::string status = (*found)["status"].get<std::string>();
   return !(retry && (status == "timed_out" || status == "crashed" || status == "io_error"));
 }
 
@@ -209,7 +198,9 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
   if (!lock.held()) return {{"status", "busy"}};
   if (point_finished(dir, m, index, opt.retry)) {
     std::string why;  // read again: the file may have gone since (then the point runs)
-    if (const auto done = read_point_result(base + ".json", p, why)) return *done;
+    if (const auto done =
+            read_point_result(base + ".json", m, static_cast<std::size_t>(index), why))
+      return *done;
   }
   nlohmann::json r;
   if (p.contains("refused")) {
