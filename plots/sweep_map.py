@@ -71,8 +71,8 @@ def grid(rows, x, y, xs, ys, value, worse):
 
 # A map is readable, and cheap to draw, up to this many cells a side with a
 # label in each; larger grids are drawn as colours with thinned tick labels
-# at a bounded figure size (a 100 x 100 sweep drew 2 x 10 000 labels on a
-# 90-inch figure).
+# at a bounded figure size, so that drawing stays bounded at 10 000 points
+# (docs/sweeps.md gives the time).
 MAX_LABELLED_CELLS = 30
 MAX_TICKS = 25
 MAX_FIGURE_INCHES = 24.0

@@ -25,9 +25,9 @@ using json = nlohmann::json;
 /// Far above tbeam's own nesting (a manifest is 5 deep, a point result 6).
 constexpr int kMaxJsonDepth = 32;
 
-/// A manifest holds each point's case text (0.5-2.5 kB) and plan: 8 MB
-/// measured at kMaxSweepPoints for the paper's rail (docs/sweeps.md); the cap
-/// leaves room for long case texts and keeps the parse within seconds.
+/// A manifest holds each point's case text and plan (docs/sweeps.md gives
+/// its size at kMaxSweepPoints); the cap leaves room for long case texts and
+/// keeps the parse within seconds.
 constexpr std::size_t kMaxManifestBytes = std::size_t{48} << 20;
 /// A point result holds the verify JSON of one run (~10 kB).
 constexpr std::size_t kMaxPointResultBytes = std::size_t{16} << 20;
