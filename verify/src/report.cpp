@@ -94,14 +94,18 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
 
 namespace {
 
-/// " under non-default gate settings (compare.tol_Phi = 0.05 (default 0.01))",
-/// or "" under the defaults: a verdict says what it was reached under.
-std::string settings_note(const VerifyRun& r) {
-  const auto changed = non_default_gate(r);
-  if (changed.empty()) return "";
+/// "compare.tol_Phi = 0.05 (default 0.01); …", or "" under the defaults.
+std::string changed_settings_text(const VerifyRun& r) {
   std::string list;
-  for (const auto& c : changed) list += (list.empty() ? "" : "; ") + c;
-  return fmt::format(" under non-default gate settings ({})", list);
+  for (const auto& c : non_default_gate(r)) list += (list.empty() ? "" : "; ") + c;
+  return list;
+}
+
+/// " under non-default gate settings (…)", or "" under the defaults: a
+/// verdict says what it was reached under.
+std::string settings_note(const VerifyRun& r) {
+  const std::string list = changed_settings_text(r);
+  return list.empty() ? "" : fmt::format(" under non-default gate settings ({})", list);
 }
 
 }  // namespace
@@ -270,9 +274,7 @@ std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
   const auto& v = r.v;
   const bool cannot = v.gate.verdict == compare::Verdict::cannot_judge;
   int failures = 0, errors = 0, skipped = 0;
-  std::string cases, gate_settings;
-  for (const auto& c : non_default_gate(r))
-    gate_settings += (gate_settings.empty() ? "" : "; ") + c;
+  std::string cases, gate_settings = changed_settings_text(r);
   if (gate_settings.empty()) gate_settings = "defaults";
   const std::string note = settings_note(r);
   for (int k = 0; k < kQuantities; ++k) {

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/input.hpp"
@@ -195,10 +196,20 @@ std::string result_shape_problem(const json& out) {
 
 }  // namespace
 
-std::string case_id(const std::string& case_text) {
+std::string content_id(std::istream& in) {
   std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  for (const unsigned char c : case_text) h = (h ^ c) * 1099511628211ULL;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize i = 0; i < in.gcount(); ++i)
+      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
+    if (!in) break;
+  }
   return fmt::format("{:016x}", h);
+}
+
+std::string case_id(const std::string& case_text) {
+  std::istringstream in(case_text);
+  return content_id(in);
 }
 
 json parse_sweep_json(const std::string& text, const std::string& where) {

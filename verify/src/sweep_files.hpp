@@ -3,6 +3,7 @@
 // (sweep.hpp).
 #pragma once
 
+#include <istream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -34,6 +35,10 @@ std::string file_stamp(const std::string& path);
 /// file). A FIFO, a directory or an oversized file there is such a file.
 std::optional<nlohmann::json> read_point_result(const std::string& path, const nlohmann::json& m,
                                                 std::size_t index, std::string& why);
+
+/// FNV-1a 64 of the bytes of `in`, hex: the identity of a build
+/// (executable_id) or of a case text (case_id).
+std::string content_id(std::istream& in);
 
 /// An identity of a point's case text (FNV-1a 64, hex), kept in its result:
 /// a result is this point's only if it was computed from this case.

@@ -166,15 +166,7 @@ nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
 std::string executable_id(const std::string& path) {
   // A regular file only (the manifest's "tbeam" may name /dev/zero or a FIFO).
   InputFile file(path, "tbeam", true);
-  std::istream& in = file.stream();
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a 64
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    for (std::streamsize i = 0; i < in.gcount(); ++i)
-      h = (h ^ static_cast<unsigned char>(buf[i])) * 1099511628211ULL;
-    if (!in) break;
-  }
-  return fmt::format("{:016x}", h);
+  return content_id(file.stream());
 }
 
 bool point_finished(const std::string& dir, const nlohmann::json& m, int index, bool retry) {
