@@ -11,12 +11,12 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "tbeam/compare/calculix.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/input.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
+#include "tbeam/interop/calculix_results.hpp"
 #include "tbeam/verify/process.hpp"
 #include "tbeam/verify/study.hpp"
 #include "tbeam/verify/verification.hpp"
@@ -55,12 +55,9 @@ int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::strin
   auto outputs = files_in("--out", out_dir, verify::report_files());
   outputs.insert(outputs.begin(), {"--json", json_path});
   outputs.insert(outputs.begin(), {"--junit", junit_path});
-  std::vector<std::pair<std::string, std::string>> inputs = {{"CASE", a.case_path},
-                                                             {"--fe-results", fe_results}};
-  if (compare::is_calculix_results(fe_results)) {  // the run information and the deck are read too
-    inputs.emplace_back("--fe-results", compare::calculix_run_info_path(fe_results));
-    inputs.emplace_back("--fe-results", compare::calculix_deck_path(fe_results));
-  }
+  std::vector<std::pair<std::string, std::string>> inputs = {{"CASE", a.case_path}};
+  for (const auto& path : interop::fe_results_inputs(fe_results))
+    inputs.emplace_back("--fe-results", path);
   check_distinct_paths(outputs, inputs);
   verify::VerifyRequest request;
   request.fe_results = fe_results;

@@ -2,7 +2,7 @@ find_package(SUNDIALS 6 REQUIRED)
 # KLU (SuiteSparse) directly, for the n x n reduced Newton system (first_order.hpp).
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
-add_library(tbeam_fem src/element.cpp src/beam.cpp src/newmark.cpp src/ida_solver.cpp src/first_order.cpp src/nvector_kernels.cpp src/options.cpp src/moving_load.cpp src/calculix.cpp)
+add_library(tbeam_fem src/element.cpp src/beam.cpp src/newmark.cpp src/ida_solver.cpp src/first_order.cpp src/nvector_kernels.cpp src/options.cpp src/moving_load.cpp)
 add_library(tbeam::fem ALIAS tbeam_fem)
 target_include_directories(tbeam_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${KLU_INCLUDE_DIR})

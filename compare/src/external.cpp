@@ -13,16 +13,9 @@
 #include <sstream>
 
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/input.hpp"
 #include "tbeam/core/period_fit.hpp"
-#include "text_input.hpp"
 
 namespace tbeam::compare {
-
-using detail::bounded_getline;
-using detail::fill_history;
-using detail::finite_number;
-using detail::Rows;
 
 namespace {
 
@@ -49,125 +42,6 @@ double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, d
 }
 
 }  // namespace
-
-ExternalHistory read_external_history(const std::string& path) {
-  InputFile file(path, "--fe-results");  // never waits on a FIFO (core/input.hpp)
-  return read_external_history(file.stream(), path);
-}
-
-namespace {
-
-/// The version line, required first: "# tbeam-fe-history 1" exactly.
-void check_version_line(const std::string& line, const std::string& where) {
-  if (line.rfind("# tbeam-fe-history", 0) != 0)
-    throw InputError("--fe-results", fmt::format("{}: the first line must be '# tbeam-fe-history "
-                                                 "1' (the format's version line)",
-                                                 where));
-  std::string version = line.substr(18);
-  version.erase(0, version.find_first_not_of(" \t"));
-  version.erase(version.find_last_not_of(" \t") + 1);
-  if (version != "1")
-    throw InputError(
-        "--fe-results",
-        fmt::format("{}: format version '{}' is not 1, the one this tbeam reads", where, version));
-}
-
-struct Columns {
-  int t = -1, x = -1, w = -1, theta = -1, M = -1, V = -1;
-};
-
-/// The header row: t, x, w and optionally theta, M, V, each once, nothing else.
-Columns header_columns(const std::vector<std::string>& cells, const std::string& where) {
-  Columns c;
-  for (int k = 0; k < static_cast<int>(cells.size()); ++k) {
-    int* col = cells[k] == "t"       ? &c.t
-               : cells[k] == "x"     ? &c.x
-               : cells[k] == "w"     ? &c.w
-               : cells[k] == "theta" ? &c.theta
-               : cells[k] == "M"     ? &c.M
-               : cells[k] == "V"     ? &c.V
-                                     : nullptr;
-    if (!col || *col >= 0)
-      throw InputError("--fe-results",
-                       fmt::format("{}: header column '{}' is {}; the columns are t, x, w and "
-                                   "optionally theta, M, V, each once",
-                                   where, cells[k], col ? "given twice" : "unknown"));
-    *col = k;
-  }
-  if (c.t < 0 || c.x < 0 || c.w < 0)
-    throw InputError("--fe-results",
-                     fmt::format("{}: header must name columns t, x, w (theta optional)", where));
-  return c;
-}
-
-}  // namespace
-
-ExternalHistory read_external_history(std::istream& in, const std::string& path) {
-  ExternalHistory h;
-  bool have_version = false, have_start = false, have_header = false;
-  Columns col;
-  Rows rows;
-  std::string line;
-  long lineno = 0, count = 0;
-  std::size_t header_cells = 0;
-  while (bounded_getline(in, line, path, lineno + 1)) {
-    ++lineno;
-    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
-    if (!line.empty() && line.back() == '\r') line.pop_back();                // CRLF
-    if (line.empty()) continue;
-    const std::string where = fmt::format("{}:{}", path, lineno);
-    if (!have_version) {
-      check_version_line(line, where);
-      have_version = true;
-      continue;
-    }
-    if (line[0] == '#') {
-      const auto eq = line.find('='), key = line.find("x_start");
-      if (eq == std::string::npos || key == std::string::npos || key > eq) continue;
-      if (have_header)
-        throw InputError("--fe-results",
-                         fmt::format("{}: x_start must come before the header row", where));
-      if (have_start)
-        throw InputError("--fe-results", fmt::format("{}: x_start is given twice", where));
-      h.x_start = finite_number(line.substr(eq + 1), where + " (x_start)");
-      have_start = true;
-      continue;
-    }
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    if (!have_header) {
-      col = header_columns(cells, where);
-      header_cells = cells.size();
-      h.has_theta = col.theta >= 0;
-      h.has_M = col.M >= 0;
-      h.has_V = col.V >= 0;
-      have_header = true;
-      continue;
-    }
-    if (!line.empty() && line.back() == ',') cells.emplace_back();  // "1,2," has 3 cells
-    if (cells.size() != header_cells)
-      throw InputError("--fe-results", fmt::format("{}: {} cells, the header names {} columns",
-                                                   where, cells.size(), header_cells));
-    auto num = [&](int c) { return finite_number(cells[static_cast<std::size_t>(c)], where); };
-    if (++count > kMaxExternalRows)
-      throw InputError("--fe-results", fmt::format("{}: more than {:g} data rows", path,
-                                                   static_cast<double>(kMaxExternalRows)));
-    rows[num(col.t)].push_back({num(col.x), num(col.w), h.has_theta ? num(col.theta) : 0.0,
-                                h.has_M ? num(col.M) : 0.0, h.has_V ? num(col.V) : 0.0});
-  }
-  if (in.bad()) throw InputError("--fe-results", fmt::format("{}: read error", path));
-  if (!have_version)
-    throw InputError("--fe-results", fmt::format("{}: empty (the format's first line is '# "
-                                                 "tbeam-fe-history 1')",
-                                                 path));
-  if (!have_start)
-    throw InputError("--fe-results",
-                     fmt::format("{}: the header comment '# x_start = <m>' is missing", path));
-  if (rows.empty()) throw InputError("--fe-results", fmt::format("{}: no data rows", path));
-  fill_history(rows, path, h);
-  return h;
-}
 
 namespace {
 

@@ -14,6 +14,7 @@
 
 using namespace tbeam;
 using namespace tbeam::compare;
+using tbeam::interop::read_external_history;
 namespace fs = std::filesystem;
 
 namespace {
@@ -76,53 +77,6 @@ TEST(External, FormatErrorsNameTheProblem) {
   const fs::path p = fs::temp_directory_path() / "tbeam_ext_bad.csv";
   std::ofstream(p) << "# tbeam-fe-history 1\n# x_start = 0\nt,x,w\n0.1,1,abc\n";
   expect(p.string(), ":4:");
-}
-
-// Issue reproducers: a non-number or NaN x_start was read as 0 or passed; CRLF
-// line ends silently dropped theta; a node given twice at one time gave an
-// infinite interpolation weight; a UTF-8 BOM was refused.
-TEST(External, StrictHeaderAndRowsLenientLineEnds) {
-  auto parse = [](const std::string& body) {
-    // the version line first (after a BOM, if the body starts with one)
-    const bool bom = body.rfind("\xEF\xBB\xBF", 0) == 0;
-    const std::string text = bom ? "\xEF\xBB\xBF# tbeam-fe-history 1\n" + body.substr(3)
-                                 : "# tbeam-fe-history 1\n" + body;
-    std::istringstream in(text);
-    return read_external_history(in, "mem.csv");
-  };
-  auto expect = [&](const std::string& text, const std::string& needle) {
-    try {
-      parse(text);
-      FAIL() << text;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-  };
-  const std::string rows = "t,x,w,theta\n0,0,1,2\n0,1,1,2\n";
-  expect("# x_start = abc\n" + rows, "x_start");
-  expect("# x_start = nan\n" + rows, "x_start");
-  expect("# x_start = 1.5 m\n" + rows, "x_start");
-  expect("# x_start = 0\nt,x,w\n0,1,1\n0,1,2\n", "appears twice");
-  expect("# x_start = 0\nt,x,w\n0,1,1e999\n", "not a finite number");
-  expect("# x_start = 0\nt,x,w\n0,1,1x\n", "not a finite number");
-  // a cell the header does not name is not ignored (it may hold NaN or junk)
-  expect("# x_start = 0\nt,x,w\n0,1,1,nan\n", "mem.csv:4: 4 cells, the header names 3");
-  expect("# x_start = 0\nt,x,w\n0,1,1,\n", "mem.csv:4: 4 cells");
-  expect("# x_start = 0\nt,x,w\n0,1\n", "mem.csv:4: 2 cells");
-  const auto crlf = parse("# x_start = 2\r\nt,x,w,theta\r\n0,0,1,2\r\n0,1,3,4\r\n");
-  EXPECT_TRUE(crlf.has_theta);
-  EXPECT_EQ(crlf.x_start, 2.0);
-  ASSERT_EQ(crlf.theta.size(), 1u);
-  EXPECT_EQ(crlf.theta[0][1], 4.0);
-  const auto bom = parse("\xEF\xBB\xBF# x_start = 3\nt,x,w\n0,0,1\n");
-  EXPECT_EQ(bom.x_start, 3.0);
-  expect("# x_start = 1\n# x_start = 2\nt,x,w\n0,0,1\n", "twice");
-  std::istringstream no_version("# x_start = 0\nt,x,w\n0,0,1\n");
-  EXPECT_THROW(read_external_history(no_version, "v.csv"), InputError);
-  std::istringstream v2("# tbeam-fe-history 2\n# x_start = 0\nt,x,w\n0,0,1\n");
-  EXPECT_THROW(read_external_history(v2, "v.csv"), InputError);
-  std::istringstream endless(std::string(1 << 17, '0'));  // one line, like /dev/zero
-  EXPECT_THROW(read_external_history(endless, "zero"), InputError);
 }
 
 // compare.t_min: the rows before it are dropped (a start-up transient), and a

@@ -1,5 +1,5 @@
 find_package(SUNDIALS 6 REQUIRED)
-tbeam_add_test(test_fem unit SOURCES test_element.cpp test_modal.cpp test_integrators.cpp test_calculix.cpp LIBS tbeam_fem)
+tbeam_add_test(test_fem unit SOURCES test_element.cpp test_modal.cpp test_integrators.cpp LIBS tbeam_fem)
 tbeam_add_test(test_fem_moving_load verification SOURCES test_moving_load.cpp LIBS tbeam_fem tbeam_analytic)
 tbeam_add_test(test_fem_nvector unit SOURCES test_nvector_kernels.cpp
   LIBS tbeam_fem SUNDIALS::nvecserial_shared)

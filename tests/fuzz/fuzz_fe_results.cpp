@@ -1,5 +1,5 @@
 // libFuzzer target: the --fe-results reader and the steady-state extraction
-// (compare/external.hpp) on arbitrary bytes. Every input must end in a
+// (interop/fe_history.hpp, compare/external.hpp) on arbitrary bytes. Every input must end in a
 // history (then extracted at a fixed load on a small window) or in
 // tbeam::InputError; anything else is a finding.
 #include <cmath>
@@ -11,11 +11,12 @@
 
 #include "tbeam/compare/external.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/interop/fe_history.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
-    const auto h = tbeam::compare::read_external_history(in, "fuzz.csv");
+    const auto h = tbeam::interop::read_external_history(in, "fuzz.csv");
     tbeam::MovingLoad L;
     L.v = 200.0;
     L.omega = (size % 2) ? 391.5 : 0.0;

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tbeam/compare/calculix.hpp"
 #include "tbeam/compare/external.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/compare/options.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/interop/calculix_results.hpp"
 
 namespace tbeam::verify {
 namespace {
@@ -108,17 +108,17 @@ void check_same(double given, double in_case, const char* what, const std::strin
 
 /// The file as an external history: the tbeam FE-history CSV, or ccx's .frd /
 /// .dat with the run information next to it.
-compare::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::string& path,
+interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::string& path,
                                          nlohmann::json& about) {
-  if (!compare::is_calculix_results(path)) return compare::read_external_history(path);
-  const std::string info_path = compare::calculix_run_info_path(path);
-  const auto info = compare::read_calculix_run_info(info_path);
+  if (!interop::is_calculix_results(path)) return interop::read_external_history(path);
+  const std::string info_path = interop::calculix_run_info_path(path);
+  const auto info = interop::read_calculix_run_info(info_path);
   check_same(info.v, rc.load.v, "v", info_path);
   check_same(info.omega, rc.load.omega, "omega", info_path);
   about["format"] = "calculix";
   about["run_information"] = info_path;
   if (!std::isnan(info.t_min)) about["t_min_of_run"] = info.t_min;
-  return compare::read_calculix_results(path, info);
+  return interop::read_calculix_results(path, info);
 }
 
 /// Another code's history, reduced the same way as ours and judged.

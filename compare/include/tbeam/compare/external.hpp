@@ -1,17 +1,10 @@
-// tbeam/compare/external.hpp — another FE code's time history, read and reduced
+// tbeam/compare/external.hpp — another FE code's time history (interop/), reduced
 // to the moving-frame steady state the same way as tbeam's own FE model.
 //
-// File format ("tbeam FE history", CSV, documented in docs/verification.md):
-//   # tbeam-fe-history 1
-//   # x_start = 61.55            load position at t = 0 [m] (fixed frame); required
-//   t,x,w[,theta][,M][,V]        one header row, columns in any order
-//   0.1788,50.0,-1.2e-05,3e-06   one row per (time, node), any order
-// t [s], x [m] node position, w [m] deflection (+y up); optional: theta [rad]
-// rotation (counter-clockwise positive, the sense of Ψ: w' = θ for a shear-rigid
-// beam), M [N m] bending moment = EI θ', V [N] shear force = k'AG(θ − w') + N w'
-// (tbeam's conventions, docs/verification.md). The load is at x_L(t) = x_start + v t with v and ω
-// from the case. The last `periods` load periods in the file are fitted (all times for ω = 0); at
-// each time w (and θ) are interpolated to x_L(t) + x1 by 4-point Lagrange interpolation over the
+// The history comes from interop/ (fe_history.hpp, calculix_results.hpp): the
+// load is at x_L(t) = x_start + v t with v and ω from the case. The last
+// `periods` load periods are fitted (all times for ω = 0); at each time w (and
+// θ) are interpolated to x_L(t) + x1 by 4-point Lagrange interpolation over the
 // nodes (O(h⁴) for smooth fields).
 #pragma once
 
@@ -22,26 +15,11 @@
 
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/model.hpp"
+#include "tbeam/interop/fe_history.hpp"
 
 namespace tbeam::compare {
 
-struct ExternalHistory {
-  double x_start = 0.0;
-  std::vector<double> times;                           ///< ascending
-  std::vector<std::vector<double>> x, w, theta, M, V;  ///< per time: nodes sorted by x
-  bool has_theta = false, has_M = false, has_V = false;
-};
-
-/// At most this many data rows are read (~1.2 GB in memory; a 143 MB ccx
-/// result reduced to this format has ~2e6).
-inline constexpr long kMaxExternalRows = 50'000'000;
-
-/// Reads the file; InputError (naming the file and line) on any format problem:
-/// a missing or non-finite x_start, a cell that is not wholly a finite number,
-/// a node given twice at one time. A UTF-8 BOM and CRLF line ends are accepted.
-ExternalHistory read_external_history(const std::string& path);
-/// The same from a stream; `path` names it in errors.
-ExternalHistory read_external_history(std::istream& in, const std::string& path);
+using interop::ExternalHistory;
 
 /// The history from `t_min` on (compare.t_min); InputError naming the key
 /// if no time is left.

@@ -117,7 +117,7 @@ struct FemOptions {
   /// instead of tbeam's compiled ones (nvector_kernels.hpp).
   bool ida_fast_vector_ops = true;
   /// Record (t, x, w, θ) of the nodes around the window at every sample time,
-  /// in the external-history format of compare/external.hpp.
+  /// in the FE-history format of interop/fe_history.hpp.
   bool export_history = false;
 };
 

@@ -1,5 +1,6 @@
-// tbeam/fem/calculix.hpp — the FE run that tbeam plans, written as a CalculiX
-// (ccx ≥ 2.17) input deck, so that another FE code solves the same problem.
+// tbeam/interop/calculix_deck.hpp — the FE run that tbeam plans, written as a
+// CalculiX (ccx ≥ 2.17) input deck, so that another FE code solves the same
+// problem.
 //
 // The deck models the fixed-frame beam of eqs 1–2 (N = 0, M0 = 0):
 //   * the rail: B31 beam elements of size h along x, a rectangle with the case's
@@ -19,8 +20,7 @@
 //   * one *DYNAMIC, DIRECT step (fixed increment dt, HHT α from fem.rho_inf;
 //     α = 0 is the trapezoidal rule of tbeam's Newmark) over the planned travel
 //     and sampling window: a second *STEP would restart ccx's integrator and
-//     kick the solution (measured: the sampling window's halves then drift
-//     2.4e-3 apart, against 2.2e-5 in one step; docs/external-codes.md);
+//     kick the solution (docs/external-codes.md, "The traps the deck avoids");
 //   * output every planned sample spacing (ccx refuses *TIME POINTS with
 //     DIRECT) for the nodes the window passes: displacements (.frd and .dat)
 //     and beam section forces (.frd); the reader drops times before sampling
@@ -32,11 +32,12 @@
 
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/moving_load.hpp"
+#include "tbeam/interop/calculix_run_info.hpp"
 
-namespace tbeam::fem {
+namespace tbeam::interop {
 
-/// The deck's size, and how its output is read back (compare/calculix.hpp
-/// keeps the reader).
+/// The deck's size, and how its output is read back (calculix_results.hpp
+/// keeps the readers).
 struct CalculixDeckInfo {
   int beam_nodes = 0;              ///< ids 1 … beam_nodes at x = (id − 1) h
   int output_nodes = 0;            ///< nodes in the output set
@@ -47,19 +48,6 @@ struct CalculixDeckInfo {
   double predicted_seconds = 0.0;  ///< beam nodes × increments × kCalculixSecondsPerNodeIncrement
 };
 
-/// The effective shear coefficient of ccx's B31 (expanded to C3D8I bricks):
-/// constant shear strain over the section. Measured on a static cantilever of
-/// the rail's rectangle, L = 0.5 m (tests/cli/calculix_b31.py): the tip
-/// deflection converges at O(h²) to the k' = 1 closed form (6.6e-4, 1.9e-4 at
-/// 20, 40 elements) and stalls 2.2e-2 from the k' = 5/6 one.
-inline constexpr double kCalculixB31Kappa = 1.0;
-
-/// tbeam's M and V in the deck's section-force output (*EL FILE, SECTION
-/// FORCES; local 1 axis = +y): M = EI θ' is SZX, V = M' is −SXX (the static
-/// cantilever of tests/cli/calculix_b31.py: mid-span SZX = +P L/2, SXX = +P).
-inline constexpr const char* kCalculixMoment = "SZX";
-inline constexpr const char* kCalculixShear = "-SXX";
-
 /// At most this many amplitude rows (≈ 50 bytes each): 4e7 is ~2 GB of deck.
 inline constexpr double kMaxCalculixAmplitudeRows = 4e7;
 
@@ -68,26 +56,31 @@ inline constexpr double kMaxCalculixAmplitudeRows = 4e7;
 /// period, 4 per element crossing; at ω = 0 16 over the 4 h/v window). tbeam's
 /// own default of 16 samples per crossing, there to keep its fit free of
 /// crossing ripple, would force a 4× finer ccx increment, and ccx's cost is per
-/// increment (measured 2.7e-4 s per beam node and increment, ccx 2.20).
-FemOptions calculix_options(const Model& model, const MovingLoad& load, FemOptions o);
+/// increment (kCalculixSecondsPerNodeIncrement).
+fem::FemOptions calculix_options(const Model& model, const MovingLoad& load, fem::FemOptions o);
 
-/// Measured ccx 2.20 wall time per beam node and increment (one core; the
-/// uic60 rail at h = 0.2 m, 610 nodes: 0.165 s per increment, two Newton
-/// iterations each, docs/external-codes.md).
+/// ccx's wall time per beam node and increment, the export's prediction
+/// (docs/external-codes.md, "Measured", gives the run it comes from).
 inline constexpr double kCalculixSecondsPerNodeIncrement = 2.7e-4;
 
 /// Writes the deck for the planned run `s` (fem::plan) of `model` under `load`.
 /// InputError naming the key for what the deck cannot model (beam.N ≠ 0,
 /// load.M0 ≠ 0, no speed) or a deck past kMaxCalculixAmplitudeRows.
 /// Throws what write_calculix_deck would refuse, before anything is written.
-void check_calculix_deck(const Model& model, const MovingLoad& load, const FemSetup& s,
-                         const FemOptions& o);
+void check_calculix_deck(const Model& model, const MovingLoad& load, const fem::FemSetup& s,
+                         const fem::FemOptions& o);
 
 /// fem.defect = foundation_damping_sign writes −c_d, foundation_stiffness
 /// k_s × kDefectStiffnessFactor (the gate's own tests). Without
 /// `section_forces` the deck writes displacements only (M and V not gated).
 CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& model, const MovingLoad& load,
-                                     const FemSetup& s, const FemOptions& o,
+                                     const fem::FemSetup& s, const fem::FemOptions& o,
                                      const std::string& title, bool section_forces = true);
 
-}  // namespace tbeam::fem
+/// The run information for the deck written (calculix_run_info.hpp): the
+/// load's start, the increment, the sampling window and output interval, the
+/// case's v and ω, and with `section_forces` which components are M and V.
+CalculixRunInfo calculix_run_info(const fem::FemSetup& s, const MovingLoad& load,
+                                  const CalculixDeckInfo& deck, bool section_forces);
+
+}  // namespace tbeam::interop

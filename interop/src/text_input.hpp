@@ -1,7 +1,7 @@
-// compare/src/text_input.hpp — what the readers of other codes' files share
-// (external.cpp: the tbeam FE-history CSV; calculix.cpp: ccx's .frd, .dat and
+// interop/src/text_input.hpp — what the readers of other codes' files share
+// (fe_history.cpp: the tbeam FE-history CSV; calculix_*.cpp: ccx's .frd, .dat and
 // deck): bounded lines, whole-cell numbers, and the history built from rows.
-// Private to the compare module.
+// Private to interop.
 #pragma once
 
 #include <array>
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "tbeam/compare/external.hpp"
+#include "tbeam/interop/fe_history.hpp"
 
-namespace tbeam::compare::detail {
+namespace tbeam::interop::detail {
 
 /// No line of these formats is near this long; /dev/zero is one endless line.
 inline constexpr std::size_t kMaxLine = 1 << 16;
@@ -43,4 +43,4 @@ using Rows = std::map<double, std::vector<std::array<double, 5>>>;
 /// a node given twice at one time is an InputError naming `path`.
 void fill_history(Rows& rows, const std::string& path, ExternalHistory& h);
 
-}  // namespace tbeam::compare::detail
+}  // namespace tbeam::interop::detail

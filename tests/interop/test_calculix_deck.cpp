@@ -1,4 +1,4 @@
-// The CalculiX deck (fem/calculix.hpp) read back as ccx would read it: the
+// The CalculiX deck (interop/calculix_deck.hpp) read back as ccx would read it: the
 // foundation's total stiffness and damping, the load's partition of unity and
 // position at every increment, ccx's 20-character number fields, and what the
 // deck refuses. (Running it through ccx is the `external` label's test.)
@@ -12,9 +12,10 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/reference_data.hpp"
-#include "tbeam/fem/calculix.hpp"
+#include "tbeam/interop/calculix_deck.hpp"
 
-namespace tbeam::fem {
+namespace tbeam::interop {
+using namespace tbeam::fem;
 namespace {
 
 struct Deck {
@@ -239,4 +240,4 @@ TEST(CalculixDeck, RefusesWhatItCannotModelNamingTheKey) {
 }
 
 }  // namespace
-}  // namespace tbeam::fem
+}  // namespace tbeam::interop

@@ -8,7 +8,7 @@
 
 #include "tbeam/core/error.hpp"
 
-namespace tbeam::compare::detail {
+namespace tbeam::interop::detail {
 
 bool bounded_getline(std::istream& in, std::string& line, const std::string& path, long lineno) {
   line.clear();
@@ -79,4 +79,4 @@ void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
   }
 }
 
-}  // namespace tbeam::compare::detail
+}  // namespace tbeam::interop::detail

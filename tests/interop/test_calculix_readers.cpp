@@ -1,4 +1,4 @@
-// The CalculiX readers (compare/calculix.hpp) on files written here in ccx's
+// The CalculiX readers (interop/calculix_results.hpp) on files written here in ccx's
 // own layouts (fixed-width .frd, .dat blocks, the deck's *NODE lines), and the
 // run-information file: values and signs come back, times snap to the
 // increment grid, and every malformed input is an InputError naming the file.
@@ -12,11 +12,11 @@
 #include <sstream>
 #include <string>
 
-#include "tbeam/compare/calculix.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/interop/calculix_results.hpp"
 
 using namespace tbeam;
-using namespace tbeam::compare;
+using namespace tbeam::interop;
 
 namespace {
 

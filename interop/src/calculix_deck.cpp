@@ -1,5 +1,6 @@
-// fem/src/calculix.cpp — the planned FE run as a CalculiX deck (calculix.hpp).
-#include "tbeam/fem/calculix.hpp"
+// interop/src/calculix_deck.cpp — the planned FE run as a CalculiX deck, and
+// the run information that reads its results back (calculix_deck.hpp).
+#include "tbeam/interop/calculix_deck.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -11,8 +12,15 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "tbeam/interop/calculix_format.hpp"
 
-namespace tbeam::fem {
+namespace tbeam::interop {
+
+using fem::BeamLayout;
+using fem::Domain;
+using fem::FemOptions;
+using fem::FemSetup;
+
 namespace {
 
 /// A number as ccx reads it: ccx takes the first 20 characters of a field and
@@ -104,7 +112,7 @@ void write_connectors(std::ostream& out, const char* type, const char* keyword, 
 void write_foundation(std::ostream& out, const Model& md, const BeamLayout& b, int n,
                       const FemOptions& o) {
   const auto trib = [&](int i) { return (i == 0 || i == n - 1) ? 0.5 * b.h : b.h; };
-  const Model fe = with_defect(md, o.defect);
+  const Model fe = fem::with_defect(md, o.defect);
   const double ks = fe.ks, cd = fe.cd;
   out << "** foundation: k_s and c_d times each node's tributary length\n";
   write_connectors(out, "SPRINGA", "SPRING", "ESPRING", n, n, [&](int i) { return ks * trib(i); });
@@ -112,7 +120,7 @@ void write_foundation(std::ostream& out, const Model& md, const BeamLayout& b, i
                    [&](int i) { return cd * trib(i); });
   out << "** absorbing layers: a(x) m times the tributary length, a = a_max s^3\n";
   write_connectors(out, "DASHPOTA", "DASHPOT", "EABSORB", n, 3 * n,
-                   [&](int i) { return absorbing_rate(b, i * b.h) * md.m * trib(i); });
+                   [&](int i) { return fem::absorbing_rate(b, i * b.h) * md.m * trib(i); });
 }
 
 /// Per loaded node: its hat function at x_L(t) × cos ωt × r(t) at every
@@ -227,7 +235,7 @@ FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) 
                                  o.element_order));
   o.element_order = 1;
   if (o.samples_per_period != 0) return o;
-  const FemSetup first = plan(md, L, o);
+  const FemSetup first = fem::plan(md, L, o);
   const double h = first.layout.h;
   if (L.omega > 0) {
     const double T = 2 * M_PI / L.omega;
@@ -291,4 +299,21 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const M
   return info;
 }
 
-}  // namespace tbeam::fem
+CalculixRunInfo calculix_run_info(const FemSetup& s, const MovingLoad& L,
+                                  const CalculixDeckInfo& deck, bool section_forces) {
+  CalculixRunInfo info;
+  info.x_start = s.layout.x_start;
+  info.dt = s.dt;
+  info.t_min = s.t_sample;
+  info.t_end = deck.t_end;
+  info.output_dt = static_cast<double>(deck.output_stride) * s.dt;
+  info.v = L.v;
+  info.omega = L.omega;
+  if (section_forces) {
+    info.M_component = calculix_force_name(kCalculixMoment);
+    info.V_component = calculix_force_name(kCalculixShear);
+  }
+  return info;
+}
+
+}  // namespace tbeam::interop

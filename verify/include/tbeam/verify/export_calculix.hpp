@@ -1,0 +1,32 @@
+// tbeam/verify/export_calculix.hpp — the FE run tbeam plans for a case, written
+// as a CalculiX deck DIR/NAME.inp with its run information NAME.tbeam.json
+// (interop/calculix_deck.hpp, calculix_run_info.hpp), so that `verify
+// --fe-results DIR/NAME.frd` reads ccx's results back (docs/external-codes.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tbeam/interop/calculix_deck.hpp"
+#include "tbeam/verify/resolved_case.hpp"
+
+namespace tbeam::verify {
+
+struct CalculixExport {
+  std::string deck_path, run_info_path;
+  interop::CalculixDeckInfo deck;
+  double dt = 0.0;                 ///< the deck's fixed increment [s]
+  std::vector<std::string> notes;  ///< where the deck's element differs from the case's model
+};
+
+/// The two files' paths in `dir`; InputError naming --name for a stem with '/'
+/// or a leading '.'.
+std::vector<std::string> calculix_export_files(const std::string& dir, const std::string& name);
+
+/// Plans the run (the export's options, interop::calculix_options), refuses
+/// what the deck cannot model before anything is created, then writes both
+/// files (each whole or not at all, core/output.hpp). `dir` is created.
+CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
+                               const std::string& name, bool section_forces);
+
+}  // namespace tbeam::verify

@@ -1,0 +1,68 @@
+// verify/src/export_calculix.cpp — a case's planned FE run as a CalculiX deck
+// and its run information (export_calculix.hpp).
+#include "tbeam/verify/export_calculix.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+
+#include "tbeam/core/error.hpp"
+#include "tbeam/core/output.hpp"
+#include "tbeam/interop/calculix_format.hpp"
+
+namespace tbeam::verify {
+namespace {
+
+/// A J written as m I/A to 4 or more digits is that J (its effect on Φ is far
+/// below the gate); a J further off is noted.
+constexpr double kRotaryInertiaNote = 1e-4;
+
+/// Where ccx's B31 is not the case's beam: k' and the rotary inertia.
+std::vector<std::string> element_notes(const Model& md) {
+  std::vector<std::string> notes;
+  if (md.kappa != interop::kCalculixB31Kappa)
+    notes.push_back(fmt::format(
+        "ccx's B31 is a Timoshenko beam with k' = {}, the case has k' = {}: add --set "
+        "beam.kappa={} (to export and verify) to judge the element against its own model form",
+        interop::kCalculixB31Kappa, md.kappa, interop::kCalculixB31Kappa));
+  const double rho_I = md.m * md.I / md.A;
+  if (std::abs(md.J - rho_I) > kRotaryInertiaNote * rho_I)
+    notes.push_back(fmt::format(
+        "the deck's rotary inertia is rho I = m I/A = {:.6g} kg m, the case has J = {:.6g} "
+        "({:+.2g} %): --set beam.J={} judges the element against its own",
+        rho_I, md.J, 100.0 * (md.J / rho_I - 1.0), format_exact(rho_I)));
+  return notes;
+}
+
+}  // namespace
+
+std::vector<std::string> calculix_export_files(const std::string& dir, const std::string& name) {
+  if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
+    throw InputError("--name", fmt::format("'{}': a file stem without '/' and not starting with "
+                                           "'.'",
+                                           name));
+  return {dir + "/" + name + ".inp", dir + "/" + name + ".tbeam.json"};
+}
+
+CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
+                               const std::string& name, bool section_forces) {
+  const auto files = calculix_export_files(dir, name);
+  const Model& md = rc.c.model;
+  const fem::FemOptions o = interop::calculix_options(md, rc.load, fem_options(rc.c));
+  const fem::FemSetup s = fem::plan(md, rc.load, o);
+  interop::check_calculix_deck(md, rc.load, s, o);  // refusals before anything is created
+  CalculixExport e{files[0], files[1], {}, s.dt, element_notes(md)};
+  std::filesystem::create_directories(dir);
+  write_output(e.deck_path, [&](std::ostream& out) {
+    e.deck = interop::write_calculix_deck(out, md, rc.load, s, o,
+                                          fmt::format("tbeam case {}", rc.c.name), section_forces);
+  });
+  const auto info = interop::calculix_run_info(s, rc.load, e.deck, section_forces);
+  write_output(e.run_info_path,
+               [&](std::ostream& out) { interop::write_calculix_run_info(out, info); });
+  return e;
+}
+
+}  // namespace tbeam::verify
