@@ -30,6 +30,7 @@ if(TBEAM_FUZZ)
   set(TBEAM_BUILD_BENCH OFF)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -57,10 +58,16 @@ if(TBEAM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(cli)
+include(cmake/install.cmake)
 if(TBEAM_SANITIZE)
   # cmake/warnings.cmake: these compile at -O0 in the sanitizer build
   set_target_properties(tbeam_casefile tbeam_verify tbeam PROPERTIES TBEAM_SANITIZE_O0 ON)
 endif()
+
+# The paper's rail as the tests and benchmarks build it (not installed).
+add_library(tbeam_test_support INTERFACE)
+target_include_directories(tbeam_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests/support)
+target_link_libraries(tbeam_test_support INTERFACE tbeam_core)
 
 if(TBEAM_BUILD_TESTS)
   enable_testing()

@@ -12,7 +12,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
-#include "tbeam/core/reference_data.hpp"
+#include "uic60_rail.hpp"
 
 using namespace tbeam;
 using namespace tbeam::analytic;

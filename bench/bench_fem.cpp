@@ -20,8 +20,8 @@
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
+#include "uic60_rail.hpp"
 
 using namespace tbeam;
 

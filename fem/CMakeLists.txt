@@ -4,7 +4,7 @@ find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
 add_library(tbeam_fem src/element.cpp src/beam.cpp src/newmark.cpp src/ida_solver.cpp src/first_order.cpp src/nvector_kernels.cpp src/options.cpp src/moving_load.cpp)
 add_library(tbeam::fem ALIAS tbeam_fem)
-target_include_directories(tbeam_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(tbeam_fem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${KLU_INCLUDE_DIR})
 target_link_libraries(tbeam_fem PUBLIC tbeam_core Eigen3::Eigen
   PRIVATE SUNDIALS::ida_shared SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared

@@ -8,6 +8,8 @@
 # once: `keys --markdown`, `figures` (CSV) and a three-run `converge` (run and --emit). A refactor that claims identical outputs shows
 # `diff -r` of two snapshots empty.
 set -uo pipefail
+# The off-terminal progress line appears after 10 s of a run: timing, not output.
+export TBEAM_PROGRESS=0
 out=${1:?usage: outputs-snapshot.sh DIR [TBEAM]}
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tbeam=$(realpath "${2:-$root/build/cli/tbeam}")

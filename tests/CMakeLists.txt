@@ -4,11 +4,14 @@ include(GoogleTest)
 function(tbeam_add_test name label)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tbeam_options)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tbeam_options tbeam_test_support)
   set_target_properties(${name} PROPERTIES TBEAM_SANITIZE_O0 ON)  # cmake/warnings.cmake
   target_compile_definitions(${name} PRIVATE
     TBEAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TBEAM_BINARY="$<TARGET_FILE:tbeam>")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # The plot scripts as the build tree holds them (verify/plots.hpp): a test
+  # executable is not beside them as tbeam is.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
+    ENVIRONMENT "TBEAM_PLOTS_DIR=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/tbeam/plots")
   if(label STREQUAL "unit")
     add_dependencies(tbeam_unit_tests ${name})
   endif()
@@ -28,6 +31,7 @@ add_subdirectory(interop)
 add_subdirectory(compare)
 add_subdirectory(verify)
 add_subdirectory(cli)
+add_subdirectory(package)
 
 # Every bundled case is a cross-validation: `tbeam verify CASE` must exit 0.
 # Cases tagged "long" (case.tags) also carry the label `long` and stay out of

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <exception>
 
+#include "nvector_kernels.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/fem/nvector_kernels.hpp"
 
 // SUNDIALS 6 and 7: 7 removed `realtype`, `SUNLS_SUCCESS` and
 // IDASetErrHandlerFn (errors go to a handler pushed on the context) and gave

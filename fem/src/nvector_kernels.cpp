@@ -1,9 +1,9 @@
 // Compiled replacements for SUNDIALS' serial N_Vector hot loops; see
-// tbeam/fem/nvector_kernels.hpp for why. Each kernel implements the operation
+// nvector_kernels.hpp for why. Each kernel implements the operation
 // as SUNDIALS' N_Vector documentation defines it (z may alias an input
 // wherever SUNDIALS allows it: every loop reads element i of all inputs
 // before it writes element i of the output).
-#include "tbeam/fem/nvector_kernels.hpp"
+#include "nvector_kernels.hpp"
 
 #include <nvector/nvector_serial.h>
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tbeam/core/reference_data.hpp"
+#include "uic60_rail.hpp"
 
 namespace tbeam::test {
 

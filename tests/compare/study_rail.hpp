@@ -2,7 +2,7 @@
 // under a constant 10 kN load at 200 m/s.
 #pragma once
 
-#include "tbeam/core/reference_data.hpp"
+#include "uic60_rail.hpp"
 
 namespace tbeam::test {
 

@@ -2,7 +2,7 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/model.hpp"
-#include "tbeam/core/reference_data.hpp"
+#include "uic60_rail.hpp"
 
 namespace {
 tbeam::Model rail() {

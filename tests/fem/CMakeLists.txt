@@ -3,3 +3,5 @@ tbeam_add_test(test_fem unit SOURCES test_element.cpp test_modal.cpp test_integr
 tbeam_add_test(test_fem_moving_load verification SOURCES test_moving_load.cpp LIBS tbeam_fem tbeam_analytic)
 tbeam_add_test(test_fem_nvector unit SOURCES test_nvector_kernels.cpp
   LIBS tbeam_fem SUNDIALS::nvecserial_shared)
+# The kernels are private to fem (their header includes SUNDIALS, which fem links privately).
+target_include_directories(test_fem_nvector PRIVATE ${PROJECT_SOURCE_DIR}/fem/src)

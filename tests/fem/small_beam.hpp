@@ -4,8 +4,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "uic60_rail.hpp"
 
 namespace tbeam::test {
 

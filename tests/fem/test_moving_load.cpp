@@ -10,8 +10,8 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/reference_data.hpp"
 #include "tbeam/fem/moving_load.hpp"
+#include "uic60_rail.hpp"
 
 using namespace tbeam;
 

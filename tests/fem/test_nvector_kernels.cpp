@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "tbeam/fem/nvector_kernels.hpp"
+#include "nvector_kernels.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/reference_data.hpp"
 #include "tbeam/interop/calculix_deck.hpp"
+#include "uic60_rail.hpp"
 
 namespace tbeam::interop {
 using namespace tbeam::fem;

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace tbeam::verify {
 
@@ -41,16 +42,29 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-const char* verify_plot_script() {
-  return TBEAM_VERIFY_PLOT_SCRIPT;
+std::string plots_dir() {
+  const char* env = std::getenv("TBEAM_PLOTS_DIR");
+  if (env && *env) return env;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path beside = (exe.parent_path() / TBEAM_PLOTS_FROM_BIN).lexically_normal();
+    if (fs::is_regular_file(beside / "verify_report.py", ec)) return beside.string();
+  }
+  return TBEAM_PLOTS_INSTALLED;
 }
 
-const char* paper_figures_script() {
-  return TBEAM_PLOT_SCRIPT;
+std::string verify_plot_script() {
+  return plots_dir() + "/verify_report.py";
 }
 
-const char* sweep_plot_script() {
-  return TBEAM_SWEEP_PLOT_SCRIPT;
+std::string paper_figures_script() {
+  return plots_dir() + "/paper_figures.py";
+}
+
+std::string sweep_plot_script() {
+  return plots_dir() + "/sweep_map.py";
 }
 
 }  // namespace tbeam::verify

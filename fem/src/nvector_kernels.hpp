@@ -1,4 +1,4 @@
-// tbeam/fem/nvector_kernels.hpp — compiled (-O2) replacements for the hot
+// fem/src/nvector_kernels.hpp — compiled (-O2) replacements for the hot
 // operations of SUNDIALS' serial N_Vector.
 //
 // Why: Debian 12's libsundials 6.4.1+dfsg1-3 is built without optimisation
