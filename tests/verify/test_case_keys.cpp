@@ -2,12 +2,15 @@
 // declarations; each declared range is enforced under the key's own name.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "tbeam/compare/options.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/fem/options.hpp"
 #include "tbeam/verify/case_keys.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 
@@ -134,35 +137,46 @@ TEST(CaseKeys, EveryModuleKeyRefusesAValueOutsideItsRangeNamingIt) {
 }
 
 // A declared default is the value the module uses: setting each key to its
-// stated default changes nothing in the options the run gets.
+// stated default changes no declared field of the options the run gets (every
+// field of each module's table, compared through the table: a field added to
+// a table is compared without this test naming it).
 TEST(CaseKeys, TheStatedDefaultIsTheDefault) {
   const auto base = verify::resolve(kCase, {});
-  const auto plain = verify::fem_options(base.c);
+  const auto fields = [](const verify::ResolvedCase& rc) {
+    auto o = verify::fem_options(rc.c);
+    std::vector<std::string> d = fem::options_table().differences(o);
+    for (auto& g : compare::gate_options_table().differences(verify::gate_options(rc.c)))
+      d.push_back(g);
+    for (auto& e : compare::external_options_table().differences(verify::external_options(rc.c)))
+      d.push_back(e);
+    return d;
+  };
+  const auto plain = fields(base);
   int checked = 0;
   for (const auto& k : verify::module_keys()) {
-    std::string value = k.default_text.substr(0, k.default_text.find(' '));
+    // A stated value is the whole default text, or a value and what it means
+    // ("0 (automatic: …)"); any other text says how the module chooses it.
+    const std::string& text = k.default_text;
+    const std::string value = text.substr(0, text.find(' '));
+    const std::string rest = text.substr(value.size());
     const bool numeric = k.kind == OptionKind::number || k.kind == OptionKind::integer;
     char* end = nullptr;
     std::strtod(value.c_str(), &end);
     if (numeric && (value.empty() || *end != '\0')) continue;  // chosen from the case
+    if (!rest.empty() && rest.rfind(" (automatic", 0) != 0) continue;
     const auto rc = verify::resolve(kCase, {k.key + "=" + value});
-    auto o = verify::fem_options(rc.c);
+    auto now = fields(rc);
     // An integrator's own key, given, chooses that integrator under "auto"
     // (AutoIntegratorFollowsTheKeysGiven): by design, not a changed default.
     for (const char* own : {"fem.rtol", "fem.atol", "fem.ida_linear_solver"})
       if (k.key == own) {
-        EXPECT_EQ(o.integrator, fem::Integrator::ida) << k.key;
-        o.integrator = plain.integrator;
+        EXPECT_EQ(verify::fem_options(rc.c).integrator, fem::Integrator::ida) << k.key;
+        now.erase(
+            std::remove_if(now.begin(), now.end(),
+                           [](const std::string& d) { return d.rfind("fem.integrator", 0) == 0; }),
+            now.end());
       }
-    const auto g = verify::gate_options(rc.c), g0 = verify::gate_options(base.c);
-    EXPECT_TRUE(
-        o.rtol == plain.rtol && o.periods == plain.periods &&
-        o.samples_per_period == plain.samples_per_period && o.rho_inf == plain.rho_inf &&
-        o.work_limit == plain.work_limit && o.x1_min == plain.x1_min && o.x1_max == plain.x1_max &&
-        o.dx1 == plain.dx1 && o.integrator == plain.integrator && o.defect == plain.defect &&
-        o.ida_linear_solver == plain.ida_linear_solver && g.tol == g0.tol && g.norm == g0.norm &&
-        g.window == g0.window && g.exclude_elements == g0.exclude_elements)
-        << k.key << " = " << value;
+    EXPECT_EQ(now, plain) << k.key << " = " << value;
     ++checked;
   }
   EXPECT_GE(checked, 16);
