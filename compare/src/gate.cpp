@@ -24,8 +24,8 @@ const char* to_string(Verdict v) {
 namespace {
 
 // The gated window must hold at least this share of each quantity's peak over
-// the whole window (measured on the bundled cases with the defaults: ≥ 0.55,
-// M of the constant load).
+// the whole window, else it holds only the far field (docs/verification.md,
+// the verdicts, gives what the bundled cases hold).
 constexpr double kMinGatedShare = 1e-2;
 
 /// The first non-finite value of `s`'s quantity k, as "<source> <q> is <v> at x1 = <x>".

@@ -328,7 +328,7 @@ std::string point_stem(int index) {
 
 /// The Slurm array script: one point per task; the time limit is the point
 /// timeout (plus the kill grace), else 4 × the largest predicted time + 5 min;
-/// memory ~1 kB per DOF (IDA's ~0.5 kB, measured, doubled) + 200 MB.
+/// memory ~1 kB per DOF (twice IDA's, docs/verification.md, work bounds) + 200 MB.
 std::string slurm_script(const nlohmann::json& m, const std::string& dir) {
   double worst = 0, dofs = 0;
   for (const auto& p : m["points"])

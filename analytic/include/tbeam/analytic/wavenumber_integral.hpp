@@ -25,10 +25,10 @@
 namespace tbeam::analytic {
 
 /// Work is bounded twice: by a deterministic budget of integrand evaluations
-/// times output points (the cost of the quadrature: measured ~20 ns each on
-/// the 2-core CI machine, so 2.5e8 is ~6 s; the paper case needs 3.2e6, the
-/// hardest tested case well under 1e8), and by wall-clock seconds as a backstop. Past either the
-/// integral throws NotChecked, which callers report as "not checked: …".
+/// times output points, and by wall-clock seconds as a backstop
+/// (docs/verification.md, work bounds, gives the cost per evaluation-point and
+/// what the cases need). Past either the integral throws NotChecked, which
+/// callers report as "not checked: …".
 struct WavenumberIntegralOptions {
   double rel_tol = 1e-11;             ///< target error relative to the response scale
   int series_terms = 8;               ///< T, terms of the tail subtracted in closed form

@@ -43,11 +43,10 @@ struct SteadyEvidence {
 
 /// The drift between the window's halves may use this share of Φ's and Ψ's
 /// tolerance: the gate judges discretisation error, so the uncertainty of the
-/// steady state itself must stay small beside it (a tenth of the budget).
-/// Measured on ccx (docs/external-codes.md): 1.8e-6 to 4.9e-5 for one-step
-/// runs, 2.4e-3 for a run restarted by a second *STEP. M and V, recovered
-/// forces with a node-crossing ripple that leaks into each half's fit
-/// (measured 2.7e-3 where Φ drifts 4.9e-5), may drift up to their tolerance.
+/// steady state itself must stay small beside it (a tenth of the budget). M
+/// and V, recovered forces with a node-crossing ripple that leaks into each
+/// half's fit, may drift up to their tolerance (docs/external-codes.md,
+/// steady-state evidence, gives the drifts measured on ccx).
 inline constexpr double kMaxDriftShareOfTolerance = 0.1;
 /// Each half of the fitted window needs this many samples for its own fit
 /// (3 unknowns A, Re Q, Im Q, and one to spare); fewer is "cannot judge".

@@ -4,11 +4,9 @@
 // A quantity passes when its `norm` (rel_max or rel_l2) on the gated window
 // (away from the load, or full) is ≤ its tolerance (options.hpp). Defaults
 // (case keys compare.*): 1 % for Φ, Ψ, M and V on the away window, with
-// exclude = 3 element lengths. Where the 1 % comes from: the FE model's
-// default-mesh error on the away window, measured over the bundled cases, is
-// ≤ 0.084 % for Φ and ≤ 0.51 % for V (v = 400 m/s), and ≤ 0.44 % for Φ over
-// --set variations of the paper case, load point included (docs); the
-// printed K is 2 % off at 200 m/s, so 1 % still separates right from wrong.
+// exclude = 3 element lengths: above the FE model's default-mesh error and
+// below the printed K's error, so that it separates right from wrong
+// (docs/verification.md, the gate, gives both).
 //
 // A verdict only from evidence (judge()): the gate says "cannot judge" —
 // never pass — when the test provides no quantity, the gated window holds no

@@ -64,10 +64,10 @@ struct MovingLoad {
   double omega = 0.0;  ///< circular frequency [rad/s]
 };
 
-/// Relative width of the refused band below a degenerate speed: with
-/// S = k'AG − N − m v², the closed form follows its smooth trend in S to ≤ 1e-9
-/// down to S/(k'AG − N) = 1e-7 and breaks down below 1e-8 (measured on the
-/// paper's rail, docs/theory.md); 1e-6 leaves a margin of 10.
+/// Relative width of the refused band below a degenerate speed: speeds with
+/// S = k'AG − N − m v² below this share of k'AG − N are refused, a margin
+/// above where the closed form breaks down (docs/theory.md, the limits tbeam
+/// refuses).
 inline constexpr double kDegenerateBand = 1e-6;
 
 /// Throws InputError naming `inputs`' most extreme member (largest |log10|x||)

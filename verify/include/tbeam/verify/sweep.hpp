@@ -33,8 +33,8 @@ inline const char* to_string(SweepWhat w) {
   return choice_name(kSweepWhat, w);
 }
 
-/// At most this many points: each is a process and three files, and even at
-/// the cheapest measured 1.4 s a point, 1e4 points are ~4 h on 2 cores.
+/// At most this many points: each is a process and three files (docs/sweeps.md
+/// gives what that many take).
 inline constexpr std::size_t kMaxSweepPoints = 10000;
 
 struct SweepRequest {
