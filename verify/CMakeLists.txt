@@ -1,4 +1,4 @@
-add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/process.cpp src/sweep_plan.cpp src/sweep_point.cpp src/sweep_collect.cpp src/sweep_files.cpp src/verification.cpp src/report.cpp src/study.cpp src/export_calculix.cpp
+add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/process.cpp src/sweep_plan.cpp src/sweep_points.cpp src/sweep_write.cpp src/sweep_point.cpp src/sweep_collect.cpp src/sweep_files.cpp src/verification.cpp src/report.cpp src/study.cpp src/export_calculix.cpp
                          src/plots.cpp)
 add_library(tbeam::verify ALIAS tbeam_verify)
 target_include_directories(tbeam_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
