@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
@@ -16,17 +17,19 @@ namespace tbeam::cli {
 
 namespace {
 
-/// History points must lie on the planned beam for the whole run.
-void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o) {
-  if (o.history_x.empty() && o.history_x1.empty()) return;
-  // every output time records every point: a few hundred points is a lot
+/// Every output time records every history point: a few hundred is a lot.
+void check_history_count(const fem::FemOptions& o) {
   constexpr std::size_t kMaxHistoryPoints = 1000;
   if (o.history_x.size() + o.history_x1.size() > kMaxHistoryPoints)
     throw InputError(o.history_x.size() >= o.history_x1.size() ? "--history-x" : "--history-x1",
                      fmt::format("{} history points; allowed at most {} (each is recorded at "
                                  "every output time of the run)",
                                  o.history_x.size() + o.history_x1.size(), kMaxHistoryPoints));
-  const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
+}
+
+/// History points must lie on the planned beam `s` for the whole run.
+void check_history_points(const ResolvedCase& rc, const fem::FemOptions& o,
+                          const fem::FemSetup& s) {
   const double L = s.layout.length, x0 = s.layout.x_start, run = rc.load.v * s.t_end;
   for (double x : o.history_x)
     if (!(x >= 0.0 && x <= L))
@@ -72,8 +75,20 @@ std::vector<double> point_list(const std::string& text, const char* field) {
   return out;
 }
 
-/// The case's FE options with the flags applied and checked; a window error
-/// names --x1 when the window came from it.
+/// `step()`, with an error of the window (fem.x1_*, fem.dx1) blamed on --x1
+/// when the window came from it.
+template <class Step>
+auto blaming_x1(const FemArgs& f, Step&& step) -> decltype(step()) {
+  try {
+    return step();
+  } catch (const InputError& e) {
+    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == "fem.dx1";
+    if (!f.x1.empty() && window) throw InputError("--x1", fmt::format("'{}': {}", f.x1, e.what()));
+    throw;
+  }
+}
+
+/// The case's FE options with the flags applied and checked (not yet planned).
 fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
   fem::FemOptions o = fem_options(rc.c);
   if (!f.x1.empty()) {
@@ -82,14 +97,7 @@ fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
     o.x1_max = x.back();
     o.dx1 = x.size() > 1 ? x[1] - x[0] : 1.0;
   }
-  try {
-    fem::check(o);
-    fem::plan(rc.c.model, rc.load, o);
-  } catch (const InputError& e) {
-    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == "fem.dx1";
-    if (!f.x1.empty() && window) throw InputError("--x1", fmt::format("'{}': {}", f.x1, e.what()));
-    throw;
-  }
+  blaming_x1(f, [&] { fem::check(o); });
   o.history_x = point_list(f.history_x, "--history-x");
   o.history_x1 = point_list(f.history_x1, "--history-x1");
   if (!f.history.empty() && o.history_x.empty() && o.history_x1.empty())
@@ -97,7 +105,7 @@ fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
   if (f.history.empty() && !(o.history_x.empty() && o.history_x1.empty()))
     throw InputError(o.history_x.empty() ? "--history-x1" : "--history-x",
                      "history points need --history FILE to be written to");
-  check_history_points(rc, o);
+  check_history_count(o);
   o.progress = progress_wanted();
   o.export_history = !f.export_history.empty();
   return o;
@@ -139,10 +147,8 @@ void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
 
 void announce_plan(const fem::FemSetup& s) {
   for (const auto& w : s.warnings) std::cerr << "tbeam: warning: " << w << '\n';
-  std::string why;  // the note of fem.integrator = auto, if it chose
-  for (const auto& n : s.notes)
-    if (n.rfind("fem.integrator = ", 0) == 0 && n.find("(auto)") != std::string::npos)
-      why = " — " + n;
+  // the note of fem.integrator = auto, if it chose
+  const fem::PlanEntry* chose = s.log.find(fem::PlanEntryKind::note, "fem.integrator");
   std::cerr << fmt::format(
       "tbeam: FE plan: {}, {} beam{}, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
       "~{:.1f} s of FE time{}\n",
@@ -152,21 +158,28 @@ void announce_plan(const fem::FemSetup& s) {
                                    : "moving",
       s.layout.element_order > 1 ? fmt::format(" of order-{} elements", s.layout.element_order)
                                  : "",
-      s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds, why);
+      s.work.dofs, s.work.steps, s.t_end, s.work.predicted_seconds,
+      chose ? " — " + chose->text : std::string());
 }
 
 bool progress_wanted() {
   const char* asked = std::getenv("TBEAM_PROGRESS");
-  if (asked) return std::string(asked) == "1";
-  return std::getenv("CI") == nullptr;
+  const bool wanted = asked ? std::string(asked) == "1" : std::getenv("CI") == nullptr;
+  // FE runs made through verify/ ask for progress by FemOptions::progress
+  // alone: they report to fem's default sink, this executable's.
+  if (wanted) fem::set_default_progress_sink(&terminal_progress());
+  return wanted;
 }
 
 int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_fem_outputs(a, f);
   const fem::FemOptions o = options_from_flags(rc, f);
-  announce_plan(fem::plan(rc.c.model, rc.load, o));  // before the run, not after it
-  const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o);
+  const fem::FemSetup s = blaming_x1(f, [&] { return fem::plan(rc.c.model, rc.load, o); });
+  check_history_points(rc, o, s);
+  announce_plan(s);  // before the run, not after it
+  const fem::FemResult r =
+      fem::run_moving_load(rc.c.model, rc.load, o, s, o.progress ? &terminal_progress() : nullptr);
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)
     t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),
@@ -178,7 +191,7 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   if (!f.export_history.empty()) write_exported_history(rc, r, f.export_history);
   t.write(a.csv);
   std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
-                           r.stats.steps, r.stats.integrator, r.stats.wall_seconds);
+                           r.stats.steps, to_string(r.stats.integrator), r.stats.wall_seconds);
   return 0;
 }
 

@@ -9,3 +9,9 @@ target_include_directories(tbeam_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(tbeam_fem PUBLIC tbeam_core Eigen3::Eigen
   PRIVATE SUNDIALS::ida_shared SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::nvecserial_shared ${KLU_LIBRARY} fmt::fmt tbeam_options)
+# The planner (fem/src/plan/: one file per rule family, plan() in planner.cpp)
+# and the run (moving_load.cpp: the observer, the drivers).
+target_sources(tbeam_fem PRIVATE
+  src/plan/scales.cpp src/plan/mesh.cpp src/plan/layers.cpp src/plan/time_rules.cpp
+  src/plan/limits.cpp src/plan/planner.cpp
+  src/observer.cpp src/wave_filter.cpp src/drive_newmark.cpp src/drive_ida.cpp)

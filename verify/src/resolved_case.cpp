@@ -137,9 +137,9 @@ std::string case_text(const Case& c, const std::vector<std::pair<std::string, st
 nlohmann::json fem_json(const fem::FemResult& r) {
   nlohmann::json j;
   const auto& s = r.stats;
-  j["integrator"] = s.integrator;
-  if (s.integrator == "ida") j["ida_linear_solver"] = s.ida_linear_solver;
-  if (s.integrator == "newmark") j["rho_inf"] = s.rho_inf;
+  j["integrator"] = to_string(s.integrator);
+  if (s.integrator == fem::Integrator::ida) j["ida_linear_solver"] = s.ida_linear_solver;
+  if (s.integrator == fem::Integrator::newmark) j["rho_inf"] = s.rho_inf;
   j["dofs"] = s.dofs;
   j["steps"] = s.steps;
   j["residual_evals"] = s.residual_evals;

@@ -56,9 +56,10 @@ std::vector<std::string> study_notes(const Study& s) {
   const auto& orders = s.orders;
   const StudyParameter param = s.param;
   std::vector<std::string> diagnostics;
-  const bool ida = !rows.empty() && rows.front().integrator == "ida";
-  const bool undamped_newmark =
-      !rows.empty() && rows.front().integrator == "newmark" && rows.front().rho_inf == 1.0;
+  const bool ida = !rows.empty() && rows.front().integrator == to_string(fem::Integrator::ida);
+  const bool undamped_newmark = !rows.empty() &&
+                                rows.front().integrator == to_string(fem::Integrator::newmark) &&
+                                rows.front().rho_inf == 1.0;
   for (int k = 0; k < kQuantities; ++k)
     for (std::size_t i = 0; i + 1 < rows.size(); ++i)
       if (rows[i].present[k] && orders[k][i] < 0) {

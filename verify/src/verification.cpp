@@ -240,7 +240,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
     r.fem = fem_json(res);
     r.fem["rtol"] = o.rtol;
     const int order = res.setup.layout.element_order;
-    r.source = fmt::format("tbeam fem ({}{}, {} DOFs, {} steps, {:.2f} s)", res.stats.integrator,
+    r.source = fmt::format("tbeam fem ({}{}, {} DOFs, {} steps, {:.2f} s)",
+                           to_string(res.stats.integrator),
                            order > 1 ? fmt::format(", order-{} elements", order) : "",
                            res.stats.dofs, res.stats.steps, res.stats.wall_seconds);
     r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,

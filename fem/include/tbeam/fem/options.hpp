@@ -13,8 +13,8 @@ namespace tbeam::fem {
 
 inline constexpr double kAuto = kAutomatic;  ///< "choose from the case"
 
-/// `automatic` ("auto") is Newmark, for the reasons moving_load.hpp states,
-/// reported in the run's notes; the run itself is always IDA or Newmark.
+/// `automatic` ("auto") is Newmark, for the reasons docs/fem.md ("Integrator")
+/// states, reported in the run's notes; the run itself is always IDA or Newmark.
 enum class Integrator { automatic, ida, newmark };
 inline constexpr Choice<Integrator> kIntegrators[] = {
     {"auto", Integrator::automatic}, {"ida", Integrator::ida}, {"newmark", Integrator::newmark}};
@@ -29,7 +29,7 @@ inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
 /// The mesh: `fixed` is one beam as long as the whole run (the load crosses
 /// it); `moving` keeps only the window's buffers and layers and follows the
 /// load, dropping elements behind it and adding them, at rest, ahead (whole
-/// elements at a time, so the matrices never change; moving_load.hpp);
+/// elements at a time, so the matrices never change; docs/fem.md);
 /// `auto` is `moving` unless the load stands still, fixed-point histories
 /// (FemOptions::history_x) are asked for, or fem.length is given.
 enum class Domain { automatic, moving, fixed };
@@ -95,23 +95,23 @@ struct FemOptions {
   int samples_per_period = 0;
   double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;
   /// Width σ (in element sizes h) of the moving-frame filter that removes the
-  /// mesh-scale wave trailing a fast load (moving_load.hpp); 0: off.
+  /// mesh-scale wave trailing a fast load (wave_filter.hpp); 0: off.
   double wave_filter = 0.7;
   Domain domain = Domain::automatic;
   /// A moving beam's rear zone (behind the window: rear buffer and layer) in
   /// elements this many times fem.h; 0: automatic (the rear waves' element size
-  /// over the window's, moving_load.hpp), 1: one element size throughout.
+  /// over the window's, plan.hpp), 1: one element size throughout.
   int coarse_factor = 0;
   /// The element (tbeam/fem/element.hpp): 1 Friedman–Kosmatka (2 nodes), 2 or
-  /// 3 Lagrange (3 or 4 nodes); 0: automatic (moving_load.hpp).
+  /// 3 Lagrange (3 or 4 nodes); 0: automatic (plan.hpp).
   int element_order = 0;
   Defect defect = Defect::none;
 
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
-  /// Progress on stderr: on a terminal one line updated in place, elsewhere a
-  /// line every kProgressSeconds (moving_load.hpp).
+  /// Progress reported to fem's default sink (progress.hpp; the executable's
+  /// writes to stderr).
   bool progress = false;
   /// Bench only: false runs IDA on SUNDIALS' own serial vector kernels
   /// instead of tbeam's compiled ones (nvector_kernels.hpp).

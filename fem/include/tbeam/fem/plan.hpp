@@ -1,0 +1,117 @@
+// tbeam/fem/plan.hpp — the plan of an FE run: every automatic choice made from
+// the case, with the reason for each (docs/fem.md, "The planner's rules").
+//
+// The defaults follow the PDE's own dispersion: the moving-frame wave numbers
+// p, roots of the symbol of the transformed eqs 5–6 (computed here from the
+// PDE, not taken from the closed-form solver), size the element (the shortest
+// wavelength or decay length), the buffers (the slowest spatial decay) and the
+// absorbing layers (the longest wavelength); the travel follows the decay
+// rate c_d/2m. The rules are pure functions (fem/src/plan/), called in order by
+// plan() (fem/src/plan/planner.cpp).
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "tbeam/core/model.hpp"
+#include "tbeam/fem/beam.hpp"
+#include "tbeam/fem/options.hpp"
+#include "tbeam/fem/plan_log.hpp"
+
+namespace tbeam::fem {
+
+/// Work caps: each bounds a count computed in floating point before anything
+/// is allocated, so no input overflows an integer or exhausts memory; past a
+/// cap the key that caused it is named with its allowed range (docs/fem.md,
+/// "Limits and cost"; the measured basis of each: "Measured basis of the
+/// planner's constants").
+inline constexpr double kMaxWindowPoints = 1e5;  ///< points of the x1 window
+inline constexpr double kMaxElements = 2e6;      ///< node spacings of the beam (memory)
+inline constexpr double kMaxSteps = 1e7;         ///< time steps of a run
+inline constexpr double kMaxExportRows = 2e7;    ///< rows (t, x, w, θ) of an exported history
+
+/// Relative level to which the steady field has decayed at a buffer's end and
+/// transients at the start of sampling (docs/fem.md, "Buffers and layers").
+inline constexpr double kDecayLevel = 1e-4;
+
+/// A run predicted longer than this [s] is announced with a warning.
+inline constexpr double kLongRunSeconds = 120.0;
+
+/// IDA on a moving beam shifts this many elements at once (it restarts after
+/// each shift; docs/fem.md, "Domain and grading").
+inline constexpr int kIdaShiftElements = 200;
+/// A graded beam's junction lies so far behind the window that the front's
+/// slowest-decaying wave falls by this factor over the way (docs/fem.md,
+/// "Domain and grading").
+inline constexpr double kJunctionAttenuation = 1e-2;
+/// ... and at least this far [m] (docs/fem.md, "Measured basis of the
+/// planner's constants").
+inline constexpr double kJunctionMinMargin = 20.0;
+/// The speed ratio β = v/c_shear above which the elements per wave grow as
+/// 1/(1 − β²) and the automatic element is the three-node one (docs/fem.md,
+/// "Element order and size"; "Measured basis of the planner's constants").
+inline constexpr double kSpeedAnchor = 0.55;
+/// The speed factor's bound, a guard for β → 1 (fem.work_limit refuses first).
+inline constexpr double kMaxSpeedFactor = 16.0;
+/// Orders ≥ 2: automatic node spacings per shortest wave (docs/fem.md,
+/// "Measured basis of the planner's constants").
+inline constexpr double kNodeSpacingsPerWave = 36.0;
+/// Orders ≥ 2: the power of the speed factor their node spacings per wave take
+/// (docs/fem.md, "Measured basis of the planner's constants").
+inline constexpr double kHigherOrderSpeedExponent = 0.25;
+/// Orders ≥ 2: the bound on the shortest wave's fixed-frame phase per step,
+/// max|p| v dt (docs/fem.md, "Measured basis of the planner's constants").
+inline constexpr double kPhasePerStep = 0.015;
+
+/// Predicted wall time per planned DOF-step [s] (DOFs × t_end/dt), two-node
+/// element (docs/fem.md, "Measured basis of the planner's constants").
+inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
+inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
+/// Order 2's cost per DOF-step over order 1's; order 3 is scaled from it by its
+/// nonzeros per row, 10 against 8 (docs/fem.md, "Measured basis of the
+/// planner's constants").
+inline constexpr double kOrder2CostFactor = 1.5;
+inline constexpr double seconds_per_planned_dof_step(Integrator integrator, int order = 1) {
+  const double base = integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
+                                                        : kSecondsPerPlannedDofStepIda;
+  return order == 1 ? base : base * kOrder2CostFactor * (order == 2 ? 1.0 : 10.0 / 8.0);
+}
+
+/// The moving-frame window x1 = x1_min, x1_min + dx1, … ≤ x1_max (checked).
+std::vector<double> window_points(const FemOptions& o);
+
+/// The plan's size and a predicted wall time (sweeps, `--dry-run`, the
+/// announcement before a run).
+struct PlannedWork {
+  double dofs = 0.0;
+  double steps = 0.0;  ///< t_end / dt: Newmark's count, IDA's order of magnitude
+  double predicted_seconds = 0.0;
+};
+
+/// The resolved run: every automatic choice made, with the reason for each.
+struct FemSetup {
+  BeamLayout layout;
+  double t_sample = 0.0;                    ///< sampling starts [s]
+  double t_end = 0.0;                       ///< last sample [s]
+  double sample_dt = 0.0;                   ///< between samples [s]
+  int samples_per_period = 0;               ///< resolved
+  double dt = 0.0;                          ///< Newmark step, a whole number per sample [s]
+  double deflection_scale = 0.0;            ///< |F0| β/(2k_s) + |M0| β²/k_s [m]
+  PlanLog log;                              ///< how each default was chosen, and the warnings
+  std::vector<std::string> notes;           ///< log's notes' texts, in order
+  std::vector<std::string> warnings;        ///< log's warnings' texts, in order
+  PlannedWork work;                         ///< planned DOFs, steps and the predicted FE time
+  Integrator integrator = Integrator::ida;  ///< the one that runs (never automatic)
+};
+
+/// The plan of the run of `options` on `model` under `load`. Throws InputError
+/// naming the key that makes the run impossible or too large.
+FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
+
+PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
+
+/// Moving-frame wave numbers p (roots of the PDE's symbol) used to size the run.
+std::vector<std::complex<double>> pde_wave_numbers(const Model& model, const MovingLoad& load);
+
+}  // namespace tbeam::fem

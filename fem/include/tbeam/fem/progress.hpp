@@ -1,0 +1,30 @@
+// tbeam/fem/progress.hpp — how an FE run reports its progress: to a sink the
+// caller passes (the executable's writes to the terminal, cli/progress.hpp);
+// fem/ itself writes nothing.
+#pragma once
+
+namespace tbeam::fem {
+
+/// Receives the model time an integration has reached. Called from the
+/// integrator's inner loop (every Newmark step, every IDA residual), so
+/// report() must be cheap; the sink decides what to show and how often.
+/// Reporting never changes a result.
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  /// The integration starts (the beam is built) and will end at model time t_end [s].
+  virtual void begin(double t_end) { (void)t_end; }
+  /// The integration has reached model time t [s].
+  virtual void report(double t) = 0;
+  /// The integration has ended normally (not called when it throws).
+  virtual void end() {}
+};
+
+/// The sink of runs that ask for progress (FemOptions::progress) without
+/// passing one (the three-argument run_moving_load); nullptr (the default):
+/// none. The executable sets its terminal sink here, so that runs made through
+/// verify/ report too. Set it before runs start, not while they run.
+void set_default_progress_sink(ProgressSink* sink);
+ProgressSink* default_progress_sink();
+
+}  // namespace tbeam::fem

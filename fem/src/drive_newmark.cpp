@@ -1,0 +1,23 @@
+#include "drivers.hpp"
+#include "tbeam/fem/newmark.hpp"
+
+namespace tbeam::fem {
+
+void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
+                 const std::vector<double>& outputs, Observer& observe, const Progress& progress,
+                 FemStats& stats) {
+  double due = beam.next_shift_time(0.0);
+  const NewmarkProblem problem{beam.M(), beam.C(), beam.K(),
+                               [&](double t, Vector& out) { beam.load_vector(t, out); },
+                               [&](double t, Vector& u, Vector& v, Vector& a) {
+                                 return shift_if_due(beam, t, due, {u.data(), v.data(), a.data()});
+                               }};
+  const auto st = integrate_newmark(
+      problem, {s.dt, outputs.back(), o.rho_inf}, outputs,
+      [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);
+  stats.rho_inf = o.rho_inf;
+  stats.steps = st.steps;
+  stats.residual_evals = st.load_evals;
+}
+
+}  // namespace tbeam::fem

@@ -1,0 +1,123 @@
+// plan(): the sequence of the planner's choices, each a rule of fem/src/plan/
+// that returns its value and what it says (docs/fem.md, "The planner's rules").
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "layers.hpp"
+#include "limits.hpp"
+#include "mesh.hpp"
+#include "scales.hpp"
+#include "tbeam/fem/plan.hpp"
+#include "time_rules.hpp"
+
+namespace tbeam::fem {
+
+using namespace planning;
+
+namespace {
+
+/// The integrator that runs: the one asked for, or for "auto" Newmark (noted;
+/// docs/fem.md, "Integrator").
+Decided<Integrator> chosen_integrator(const FemOptions& o) {
+  if (o.integrator != Integrator::automatic) return {o.integrator, {}};
+  Decided<Integrator> d{Integrator::newmark, {}};
+  d.log.note("fem.integrator",
+             "fem.integrator = \"newmark\" (auto): a planned step count, the moving domain's "
+             "shift at no cost, and the lower error per second on the paper's rail (docs/fem.md)");
+  return d;
+}
+
+/// The warning of a run predicted longer than kLongRunSeconds.
+PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int order) {
+  PlanLog log;
+  if (work.predicted_seconds > kLongRunSeconds)
+    log.warn(
+        "fem.work_limit",
+        fmt::format("a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps "
+                    "at the measured {:g} ns per planned DOF-step, {})",
+                    work.predicted_seconds, work.dofs, work.steps,
+                    seconds_per_planned_dof_step(integrator, order) * 1e9, to_string(integrator)));
+  return log;
+}
+
+}  // namespace
+
+FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
+  validate(md, L);
+  check(options);
+  PlanLog log;
+  FemOptions o = options;
+  o.integrator = take(chosen_integrator(options), log);
+  const Scales c = wave_scales(md, L);
+  const double deflection = deflection_scale(md, L);
+  const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
+  // The mesh and the lengths around the window.
+  const int order = take(element_order(o, c), log);
+  const double h = take(element_size(o, c, order), log);
+  const double hn = h / order;  // the node spacing: what the load crosses
+  const double front = take(buffer_length(c.decay_front, o.x1_max, "front"), log);
+  const double rear = take(buffer_length(c.decay_rear, -o.x1_min, "rear"), log);
+  const double La = take(absorb_length(o, c), log);
+  const double a_max = take(absorb_strength(o, md, La), log);
+  // The time grid.
+  const double t_travel = take(travel_time(o, md, L), log);
+  const Sampling samples = take(sampling(o, L, hn, T), log);
+  const double dt = take(time_step(o, md, L, c, order, hn, T), log);
+  check_time_step(o, md, L.v, dt, t_travel, samples.window_time, T);
+  const TimeGrid grid = take(time_grid(o, dt, t_travel, samples), log);
+  check_ramp_and_export(o, hn, samples.samples, grid.t_sample);
+  // The beam: fixed or moving (a moving one shifts by whole coarse elements), graded, its length.
+  const double x_start = La + rear;
+  const Grading zone = graded_zone(o, c, h, x_start);
+  const int shift =
+      take(domain_shift(o, L, h, L.v * grid.t_end, zone.length > 0 ? zone.factor : 1), log);
+  const bool moving = shift > 0;
+  const Grading graded = take(grading(o, zone, moving, h, x_start), log);
+  const double La_front = take(front_absorb_length(o, md, L, c, La, moving), log);
+  // A moving beam carries the load across one shift length (plus one element:
+  // Newmark shifts at the first step past the crossing, up to v dt late).
+  const double run = moving ? (shift + 1) * h : L.v * grid.t_end;
+  const double length = beam_length(o, La, La_front, rear, front, run);
+  const double elements = std::ceil(length / h - 1e-9);
+
+  FemSetup s;
+  s.integrator = o.integrator;
+  s.deflection_scale = deflection;
+  s.samples_per_period = samples.samples_per_period;
+  s.sample_dt = samples.sample_dt;
+  s.dt = grid.dt;
+  s.t_sample = grid.t_sample;
+  s.t_end = grid.t_end;
+  BeamLayout& b = s.layout;
+  b.h = h;
+  b.element_order = order;
+  b.absorb_length = La;
+  if (La_front < La) b.absorb_length_front = La_front;
+  b.absorb_strength = a_max;
+  b.ramp = ramp_time(o, t_travel);
+  b.linear_load_split = o.defect == Defect::linear_load_split;
+  b.x_start = x_start;
+  b.shift_elements = shift;
+  b.coarse_factor = graded.factor;
+  b.coarse_length = graded.length;
+  b.length = elements * h;
+  check_size_and_work(o, elements, length, b, s.t_end, s.dt);
+  s.work = planned_work(s, o.integrator);
+  log.append(long_run_warning(s.work, o.integrator, order));
+  s.notes = log.texts(PlanEntryKind::note);
+  s.warnings = log.texts(PlanEntryKind::warning);
+  s.log = std::move(log);
+  return s;
+}
+
+PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
+  PlannedWork w;
+  w.dofs = 2.0 * static_cast<double>(layout_nodes(s.layout));
+  w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
+  w.predicted_seconds =
+      w.dofs * w.steps * seconds_per_planned_dof_step(integrator, s.layout.element_order);
+  return w;
+}
+
+}  // namespace tbeam::fem

@@ -1,0 +1,143 @@
+#include "time_rules.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tbeam/core/error.hpp"
+
+namespace tbeam::fem::planning {
+
+Decided<double> travel_time(const FemOptions& o, const Model& md, const MovingLoad& L) {
+  if (!std::isnan(o.travel)) {
+    if (!(L.v > 0))
+      throw InputError("fem.travel",
+                       "needs load.v > 0 (give the time through fem.ramp and defaults)");
+    return {o.travel / L.v, {}};
+  }
+  Decided<double> d;
+  const double sigma = md.cd / (2 * md.m);
+  double t_travel;
+  if (sigma > 0) {
+    t_travel = std::log(1.0 / kDecayLevel) / sigma;
+  } else {
+    t_travel = 2.0;
+    d.log.warn("fem.travel",
+               "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
+  }
+  if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
+  d.log.note("fem.travel", fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
+                                       L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
+  d.value = t_travel;
+  return d;
+}
+
+Decided<Sampling> sampling(const FemOptions& o, const MovingLoad& L, double hn, double T) {
+  Decided<Sampling> d;
+  int spp = o.samples_per_period;
+  if (spp == 0) {
+    spp = 32;
+    // 16 per crossing: a sampling synchronous with node crossing only aliases
+    // ripple harmonics ≥ 16 of the crossing frequency, which are negligible.
+    if (T > 0 && L.v > 0) spp = std::max(spp, static_cast<int>(std::ceil(16.0 * T * L.v / hn)));
+    spp = std::min(spp, 4096);
+    d.log.note("fem.samples_per_period",
+               fmt::format("fem.samples_per_period = {}: at least 16 per element crossing", spp));
+  }
+  Sampling& s = d.value;
+  s.samples_per_period = spp;
+  s.samples = o.periods * spp;
+  s.window_time = T > 0 ? o.periods * T : (L.v > 0 ? 4.0 * hn / L.v : 0.0);
+  s.sample_dt = s.window_time > 0 ? s.window_time / s.samples : 0.0;
+  return d;
+}
+
+// Near a resonance the response is sensitive to frequency errors by ~1/ξ, and
+// Newmark's period error grows like (ω dt)²: (ω dt)²/ξ is kept fixed below
+// ξ = 0.1. The crossing criterion is not scaled: the sampling step (16 per
+// crossing, which the run takes whenever it is finer) already keeps the phase
+// error of any resolved wave small (docs/fem.md, "Travel, sampling and step").
+Decided<double> automatic_step(const Model& md, const MovingLoad& L, double hn, double T) {
+  Decided<double> d;
+  const double damping_factor = std::sqrt(std::clamp(md.xi() / 0.1, 0.05, 1.0));
+  double target = 1e300;
+  if (T > 0) target = std::min(target, T / 64 * damping_factor);
+  if (L.v > 0) target = std::min(target, hn / (4 * L.v));
+  if (target > 1e299) target = 1e-3 * damping_factor;
+  if (damping_factor < 1.0)
+    d.log.note("fem.dt", fmt::format("Newmark's T/64 scaled by sqrt(xi/0.1) = {:.3g} for the low "
+                                     "damping",
+                                     damping_factor));
+  if (md.xi() < 0.005)
+    d.log.warn("fem.dt",
+               "damping ratio below 0.005: the response near resonance is sensitive to the time "
+               "step; check convergence in fem.dt");
+  d.value = target;
+  return d;
+}
+
+Decided<double> phase_limited_step(const MovingLoad& L, const Scales& c, double dt) {
+  if (!(L.v > 0) || !(c.pmax > 0)) return {dt, {}};
+  const double limit = kPhasePerStep / (c.pmax * L.v);
+  if (!(limit < dt)) return {dt, {}};
+  Decided<double> d{limit, {}};
+  d.log.note("fem.dt",
+             fmt::format("Newmark's step {:.4g} s: max|p| v dt = {:g} for the element of order > "
+                         "1 (the shortest wave's phase per step)",
+                         limit, kPhasePerStep));
+  return d;
+}
+
+Decided<double> time_step(const FemOptions& o, const Model& md, const MovingLoad& L,
+                          const Scales& c, int order, double hn, double T) {
+  if (!std::isnan(o.dt)) return {o.dt, {}};
+  Decided<double> d = automatic_step(md, L, hn, T);
+  if (order > 1) d.value = take(phase_limited_step(L, c, d.value), d.log);
+  return d;
+}
+
+// The steady state inherits the time error of the travel's last decay time, so
+// the step is the run's, not only the sampling's. The automatic step is not
+// made coarser than the samples.
+Decided<TimeGrid> time_grid(const FemOptions& o, double dt, double t_travel, const Sampling& s) {
+  Decided<TimeGrid> d;
+  const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
+  if (interpolated && o.integrator == Integrator::newmark)
+    d.log.note("fem.dt",
+               fmt::format("fem.dt = {:.4g} s is coarser than the sample spacing {:.4g} s: "
+                           "Newmark interpolates the samples (cubic Hermite)",
+                           dt, s.sample_dt));
+  else if (!interpolated && s.sample_dt > 0)
+    dt = s.sample_dt / std::ceil(s.sample_dt / dt - 1e-9);
+  TimeGrid& g = d.value;
+  g.t_sample = std::ceil(t_travel / dt - 1e-9) * dt;
+  g.t_end = g.t_sample + (s.samples - 1) * s.sample_dt;
+  g.dt = dt;
+  return d;
+}
+
+double ramp_time(const FemOptions& o, double t_travel) {
+  return std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
+}
+
+std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
+  const int nsamples = o.periods * s.samples_per_period;
+  std::vector<double> outputs;
+  const double step_out = s.sample_dt > 0 ? s.sample_dt : s.dt;
+  if (!o.history_x.empty() || !o.history_x1.empty()) {
+    // on the travel step grid (Newmark observes only at its steps)
+    const long stride = std::max(1L, std::lround(step_out / s.dt));
+    for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
+      outputs.push_back(static_cast<double>(k) * s.dt);
+  }
+  for (int k = 0; k < nsamples; ++k) {
+    // On the Newmark grid when dt ≤ sample_dt (the plan makes t_sample and
+    // sample_dt whole numbers of steps); interpolated by Newmark otherwise.
+    outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
+    if (s.sample_dt == 0) break;
+  }
+  return outputs;
+}
+
+}  // namespace tbeam::fem::planning
