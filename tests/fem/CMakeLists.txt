@@ -3,3 +3,8 @@ tbeam_add_test(test_fem unit SOURCES test_element.cpp test_modal.cpp test_integr
 tbeam_add_test(test_fem_moving_load verification SOURCES test_moving_load.cpp LIBS tbeam_fem tbeam_analytic)
 tbeam_add_test(test_fem_nvector unit SOURCES test_nvector_kernels.cpp
   LIBS tbeam_fem SUNDIALS::nvecserial_shared)
+# The planner: its rules one at a time (fem/src/plan/, private headers) and
+# its stated properties on random valid cases.
+tbeam_add_test(test_fem_plan unit SOURCES test_plan_rules.cpp test_plan_properties.cpp
+  LIBS tbeam_fem)
+target_include_directories(test_fem_plan PRIVATE ${PROJECT_SOURCE_DIR}/fem/src)

@@ -155,79 +155,9 @@ TEST(FemInput, BadSettingsAreRefusedWithTheKeyNamed) {
       "fem.ida_linear_solver");
 }
 
-// The automatic h near the shear-wave speed: 60 elements per shortest wave up
-// to beta = v/c_shear = kSpeedAnchor, times (1 - beta0^2)/(1 - beta^2) above
-// (the rule and its measurements: moving_load.hpp). The expected h is the
-// rule's own arithmetic on the PDE's wave numbers; the plan must follow it,
-// and at speed also grade the rear and shorten the front layer.
-namespace {
-
-/// The documented speed factor max(1, (1 − β0²)/(1 − β²)), β = v/c_shear,
-/// β0 = kSpeedAnchor, and (in pmax) the largest |p| of the PDE's wave numbers.
-double documented_speed_factor(const Model& m, const MovingLoad& L, double& pmax) {
-  pmax = 0;
-  for (auto q : fem::pde_wave_numbers(m, L)) pmax = std::max(pmax, std::abs(q));
-  const double beta = L.v / m.shear_wave_speed(), b0 = fem::kSpeedAnchor;
-  return std::max(1.0, (1 - b0 * b0) / (1 - beta * beta));
-}
-
-}  // namespace
-
-TEST(FemPlan, MoreElementsPerWaveNearTheShearWaveSpeed) {
-  const Model m = rail(0.1);
-  fem::FemOptions o;
-  o.element_order = 1;  // the two-node element's rule (the automatic order: the next test)
-  auto planned_h = [&](double v, double& expected, fem::FemSetup& s) {
-    MovingLoad L = load(0.0);
-    L.v = v;
-    double pmax = 0;
-    const double factor = documented_speed_factor(m, L, pmax);
-    expected = std::min(0.1, 2 * M_PI / (60.0 * factor * pmax));
-    s = fem::plan(m, L, o);
-    return s.layout.h;
-  };
-  double expected = 0;
-  fem::FemSetup s;
-  const double h700 = planned_h(700, expected, s);
-  EXPECT_DOUBLE_EQ(h700, expected);  // beta = 0.5: 60 per wave
-  EXPECT_LT(700 / m.shear_wave_speed(), fem::kSpeedAnchor);
-  const double h1000 = planned_h(1000, expected, s);
-  EXPECT_DOUBLE_EQ(h1000, expected);
-  EXPECT_GT(1000 / m.shear_wave_speed(), fem::kSpeedAnchor);  // the factor applies: 1.45
-  EXPECT_GE(s.layout.coarse_factor, 2);
-  EXPECT_GT(s.layout.coarse_length, 0.0);
-  EXPECT_GT(s.layout.absorb_length_front, 0.0);
-  EXPECT_LT(s.layout.absorb_length_front, s.layout.absorb_length);
-}
-
-// Above kSpeedAnchor the automatic element is the three-node one: its h spans
-// 2 node spacings of 2π/(36 factor^(1/4) max|p|), and its step keeps max|p| v dt
-// within kPhasePerStep (the rules and their measurements: moving_load.hpp).
-// Below the anchor the automatic element stays the two-node one.
-TEST(FemPlan, TheThreeNodeElementAboveTheSpeedAnchor) {
-  const Model m = rail(0.1);
-  for (double v : {700.0, 1000.0, 1300.0}) {
-    MovingLoad L = load(0.0);
-    L.v = v;
-    double pmax = 0;
-    const double factor = documented_speed_factor(m, L, pmax);
-    const fem::FemSetup s = fem::plan(m, L, fem::FemOptions{});
-    if (v / m.shear_wave_speed() <= fem::kSpeedAnchor) {
-      EXPECT_EQ(s.layout.element_order, 1) << v;
-      continue;
-    }
-    EXPECT_EQ(s.layout.element_order, 2) << v;
-    EXPECT_DOUBLE_EQ(
-        s.layout.h,
-        2 * std::min(0.1, 2 * M_PI / (fem::kNodeSpacingsPerWave * std::pow(factor, 0.25) * pmax)))
-        << v;
-    EXPECT_LE(pmax * v * s.dt, fem::kPhasePerStep * (1 + 1e-12)) << v;
-    // and a graded moving beam of these elements: 2 (coarse + fine) + 1 nodes
-    EXPECT_GT(s.layout.coarse_length, 0.0) << v;
-    EXPECT_EQ(fem::layout_nodes(s.layout) % 2, 1) << v;
-  }
-}
-
+// The planner's rules and their stated properties (elements per shortest
+// wave, phase per step, decay over buffers and layers, the time grid) are
+// tests/fem/test_plan_rules.cpp and test_plan_properties.cpp (unit).
 TEST(FemPlan, CoarseNewmarkStepIsHonouredAndSaysSo) {
   // A fem.dt coarser than the sample spacing is kept (Newmark interpolates the
   // samples), with a note; the automatic step and finer user steps still divide
