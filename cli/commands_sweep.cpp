@@ -55,12 +55,12 @@ std::vector<std::string> map_axes(const std::string& map) {
 }
 
 int collect_and_print(const std::string& dir, const std::string& map) {
-  int code = 0;
+  verify::ExitCode code = verify::ExitCode::ok;
   std::vector<std::string> warnings;
   const std::string text = verify::collect_sweep(dir, map_axes(map), code, warnings);
   for (const auto& w : warnings) fmt::print(stderr, "tbeam: warning: {}\n", w);
   fmt::print("{}  results: {}/results.csv, results.json, report.md\n", text, dir);
-  return code;
+  return verify::code(code);
 }
 
 }  // namespace
@@ -105,7 +105,7 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
     fmt::print(stderr,
                "tbeam sweep: interrupted; the finished points are kept — run the same "
                "command again to go on\n");
-    return 130;
+    return verify::code(verify::ExitCode::interrupted);
   }
   return collect_and_print(dir, s.map);
 }
@@ -123,13 +123,14 @@ int cmd_sweep_point(const std::string& dir, const std::string& index_text, bool 
   run.stop = &g_stop;
   run.retry = retry;
   const auto r = verify::run_sweep_point(dir, manifest, index, run);
-  const std::string status = r.value("status", "");
-  if (status == "interrupted") return 130;  // nothing recorded: the point stays to do
-  if (status == "busy") {
+  const verify::SweepStatus status = verify::result_status(r);
+  if (status == verify::SweepStatus::interrupted)  // nothing recorded: the point stays to do
+    return verify::code(verify::ExitCode::interrupted);
+  if (status == verify::SweepStatus::busy) {
     fmt::print("point {}: being run by another process; left to it\n", index);
     return 0;
   }
-  fmt::print("point {}: {} ({:.1f} s)\n", index, status, r.value("wall_seconds", 0.0));
+  fmt::print("point {}: {} ({:.1f} s)\n", index, to_string(status), r.value("wall_seconds", 0.0));
   return 0;
 }
 

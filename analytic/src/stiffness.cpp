@@ -44,18 +44,6 @@ Matrix2c pair_matrix(const Coefficients& k, cplx pa, cplx pb, Formulation f) {
 
 }  // namespace
 
-Formulation parse_formulation(const std::string& name) {
-  if (name == "corrected") return Formulation::corrected;
-  if (name == "paper") return Formulation::paper;
-  throw InputError(
-      "analytic.formulation",
-      fmt::format("'{}' is not allowed; allowed values: \"corrected\", \"paper\"", name));
-}
-
-const char* to_string(Formulation f) {
-  return f == Formulation::paper ? "paper" : "corrected";
-}
-
 Matrix2c stiffness_front(const Coefficients& coef, cplx p2, cplx p4, Formulation f) {
   return pair_matrix(coef, p2, p4, f);  // eq (21)
 }

@@ -37,6 +37,18 @@ OptionInfo info(const char* key, OptionKind kind, const char* unit, const char* 
   return k;
 }
 
+/// analytic.formulation: its values and default from the one name table
+/// (core/formulation.hpp).
+OptionInfo formulation_key() {
+  const auto names = choice_names(kFormulations);
+  OptionInfo k =
+      option_info("analytic.formulation", kChoice, "",
+                  "the closed form: K+ and K- corrected, or eqs 21-22 as printed (theory.md)",
+                  quoted_list(names), fmt::format("\"{}\"", to_string(Case{}.formulation)));
+  k.choices = names;
+  return k;
+}
+
 const std::vector<OptionInfo>& own_keys() {
   static const std::vector<OptionInfo> keys = {
       info("case.name", kText, "", "free text, one line of printable characters", "", "\"\""),
@@ -74,9 +86,7 @@ const std::vector<OptionInfo>& own_keys() {
       info("load.omega_ratio", kNumber, "",
            "omega / omega_r(v), omega_r the lowest undamped resonance at v", "[0, inf)", "", {},
            "load.omega"),
-      info("analytic.formulation", kChoice, "",
-           "the closed form: K+ and K- corrected, or eqs 21-22 as printed (theory.md)",
-           "\"corrected\", \"paper\"", "\"corrected\"", {"corrected", "paper"}),
+      formulation_key(),
   };
   return keys;
 }
@@ -428,12 +438,7 @@ Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
     validate(m, probe);
     L.omega = std::numeric_limits<double>::quiet_NaN();
   }
-  const OptionInfo& formulation = *schema.find("analytic.formulation");
-  c.formulation = r.text(formulation.key).value_or(formulation.choices.front());
-  if (std::find(formulation.choices.begin(), formulation.choices.end(), c.formulation) ==
-      formulation.choices.end())
-    throw InputError(formulation.key, fmt::format("'{}' is not allowed; allowed values: {}",
-                                                  c.formulation, formulation.allowed));
+  if (const auto f = r.text("analytic.formulation")) c.formulation = parse_formulation(*f);
   // The modules' keys: typed here, range-checked by the module that owns them.
   for (std::size_t i = schema.own_count(); i < schema.keys().size(); ++i) {
     const OptionInfo& k = schema.keys()[i];

@@ -64,7 +64,7 @@ TEST(Case, MinimalCaseAndDefaults) {
   const auto c = parse(kMinimal);
   EXPECT_EQ(c.model.N, 0.0);
   EXPECT_EQ(c.load.M0, 0.0);
-  EXPECT_EQ(c.formulation, "corrected");
+  EXPECT_EQ(c.formulation, tbeam::Formulation::corrected);
   EXPECT_DOUBLE_EQ(c.model.xi(), 0.1);
   EXPECT_FALSE(c.has_omega_ratio());
   EXPECT_EQ(c.load.v, 200.0);  // integer accepted as a number
@@ -134,7 +134,7 @@ TEST(Case, AKeyDeclaredTwiceIsAProgrammingError) {
 TEST(Case, OverridesApplyInOrderAndBareWordsAreStrings) {
   const auto c = parse(kMinimal, {"load.v=100", "load.v=150.5", "analytic.formulation=paper"});
   EXPECT_EQ(c.load.v, 150.5);
-  EXPECT_EQ(c.formulation, "paper");
+  EXPECT_EQ(c.formulation, tbeam::Formulation::paper);
 }
 
 TEST(Case, ErrorMessageGivesTheAllowedRange) {

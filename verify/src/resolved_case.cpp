@@ -16,7 +16,7 @@ ResolvedCase resolve_case(Case c) {
   ResolvedCase rc;
   rc.c = std::move(c);
   rc.load = rc.c.load;
-  rc.formulation = analytic::parse_formulation(rc.c.formulation);
+  rc.formulation = rc.c.formulation;
   Model undamped = rc.c.model;
   undamped.cd = 0.0;
   const auto res = analytic::resonant_frequencies(undamped, rc.load.v);

@@ -27,7 +27,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// One row of the tidy table.
 struct Row {
   int index = 0;
-  std::string status = "not_run", integrator, message;
+  SweepStatus status = SweepStatus::not_run;
+  std::string integrator, message;
   std::map<std::string, std::string> values;  ///< case key → value text
   std::array<double, kQuantities> gated = {kNaN, kNaN, kNaN, kNaN}, tol = {kNaN, kNaN, kNaN, kNaN};
   double exit_code = kNaN, worst_ratio = kNaN, dofs = kNaN, steps = kNaN, planned_dofs = kNaN,
@@ -71,7 +72,7 @@ Row read_row(const std::string& dir, const nlohmann::json& m, const nlohmann::js
     return r;
   }
   const nlohmann::json& j = *found;
-  r.status = j.value("status", "not_run");
+  r.status = result_status(j);
   r.message = j.value("message", "");
   r.exit_code = number(j, "exit_code");
   r.wall = number(j, "wall_seconds");
@@ -116,7 +117,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& keys,
     o << ",worst_ratio,dofs,steps,planned_dofs,planned_steps,predicted_seconds,fe_seconds,"
          "wall_seconds,integrator,message\n";
     for (const auto& r : rows) {
-      o << r.index << ',' << r.status << ',' << num(r.exit_code);
+      o << r.index << ',' << to_string(r.status) << ',' << num(r.exit_code);
       for (const auto& k : keys) o << ',' << csv_cell(r.values.count(k) ? r.values.at(k) : "");
       for (double g : r.gated) o << ',' << num(g);
       o << ',' << num(r.worst_ratio) << ',' << num(r.dofs) << ',' << num(r.steps) << ','
@@ -133,7 +134,7 @@ nlohmann::json to_json(const nlohmann::json& m, const std::vector<std::string>& 
   nlohmann::json j = {{"case", m["case"]}, {"what", m["what"]}, {"keys", keys}, {"points", {}}};
   for (const auto& r : rows) {
     nlohmann::json p = {{"index", r.index},
-                        {"status", r.status},
+                        {"status", to_string(r.status)},
                         {"exit_code", opt(r.exit_code)},
                         {"values", r.values},
                         {"worst_ratio", opt(r.worst_ratio)},
@@ -153,10 +154,17 @@ nlohmann::json to_json(const nlohmann::json& m, const std::vector<std::string>& 
   return j;
 }
 
+/// Points per status, by status name (the summary lists them in name order).
 std::map<std::string, int> status_counts(const std::vector<Row>& rows) {
   std::map<std::string, int> n;
-  for (const auto& r : rows) ++n[r.status];
+  for (const auto& r : rows) ++n[to_string(r.status)];
   return n;
+}
+
+/// The points that did what was asked (passed, or --what fem: ran).
+int good_points(const std::vector<Row>& rows) {
+  return static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const Row& r) { return good(r.status); }));
 }
 
 /// The median of measured FE time over predicted, over the points that ran.
@@ -172,7 +180,7 @@ double median_cost_ratio(const std::vector<Row>& rows) {
 
 std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
   const auto n = status_counts(rows);
-  const int ok = (n.count("pass") ? n.at("pass") : 0) + (n.count("ok") ? n.at("ok") : 0);
+  const int ok = good_points(rows);
   double wall = 0;
   for (const auto& r : rows)
     if (std::isfinite(r.wall)) wall += r.wall;
@@ -184,9 +192,10 @@ std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
   return fmt::format(
       "sweep of {} ({}): {} points — {}; {} fraction {}/{} = {:.1f} %; {:.0f} s of point wall "
       "time{}\n",
-      m["case"].get<std::string>(), m["what"].get<std::string>(), rows.size(), counts,
-      m["what"] == "fem" ? "finished (FE only, nothing judged)" : "pass", ok, rows.size(),
-      100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall, cost);
+      m["case"].get<std::string>(), to_string(sweep_what(m)), rows.size(), counts,
+      sweep_what(m) == SweepWhat::fem ? "finished (FE only, nothing judged)" : "pass", ok,
+      rows.size(), 100.0 * ok / static_cast<double>(std::max<std::size_t>(1, rows.size())), wall,
+      cost);
 }
 
 std::string report(const nlohmann::json& m, const std::vector<std::string>& keys,
@@ -203,8 +212,9 @@ std::string report(const nlohmann::json& m, const std::vector<std::string>& keys
     for (const auto& k : keys) out += " " + (r.values.count(k) ? r.values.at(k) : "") + " |";
     std::string msg = r.message;
     std::replace(msg.begin(), msg.end(), '|', '/');
-    out += fmt::format(" {} | {:.3g} | {:.0f} | {:.0f} | {:.1f} | {:.1f} | {} |\n", r.status,
-                       r.worst_ratio, r.dofs, r.steps, r.wall, r.predicted, msg);
+    out +=
+        fmt::format(" {} | {:.3g} | {:.0f} | {:.0f} | {:.1f} | {:.1f} | {} |\n",
+                    to_string(r.status), r.worst_ratio, r.dofs, r.steps, r.wall, r.predicted, msg);
   }
   return out;
 }
@@ -230,7 +240,7 @@ void check_map_axes(const nlohmann::json& m, const std::vector<std::string>& map
 }
 
 std::string collect_sweep(const std::string& dir, const std::vector<std::string>& map_axes,
-                          int& exit_code, std::vector<std::string>& warnings) {
+                          ExitCode& exit_code, std::vector<std::string>& warnings) {
   const nlohmann::json m = read_manifest(dir);
   const auto keys = grid_keys(m);
   check_map_axes(m, map_axes);
@@ -251,9 +261,11 @@ std::string collect_sweep(const std::string& dir, const std::vector<std::string>
     if (!maps) warnings.push_back("sweep maps not rendered (" + shown + ")");
   }
   write_output(dir + "/report.md", [&](std::ostream& o) { o << report(m, keys, rows, maps); });
-  const auto n = status_counts(rows);
-  int good = (n.count("pass") ? n.at("pass") : 0) + (n.count("ok") ? n.at("ok") : 0);
-  exit_code = good == static_cast<int>(rows.size()) ? 0 : n.count("fail") ? 1 : 3;
+  const bool failed = std::any_of(rows.begin(), rows.end(),
+                                  [](const Row& r) { return r.status == SweepStatus::fail; });
+  exit_code = good_points(rows) == static_cast<int>(rows.size()) ? ExitCode::ok
+              : failed                                           ? ExitCode::gate_failed
+                                                                 : ExitCode::cannot_judge;
   return summary(m, rows);
 }
 

@@ -33,14 +33,17 @@ constexpr std::size_t kMaxManifestBytes = std::size_t{48} << 20;
 /// A point result holds the verify JSON of one run (~10 kB).
 constexpr std::size_t kMaxPointResultBytes = std::size_t{16} << 20;
 
-/// The statuses a point result can carry (docs/sweeps.md).
-const std::vector<std::string> kStatuses = {
-    "pass",     "fail",    "ok",        "bad_input",  "cannot_judge", "numerical_error",
-    "io_error", "crashed", "timed_out", "over_budget"};
-
 /// `what` at `field` is wrong: the problem as text.
 std::string wrong(const std::string& field, const std::string& what) {
   return fmt::format("\"{}\" {}", field, what);
+}
+
+/// "\"verify\" or \"fem\"": the names a field may hold.
+std::string one_of(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += fmt::format("{}\"{}\"", i == 0 ? "" : i + 1 == names.size() ? " or " : ", ", names[i]);
+  return out;
 }
 
 bool is_string_pair(const json& kv) {
@@ -105,8 +108,9 @@ std::string manifest_problem(const json& m) {
   if (m.value("tbeam_sweep", json()) != 1) return wrong("tbeam_sweep", "must be 1");
   for (const char* key : {"case", "points_file", "tbeam", "tbeam_id"})
     if (!m.contains(key) || !m[key].is_string()) return wrong(key, "must be a string");
-  if (!m.contains("what") || !(m["what"] == "verify" || m["what"] == "fem"))
-    return wrong("what", "must be \"verify\" or \"fem\"");
+  if (!m.contains("what") || !m["what"].is_string() ||
+      !find_choice(kSweepWhat, m["what"].get<std::string>()))
+    return wrong("what", "must be " + one_of(choice_names(kSweepWhat)));
   for (const char* key : {"point_timeout", "budget"})
     if (!m.contains(key) || !m[key].is_number() || !(m[key].get<double>() >= 0))
       return wrong(key, "must be a number >= 0");
@@ -151,19 +155,21 @@ std::string quantities_problem(const json& out, bool pass) {
 
 /// The status a result file may carry given how the child ended and what
 /// it wrote (sweep_point.cpp status_of): "" when consistent, else why not.
-std::string status_problem(const json& j, const std::string& status) {
+std::string status_problem(const json& j, SweepStatus status) {
   const json& code = j["exit_code"];
+  const int ok = verify::code(ExitCode::ok), gate_failed = verify::code(ExitCode::gate_failed);
   const json& out = j.contains("result") ? j["result"] : json();
   const std::string verdict =
       out.is_object() && out.contains("verdict") && out["verdict"].is_string()
           ? out["verdict"].get<std::string>()
           : "";
-  if (status == "pass" && !(code == 0 && verdict == "pass" && out.value("pass", json()) == true))
+  const bool pass = status == SweepStatus::pass;
+  if (pass && !(code == ok && verdict == "pass" && out.value("pass", json()) == true))
     return "says pass without an exit code 0 and a result whose verdict is pass";
-  if (status == "fail" && !(code == 1 && verdict == "fail"))
+  if (status == SweepStatus::fail && !(code == gate_failed && verdict == "fail"))
     return "says fail without an exit code 1 and a result whose verdict is fail";
-  if (status == "pass" || status == "fail") return quantities_problem(out, status == "pass");
-  if (status == "ok" && !(code == 0 && out.is_object()))
+  if (pass || status == SweepStatus::fail) return quantities_problem(out, pass);
+  if (status == SweepStatus::ok && !(code == ok && out.is_object()))
     return "says ok without an exit code 0 and a result";
   return "";
 }
@@ -231,6 +237,10 @@ json read_manifest(const std::string& dir) {
   return parse_manifest(*text, path);
 }
 
+SweepWhat sweep_what(const json& m) {
+  return find_choice(kSweepWhat, m["what"].get<std::string>()).value();
+}
+
 std::string file_stamp(const std::string& path) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
@@ -246,10 +256,10 @@ std::string point_result_problem(const json& j, const json& m, std::size_t index
     return wrong("index", "is not the point's");
   if (!j.contains("set") || j["set"] != point["set"])
     return "belongs to another point (its \"set\" differs)";
-  if (!j.contains("status") || !j["status"].is_string() ||
-      std::find(kStatuses.begin(), kStatuses.end(), j["status"].get<std::string>()) ==
-          kStatuses.end())
-    return wrong("status", "is not one of tbeam's point statuses");
+  const auto named = j.contains("status") && j["status"].is_string()
+                         ? parse_sweep_status(j["status"].get<std::string>())
+                         : std::nullopt;
+  if (!named || !recorded(*named)) return wrong("status", "is not one of tbeam's point statuses");
   if (!j.contains("exit_code") || !(j["exit_code"].is_null() || j["exit_code"].is_number_integer()))
     return wrong("exit_code", "must be an integer or null");
   if (!j.contains("message") || !j["message"].is_string())
@@ -266,19 +276,21 @@ std::string point_result_problem(const json& j, const json& m, std::size_t index
   if (const auto why = result_shape_problem(j.contains("result") ? j["result"] : json());
       !why.empty())
     return why;
-  const std::string status = j["status"].get<std::string>();
+  const SweepStatus status = *named;
+  const char* name = to_string(status);
   // What the point is decides what its result can be: a refused point only
   // bad_input, one over the budget only over_budget, a verify sweep's point
   // no "ok" (a --what fem result of the same case judged nothing).
-  if (point.contains("refused") && status != "bad_input")
-    return fmt::format("says {} for a point refused when planned", status);
-  if (point.value("over_budget", false) && !point.contains("refused") && status != "over_budget")
-    return fmt::format("says {} for a point over the budget", status);
-  const bool fem_only = m["what"] == "fem";
-  if (fem_only ? (status == "pass" || status == "fail" || status == "cannot_judge")
-               : status == "ok")
-    return fmt::format("says {}, which a --what {} sweep's point cannot be", status,
-                       m["what"].get<std::string>());
+  if (point.contains("refused") && status != SweepStatus::bad_input)
+    return fmt::format("says {} for a point refused when planned", name);
+  if (point.value("over_budget", false) && !point.contains("refused") &&
+      status != SweepStatus::over_budget)
+    return fmt::format("says {} for a point over the budget", name);
+  const SweepWhat what = sweep_what(m);
+  const bool judged = status == SweepStatus::pass || status == SweepStatus::fail ||
+                      status == SweepStatus::cannot_judge;
+  if (what == SweepWhat::fem ? judged : status == SweepStatus::ok)
+    return fmt::format("says {}, which a --what {} sweep's point cannot be", name, to_string(what));
   // Made by this sweep's build, from the other code's file as it is now.
   if (j.contains("result") && j.value("tbeam_id", "") != m["tbeam_id"].get<std::string>())
     return "was made by another tbeam build";

@@ -30,7 +30,7 @@ std::string stem(const std::string& dir, int index) {
 std::vector<std::string> point_command(const nlohmann::json& m, const nlohmann::json& p,
                                        const std::string& base, const std::string& out) {
   const std::string tbeam = m["tbeam"].get<std::string>();
-  if (m["what"] == "fem")
+  if (sweep_what(m) == SweepWhat::fem)
     return {tbeam, "fem", base + ".toml", "--csv", "/dev/null", "--json", out};
   std::vector<std::string> argv = {tbeam, "verify", base + ".toml", "--json", out};
   if (p.contains("fe_results")) {
@@ -56,31 +56,35 @@ std::string last_message(const std::string& log) {
 
 /// The status from how the child ended and what it wrote: a pass (or fail)
 /// only with a verify JSON that says so; an exit 0 without one is not a pass.
-std::string status_of(const ChildResult& c, const nlohmann::json& out, bool fem_only,
+SweepStatus status_of(const ChildResult& c, const nlohmann::json& out, bool fem_only,
                       std::string& why) {
-  if (c.timed_out) return "timed_out";
-  if (!c.started || !c.exited) return "crashed";
+  if (c.timed_out) return SweepStatus::timed_out;
+  if (!c.started || !c.exited) return SweepStatus::crashed;
   const std::string verdict = out.is_object() ? out.value("verdict", "") : "";
-  switch (c.exit_code) {
-    case 0:
-      if (fem_only ? out.is_object() : verdict == "pass") return fem_only ? "ok" : "pass";
+  const auto code = exit_code_of(c.exit_code);
+  if (!code) return SweepStatus::crashed;
+  switch (*code) {
+    case ExitCode::ok:
+      if (fem_only ? out.is_object() : verdict == "pass")
+        return fem_only ? SweepStatus::ok : SweepStatus::pass;
       why = "exit 0 without a result file that says so";
-      return "crashed";
-    case 1:
-      if (verdict == "fail") return "fail";
+      return SweepStatus::crashed;
+    case ExitCode::gate_failed:
+      if (verdict == "fail") return SweepStatus::fail;
       why = "exit 1 without a result file that says fail";
-      return "crashed";
-    case 2:
-      return "bad_input";
-    case 3:
+      return SweepStatus::crashed;
+    case ExitCode::bad_input:
+      return SweepStatus::bad_input;
+    case ExitCode::cannot_judge:
       return verdict == "cannot_judge" && out.value("error_kind", "") != "numerical_error"
-                 ? "cannot_judge"
-                 : "numerical_error";
-    case 4:
-      return "io_error";
-    default:
-      return "crashed";
+                 ? SweepStatus::cannot_judge
+                 : SweepStatus::numerical_error;
+    case ExitCode::io_error:
+      return SweepStatus::io_error;
+    case ExitCode::interrupted:
+      break;
   }
+  return SweepStatus::crashed;
 }
 
 /// The child's own --json output: its JSON, or null when it wrote none or
@@ -95,9 +99,8 @@ nlohmann::json read_child_json(const std::string& path) {
   }
 }
 
-nlohmann::json not_run(const nlohmann::json& p, const std::string& status,
-                       const std::string& message) {
-  return {{"index", p["index"]},  {"set", p["set"]},    {"status", status},
+nlohmann::json not_run(const nlohmann::json& p, SweepStatus status, const std::string& message) {
+  return {{"index", p["index"]},  {"set", p["set"]},    {"status", to_string(status)},
           {"exit_code", nullptr}, {"message", message}, {"wall_seconds", 0.0}};
 }
 
@@ -143,12 +146,12 @@ nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
   const ChildResult c = run_child(point_command(m, p, base, out), o);
   const nlohmann::json result = read_child_json(out);
   fs::remove(out);
-  if (c.stopped) return {{"status", "interrupted"}};
+  if (c.stopped) return {{"status", to_string(SweepStatus::interrupted)}};
   std::string why;
-  const std::string status = status_of(c, result, m["what"] == "fem", why);
+  const SweepStatus status = status_of(c, result, sweep_what(m) == SweepWhat::fem, why);
   return {{"index", index},
           {"set", p["set"]},
-          {"status", status},
+          {"status", to_string(status)},
           {"exit_code", c.exited ? nlohmann::json(c.exit_code) : nlohmann::json(nullptr)},
           {"signal", c.signal},
           {"wall_seconds", c.wall_seconds},
@@ -163,6 +166,12 @@ nlohmann::json run_child_point(const std::string& dir, const nlohmann::json& m,
 
 }  // namespace
 
+SweepStatus result_status(const nlohmann::json& result) {
+  // Every result here was written by run_sweep_point or read back checked
+  // (read_point_result): its status is one of the names.
+  return parse_sweep_status(result.at("status").get<std::string>()).value();
+}
+
 std::string executable_id(const std::string& path) {
   // A regular file only (the manifest's "tbeam" may name /dev/zero or a FIFO).
   InputFile file(path, "tbeam", true);
@@ -174,8 +183,7 @@ bool point_finished(const std::string& dir, const nlohmann::json& m, int index, 
   const auto found =
       read_point_result(stem(dir, index) + ".json", m, static_cast<std::size_t>(index), why);
   if (!found) return false;  // none, or not one of this point's: run the point (again)
-  const std::string status = (*found)["status"].get<std::string>();
-  return !(retry && (status == "timed_out" || status == "crashed" || status == "io_error"));
+  return !(retry && retried(result_status(*found)));
 }
 
 nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, int index,
@@ -187,7 +195,7 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
   const std::string base = stem(dir, index);
   for (const char* ext : {".json", ".toml", ".log", ".lock"}) require_own_file(base + ext);
   const PointLock lock(base + ".lock");
-  if (!lock.held()) return {{"status", "busy"}};
+  if (!lock.held()) return {{"status", to_string(SweepStatus::busy)}};
   if (point_finished(dir, m, index, opt.retry)) {
     std::string why;  // read again: the file may have gone since (then the point runs)
     if (const auto done =
@@ -196,10 +204,10 @@ nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& m, 
   }
   nlohmann::json r;
   if (p.contains("refused")) {
-    r = not_run(p, "bad_input", p["refused"]["message"].get<std::string>());
+    r = not_run(p, SweepStatus::bad_input, p["refused"]["message"].get<std::string>());
   } else if (p.value("over_budget", false)) {
     r = not_run(
-        p, "over_budget",
+        p, SweepStatus::over_budget,
         fmt::format("predicted {:.0f} s, over --budget {} s",
                     p["planned"]["predicted_seconds"].get<double>(), m["budget"].get<double>()));
   } else {
@@ -234,13 +242,14 @@ int run_sweep_local(const std::string& dir, const SweepRunOptions& opt) {
       try {
         const auto r = run_sweep_point(dir, m, index, opt);
         std::lock_guard<std::mutex> lock(mu);
-        const std::string status = r.value("status", "");
-        if (status == "interrupted") continue;
-        ran += status != "busy";
+        const SweepStatus status = result_status(r);
+        if (status == SweepStatus::interrupted) continue;
+        ran += status != SweepStatus::busy;
         if (opt.progress)
-          fmt::print(stderr, "tbeam sweep: point {} {} ({:.1f} s) — {}/{} done this run\n", index,
-                     status == "busy" ? "is being run by another process" : status,
-                     r.value("wall_seconds", 0.0), ran, todo.size());
+          fmt::print(
+              stderr, "tbeam sweep: point {} {} ({:.1f} s) — {}/{} done this run\n", index,
+              status == SweepStatus::busy ? "is being run by another process" : to_string(status),
+              r.value("wall_seconds", 0.0), ran, todo.size());
       } catch (...) {
         std::lock_guard<std::mutex> lock(mu);
         if (!error) error = std::current_exception();

@@ -30,16 +30,16 @@
 #include <string>
 
 #include "tbeam/analytic/wave_numbers.hpp"
+#include "tbeam/core/formulation.hpp"
 
 namespace tbeam::analytic {
 
 using Matrix2c = Eigen::Matrix2cd;
 
-enum class Formulation { corrected, paper };
-
-/// "corrected" or "paper"; anything else throws InputError("analytic.formulation").
-Formulation parse_formulation(const std::string& name);
-const char* to_string(Formulation f);
+/// The formulation and its names (core/formulation.hpp: one name table).
+using tbeam::Formulation;
+using tbeam::parse_formulation;
+using tbeam::to_string;
 
 /// K⁺ of the front half-beam from its two roots (order irrelevant), eq (21).
 Matrix2c stiffness_front(const Coefficients& coef, cplx p2, cplx p4, Formulation f);

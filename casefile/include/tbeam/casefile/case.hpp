@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/core/formulation.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/options.hpp"
 
@@ -39,7 +40,7 @@ struct Case {
   /// ω / ω_r(v), ω_r the lowest resonant frequency of the undamped system at
   /// speed v; NaN when load.omega was given. The driver resolves it.
   double omega_ratio = std::numeric_limits<double>::quiet_NaN();
-  std::string formulation = "corrected";  ///< "corrected" or "paper"
+  Formulation formulation = Formulation::corrected;  ///< analytic.formulation
   /// The modules' keys as given (full key → number or text), typed here,
   /// range-checked by the module that declared them.
   OptionValues options;

@@ -105,6 +105,23 @@ const char* choice_name(const Choice<E> (&choices)[N], E value) {
 /// "\"ida\", \"newmark\"".
 std::string quoted_list(const std::vector<std::string>& names);
 
+/// The value named `name` in `choices`, or nullopt (a file read back names
+/// one, or is not what tbeam wrote).
+template <class E, std::size_t N>
+std::optional<E> find_choice(const Choice<E> (&choices)[N], const std::string& name) {
+  for (const auto& c : choices)
+    if (name == c.name) return c.value;
+  return std::nullopt;
+}
+
+/// The names of a choice table, in its order (a flag's allowed values).
+template <class E, std::size_t N>
+std::vector<std::string> choice_names(const Choice<E> (&choices)[N]) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.emplace_back(c.name);
+  return names;
+}
+
 /// The value named `name` among [first, last); InputError(field) naming the
 /// allowed values otherwise.
 template <class E>

@@ -22,6 +22,8 @@
 #include <vector>
 
 #include "tbeam/core/options.hpp"
+#include "tbeam/verify/exit_code.hpp"
+#include "tbeam/verify/sweep_status.hpp"
 
 namespace tbeam::verify {
 
@@ -32,6 +34,8 @@ inline constexpr Choice<SweepWhat> kSweepWhat[] = {{"verify", SweepWhat::verify}
 inline const char* to_string(SweepWhat w) {
   return choice_name(kSweepWhat, w);
 }
+/// The manifest's "what" (read_manifest checked it is one of kSweepWhat).
+SweepWhat sweep_what(const nlohmann::json& manifest);
 
 /// At most this many points: each is a process and three files, and even at
 /// the cheapest measured 1.4 s a point, 1e4 points are ~4 h on 2 cores.
@@ -93,7 +97,8 @@ bool point_finished(const std::string& dir, const nlohmann::json& manifest, int 
 /// another process is running (its lock file is held) is left to it. When
 /// *stop becomes true, or the child is stopped from outside, no result is
 /// written (the point stays to do). Returns the result, or an object with
-/// only "status": "interrupted" or "busy" when nothing was recorded.
+/// only "status": "interrupted" or "busy" when nothing was recorded
+/// (result_status reads either).
 nlohmann::json run_sweep_point(const std::string& dir, const nlohmann::json& manifest, int index,
                                const SweepRunOptions& options = {});
 
@@ -104,13 +109,17 @@ int run_sweep_local(const std::string& dir, const SweepRunOptions& options);
 /// results of two tbeam builds are never mixed in one sweep.
 std::string executable_id(const std::string& path);
 
+/// The status of a result run_sweep_point returned.
+SweepStatus result_status(const nlohmann::json& result);
+
 /// The outputs of a sweep directory from its finished points, whatever ran
 /// them: results.csv, results.json, report.md and the maps over `map_axes`
 /// (two case keys of the grid; empty: the first two). Returns the text
-/// summary; `exit_code` gets 0 (every point passed), 1 (a point failed the
-/// gate) or 3 (a point could not be judged, failed to run, or is missing).
+/// summary; `exit_code` gets ok (every point passed), gate_failed (a point
+/// failed the gate) or cannot_judge (a point could not be judged, failed to
+/// run, or is missing).
 std::string collect_sweep(const std::string& dir, const std::vector<std::string>& map_axes,
-                          int& exit_code, std::vector<std::string>& warnings);
+                          ExitCode& exit_code, std::vector<std::string>& warnings);
 
 /// Throws InputError("--map", …) unless each of `map_axes` is a key of the
 /// sweep's points (checked before a sweep runs, and by collect_sweep).
