@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 
 namespace tbeam::analytic {
 namespace {
@@ -176,7 +177,7 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
                                              const WavenumberIntegralOptions& opt) {
   validate(model, load);
   if (!(model.cd > 0.0))
-    throw InputError("foundation.cd",
+    throw InputError(keys::kFoundationCd,
                      "the wavenumber integral needs damping > 0 (poles on the real axis "
                      "otherwise); allowed range (0, inf)");
   if (opt.series_terms < 2 || opt.series_terms > 16)

@@ -14,6 +14,7 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/input.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/text.hpp"
 
@@ -26,10 +27,11 @@ constexpr auto kChoice = OptionKind::choice;
 
 /// The keys this module reads itself (the model, the load, the case's
 /// names): key, kind, unit, help, allowed, default (empty: required), choices,
-/// exclusive_with. Their ranges are checked by core's validate() and below;
-/// `allowed` states them for errors and the reference.
+/// exclusive_with. Names and fixed ranges come from core/model_keys.hpp; the
+/// ranges are checked by core's validate() and below, `allowed` states them
+/// for errors and the reference.
 OptionInfo info(const char* key, OptionKind kind, const char* unit, const char* help,
-                const char* allowed, const char* default_text,
+                const std::string& allowed, const char* default_text,
                 std::vector<std::string> choices = {}, const char* exclusive_with = "") {
   OptionInfo k = option_info(key, kind, unit, help, allowed, default_text);
   k.choices = std::move(choices);
@@ -37,12 +39,17 @@ OptionInfo info(const char* key, OptionKind kind, const char* unit, const char* 
   return k;
 }
 
+/// A declared range as the reference and errors print it.
+std::string range(const char* key) {
+  return keys::range_of(key).text();
+}
+
 /// analytic.formulation: its values and default from the one name table
 /// (core/formulation.hpp).
 OptionInfo formulation_key() {
   const auto names = choice_names(kFormulations);
   OptionInfo k =
-      option_info("analytic.formulation", kChoice, "",
+      option_info(keys::kAnalyticFormulation, kChoice, "",
                   "the closed form: K+ and K- corrected, or eqs 21-22 as printed (theory.md)",
                   quoted_list(names), fmt::format("\"{}\"", to_string(Case{}.formulation)));
   k.choices = names;
@@ -50,45 +57,49 @@ OptionInfo formulation_key() {
 }
 
 const std::vector<OptionInfo>& own_keys() {
-  static const std::vector<OptionInfo> keys = {
-      info("case.name", kText, "", "free text, one line of printable characters", "", "\"\""),
-      info("case.description", kText, "", "free text, one line of printable characters", "",
+  static const std::vector<OptionInfo> declared = {
+      info(keys::kCaseName, kText, "", "free text, one line of printable characters", "", "\"\""),
+      info(keys::kCaseDescription, kText, "", "free text, one line of printable characters", "",
            "\"\""),
-      info("case.tags", kText, "",
+      info(keys::kCaseTags, kText, "",
            "free text; \"long\" keeps the case out of the default CTest run", "", "\"\""),
-      info("beam.E", kNumber, "Pa", "Young's modulus", "(0, inf)", ""),
-      info("beam.G", kNumber, "Pa", "shear modulus", "(0, inf)", "", {}, "beam.nu"),
-      info("beam.nu", kNumber, "", "Poisson ratio, G = E/(2(1+nu))", "(-1, 0.5]", "", {}, "beam.G"),
-      info("beam.A", kNumber, "m^2", "cross-section area", "(0, inf)", ""),
-      info("beam.I", kNumber, "m^4", "second moment of area", "(0, inf)", ""),
-      info("beam.kappa", kNumber, "", "shear coefficient k'", "(0, inf)", ""),
-      info("beam.m", kNumber, "kg/m", "mass per length", "(0, inf)", ""),
-      info("beam.J", kNumber, "kg m", "rotary inertia per length", "[0, inf)", "m I/A"),
-      info("beam.N", kNumber, "N", "axial force, compression > 0",
+      info(keys::kBeamE, kNumber, "Pa", "Young's modulus", range(keys::kBeamE), ""),
+      info(keys::kBeamG, kNumber, "Pa", "shear modulus", range(keys::kBeamG), "", {},
+           keys::kBeamNu),
+      info(keys::kBeamNu, kNumber, "", "Poisson ratio, G = E/(2(1+nu))", range(keys::kBeamNu), "",
+           {}, keys::kBeamG),
+      info(keys::kBeamA, kNumber, "m^2", "cross-section area", range(keys::kBeamA), ""),
+      info(keys::kBeamI, kNumber, "m^4", "second moment of area", range(keys::kBeamI), ""),
+      info(keys::kBeamKappa, kNumber, "", "shear coefficient k'", range(keys::kBeamKappa), ""),
+      info(keys::kBeamM, kNumber, "kg/m", "mass per length", range(keys::kBeamM), ""),
+      info(keys::kBeamJ, kNumber, "kg m", "rotary inertia per length", range(keys::kBeamJ),
+           "m I/A"),
+      info(keys::kBeamN, kNumber, "N", "axial force, compression > 0",
            "below N_cr = 2 sqrt(k_s EI) - k_s EI/(k'AG), buckling on the foundation (theory.md)",
            "0"),
-      info("foundation.ks", kNumber, "N/m^2", "foundation stiffness", "(0, inf)", ""),
-      info("foundation.xi", kNumber, "", "damping ratio c_d/(2 sqrt(m k_s))", "[0, inf)", "", {},
-           "foundation.cd"),
-      info("foundation.cd", kNumber, "N s/m^2", "viscous damping", "[0, inf)", "", {},
-           "foundation.xi"),
-      info("load.F0", kNumber, "N", "force amplitude, +y",
+      info(keys::kFoundationKs, kNumber, "N/m^2", "foundation stiffness",
+           range(keys::kFoundationKs), ""),
+      info(keys::kFoundationXi, kNumber, "", "damping ratio c_d/(2 sqrt(m k_s))",
+           range(keys::kFoundationXi), "", {}, keys::kFoundationCd),
+      info(keys::kFoundationCd, kNumber, "N s/m^2", "viscous damping", range(keys::kFoundationCd),
+           "", {}, keys::kFoundationXi),
+      info(keys::kLoadF0, kNumber, "N", "force amplitude, +y",
            "0 or a magnitude in [1e-200, 1e200]; an FE run needs a static deflection scale in "
            "[1e-150, 1e150] m",
            ""),
-      info("load.M0", kNumber, "N m", "couple amplitude, in the sense of +Psi",
+      info(keys::kLoadM0, kNumber, "N m", "couple amplitude, in the sense of +Psi",
            "0 or a magnitude in [1e-200, 1e200]", "0"),
-      info("load.v", kNumber, "m/s", "speed",
+      info(keys::kLoadV, kNumber, "m/s", "speed",
            "[0, v_s sqrt(1 - 1e-6)), v_s the lower of the shear-wave and bar speeds (theory.md)",
            ""),
-      info("load.omega", kNumber, "rad/s", "circular frequency", "[0, inf)", "", {},
-           "load.omega_ratio"),
-      info("load.omega_ratio", kNumber, "",
-           "omega / omega_r(v), omega_r the lowest undamped resonance at v", "[0, inf)", "", {},
-           "load.omega"),
+      info(keys::kLoadOmega, kNumber, "rad/s", "circular frequency", range(keys::kLoadOmega), "",
+           {}, keys::kLoadOmegaRatio),
+      info(keys::kLoadOmegaRatio, kNumber, "",
+           "omega / omega_r(v), omega_r the lowest undamped resonance at v",
+           range(keys::kLoadOmegaRatio), "", {}, keys::kLoadOmega),
       formulation_key(),
   };
-  return keys;
+  return declared;
 }
 
 /// The keys of a case: this module's, then the modules' (`module_keys`).
@@ -368,77 +379,78 @@ class Reader {
   const Schema& schema_;
 };
 
-void require_range(const std::string& key, double x, double lo, double hi, bool lo_open,
-                   bool hi_open) {
-  const bool ok = (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
-  if (!ok)
-    throw InputError(key,
-                     fmt::format("{} is out of range; allowed range {}{}, {}{}", format_exact(x),
-                                 lo_open ? "(" : "[", lo, hi, hi_open ? ")" : "]"));
+/// `x` within `key`'s declared range (core/model_keys.hpp).
+void require_range(const char* key, double x) {
+  const Interval& r = keys::range_of(key);
+  if (!r.contains(x))
+    throw InputError(
+        key, fmt::format("{} is out of range; allowed range {}", format_exact(x), r.text()));
 }
 
 Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
   Reader r(flat, schema);
   Case c;
   c.source = origin;
-  c.name = r.text("case.name").value_or("");
-  c.description = r.text("case.description").value_or("");
-  c.tags = r.text("case.tags").value_or("");
+  c.name = r.text(keys::kCaseName).value_or("");
+  c.description = r.text(keys::kCaseDescription).value_or("");
+  c.tags = r.text(keys::kCaseTags).value_or("");
 
   Model& m = c.model;
-  m.E = r.required("beam.E");
-  require_range("beam.E", m.E, 0, INFINITY, true, true);
-  auto [g_kind, g_value] = r.one_of("beam.G", "beam.nu");
+  m.E = r.required(keys::kBeamE);
+  require_range(keys::kBeamE, m.E);
+  auto [g_kind, g_value] = r.one_of(keys::kBeamG, keys::kBeamNu);
   if (g_kind == 0) {
     m.G = g_value;
   } else {
-    require_range("beam.nu", g_value, -1.0, 0.5, true, false);
+    require_range(keys::kBeamNu, g_value);
     m.G = m.E / (2.0 * (1.0 + g_value));
-    require_finite_derived("G = E/(2(1+nu))", m.G, {{"beam.E", m.E}, {"beam.nu", 1.0 + g_value}},
-                           true);
+    require_finite_derived("G = E/(2(1+nu))", m.G,
+                           {{keys::kBeamE, m.E}, {keys::kBeamNu, 1.0 + g_value}}, true);
     r.resolved.push_back(fmt::format("# beam.G = E/(2(1+nu)) = {}", format_exact(m.G)));
   }
-  m.A = r.required("beam.A");
-  m.I = r.required("beam.I");
-  m.kappa = r.required("beam.kappa");
-  m.m = r.required("beam.m");
-  if (auto J = r.number("beam.J")) {
+  m.A = r.required(keys::kBeamA);
+  m.I = r.required(keys::kBeamI);
+  m.kappa = r.required(keys::kBeamKappa);
+  m.m = r.required(keys::kBeamM);
+  if (auto J = r.number(keys::kBeamJ)) {
     m.J = *J;
   } else if (m.A > 0) {
     m.J = m.m * m.I / m.A;
-    require_finite_derived("J = m I/A", m.J, {{"beam.m", m.m}, {"beam.I", m.I}, {"beam.A", m.A}});
+    require_finite_derived("J = m I/A", m.J,
+                           {{keys::kBeamM, m.m}, {keys::kBeamI, m.I}, {keys::kBeamA, m.A}});
     r.resolved.push_back(fmt::format("# beam.J = m*I/A = {}", format_exact(m.J)));
   }
-  m.N = r.number("beam.N").value_or(0.0);
-  m.ks = r.required("foundation.ks");
-  auto [d_kind, d_value] = r.one_of("foundation.xi", "foundation.cd");
+  m.N = r.number(keys::kBeamN).value_or(0.0);
+  m.ks = r.required(keys::kFoundationKs);
+  auto [d_kind, d_value] = r.one_of(keys::kFoundationXi, keys::kFoundationCd);
   if (d_kind == 0) {
-    require_range("foundation.xi", d_value, 0.0, INFINITY, false, true);
+    require_range(keys::kFoundationXi, d_value);
     m.cd = (m.m > 0 && m.ks > 0) ? m.cd_for_xi(d_value) : 0.0;
-    require_finite_derived("c_d = 2 xi sqrt(m k_s)", m.cd,
-                           {{"foundation.xi", d_value}, {"beam.m", m.m}, {"foundation.ks", m.ks}});
+    require_finite_derived(
+        "c_d = 2 xi sqrt(m k_s)", m.cd,
+        {{keys::kFoundationXi, d_value}, {keys::kBeamM, m.m}, {keys::kFoundationKs, m.ks}});
   } else {
     m.cd = d_value;
   }
   validate(m);
 
   MovingLoad& L = c.load;
-  L.F0 = r.required("load.F0");
-  L.M0 = r.number("load.M0").value_or(0.0);
-  L.v = r.required("load.v");
-  auto [w_kind, w_value] = r.one_of("load.omega", "load.omega_ratio");
+  L.F0 = r.required(keys::kLoadF0);
+  L.M0 = r.number(keys::kLoadM0).value_or(0.0);
+  L.v = r.required(keys::kLoadV);
+  auto [w_kind, w_value] = r.one_of(keys::kLoadOmega, keys::kLoadOmegaRatio);
   if (w_kind == 0) {
     L.omega = w_value;
     validate(m, L);
   } else {
-    require_range("load.omega_ratio", w_value, 0.0, INFINITY, false, true);
+    require_range(keys::kLoadOmegaRatio, w_value);
     c.omega_ratio = w_value;
     MovingLoad probe = L;
     probe.omega = 0.0;
     validate(m, probe);
     L.omega = std::numeric_limits<double>::quiet_NaN();
   }
-  if (const auto f = r.text("analytic.formulation")) c.formulation = parse_formulation(*f);
+  if (const auto f = r.text(keys::kAnalyticFormulation)) c.formulation = parse_formulation(*f);
   // The modules' keys: typed here, range-checked by the module that owns them.
   for (std::size_t i = schema.own_count(); i < schema.keys().size(); ++i) {
     const OptionInfo& k = schema.keys()[i];

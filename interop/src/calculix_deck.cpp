@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/fem/beam.hpp"
 #include "tbeam/interop/calculix_format.hpp"
 
@@ -41,15 +42,16 @@ std::string num(double x) {
 /// What the deck cannot model, named by its key.
 void check_modelable(const Model& md, const MovingLoad& L, const FemSetup& s) {
   if (md.N != 0.0)
-    throw InputError("beam.N",
+    throw InputError(keys::kBeamN,
                      fmt::format("{} N: the CalculiX export models N = 0 only (an axial force "
                                  "needs a prestressed, geometrically nonlinear step)",
                                  md.N));
   if (L.M0 != 0.0)
-    throw InputError("load.M0", fmt::format("{} N m: the CalculiX export models a force only "
-                                            "(B31 nodes carry no rotation of their own)",
-                                            L.M0));
-  if (!(L.v > 0.0)) throw InputError("load.v", "the CalculiX export needs a moving load (v > 0)");
+    throw InputError(keys::kLoadM0, fmt::format("{} N m: the CalculiX export models a force only "
+                                                "(B31 nodes carry no rotation of their own)",
+                                                L.M0));
+  if (!(L.v > 0.0))
+    throw InputError(keys::kLoadV, "the CalculiX export needs a moving load (v > 0)");
   if (!(s.dt > 0.0 && s.t_end > 0.0)) throw NumericalError("the plan has no time step");
 }
 
@@ -61,9 +63,10 @@ struct Section {
 Section section(const Model& md) {
   const double nu = md.E / (2.0 * md.G) - 1.0;
   if (!(nu > -1.0 && nu < 0.5))
-    throw InputError("beam.G", fmt::format("E/(2G) - 1 = {} is not a Poisson ratio in (-1, 0.5): "
-                                           "an isotropic material cannot have this E and G",
-                                           nu));
+    throw InputError(keys::kBeamG,
+                     fmt::format("E/(2G) - 1 = {} is not a Poisson ratio in (-1, 0.5): "
+                                 "an isotropic material cannot have this E and G",
+                                 nu));
   const double height = std::sqrt(12.0 * md.I / md.A);
   return {nu, height, md.A / height, md.m / md.A};
 }

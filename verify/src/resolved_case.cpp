@@ -8,6 +8,7 @@
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 
 namespace tbeam::verify {
 namespace {
@@ -24,13 +25,13 @@ ResolvedCase resolve_case(Case c) {
   if (rc.c.has_omega_ratio()) {
     if (res.empty())
       throw InputError(
-          "load.omega_ratio",
+          keys::kLoadOmegaRatio,
           fmt::format("no resonant frequency exists at v = {} m/s; give load.omega instead",
                       rc.load.v));
     rc.load.omega = rc.c.omega_ratio * rc.omega_r;
     if (!std::isfinite(rc.load.omega))
-      throw InputError("load.omega_ratio", fmt::format("{} × omega_r = {} rad/s overflows",
-                                                       rc.c.omega_ratio, rc.omega_r));
+      throw InputError(keys::kLoadOmegaRatio, fmt::format("{} × omega_r = {} rad/s overflows",
+                                                          rc.c.omega_ratio, rc.omega_r));
   }
   validate(rc.c.model, rc.load);
   // Every module's keys are range-checked now, whichever the command uses:

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/fem/plan.hpp"
 
 namespace tbeam::fem::planning {
@@ -14,7 +15,7 @@ Decided<double> buffer_length(double decay, double window_edge, const char* side
   Decided<double> d;
   if (!(decay > 1e-9)) {
     d.value = window_edge + 10.0;
-    d.log.warn("foundation.xi",
+    d.log.warn(keys::kFoundationXi,
                fmt::format("the {} field does not decay (undamped radiation): the absorbing "
                            "layer alone keeps it out",
                            side));

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/range.hpp"
 #include "tbeam/fem/plan.hpp"
 
@@ -55,7 +56,7 @@ namespace {
                                     const std::string& what, double t_travel, double t_window,
                                     double T) {
   if (t_window > t_travel)  // the fit over fem.periods load periods is what is long
-    throw InputError(std::isnan(o.dt) ? "load.omega" : "fem.periods",
+    throw InputError(std::isnan(o.dt) ? keys::kLoadOmega : "fem.periods",
                      fmt::format("{}: fem.periods = {} periods of 2π/ω = {:.6g} s are too long to "
                                  "sample (a larger omega, or fewer fem.periods)",
                                  what, o.periods, T));
@@ -73,7 +74,7 @@ namespace {
     throw InputError("fem.x1_min", fmt::format("{}: the travel carries the rear window edge "
                                                "fem.x1_min = {} m past the start",
                                                what, o.x1_min));
-  throw InputError("foundation.xi",
+  throw InputError(keys::kFoundationXi,
                    fmt::format("{}: the automatic travel ln(1e4)/(c_d/2m) follows the damping "
                                "ratio {:.3g} (give fem.travel, or more damping)",
                                what, md.xi()));

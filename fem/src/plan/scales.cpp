@@ -8,6 +8,7 @@
 #include <complex>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/fem/plan.hpp"
 
 namespace tbeam::fem {
@@ -92,13 +93,13 @@ double deflection_scale(const Model& md, const MovingLoad& L) {
   const double from_force = std::abs(L.F0) * beta / (2 * md.ks);
   const double from_couple = std::abs(L.M0) * beta * beta / md.ks;
   if (L.F0 == 0.0 && L.M0 == 0.0)
-    throw InputError("load.F0",
+    throw InputError(keys::kLoadF0,
                      "the FE run needs a load to scale its tolerances: |F0| + |M0| must be > 0");
   // The tolerances, the matrix products (entries up to ~1e12) and their squared
   // norms must stay in the normal double range: deflections within 1e±150 m.
   const double scale = from_force + from_couple;
   if (!(scale >= 1e-150 && scale <= 1e150))
-    throw InputError(from_force >= from_couple ? "load.F0" : "load.M0",
+    throw InputError(from_force >= from_couple ? keys::kLoadF0 : keys::kLoadM0,
                      fmt::format("the static deflection scale |F0| β/(2 k_s) + |M0| β²/k_s = {} m "
                                  "is outside [1e-150, 1e150] m, where the FE run keeps its digits "
                                  "(F0 = {} N, M0 = {} N m, k_s = {} N/m²)",
