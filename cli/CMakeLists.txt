@@ -1,4 +1,4 @@
-add_executable(tbeam main.cpp commands.cpp commands_fem.cpp commands_compare.cpp commands_sweep.cpp commands_export.cpp figures.cpp)
+add_executable(tbeam main.cpp commands.cpp commands_summary.cpp commands_fem.cpp commands_compare.cpp commands_sweep.cpp commands_export.cpp figures.cpp)
 target_link_libraries(tbeam PRIVATE tbeam_verify tbeam_compare tbeam_analytic tbeam_fem tbeam_casefile tbeam_core CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json tbeam_options)
 target_compile_definitions(tbeam PRIVATE
   TBEAM_VERSION="${PROJECT_VERSION}")

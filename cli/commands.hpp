@@ -1,17 +1,41 @@
-// cli/commands.hpp — the tbeam subcommands. Each returns a process exit code:
-// 0 success, 1 gate failed, 2 bad input (InputError), 3 numerical trouble or
-// cannot judge (NumericalError), 4 I/O (IoError); main() maps the exceptions.
+// cli/commands.hpp — the tbeam subcommands. Each parses what its flags say,
+// checks its output paths, makes one call into the library, prints or writes
+// what the call returned, and returns its exit code (verify/exit_code.hpp);
+// main() maps the exceptions (InputError 2, NumericalError 3, IoError 4).
+//
+// Each subcommand's one call into the library:
+//   summary      verify::summarize (and, with --out, verify::write_paper_figures)
+//   response     verify::response
+//   stiffness    verify::stiffness_table
+//   critical     verify::critical_table
+//   resonance    verify::resonance_table
+//   fem          fem::run_moving_load
+//   verify       verify::run_verify_reported
+//   converge     verify::run_study (with --emit: verify::emit_study)
+//   collect      verify::collect_study (a sweep directory: verify::collect_sweep)
+//   figures      verify::write_paper_figures
+//   sweep        verify::run_sweep_local (--emit: verify::write_sweep; --dry-run:
+//                verify::plan_sweep)
+//   sweep-point  verify::run_sweep_point
+//   export       fem::write_calculix_deck
+//   keys         verify::case_keys_text / verify::case_keys_markdown
+// Besides that call a command uses the library's checks of its inputs
+// (verify::resolve, core's check_output_*) and its formatters of what the
+// call returned (verify::verify_table, verify::study_table, …).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "tbeam/verify/closed_form.hpp"
+#include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 #include "tbeam/verify/study.hpp"
 
 namespace tbeam::cli {
 
+using verify::ExitCode;
 using verify::fem_json;
 using verify::fem_options;
 using verify::resolve;
@@ -23,8 +47,6 @@ using verify::ResolvedCase;
 std::vector<std::pair<std::string, std::string>> files_in(const std::string& flag,
                                                           const std::string& dir,
                                                           const std::vector<std::string>& names);
-/// The files write_paper_figures creates (CSV always, PNG with plots).
-std::vector<std::string> paper_figure_files();
 
 struct CaseArgs {
   std::string case_path;
@@ -33,14 +55,14 @@ struct CaseArgs {
 };
 
 /// Every case key (`tbeam keys`), as text or as docs/case-files.md.
-int cmd_keys(bool markdown);
+ExitCode cmd_keys(bool markdown);
 
-int cmd_response(const CaseArgs& a, const std::string& x1_range, const std::string& method);
-/// part: "total" (K, eq 23), "plus" (K⁺, eq 21) or "minus" (K⁻, eq 22).
-int cmd_stiffness(const CaseArgs& a, const std::string& v_range, const std::string& part);
-int cmd_critical(const CaseArgs& a, const std::string& omega_range);
-int cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max);
-int cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
+ExitCode cmd_response(const CaseArgs& a, const std::string& x1_range,
+                      verify::ResponseMethod method);
+ExitCode cmd_stiffness(const CaseArgs& a, const std::string& v_range, verify::StiffnessPart part);
+ExitCode cmd_critical(const CaseArgs& a, const std::string& omega_range);
+ExitCode cmd_resonance(const CaseArgs& a, const std::string& v_range, double omega_max);
+ExitCode cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::string& x1_range);
 /// `tbeam fem`'s flags.
 struct FemArgs {
   std::string x1;  ///< --x1; empty = the case's fem.x1_* keys
@@ -53,19 +75,19 @@ void announce_plan(const fem::FemSetup& s);
 /// Progress lines of FE runs: unless CI is set, or when TBEAM_PROGRESS=1.
 bool progress_wanted();
 /// `tbeam verify`: exit 0 when every quantity passes the gate, 1 when any fails.
-int cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
-               const std::string& fe_results, const std::string& junit_path);
+ExitCode cmd_verify(const CaseArgs& a, const std::string& json_path, const std::string& out_dir,
+                    const std::string& fe_results, const std::string& junit_path);
 /// `tbeam converge`'s flags: one of h, rtol, dt (comma-separated values or ranges).
 struct StudyArgs {
   std::string h, rtol, dt;
   int jobs = 1;
   std::string emit, json, out;
 };
-int cmd_converge(const CaseArgs& a, const StudyArgs& s);
+ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect`: the study from run_*.json files written by emitted jobs.
-int cmd_collect(const std::string& dir, verify::StudyParameter param, const std::string& json_path,
-                const std::string& out_dir);
-int cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
+ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
+                     const std::string& json_path, const std::string& out_dir);
+ExitCode cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// `tbeam export calculix`: DIR/<name>.inp and DIR/<name>.tbeam.json.
 int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::string& name,
@@ -81,17 +103,18 @@ struct SweepArgs {
 };
 /// `tbeam sweep`: exit 0 when every point passed, 1 when one failed the gate,
 /// 3 when one could not be judged or did not finish, 130 when interrupted.
-int cmd_sweep(const CaseArgs& a, const SweepArgs& s);
+ExitCode cmd_sweep(const CaseArgs& a, const SweepArgs& s);
 /// `tbeam sweep-point DIR N` (one line of jobs.txt, one Slurm array task):
 /// exit 0 when the point's result is recorded, whatever the point's verdict.
 /// N is the text given: a whole number naming one of the sweep's points.
-int cmd_sweep_point(const std::string& dir, const std::string& index, bool retry);
+ExitCode cmd_sweep_point(const std::string& dir, const std::string& index, bool retry);
 /// `tbeam collect DIR` of a sweep directory: the outputs, exit as cmd_sweep.
-int cmd_collect_sweep(const std::string& dir, const std::string& map);
+ExitCode cmd_collect_sweep(const std::string& dir, const std::string& map);
 
-/// Writes the data of the paper's Figs 5–12 as CSV into out_dir and, if
-/// `plots`, renders PNGs with plots/paper_figures.py. Returns the files written.
-std::vector<std::string> write_paper_figures(const ResolvedCase& rc, const std::string& out_dir,
-                                             bool plots);
+/// Each warning on stderr as "tbeam: warning: …".
+void print_warnings(const std::vector<std::string>& warnings);
+/// verify::write_paper_figures into `dir`, its skipped points and a failed
+/// rendering reported on stderr; the files written.
+std::vector<std::string> write_figures(const ResolvedCase& rc, const std::string& dir, bool plots);
 
 }  // namespace tbeam::cli

@@ -54,18 +54,18 @@ std::vector<std::string> map_axes(const std::string& map) {
   return axes;
 }
 
-int collect_and_print(const std::string& dir, const std::string& map) {
-  verify::ExitCode code = verify::ExitCode::ok;
+ExitCode collect_and_print(const std::string& dir, const std::string& map) {
+  ExitCode code = ExitCode::ok;
   std::vector<std::string> warnings;
   const std::string text = verify::collect_sweep(dir, map_axes(map), code, warnings);
   for (const auto& w : warnings) fmt::print(stderr, "tbeam: warning: {}\n", w);
   fmt::print("{}  results: {}/results.csv, results.json, report.md\n", text, dir);
-  return verify::code(code);
+  return code;
 }
 
 }  // namespace
 
-int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
+ExitCode cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   if (!s.dry_run && s.out.empty() == s.emit.empty())
     throw InputError("--out",
                      "give exactly one of --out DIR (run here) and --emit DIR (write the "
@@ -79,7 +79,7 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
   verify::check_map_axes(manifest, map_axes(s.map));  // before any point runs
   if (s.dry_run) {
     fmt::print("{}", verify::sweep_plan_table(manifest));
-    return 0;
+    return ExitCode::ok;
   }
   const int finished = verify::write_sweep(manifest, dir, flag);
   const std::size_t n = manifest["points"].size();
@@ -90,7 +90,7 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
         "(`parallel -j N < {}`) or Slurm (`sbatch {}`), then `{} collect {}`\n",
         n, dir, finished, in_dir("jobs.txt"), in_dir("sweep.sbatch"),
         verify::shell_word(verify::self_executable()), verify::shell_word(dir));
-    return 0;
+    return ExitCode::ok;
   }
   fmt::print(stderr, "tbeam sweep: {} points, {} finished already, {} at a time\n", n, finished,
              s.jobs);
@@ -105,12 +105,12 @@ int cmd_sweep(const CaseArgs& a, const SweepArgs& s) {
     fmt::print(stderr,
                "tbeam sweep: interrupted; the finished points are kept — run the same "
                "command again to go on\n");
-    return verify::code(verify::ExitCode::interrupted);
+    return ExitCode::interrupted;
   }
   return collect_and_print(dir, s.map);
 }
 
-int cmd_sweep_point(const std::string& dir, const std::string& index_text, bool retry) {
+ExitCode cmd_sweep_point(const std::string& dir, const std::string& index_text, bool retry) {
   const auto manifest = verify::read_manifest(dir);
   const std::size_t n = manifest["points"].size();
   if (index_text.empty() || index_text.size() > 6 ||
@@ -125,16 +125,16 @@ int cmd_sweep_point(const std::string& dir, const std::string& index_text, bool 
   const auto r = verify::run_sweep_point(dir, manifest, index, run);
   const verify::SweepStatus status = verify::result_status(r);
   if (status == verify::SweepStatus::interrupted)  // nothing recorded: the point stays to do
-    return verify::code(verify::ExitCode::interrupted);
+    return ExitCode::interrupted;
   if (status == verify::SweepStatus::busy) {
     fmt::print("point {}: being run by another process; left to it\n", index);
-    return 0;
+    return ExitCode::ok;
   }
   fmt::print("point {}: {} ({:.1f} s)\n", index, to_string(status), r.value("wall_seconds", 0.0));
-  return 0;
+  return ExitCode::ok;
 }
 
-int cmd_collect_sweep(const std::string& dir, const std::string& map) {
+ExitCode cmd_collect_sweep(const std::string& dir, const std::string& map) {
   return collect_and_print(dir, map);
 }
 

@@ -1,5 +1,6 @@
 // tbeam — command-line driver: the subcommands and their flags, the exit codes.
-// The commands themselves are in commands*.cpp and figures.cpp (docs: README).
+// The commands themselves are in commands*.cpp and figures.cpp (docs: README);
+// commands.hpp lists each one's call into the library.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -38,7 +39,18 @@ struct Args {
 };
 
 /// A subcommand and what runs it.
-using Commands = std::vector<std::pair<CLI::App*, std::function<int()>>>;
+using Commands = std::vector<std::pair<CLI::App*, std::function<ExitCode()>>>;
+
+/// The allowed values of a flag that names one of an enum's (its name table).
+template <class E, std::size_t N>
+CLI::IsMember names_of(const tbeam::Choice<E> (&choices)[N]) {
+  return CLI::IsMember(tbeam::choice_names(choices));
+}
+
+/// The exit code of a command that returns the process status itself.
+ExitCode status(int code) {
+  return static_cast<ExitCode>(code);
+}
 
 void add_case_args(CLI::App* sub, CaseArgs& a, bool csv = true) {
   sub->add_option("CASE", a.case_path, "case file (TOML), e.g. cases/uic60_paper.toml")->required();
@@ -67,9 +79,12 @@ void add_closed_form_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->add_option(
           "--method", g.method,
           "closed (closed form, eq 26) or wavenumber (independent inverse-Fourier integral)")
-      ->check(CLI::IsMember({"closed", "wavenumber"}))
+      ->check(names_of(tbeam::verify::kResponseMethods))
       ->capture_default_str();
-  cmds.emplace_back(response, [&g] { return cmd_response(g.c, g.x1, g.method); });
+  cmds.emplace_back(response, [&g] {
+    return cmd_response(g.c, g.x1,
+                        tbeam::choice_value(tbeam::verify::kResponseMethods, g.method, "--method"));
+  });
 
   auto* stiffness = app.add_subcommand(
       "stiffness", "K(v) at the case's omega: v,K11_re,...,K22_im,det_re,det_im (eq 23)");
@@ -78,9 +93,12 @@ void add_closed_form_commands(CLI::App& app, Args& g, Commands& cmds) {
   stiffness
       ->add_option("--part", g.part,
                    "total (K, eq 23), plus (front half-beam K+, eq 21) or minus (rear K-, eq 22)")
-      ->check(CLI::IsMember({"total", "plus", "minus"}))
+      ->check(names_of(tbeam::verify::kStiffnessParts))
       ->capture_default_str();
-  cmds.emplace_back(stiffness, [&g] { return cmd_stiffness(g.c, g.v, g.part); });
+  cmds.emplace_back(stiffness, [&g] {
+    return cmd_stiffness(g.c, g.v,
+                         tbeam::choice_value(tbeam::verify::kStiffnessParts, g.part, "--part"));
+  });
 
   auto* critical =
       app.add_subcommand("critical", "critical velocities of the undamped system: rows omega,vcr");
@@ -115,7 +133,7 @@ void add_fem_commands(CLI::App& app, Args& g, Commands& cmds) {
   femc->add_option("--export-history", g.fem.export_history,
                    "write nodal (t, x, w, theta) over the sampling window in the format `verify "
                    "--fe-results` reads");
-  cmds.emplace_back(femc, [&g] { return cmd_fem(g.c, g.fem); });
+  cmds.emplace_back(femc, [&g] { return status(cmd_fem(g.c, g.fem)); });
 
   auto* verify = app.add_subcommand(
       "verify",
@@ -156,7 +174,7 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->required();
   collect->add_option("--map", g.sweep.map, "sweep: the two case keys of the maps, XKEY,YKEY");
   collect->add_option("--param", g.param, "h, rtol or dt")
-      ->check(CLI::IsMember({"h", "rtol", "dt"}))
+      ->check(names_of(tbeam::verify::kStudyParameters))
       ->capture_default_str();
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
@@ -220,7 +238,7 @@ void add_export_commands(CLI::App& app, Args& g, Commands& cmds) {
   ccx->add_flag("--no-section-forces", g.no_section_forces,
                 "write displacements only: M and V are then not gated");
   cmds.emplace_back(ccx, [&g] {
-    return cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces);
+    return status(cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces));
   });
 }
 
@@ -255,26 +273,26 @@ std::string printable(const std::string& message) {
 }
 
 /// Runs the chosen command; every exception becomes its documented exit code.
-int run_mapped(const std::function<int()>& command) {
+ExitCode run_mapped(const std::function<ExitCode()>& command) {
   try {
-    const int code = command();
+    const ExitCode code = command();
     tbeam::finish_stdout();
     return code;
   } catch (const tbeam::InputError& e) {
     std::cerr << "tbeam: error: " << printable(e.what()) << '\n';
-    return 2;
+    return ExitCode::bad_input;
   } catch (const tbeam::NumericalError& e) {
     std::cerr << "tbeam: numerical error: " << printable(e.what()) << '\n';
-    return 3;
+    return ExitCode::cannot_judge;
   } catch (const tbeam::IoError& e) {
     std::cerr << "tbeam: I/O error: " << printable(e.what()) << '\n';
-    return 4;
+    return ExitCode::io_error;
   } catch (const std::bad_alloc&) {
     std::cerr << "tbeam: internal error: out of memory\n";
-    return 4;
+    return ExitCode::io_error;
   } catch (const std::exception& e) {
     std::cerr << "tbeam: internal error: " << printable(e.what()) << '\n';
-    return 4;
+    return ExitCode::io_error;
   }
 }
 
@@ -302,14 +320,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    const int code = app.exit(e);  // --help, --version: 0
+    return tbeam::verify::code(code == 0 ? ExitCode::ok : ExitCode::bad_input);
   }
   for (const auto& [sub, command] : commands)
     if (*sub)
-      return run_mapped([sub = sub, &command = command] {
+      return tbeam::verify::code(run_mapped([sub = sub, &command = command] {
         refuse_empty_values(*sub);
         return command();
-      });
-  return 2;
+      }));
+  return tbeam::verify::code(ExitCode::bad_input);
 }

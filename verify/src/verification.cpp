@@ -251,4 +251,16 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   return r;
 }
 
+ExitCode exit_code(const VerifyRun& r) {
+  switch (r.v.gate.verdict) {
+    case compare::Verdict::pass:
+      return ExitCode::ok;
+    case compare::Verdict::fail:
+      return ExitCode::gate_failed;
+    case compare::Verdict::cannot_judge:
+      break;
+  }
+  return ExitCode::cannot_judge;
+}
+
 }  // namespace tbeam::verify

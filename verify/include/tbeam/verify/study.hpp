@@ -67,8 +67,4 @@ std::vector<std::string> study_dir_files();
 /// convergence.csv, convergence.json and the log-log plot in `dir`; the warnings.
 std::vector<std::string> write_study_dir(const Study& s, const std::string& dir);
 
-/// A case file for one run of a study in `param` (h, rtol or dt): the resolved
-/// case with fem.<param> = value, and the integrator an in-process study uses.
-std::string emit_case(const ResolvedCase& rc, StudyParameter param, double value);
-
 }  // namespace tbeam::verify

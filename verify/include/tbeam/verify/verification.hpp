@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tbeam/compare/verify.hpp"
+#include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 
 namespace tbeam::verify {
@@ -53,6 +54,10 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request = {});
 /// error's message and whose error_kind names it, so that the JSON and JUnit
 /// reports exist for every verdict. Bad input (InputError) is still thrown.
 VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& request = {});
+
+/// The exit code of a verify run's verdict: ok (pass), gate_failed (fail),
+/// cannot_judge.
+ExitCode exit_code(const VerifyRun& r);
 
 /// VerifyRun::non_default, "compare.tol_Phi = 0.05 (default 0.01)" each;
 /// empty under the defaults.
