@@ -32,6 +32,7 @@
 #include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 #include "tbeam/verify/study.hpp"
+#include "tbeam/verify/sweep.hpp"
 
 namespace tbeam::cli {
 
@@ -96,7 +97,8 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
 /// `tbeam sweep`'s flags (docs/sweeps.md).
 struct SweepArgs {
   std::vector<std::string> grids;
-  std::string points, what = "verify", fe_results_pattern, out, emit, map;
+  std::string points, fe_results_pattern, out, emit, map;
+  std::string what = to_string(verify::SweepWhat::verify);
   int jobs = 1;
   double point_timeout = 0.0, budget = 0.0;
   bool dry_run = false, retry = false;

@@ -5,7 +5,6 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <thread>
@@ -13,6 +12,7 @@
 #include "commands.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
+#include "tbeam/verify/sweep.hpp"
 
 namespace {
 
@@ -27,8 +27,11 @@ constexpr const char* kExitCodes =
 /// Every flag of every subcommand (a subcommand reads its own).
 struct Args {
   CaseArgs c;
-  std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, method = "closed",
-              part = "total", json, fe_results, collect_dir, param = "h";
+  std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, json, fe_results,
+              collect_dir;
+  std::string method = to_string(tbeam::verify::ResponseMethod::closed),
+              part = to_string(tbeam::verify::StiffnessPart::total),
+              param = to_string(tbeam::verify::StudyParameter::h);
   double omega_max = 1e4;
   bool no_plots = false, markdown = false, no_section_forces = false;
   FemArgs fem;
@@ -179,7 +182,7 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(collect, [&g] {
-    if (std::filesystem::exists(g.collect_dir + "/manifest.json"))
+    if (tbeam::verify::is_sweep_directory(g.collect_dir))
       return cmd_collect_sweep(g.collect_dir, g.sweep.map);
     return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
                        g.out);

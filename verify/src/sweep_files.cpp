@@ -237,6 +237,10 @@ json read_manifest(const std::string& dir) {
   return parse_manifest(*text, path);
 }
 
+bool is_sweep_directory(const std::string& dir) {
+  return std::filesystem::exists(std::filesystem::path(dir) / "manifest.json");
+}
+
 SweepWhat sweep_what(const json& m) {
   return find_choice(kSweepWhat, m["what"].get<std::string>()).value();
 }

@@ -1,6 +1,7 @@
 // tbeam/verify/exit_code.hpp — the exit codes of tbeam's commands, one
 // declaration for the CLI that returns them and for the sweeps that read a
-// child's (the help text of cli/main.cpp and docs/sweeps.md state them).
+// child's (`tbeam --help` and docs/sweeps.md, "Statuses and exit codes",
+// state them).
 #pragma once
 
 #include <optional>

@@ -74,6 +74,8 @@ std::string sweep_plan_table(const nlohmann::json& manifest);
 
 /// Reads DIR/manifest.json (InputError naming DIR when it is not a sweep).
 nlohmann::json read_manifest(const std::string& dir);
+/// DIR holds a sweep (its manifest.json), not an emitted convergence study.
+bool is_sweep_directory(const std::string& dir);
 
 /// How points are run.
 struct SweepRunOptions {
