@@ -1,10 +1,10 @@
 // tbeam — command-line driver: the subcommands and their flags, the exit codes.
-// The commands themselves are in commands*.cpp and figures.cpp (docs: README).
+// The commands themselves are in commands*.cpp and figures.cpp (docs: README);
+// commands.hpp lists each one's call into the library.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <csignal>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <thread>
@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
+#include "tbeam/verify/sweep.hpp"
 
 namespace {
 
@@ -26,8 +27,11 @@ constexpr const char* kExitCodes =
 /// Every flag of every subcommand (a subcommand reads its own).
 struct Args {
   CaseArgs c;
-  std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, method = "closed",
-              part = "total", json, fe_results, collect_dir, param = "h";
+  std::string x1 = "-20:20:0.1", v = "0:1000:5", omega = "0:1000:10", out, json, fe_results,
+              collect_dir;
+  std::string method = to_string(tbeam::verify::ResponseMethod::closed),
+              part = to_string(tbeam::verify::StiffnessPart::total),
+              param = to_string(tbeam::verify::StudyParameter::h);
   double omega_max = 1e4;
   bool no_plots = false, markdown = false, no_section_forces = false;
   FemArgs fem;
@@ -38,7 +42,18 @@ struct Args {
 };
 
 /// A subcommand and what runs it.
-using Commands = std::vector<std::pair<CLI::App*, std::function<int()>>>;
+using Commands = std::vector<std::pair<CLI::App*, std::function<ExitCode()>>>;
+
+/// The allowed values of a flag that names one of an enum's (its name table).
+template <class E, std::size_t N>
+CLI::IsMember names_of(const tbeam::Choice<E> (&choices)[N]) {
+  return CLI::IsMember(tbeam::choice_names(choices));
+}
+
+/// The exit code of a command that returns the process status itself.
+ExitCode status(int code) {
+  return static_cast<ExitCode>(code);
+}
 
 void add_case_args(CLI::App* sub, CaseArgs& a, bool csv = true) {
   sub->add_option("CASE", a.case_path, "case file (TOML), e.g. cases/uic60_paper.toml")->required();
@@ -67,9 +82,12 @@ void add_closed_form_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->add_option(
           "--method", g.method,
           "closed (closed form, eq 26) or wavenumber (independent inverse-Fourier integral)")
-      ->check(CLI::IsMember({"closed", "wavenumber"}))
+      ->check(names_of(tbeam::verify::kResponseMethods))
       ->capture_default_str();
-  cmds.emplace_back(response, [&g] { return cmd_response(g.c, g.x1, g.method); });
+  cmds.emplace_back(response, [&g] {
+    return cmd_response(g.c, g.x1,
+                        tbeam::choice_value(tbeam::verify::kResponseMethods, g.method, "--method"));
+  });
 
   auto* stiffness = app.add_subcommand(
       "stiffness", "K(v) at the case's omega: v,K11_re,...,K22_im,det_re,det_im (eq 23)");
@@ -78,9 +96,12 @@ void add_closed_form_commands(CLI::App& app, Args& g, Commands& cmds) {
   stiffness
       ->add_option("--part", g.part,
                    "total (K, eq 23), plus (front half-beam K+, eq 21) or minus (rear K-, eq 22)")
-      ->check(CLI::IsMember({"total", "plus", "minus"}))
+      ->check(names_of(tbeam::verify::kStiffnessParts))
       ->capture_default_str();
-  cmds.emplace_back(stiffness, [&g] { return cmd_stiffness(g.c, g.v, g.part); });
+  cmds.emplace_back(stiffness, [&g] {
+    return cmd_stiffness(g.c, g.v,
+                         tbeam::choice_value(tbeam::verify::kStiffnessParts, g.part, "--part"));
+  });
 
   auto* critical =
       app.add_subcommand("critical", "critical velocities of the undamped system: rows omega,vcr");
@@ -115,7 +136,7 @@ void add_fem_commands(CLI::App& app, Args& g, Commands& cmds) {
   femc->add_option("--export-history", g.fem.export_history,
                    "write nodal (t, x, w, theta) over the sampling window in the format `verify "
                    "--fe-results` reads");
-  cmds.emplace_back(femc, [&g] { return cmd_fem(g.c, g.fem); });
+  cmds.emplace_back(femc, [&g] { return status(cmd_fem(g.c, g.fem)); });
 
   auto* verify = app.add_subcommand(
       "verify",
@@ -156,12 +177,12 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->required();
   collect->add_option("--map", g.sweep.map, "sweep: the two case keys of the maps, XKEY,YKEY");
   collect->add_option("--param", g.param, "h, rtol or dt")
-      ->check(CLI::IsMember({"h", "rtol", "dt"}))
+      ->check(names_of(tbeam::verify::kStudyParameters))
       ->capture_default_str();
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(collect, [&g] {
-    if (std::filesystem::exists(g.collect_dir + "/manifest.json"))
+    if (tbeam::verify::is_sweep_directory(g.collect_dir))
       return cmd_collect_sweep(g.collect_dir, g.sweep.map);
     return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
                        g.out);
@@ -220,7 +241,7 @@ void add_export_commands(CLI::App& app, Args& g, Commands& cmds) {
   ccx->add_flag("--no-section-forces", g.no_section_forces,
                 "write displacements only: M and V are then not gated");
   cmds.emplace_back(ccx, [&g] {
-    return cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces);
+    return status(cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces));
   });
 }
 
@@ -255,26 +276,26 @@ std::string printable(const std::string& message) {
 }
 
 /// Runs the chosen command; every exception becomes its documented exit code.
-int run_mapped(const std::function<int()>& command) {
+ExitCode run_mapped(const std::function<ExitCode()>& command) {
   try {
-    const int code = command();
+    const ExitCode code = command();
     tbeam::finish_stdout();
     return code;
   } catch (const tbeam::InputError& e) {
     std::cerr << "tbeam: error: " << printable(e.what()) << '\n';
-    return 2;
+    return ExitCode::bad_input;
   } catch (const tbeam::NumericalError& e) {
     std::cerr << "tbeam: numerical error: " << printable(e.what()) << '\n';
-    return 3;
+    return ExitCode::cannot_judge;
   } catch (const tbeam::IoError& e) {
     std::cerr << "tbeam: I/O error: " << printable(e.what()) << '\n';
-    return 4;
+    return ExitCode::io_error;
   } catch (const std::bad_alloc&) {
     std::cerr << "tbeam: internal error: out of memory\n";
-    return 4;
+    return ExitCode::io_error;
   } catch (const std::exception& e) {
     std::cerr << "tbeam: internal error: " << printable(e.what()) << '\n';
-    return 4;
+    return ExitCode::io_error;
   }
 }
 
@@ -302,14 +323,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    const int code = app.exit(e);  // --help, --version: 0
+    return tbeam::verify::code(code == 0 ? ExitCode::ok : ExitCode::bad_input);
   }
   for (const auto& [sub, command] : commands)
     if (*sub)
-      return run_mapped([sub = sub, &command = command] {
+      return tbeam::verify::code(run_mapped([sub = sub, &command = command] {
         refuse_empty_values(*sub);
         return command();
-      });
-  return 2;
+      }));
+  return tbeam::verify::code(ExitCode::bad_input);
 }
