@@ -31,6 +31,11 @@ if(TBEAM_FUZZ)
 endif()
 
 include(GNUInstallDirs)
+# The plot scripts relative to the executable, as an install lays them out
+# (bin/ and share/tbeam/plots), and where the build tree copies them so that
+# build/cli/tbeam finds them the same way (verify/plots.hpp).
+file(RELATIVE_PATH TBEAM_PLOTS_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/tbeam/plots")
+get_filename_component(TBEAM_BUILD_PLOTS_DIR "${PROJECT_BINARY_DIR}/cli/${TBEAM_PLOTS_FROM_BIN}" ABSOLUTE)
 include(cmake/warnings.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -9,6 +9,7 @@
 #include "builtin_case.hpp"
 #include "commands.hpp"
 #include "tbeam/core/output.hpp"
+#include "tbeam/verify/plots.hpp"
 
 namespace tbeam::cli {
 
@@ -17,9 +18,12 @@ std::vector<std::string> write_figures(const ResolvedCase& rc, const std::string
       verify::write_paper_figures(rc, dir, plots, [](const verify::SkippedPoint& p) {
         std::cerr << "tbeam: figure " << p.figure << ": point skipped: " << p.reason << '\n';
       });
+  const std::string missing = verify::plots_missing_reason();
   if (!written.not_rendered.empty())
-    std::cerr << "tbeam: warning: PNG figures not rendered (python3 with matplotlib needed; ran: "
-              << written.not_rendered << "); the CSV files are complete\n";
+    std::cerr << "tbeam: warning: PNG figures not rendered ("
+              << (missing.empty() ? "python3 with matplotlib needed; ran: " + written.not_rendered
+                                  : missing)
+              << "); the CSV files are complete\n";
   return written.files;
 }
 

@@ -11,7 +11,7 @@ function(tbeam_add_test name label)
   # The plot scripts as the build tree holds them (verify/plots.hpp): a test
   # executable is not beside them as tbeam is.
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60
-    ENVIRONMENT "TBEAM_PLOTS_DIR=${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/tbeam/plots")
+    ENVIRONMENT "TBEAM_PLOTS_DIR=${TBEAM_BUILD_PLOTS_DIR}")
   if(label STREQUAL "unit")
     add_dependencies(tbeam_unit_tests ${name})
   endif()

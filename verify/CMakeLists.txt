@@ -6,14 +6,13 @@ target_include_directories(tbeam_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(tbeam_verify PUBLIC tbeam_compare tbeam_interop tbeam_fem tbeam_analytic tbeam_casefile
                                           tbeam_core nlohmann_json::nlohmann_json
                                    PRIVATE fmt::fmt tbeam_options)
-# The plot scripts: copied into the build tree where an install puts them
-# (share/tbeam/plots beside bin/), so that tbeam finds them relative to its
-# executable in both (plots.hpp); no source path is compiled in.
-file(RELATIVE_PATH TBEAM_PLOTS_FROM_BIN "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_DATADIR}/tbeam/plots")
+# The plot scripts: copied into the build tree where tbeam finds them relative
+# to its executable, as in an install (TBEAM_PLOTS_FROM_BIN, plots.hpp); no
+# source path is compiled in.
 file(GLOB TBEAM_PLOT_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plots/*.py)
 foreach(f ${TBEAM_PLOT_FILES})
   get_filename_component(n ${f} NAME)
-  configure_file(${f} ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/tbeam/plots/${n} COPYONLY)
+  configure_file(${f} ${TBEAM_BUILD_PLOTS_DIR}/${n} COPYONLY)
 endforeach()
 install(FILES ${TBEAM_PLOT_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/tbeam/plots)
 target_compile_definitions(tbeam_verify PRIVATE

@@ -1,12 +1,26 @@
 // The case keys fem.*, each declared once: range, unit, help, default.
 #include "tbeam/fem/options.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+
+#include "plan/layers.hpp"
+#include "tbeam/fem/plan.hpp"
 
 namespace tbeam::fem {
 namespace {
 
 const Interval kPositive = Interval::open(0, INFINITY);
+
+/// The planner's constants as the reference states them.
+std::string num(double x) {
+  return option_number_text(x);
+}
+/// 1/kDecayLevel as a power of ten ("1e4").
+std::string decay_factor() {
+  return fmt::format("1e{}", std::lround(-std::log10(kDecayLevel)));
+}
 
 OptionTable<FemOptions> make_table() {
   OptionTable<FemOptions> t;
@@ -14,18 +28,26 @@ OptionTable<FemOptions> make_table() {
   t.number("fem.length", &O::length, kPositive, "m", "beam length",
            "window + decay buffers + absorbing layers + travel (docs/fem.md)");
   t.number("fem.h", &O::h, kPositive, "m", "element size",
-           "the shortest moving-frame wavelength or decay length / 60 (docs/fem.md)");
-  t.number("fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
-           "the automatic fem.h: this many elements (of order 1; node spacings for orders 2 and "
-           "3) per shortest moving-frame wavelength or decay length 2 pi/max|p|, times "
-           "(1 - 0.55^2)/(1 - (v/c_shear)^2) above v = 0.55 c_shear, where the element's error "
-           "grows (its fourth root for orders 2 and 3; docs/fem.md)",
-           "60 for order 1 (keeps Phi within 0.1 % on the rail), 36 for orders 2 and 3");
+           fmt::format("the shortest moving-frame wavelength or decay length / {} (docs/fem.md)",
+                       num(kElementsPerWave)));
+  t.number(
+      "fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
+      std::string("the automatic fem.h: this many elements (of order 1; node spacings for orders "
+                  "2 and ") +
+          fmt::format("3) per shortest moving-frame wavelength or decay length 2 pi/max|p|, "
+                      "times (1 - {0}^2)/(1 - (v/c_shear)^2) above v = {0} c_shear, where the "
+                      "element's error grows (its fourth root for orders 2 and 3; docs/fem.md)",
+                      num(kSpeedAnchor)),
+      fmt::format("{} for order 1 (keeps Phi within 0.1 % on the rail), {} for orders 2 "
+                  "and 3",
+                  num(kElementsPerWave), num(kNodeSpacingsPerWave)));
   t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");
-  t.number("fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
-           "peak damping rate of the absorbing layers; at most 1000 x the automatic value",
-           "8 ln(1e6) c_shear / absorb_length");
+  t.number(
+      "fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
+      fmt::format("peak damping rate of the absorbing layers; at most {} x the automatic value",
+                  num(planning::kMaxAbsorbFactor)),
+      "8 ln(1e6) c_shear / absorb_length");
   t.choice("fem.integrator", &O::integrator, kIntegrators,
            "time integrator: SUNDIALS IDA (BDF order <= 2, KLU) or Newmark (average "
            "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark (a "
@@ -39,14 +61,17 @@ OptionTable<FemOptions> make_table() {
   t.number("fem.atol", &O::atol, kPositive, "m", "IDA absolute tolerance on the deflection",
            "rtol x the static deflection scale");
   t.number("fem.dt", &O::dt, kPositive, "s",
-           "Newmark time step; a step coarser than the sample spacing interpolates the samples "
-           "(cubic Hermite); at most travel/10 and T/2, at most 1e7 steps",
+           std::string("Newmark time step; a step coarser than the sample spacing interpolates the "
+                       "samples ") +
+               fmt::format("(cubic Hermite); at most travel/10 and T/2, at most {} steps",
+                           num(kMaxSteps)),
            "min(T/64, h/(4v)), a whole number of steps per sample");
   t.number("fem.rho_inf", &O::rho_inf, Interval::closed(0, 1), "",
            "Newmark as generalized-alpha (Chung-Hulbert): spectral radius at omega dt -> inf; "
            "1 = average acceleration, no numerical damping");
   t.number("fem.travel", &O::travel, kPositive, "m", "distance the load runs before sampling",
-           "ln(1e4) / (c_d/2m) x v (transients decayed to 1e-4)");
+           fmt::format("ln({}) / (c_d/2m) x v (transients decayed to {})", decay_factor(),
+                       num(kDecayLevel)));
   t.number("fem.ramp", &O::ramp, kPositive, "s", "smooth-start duration (must end before sampling)",
            "travel / v / 4");
   t.integer("fem.periods", &O::periods, 1, 1000, "load periods fitted");
@@ -77,11 +102,13 @@ OptionTable<FemOptions> make_table() {
             0,
             "automatic: the rear waves' fem.elements_per_wave size over the window's, rounded "
             "down (1 at low speed; docs/fem.md)");
-  t.integer("fem.element_order", &O::element_order, 1, 3,
-            "the element: 1 = two-node Friedman-Kosmatka (exact static stiffness; error falls "
-            "as h^2), 2 or 3 = three- or four-node Lagrange (error falls as h^4 or h^6); fem.h "
-            "is the element's length, which spans element_order node spacings",
-            0, "automatic: 2 above v = 0.55 c_shear, 1 below (docs/fem.md)");
+  t.integer(
+      "fem.element_order", &O::element_order, 1, 3,
+      "the element: 1 = two-node Friedman-Kosmatka (exact static stiffness; error falls "
+      "as h^2), 2 or 3 = three- or four-node Lagrange (error falls as h^4 or h^6); fem.h "
+      "is the element's length, which spans element_order node spacings",
+      0,
+      fmt::format("automatic: 2 above v = {} c_shear, 1 below (docs/fem.md)", num(kSpeedAnchor)));
   t.choice("fem.defect", &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;

@@ -76,8 +76,7 @@ void check_header(const nlohmann::json& j, const std::string& path) {
                                   quoted_list(names)));
 }
 
-void check_increments(const CalculixRunInfo& info, const std::string& path) {
-  if (!(info.dt > 0.0)) throw bad(path, fmt::format("\"dt\" = {} s must be > 0", info.dt));
+void check_output_interval(const CalculixRunInfo& info, const std::string& path) {
   if (std::isnan(info.output_dt)) return;
   const double stride = info.output_dt / info.dt;
   if (!(stride >= 1.0 - 1e-9 && std::abs(stride - std::round(stride)) <= 1e-9 * stride))
@@ -98,9 +97,12 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
   const nlohmann::json j = parse_json_text(text, kFlag, path);
   check_header(j, path);
   CalculixRunInfo info;
-  for (const auto& f : kCalculixRunInfoNumbers)
+  for (const auto& f : kCalculixRunInfoNumbers) {
     info.*f.member = finite_field(j, f.name, path, f.required);
-  check_increments(info, path);
+    if (f.member == &CalculixRunInfo::dt && !(info.dt > 0.0))  // before the optional fields
+      throw bad(path, fmt::format("\"dt\" = {} s must be > 0", info.dt));
+  }
+  check_output_interval(info, path);
   if (j.contains(kSectionForces)) {
     const auto& forces = j[kSectionForces];
     if (!forces.is_object())

@@ -1,5 +1,6 @@
 #include "tbeam/verify/plots.hpp"
 
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -22,6 +23,10 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
     shown->clear();
     for (const auto& a : argv_s) *shown += (shown->empty() ? "" : " ") + a;
   }
+  if (script.empty()) {
+    if (shown) *shown = plots_missing_reason();
+    return false;
+  }
   if (python.empty()) return false;
   std::fflush(nullptr);  // nothing buffered may be written twice by the child
   const pid_t parent = ::getpid();
@@ -42,29 +47,63 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-std::string plots_dir() {
-  const char* env = std::getenv("TBEAM_PLOTS_DIR");
-  if (env && *env) return env;
+namespace {
+
+constexpr const char* kScripts[] = {"verify_report.py", "paper_figures.py", "sweep_map.py"};
+
+/// Where the scripts are looked for, in order (plots.hpp).
+std::vector<std::string> candidates() {
   namespace fs = std::filesystem;
+  std::vector<std::string> dirs;
+  const char* env = std::getenv("TBEAM_PLOTS_DIR");
+  if (env && *env) return {env};  // given: the only place looked in
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path beside = (exe.parent_path() / TBEAM_PLOTS_FROM_BIN).lexically_normal();
-    if (fs::is_regular_file(beside / "verify_report.py", ec)) return beside.string();
-  }
-  return TBEAM_PLOTS_INSTALLED;
+  if (!ec) dirs.push_back((exe.parent_path() / TBEAM_PLOTS_FROM_BIN).lexically_normal().string());
+  dirs.emplace_back(TBEAM_PLOTS_INSTALLED);
+  return dirs;
+}
+
+bool holds_every_script(const std::string& dir) {
+  std::error_code ec;
+  for (const char* s : kScripts)
+    if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / s, ec)) return false;
+  return true;
+}
+
+std::string script(const char* name) {
+  const std::string dir = plots_dir();
+  return dir.empty() ? std::string() : dir + "/" + name;
+}
+
+}  // namespace
+
+std::string plots_dir() {
+  for (const auto& d : candidates())
+    if (holds_every_script(d)) return d;
+  return "";
+}
+
+std::string plots_missing_reason() {
+  if (!plots_dir().empty()) return "";
+  std::string looked;
+  for (const auto& d : candidates()) looked += (looked.empty() ? "" : ", ") + d;
+  return fmt::format(
+      "the plot scripts were not found in {} (set TBEAM_PLOTS_DIR to the folder "
+      "holding verify_report.py)",
+      looked);
 }
 
 std::string verify_plot_script() {
-  return plots_dir() + "/verify_report.py";
+  return script("verify_report.py");
 }
 
 std::string paper_figures_script() {
-  return plots_dir() + "/paper_figures.py";
+  return script("paper_figures.py");
 }
 
 std::string sweep_plot_script() {
-  return plots_dir() + "/sweep_map.py";
+  return script("sweep_map.py");
 }
 
 }  // namespace tbeam::verify

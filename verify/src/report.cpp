@@ -366,9 +366,11 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
   // The plots first, report.md last: an interrupted run leaves no report that
   // links to missing images.
   std::vector<std::string> warnings;
-  if (!run_plot_script(verify_plot_script(), {dir}))
-    warnings.push_back(
-        "report plots not rendered (python3 + matplotlib needed); the tables are complete");
+  if (!run_plot_script(verify_plot_script(), {dir})) {
+    const std::string why = plots_missing_reason();
+    warnings.push_back(fmt::format("report plots not rendered ({}); the tables are complete",
+                                   why.empty() ? "python3 + matplotlib needed" : why));
+  }
   write_output(dir + "/report.md", [&](std::ostream& o) { o << text; });
   return warnings;
 }

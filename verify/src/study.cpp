@@ -268,8 +268,11 @@ std::vector<std::string> write_study_dir(const Study& s, const std::string& dir)
     t.add_row({s.rows[i].param, s.away[0][i], s.away[1][i], s.away[2][i], s.away[3][i], s.full[i]});
   t.write(dir + "/convergence.csv");
   write_json(dir + "/convergence.json", study_json(s));
-  if (!run_plot_script(verify_plot_script(), {dir, "--convergence"}))
-    return {"convergence plot not rendered"};
+  if (!run_plot_script(verify_plot_script(), {dir, "--convergence"})) {
+    const std::string why = plots_missing_reason();
+    return {why.empty() ? "convergence plot not rendered"
+                        : "convergence plot not rendered (" + why + ")"};
+  }
   return {};
 }
 

@@ -12,7 +12,7 @@ namespace tbeam::fem::planning {
 
 double elements_per_wave(const FemOptions& o, int order) {
   if (!std::isnan(o.elements_per_wave)) return o.elements_per_wave;
-  return order == 1 ? 60.0 : kNodeSpacingsPerWave;
+  return order == 1 ? kElementsPerWave : kNodeSpacingsPerWave;
 }
 
 double automatic_h(const FemOptions& o, const Scales& c, double pmax) {

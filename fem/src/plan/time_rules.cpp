@@ -27,7 +27,8 @@ Decided<double> travel_time(const FemOptions& o, const Model& md, const MovingLo
                "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
   }
   if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
-  d.log.note("fem.travel", fmt::format("travel = {:.4g} s = ln(1e4)/(c_d/2m){}", t_travel,
+  d.log.note("fem.travel", fmt::format("travel = {:.4g} s = ln(1e{})/(c_d/2m){}", t_travel,
+                                       std::lround(-std::log10(kDecayLevel)),
                                        L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
   d.value = t_travel;
   return d;

@@ -54,6 +54,9 @@ inline constexpr double kJunctionMinMargin = 20.0;
 inline constexpr double kSpeedAnchor = 0.55;
 /// The speed factor's bound, a guard for β → 1 (fem.work_limit refuses first).
 inline constexpr double kMaxSpeedFactor = 16.0;
+/// Order 1: automatic elements per shortest wave (docs/fem.md, "Measured
+/// basis of the planner's constants").
+inline constexpr double kElementsPerWave = 60.0;
 /// Orders ≥ 2: automatic node spacings per shortest wave (docs/fem.md,
 /// "Measured basis of the planner's constants").
 inline constexpr double kNodeSpacingsPerWave = 36.0;
