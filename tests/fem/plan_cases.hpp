@@ -1,5 +1,5 @@
-// Cases for the planner's tests: the paper's rail (printed moduli) as plain
-// numbers, and random valid cases within the keys' ranges.
+// Cases for the planner's tests: the paper's rail (printed moduli), and
+// random valid cases within the keys' ranges.
 #pragma once
 
 #include <cmath>
@@ -10,22 +10,14 @@
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/options.hpp"
 #include "tbeam/fem/plan.hpp"
+#include "uic60_rail.hpp"
 
 namespace tbeam::test {
 
 /// UIC60 on a foundation k_s with damping ratio xi (the paper's printed moduli).
 inline Model plan_rail(double ks = 1.6e7, double xi = 0.1, double N = 0.0) {
-  Model m;
-  m.E = 2e11;
-  m.A = 7.686e-3;
-  m.I = 3.06e-5;
-  m.kappa = 0.2;
-  m.m = 60.34;
-  m.G = 7.69e10;
-  m.J = 0.241;
+  Model m = uic60_rail(Moduli::printed, ks, xi);
   m.N = N;
-  m.ks = ks;
-  m.cd = m.cd_for_xi(xi);
   return m;
 }
 

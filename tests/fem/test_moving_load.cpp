@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstdio>
 
+#include "input_errors.hpp"
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
@@ -50,16 +51,7 @@ double phi_error(const fem::FemResult& r, const Model& m, const MovingLoad& L,
   return num / den;
 }
 
-/// `f` must throw InputError naming `field`.
-template <class F>
-void expect_input_error(F&& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << field;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field);
-  }
-}
+using test::expect_input_error;
 
 /// The integrator by its case-file name, through the declared table.
 fem::FemOptions window5(const std::string& integrator) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 
+#include "input_errors.hpp"
 #include "plan/layers.hpp"
 #include "plan/mesh.hpp"
 #include "plan/scales.hpp"
@@ -19,16 +20,7 @@ using namespace tbeam::fem::planning;
 
 namespace {
 
-/// `f` must throw InputError naming `field`.
-template <class F>
-void expect_input_error(F&& f, const std::string& field) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << field;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field);
-  }
-}
+using test::expect_input_error;
 
 /// The undamped beam's lower-branch ω(k), from the 2 × 2 eigenproblem
 /// K(k) x = ω² M x of eqs 1–2 for e^{i(kx − ωt)}.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "input_errors.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/verify/closed_form.hpp"
 
@@ -17,14 +18,7 @@ ResolvedCase paper_case(const std::vector<std::string>& sets = {}) {
   return resolve(std::string(TBEAM_SOURCE_DIR) + "/cases/uic60_paper.toml", sets);
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "";
-}
+using test::field_of;
 
 }  // namespace
 

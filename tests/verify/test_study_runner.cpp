@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "input_errors.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/verify/study_emit.hpp"
@@ -23,14 +24,7 @@ ResolvedCase bundled(const std::string& name, const std::vector<std::string>& se
   return resolve(std::string(TBEAM_SOURCE_DIR) + "/cases/" + name + ".toml", sets);
 }
 
-std::string field_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.field();
-  }
-  return "";
-}
+using test::field_of;
 
 }  // namespace
 
