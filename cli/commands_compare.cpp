@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
@@ -46,7 +47,7 @@ ExitCode cmd_verify(const CaseArgs& a, const std::string& json_path, const std::
   check_distinct_paths(outputs, inputs);
   verify::VerifyRequest request;
   request.fe_results = fe_results;
-  request.progress = progress_wanted();
+  request.progress = progress_wanted() ? &terminal_progress() : nullptr;
   request.on_plan = announce_plan;
   // Every verdict, exit 3 included, leaves its --json and --junit report.
   const VerifyRun r = verify::run_verify_reported(rc, request);

@@ -82,7 +82,7 @@ auto blaming_x1(const FemArgs& f, Step&& step) -> decltype(step()) {
   try {
     return step();
   } catch (const InputError& e) {
-    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == "fem.dx1";
+    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == keys::kFemDx1;
     if (!f.x1.empty() && window) throw InputError("--x1", fmt::format("'{}': {}", f.x1, e.what()));
     throw;
   }
@@ -106,7 +106,6 @@ fem::FemOptions options_from_flags(const ResolvedCase& rc, const FemArgs& f) {
     throw InputError(o.history_x.empty() ? "--history-x1" : "--history-x",
                      "history points need --history FILE to be written to");
   check_history_count(o);
-  o.progress = progress_wanted();
   o.export_history = !f.export_history.empty();
   return o;
 }
@@ -148,7 +147,7 @@ void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
 void announce_plan(const fem::FemSetup& s) {
   for (const auto& w : s.warnings) std::cerr << "tbeam: warning: " << w << '\n';
   // the note of fem.integrator = auto, if it chose
-  const fem::PlanEntry* chose = s.log.find(fem::PlanEntryKind::note, "fem.integrator");
+  const fem::PlanEntry* chose = s.log.find(fem::PlanEntryKind::note, keys::kFemIntegrator);
   std::cerr << fmt::format(
       "tbeam: FE plan: {}, {} beam{}, {:.0f} DOFs, ~{:.3g} steps to t = {:.4g} s, predicted "
       "~{:.1f} s of FE time{}\n",
@@ -164,11 +163,7 @@ void announce_plan(const fem::FemSetup& s) {
 
 bool progress_wanted() {
   const char* asked = std::getenv("TBEAM_PROGRESS");
-  const bool wanted = asked ? std::string(asked) == "1" : std::getenv("CI") == nullptr;
-  // FE runs made through verify/ ask for progress by FemOptions::progress
-  // alone: they report to fem's default sink, this executable's.
-  if (wanted) fem::set_default_progress_sink(&terminal_progress());
-  return wanted;
+  return asked ? std::string(asked) == "1" : std::getenv("CI") == nullptr;
 }
 
 int cmd_fem(const CaseArgs& a, const FemArgs& f) {
@@ -178,8 +173,8 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   const fem::FemSetup s = blaming_x1(f, [&] { return fem::plan(rc.c.model, rc.load, o); });
   check_history_points(rc, o, s);
   announce_plan(s);  // before the run, not after it
-  const fem::FemResult r =
-      fem::run_moving_load(rc.c.model, rc.load, o, s, o.progress ? &terminal_progress() : nullptr);
+  const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o, s,
+                                                progress_wanted() ? &terminal_progress() : nullptr);
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});
   for (const auto& p : r.points)
     t.add_row({p.x1, p.Phi.real(), p.Phi.imag(), p.Psi.real(), p.Psi.imag(), p.M.real(), p.M.imag(),

@@ -27,8 +27,8 @@ class TerminalProgress : public fem::ProgressSink {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// The executable's sink, also fem's default (fem::set_default_progress_sink)
-/// once progress_wanted() has said yes.
+/// The executable's sink, passed to every FE run it asks progress of
+/// (tbeam fem, and tbeam verify through verify::VerifyRequest).
 TerminalProgress& terminal_progress();
 
 }  // namespace tbeam::cli

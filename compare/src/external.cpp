@@ -12,6 +12,7 @@
 #include <map>
 #include <sstream>
 
+#include "tbeam/compare/options.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/period_fit.hpp"
 
@@ -164,7 +165,7 @@ ExternalHistory from_time(ExternalHistory h, double t_min) {
   std::size_t first = 0;
   while (first < h.times.size() && h.times[first] < t_min) ++first;
   if (first == h.times.size())
-    throw InputError("compare.t_min",
+    throw InputError(keys::kCompareTMin,
                      fmt::format("{} s leaves no time of the file (its last is {} s)", t_min,
                                  h.times.empty() ? 0.0 : h.times.back()));
   const auto cut = [first](auto& v) { v.erase(v.begin(), v.begin() + static_cast<long>(first)); };

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tbeam/compare/external.hpp"
+#include "tbeam/compare/options.hpp"
 #include "tbeam/core/error.hpp"
 
 namespace tbeam::compare {
@@ -123,9 +124,9 @@ std::string steadiness_reason(const SteadyEvidence& e, const Series& test, const
       return fmt::format(
           "the file is not steady: {} changes by {:.3g} of its amplitude between the two halves "
           "of the fitted window (allowed <= {:g} x compare.tol_{} = {:.3g}): the start-up "
-          "transient has not decayed, or the run was restarted; run longer or raise "
-          "compare.t_min",
-          kQuantityNames[k], e.drift[k], share, kQuantityNames[k], share * g.tol[k]);
+          "transient has not decayed, or the run was restarted; run longer or raise {}",
+          kQuantityNames[k], e.drift[k], share, kQuantityNames[k], share * g.tol[k],
+          keys::kCompareTMin);
   }
   return "";
 }

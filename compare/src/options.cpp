@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "tbeam/fem/options.hpp"
+
 namespace tbeam::compare {
 namespace {
 
@@ -18,24 +20,24 @@ OptionTable<GateOptions> make_gate_table() {
         fmt::format("gate tolerance for the {} (relative; below 1e-12 the reference's own "
                     "round-off, above 1 any result passes)",
                     what[k]));
-  t.choice("compare.norm", &GateOptions::norm, kNorms,
+  t.choice(keys::kCompareNorm, &GateOptions::norm, kNorms,
            "the gated norm: largest pointwise error or L2 error, relative to max |reference|");
-  t.choice("compare.window", &GateOptions::window, kWindows,
+  t.choice(keys::kCompareWindow, &GateOptions::window, kWindows,
            "the gated window: away from the load, or all of it");
-  t.number("compare.exclude_elements", &GateOptions::exclude_elements, Interval::closed(0, 1e4),
+  t.number(keys::kCompareExcludeElements, &GateOptions::exclude_elements, Interval::closed(0, 1e4),
            "elements", "half-width of the zone around the load left out of the away window");
   return t;
 }
 
 OptionTable<ExternalOptions> make_external_table() {
   OptionTable<ExternalOptions> t;
-  t.number("compare.x_start", &ExternalOptions::x_start, Interval::open(-INFINITY, INFINITY), "m",
-           "external results: load position at t = 0 (overrides the file's)",
+  t.number(keys::kCompareXStart, &ExternalOptions::x_start, Interval::open(-INFINITY, INFINITY),
+           "m", "external results: load position at t = 0 (overrides the file's)",
            "the file's x_start line");
-  t.integer("compare.periods", &ExternalOptions::periods, 1, 1000,
-            "external results: load periods fitted (at most what the file spans)", 0, "fem.periods",
-            OptionTable<ExternalOptions>::Special::default_only);
-  t.number("compare.t_min", &ExternalOptions::t_min, Interval::open(-INFINITY, INFINITY), "s",
+  t.integer(keys::kComparePeriods, &ExternalOptions::periods, 1, 1000,
+            "external results: load periods fitted (at most what the file spans)", 0,
+            keys::kFemPeriods, OptionTable<ExternalOptions>::Special::default_only);
+  t.number(keys::kCompareTMin, &ExternalOptions::t_min, Interval::open(-INFINITY, INFINITY), "s",
            "external results: rows before this time are not used (a start-up transient)",
            "every row");
   return t;

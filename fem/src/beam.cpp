@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/fem/options.hpp"
 
 namespace tbeam::fem {
 
@@ -16,14 +17,16 @@ namespace {
 long whole_elements(double length, double h, const char* what, const char* h_name, double min) {
   const double ne_real = length / h;
   if (!(ne_real >= min && ne_real < 1e9))
-    throw InputError("fem.h", fmt::format("{} = {} m over {} = {} m is {} elements; allowed range "
-                                          "[{}, 1e9)",
-                                          what, length, h_name, h, ne_real, min));
+    throw InputError(keys::kFemH,
+                     fmt::format("{} = {} m over {} = {} m is {} elements; allowed range "
+                                 "[{}, 1e9)",
+                                 what, length, h_name, h, ne_real, min));
   const long ne = std::lround(ne_real);
   if ((min > 0 && ne < 1) || std::abs(ne_real - static_cast<double>(ne)) > 1e-9 * ne_real)
-    throw InputError("fem.h", fmt::format("{} = {} m must be a whole number of elements of {} = "
-                                          "{} m",
-                                          what, length, h_name, h));
+    throw InputError(keys::kFemH,
+                     fmt::format("{} = {} m must be a whole number of elements of {} = "
+                                 "{} m",
+                                 what, length, h_name, h));
   return ne;
 }
 
@@ -53,8 +56,8 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
         "multiple of it and 0 <= coarse_length < length");
   const long coarse = whole_elements(layout.coarse_length, r * layout.h, "the coarse zone",
                                      "coarse_factor × fem.h", 0.0);
-  const long fine =
-      whole_elements(layout.length - layout.coarse_length, layout.h, "fem.length", "fem.h", 1.0);
+  const long fine = whole_elements(layout.length - layout.coarse_length, layout.h, keys::kFemLength,
+                                   keys::kFemH, 1.0);
   coarse_elements_ = static_cast<int>(coarse);
   nodes_ = static_cast<int>((coarse + fine) * layout.element_order + 1);
   assemble();

@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -16,8 +15,6 @@
 
 namespace tbeam::fem {
 namespace {
-
-std::atomic<ProgressSink*> g_default_progress{nullptr};
 
 /// A run that took no step or whose steady state is not finite is numerical
 /// trouble, reported with context — never handed on as NaN.
@@ -41,14 +38,6 @@ void check_result(const FemResult& r, const MovingLoad& L) {
 }
 
 }  // namespace
-
-void set_default_progress_sink(ProgressSink* sink) {
-  g_default_progress.store(sink);
-}
-
-ProgressSink* default_progress_sink() {
-  return g_default_progress.load();
-}
 
 FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o,
                           const FemSetup& planned, ProgressSink* sink) {
@@ -78,7 +67,7 @@ FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions
 }
 
 FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o) {
-  return run_moving_load(md, L, o, plan(md, L, o), o.progress ? default_progress_sink() : nullptr);
+  return run_moving_load(md, L, o, plan(md, L, o), nullptr);
 }
 
 }  // namespace tbeam::fem

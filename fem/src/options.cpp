@@ -25,13 +25,13 @@ std::string decay_factor() {
 OptionTable<FemOptions> make_table() {
   OptionTable<FemOptions> t;
   using O = FemOptions;
-  t.number("fem.length", &O::length, kPositive, "m", "beam length",
+  t.number(keys::kFemLength, &O::length, kPositive, "m", "beam length",
            "window + decay buffers + absorbing layers + travel (docs/fem.md)");
-  t.number("fem.h", &O::h, kPositive, "m", "element size",
+  t.number(keys::kFemH, &O::h, kPositive, "m", "element size",
            fmt::format("the shortest moving-frame wavelength or decay length / {} (docs/fem.md)",
                        num(kElementsPerWave)));
   t.number(
-      "fem.elements_per_wave", &O::elements_per_wave, Interval::closed(10, 1000), "",
+      keys::kFemElementsPerWave, &O::elements_per_wave, Interval::closed(10, 1000), "",
       std::string("the automatic fem.h: this many elements (of order 1; node spacings for orders "
                   "2 and ") +
           fmt::format("3) per shortest moving-frame wavelength or decay length 2 pi/max|p|, "
@@ -41,61 +41,61 @@ OptionTable<FemOptions> make_table() {
       fmt::format("{} for order 1 (keeps Phi within 0.1 % on the rail), {} for orders 2 "
                   "and 3",
                   num(kElementsPerWave), num(kNodeSpacingsPerWave)));
-  t.number("fem.absorb_length", &O::absorb_length, kPositive, "m", "absorbing layer at each end",
+  t.number(keys::kFemAbsorbLength, &O::absorb_length, kPositive, "m", "absorbing layer at each end",
            "from the longest moving-frame wavelength (docs/fem.md)");
   t.number(
-      "fem.absorb_strength", &O::absorb_strength, kPositive, "1/s",
+      keys::kFemAbsorbStrength, &O::absorb_strength, kPositive, "1/s",
       fmt::format("peak damping rate of the absorbing layers; at most {} x the automatic value",
                   num(planning::kMaxAbsorbFactor)),
       "8 ln(1e6) c_shear / absorb_length");
-  t.choice("fem.integrator", &O::integrator, kIntegrators,
+  t.choice(keys::kFemIntegrator, &O::integrator, kIntegrators,
            "time integrator: SUNDIALS IDA (BDF order <= 2, KLU) or Newmark (average "
            "acceleration, or generalized-alpha with fem.rho_inf < 1); \"auto\": Newmark (a "
            "planned step count, the lower error per second measured; IDA is the independent "
            "check, docs/fem.md)");
-  t.choice("fem.ida_linear_solver", &O::ida_linear_solver, kIdaLinearSolvers,
+  t.choice(keys::kFemIdaLinearSolver, &O::ida_linear_solver, kIdaLinearSolvers,
            "IDA's Newton systems: velocities eliminated (n x n KLU) or the 2n x 2n Jacobian "
            "(SUNLinSol_KLU); same answer to round-off, \"reduced\" is faster");
-  t.number("fem.rtol", &O::rtol, Interval::closed_open(1e-12, 1), "",
+  t.number(keys::kFemRtol, &O::rtol, Interval::closed_open(1e-12, 1), "",
            "IDA relative tolerance (IDA's error test cannot be met below ~100 eps)");
-  t.number("fem.atol", &O::atol, kPositive, "m", "IDA absolute tolerance on the deflection",
+  t.number(keys::kFemAtol, &O::atol, kPositive, "m", "IDA absolute tolerance on the deflection",
            "rtol x the static deflection scale");
-  t.number("fem.dt", &O::dt, kPositive, "s",
+  t.number(keys::kFemDt, &O::dt, kPositive, "s",
            std::string("Newmark time step; a step coarser than the sample spacing interpolates the "
                        "samples ") +
                fmt::format("(cubic Hermite); at most travel/10 and T/2, at most {} steps",
                            num(kMaxSteps)),
            "min(T/64, h/(4v)), a whole number of steps per sample");
-  t.number("fem.rho_inf", &O::rho_inf, Interval::closed(0, 1), "",
+  t.number(keys::kFemRhoInf, &O::rho_inf, Interval::closed(0, 1), "",
            "Newmark as generalized-alpha (Chung-Hulbert): spectral radius at omega dt -> inf; "
            "1 = average acceleration, no numerical damping");
-  t.number("fem.travel", &O::travel, kPositive, "m", "distance the load runs before sampling",
+  t.number(keys::kFemTravel, &O::travel, kPositive, "m", "distance the load runs before sampling",
            fmt::format("ln({}) / (c_d/2m) x v (transients decayed to {})", decay_factor(),
                        num(kDecayLevel)));
-  t.number("fem.ramp", &O::ramp, kPositive, "s", "smooth-start duration (must end before sampling)",
-           "travel / v / 4");
-  t.integer("fem.periods", &O::periods, 1, 1000, "load periods fitted");
-  t.number("fem.work_limit", &O::work_limit, Interval::open_closed(0, 1e14), "DOF-steps",
+  t.number(keys::kFemRamp, &O::ramp, kPositive, "s",
+           "smooth-start duration (must end before sampling)", "travel / v / 4");
+  t.integer(keys::kFemPeriods, &O::periods, 1, 1000, "load periods fitted");
+  t.number(keys::kFemWorkLimit, &O::work_limit, Interval::open_closed(0, 1e14), "DOF-steps",
            "the largest planned DOFs x time steps of a run (measured 15-50 ns per DOF-step; "
            "2e10 is ~5-15 min on 2 cores)");
-  t.integer("fem.samples_per_period", &O::samples_per_period, 8, 4096, "samples per load period", 0,
-            "automatic: max(32, 16 per element crossing)");
-  t.number("fem.x1_min", &O::x1_min, Interval::open_closed(-INFINITY, 0), "m",
+  t.integer(keys::kFemSamplesPerPeriod, &O::samples_per_period, 8, 4096, "samples per load period",
+            0, "automatic: max(32, 16 per element crossing)");
+  t.number(keys::kFemX1Min, &O::x1_min, Interval::open_closed(-INFINITY, 0), "m",
            "moving-frame window start (the window contains the load at x1 = 0)");
-  t.number("fem.x1_max", &O::x1_max, Interval::closed_open(0, INFINITY), "m",
+  t.number(keys::kFemX1Max, &O::x1_max, Interval::closed_open(0, INFINITY), "m",
            "moving-frame window end, > x1_min");
-  t.number("fem.dx1", &O::dx1, kPositive, "m",
+  t.number(keys::kFemDx1, &O::dx1, kPositive, "m",
            "moving-frame window step: x1 = 0 a grid point, 5 ... 1e5 points");
-  t.number("fem.wave_filter", &O::wave_filter, Interval::closed(0, 2), "h",
+  t.number(keys::kFemWaveFilter, &O::wave_filter, Interval::closed(0, 2), "h",
            "width sigma, in element sizes, of the x1 filter (Gaussian, exact to second order) "
            "that removes the mesh-scale wave trailing a fast load; points within 4 sigma of the "
            "load are not filtered; 0 = off (docs/fem.md)");
-  t.choice("fem.domain", &O::domain, kDomains,
+  t.choice(keys::kFemDomain, &O::domain, kDomains,
            "the mesh: \"moving\" follows the load (elements dropped behind it and added at rest "
            "ahead, so the beam is as long as the window, its buffers and layers), \"fixed\" is "
            "one beam the load crosses; \"auto\": moving, fixed when the load stands still, "
            "fixed-point histories are asked for or fem.length is given (docs/fem.md)");
-  t.integer("fem.coarse_factor", &O::coarse_factor, 1, 64,
+  t.integer(keys::kFemCoarseFactor, &O::coarse_factor, 1, 64,
             "a moving beam's rear zone (its rear buffer and layer, behind the window, where "
             "only the rear's longer waves live) in elements this many times fem.h; 1: one "
             "element size throughout",
@@ -103,13 +103,13 @@ OptionTable<FemOptions> make_table() {
             "automatic: the rear waves' fem.elements_per_wave size over the window's, rounded "
             "down (1 at low speed; docs/fem.md)");
   t.integer(
-      "fem.element_order", &O::element_order, 1, 3,
+      keys::kFemElementOrder, &O::element_order, 1, 3,
       "the element: 1 = two-node Friedman-Kosmatka (exact static stiffness; error falls "
       "as h^2), 2 or 3 = three- or four-node Lagrange (error falls as h^4 or h^6); fem.h "
       "is the element's length, which spans element_order node spacings",
       0,
       fmt::format("automatic: 2 above v = {} c_shear, 1 below (docs/fem.md)", num(kSpeedAnchor)));
-  t.choice("fem.defect", &O::defect, kDefects,
+  t.choice(keys::kFemDefect, &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   return t;
 }

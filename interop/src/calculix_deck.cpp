@@ -169,9 +169,9 @@ int write_output_set(std::ostream& out, const MovingLoad& L, const FemSetup& s, 
 /// HHT's α from fem.rho_inf: ρ∞ = (1 + α)/(1 − α); ccx takes α ∈ [−1/3, 0].
 double hht_alpha(const FemOptions& o) {
   if (!(o.rho_inf >= 0.5))
-    throw InputError("fem.rho_inf", fmt::format("{}: CalculiX's HHT-alpha takes alpha in "
-                                                "[-1/3, 0], i.e. rho_inf in [0.5, 1]",
-                                                o.rho_inf));
+    throw InputError(keys::kFemRhoInf, fmt::format("{}: CalculiX's HHT-alpha takes alpha in "
+                                                   "[-1/3, 0], i.e. rho_inf in [0.5, 1]",
+                                                   o.rho_inf));
   return (o.rho_inf - 1.0) / (o.rho_inf + 1.0);
 }
 
@@ -232,7 +232,7 @@ FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) 
   o.domain = Domain::fixed;  // the deck is one mesh the load crosses
   // The deck's beam is two-node B31 elements on tbeam's node line.
   if (o.element_order > 1)
-    throw InputError("fem.element_order",
+    throw InputError(keys::kFemElementOrder,
                      fmt::format("{}: the CalculiX deck is two-node B31 elements; allowed 1 or 0 "
                                  "(automatic) for an export",
                                  o.element_order));
@@ -271,10 +271,11 @@ CalculixDeckInfo deck_info(const Model& md, const MovingLoad& L, const FemSetup&
   // an estimate before writing: two nodes loaded per increment, plus the ends
   const double rows = 2.0 * static_cast<double>(info.increments) + 3.0 * info.beam_nodes;
   if (!(rows <= kMaxCalculixAmplitudeRows))
-    throw InputError("fem.dt", fmt::format("the deck's load tables would have ~{:.3g} rows, more "
-                                           "than {:g}: coarsen fem.dt or fem.h, or shorten the "
-                                           "travel",
-                                           rows, kMaxCalculixAmplitudeRows));
+    throw InputError(keys::kFemDt,
+                     fmt::format("the deck's load tables would have ~{:.3g} rows, more "
+                                 "than {:g}: coarsen fem.dt or fem.h, or shorten the "
+                                 "travel",
+                                 rows, kMaxCalculixAmplitudeRows));
   return info;
 }
 

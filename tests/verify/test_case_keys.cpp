@@ -168,7 +168,7 @@ TEST(CaseKeys, TheStatedDefaultIsTheDefault) {
     auto now = fields(rc);
     // An integrator's own key, given, chooses that integrator under "auto"
     // (AutoIntegratorFollowsTheKeysGiven): by design, not a changed default.
-    for (const char* own : {"fem.rtol", "fem.atol", "fem.ida_linear_solver"})
+    for (const char* own : keys::kIdaOnlyKeys)
       if (k.key == own) {
         EXPECT_EQ(verify::fem_options(rc.c).integrator, fem::Integrator::ida) << k.key;
         now.erase(

@@ -71,15 +71,15 @@ namespace {
 /// given leave the choice to the user.
 void resolve_auto_integrator(const Case& c, fem::FemOptions& o) {
   if (o.integrator != fem::Integrator::automatic) return;
-  auto given = [&](std::initializer_list<const char*> keys) -> std::string {
-    for (const char* k : keys)
+  auto given = [&](const auto& own) -> std::string {
+    for (const char* k : own)
       if (c.options.count(k)) return k;
     return "";
   };
-  const std::string ida = given({"fem.rtol", "fem.atol", "fem.ida_linear_solver"});
-  const std::string newmark = given({"fem.dt", "fem.rho_inf"});
+  const std::string ida = given(keys::kIdaOnlyKeys);
+  const std::string newmark = given(keys::kNewmarkOnlyKeys);
   if (!ida.empty() && !newmark.empty())
-    throw InputError("fem.integrator",
+    throw InputError(keys::kFemIntegrator,
                      fmt::format("\"auto\" cannot serve both {} (IDA) and {} (Newmark): give "
                                  "fem.integrator = \"ida\" or \"newmark\"",
                                  ida, newmark));

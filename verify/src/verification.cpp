@@ -141,7 +141,7 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
                       span, T));
     if (periods * T > span * (1 + 1e-6))
       throw InputError(
-          "compare.periods",
+          keys::kComparePeriods,
           fmt::format("{} load periods of {:.6g} s are asked for, the file spans "
                       "{:.6g} s ({:.3g} periods): allowed range [1, {}]",
                       periods, T, span, span / T,
@@ -233,9 +233,9 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
       compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
   if (!reason.empty()) return not_judged(rc, reason, "not run: nothing to judge");
   if (fe_results.empty()) {
-    o.progress = request.progress;
-    if (request.on_plan) request.on_plan(fem::plan(rc.c.model, rc.load, o));
-    const auto res = fem::run_moving_load(rc.c.model, rc.load, o);
+    const fem::FemSetup planned = fem::plan(rc.c.model, rc.load, o);  // announced, then run
+    if (request.on_plan) request.on_plan(planned);
+    const auto res = fem::run_moving_load(rc.c.model, rc.load, o, planned, request.progress);
     if (!request.on_plan) r.warnings = res.setup.warnings;
     r.fem = fem_json(res);
     r.fem["rtol"] = o.rtol;

@@ -29,9 +29,9 @@ Decided<double> absorb_length(const FemOptions& o, const Scales& c) {
   if (!std::isnan(o.absorb_length)) return {o.absorb_length, {}};
   const double lambda_max = c.kmin < 1e299 ? 2 * M_PI / c.kmin : 10.0;
   Decided<double> d{std::clamp(3.0 * lambda_max, 10.0, 200.0), {}};
-  d.log.note("fem.absorb_length", fmt::format("fem.absorb_length = {:.4g} m: 3 × longest "
-                                              "wavelength {:.4g} m",
-                                              d.value, lambda_max));
+  d.log.note(keys::kFemAbsorbLength, fmt::format("fem.absorb_length = {:.4g} m: 3 × longest "
+                                                 "wavelength {:.4g} m",
+                                                 d.value, lambda_max));
   return d;
 }
 
@@ -41,7 +41,7 @@ Decided<double> front_absorb_length(const FemOptions& o, const Model& md, const 
   const double k = std::min(c.kmin_front, outrunning_wavenumber(md, L.v));
   Decided<double> d{std::clamp(3.0 * 2 * M_PI / k, 10.0, La), {}};
   if (d.value < La)
-    d.log.note("fem.absorb_length",
+    d.log.note(keys::kFemAbsorbLength,
                fmt::format("front layer {:.4g} m: 3 × the longest wave that outruns the load, "
                            "{:.4g} m",
                            d.value, 2 * M_PI / k));
@@ -55,11 +55,11 @@ Decided<double> absorb_strength(const FemOptions& o, const Model& md, double La)
   const double a_max = o.absorb_strength;
   if (std::isnan(a_max)) {
     Decided<double> d{a_auto, {}};
-    d.log.note("fem.absorb_strength", fmt::format("fem.absorb_strength = {:.4g} 1/s", a_auto));
+    d.log.note(keys::kFemAbsorbStrength, fmt::format("fem.absorb_strength = {:.4g} 1/s", a_auto));
     return d;
   }
   if (!(a_max <= kMaxAbsorbFactor * a_auto))
-    throw InputError("fem.absorb_strength",
+    throw InputError(keys::kFemAbsorbStrength,
                      fmt::format("{} 1/s is out of range; allowed range (0, {:.6g}] 1/s ({:g} × "
                                  "the automatic {:.6g} 1/s, which already attenuates by 1e-6)",
                                  a_max, kMaxAbsorbFactor * a_auto, kMaxAbsorbFactor, a_auto));

@@ -29,7 +29,7 @@ Decided<int> element_order(const FemOptions& o, const Scales& c) {
   if (!(c.beta > kSpeedAnchor)) return {1, {}};
   Decided<int> d{2, {}};
   d.log.note(
-      "fem.element_order",
+      keys::kFemElementOrder,
       fmt::format("fem.element_order = 2 (auto): v/c_shear = {:.3g} > {:g}, where the "
                   "two-node element's h^2 error grows; the three-node element's falls as h^4",
                   c.beta, kSpeedAnchor));
@@ -43,7 +43,7 @@ Decided<double> automatic_element_size(const FemOptions& o, const Scales& c, int
   Decided<double> d;
   if (order > 1) {
     const double h = d.value = automatic_h_higher_order(o, c, order);
-    d.log.note("fem.h",
+    d.log.note(keys::kFemH,
                fmt::format("fem.h = {:.4g} m: {} node spacings of 2π/({:.4g} max|p|), max|p| = "
                            "{:.4g} 1/m{}",
                            h, order, 2 * M_PI / (h / order * c.pmax), c.pmax,
@@ -55,13 +55,13 @@ Decided<double> automatic_element_size(const FemOptions& o, const Scales& c, int
   }
   const double per_wave = elements_per_wave(o) * c.speed_factor;
   const double h = d.value = automatic_h(o, c, c.pmax);
-  d.log.note("fem.h", fmt::format("fem.h = {:.4g} m: 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h,
-                                  per_wave, c.pmax,
-                                  c.speed_factor > 1
-                                      ? fmt::format(" ({:g} elements per wave × {:.3g} for the "
-                                                    "speed, v/c_shear = {:.3g})",
-                                                    elements_per_wave(o), c.speed_factor, c.beta)
-                                      : ""));
+  d.log.note(keys::kFemH,
+             fmt::format(
+                 "fem.h = {:.4g} m: 2π/({:.4g} max|p|), max|p| = {:.4g} 1/m{}", h, per_wave, c.pmax,
+                 c.speed_factor > 1 ? fmt::format(" ({:g} elements per wave × {:.3g} for the "
+                                                  "speed, v/c_shear = {:.3g})",
+                                                  elements_per_wave(o), c.speed_factor, c.beta)
+                                    : ""));
   return d;
 }
 
@@ -72,19 +72,20 @@ Decided<double> element_size(const FemOptions& o, const Scales& c, int order) {
       std::isnan(o.h) ? automatic_element_size(o, c, order) : Decided<double>{o.h, {}};
   const double h = d.value;
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
-    throw InputError("fem.h", fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
-                                          o.x1_min, o.x1_max));
+    throw InputError(keys::kFemH, fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,
+                                              o.x1_min, o.x1_max));
   // Fewer than 4 elements per shortest wave cannot represent it at all; fewer
   // than 10 gives errors of several per cent (the element converges at O(h²)).
   // (In node spacings h/p for an element of order p.)
   const double shortest = 2 * M_PI / c.pmax;
   if (h / order > shortest / 4)
     throw InputError(
-        "fem.h", fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
-                             "(allowed range (0, {:.4g}] m, 4 node spacings per wave)",
-                             h, shortest, order * shortest / 4));
+        keys::kFemH,
+        fmt::format("{} m is too coarse: the shortest wave of this case is {:.4g} m long "
+                    "(allowed range (0, {:.4g}] m, 4 node spacings per wave)",
+                    h, shortest, order * shortest / 4));
   if (order == 1 && h > shortest / 10)
-    d.log.warn("fem.h",
+    d.log.warn(keys::kFemH,
                fmt::format("fem.h = {} m resolves the shortest wave ({:.4g} m) with fewer than 10 "
                            "elements: expect errors of several per cent",
                            h, shortest));
@@ -102,15 +103,15 @@ Domain resolved_domain(const FemOptions& o, const MovingLoad& L) {
     d = L.v > 0 && o.history_x.empty() && std::isnan(o.length) ? Domain::moving : Domain::fixed;
   if (d != Domain::moving) return d;
   if (!(L.v > 0))
-    throw InputError("fem.domain",
+    throw InputError(keys::kFemDomain,
                      "\"moving\" follows the load and needs load.v > 0; "
                      "allowed: \"fixed\" or \"auto\"");
   if (!o.history_x.empty())
-    throw InputError("fem.domain",
+    throw InputError(keys::kFemDomain,
                      "\"moving\" drops the beam behind the load, so fixed points (--history-x) "
                      "leave it; allowed with --history-x: \"fixed\" or \"auto\"");
   if (!std::isnan(o.length))
-    throw InputError("fem.length",
+    throw InputError(keys::kFemLength,
                      "sets the length of a fixed beam; with fem.domain = "
                      "\"moving\" the length follows from the window");
   return d;
@@ -123,7 +124,7 @@ Decided<int> domain_shift(const FemOptions& o, const MovingLoad& L, double h, do
   Decided<int> d{0, {}};
   const char* automatic = o.domain == Domain::automatic ? " (auto)" : "";
   if (resolved_domain(o, L) == Domain::fixed) {
-    d.log.note("fem.domain",
+    d.log.note(keys::kFemDomain,
                fmt::format("fem.domain = \"fixed\"{}: one beam the load crosses", automatic));
     return d;
   }
@@ -134,7 +135,7 @@ Decided<int> domain_shift(const FemOptions& o, const MovingLoad& L, double h, do
   const int base = o.integrator == Integrator::newmark ? 1 : kIdaShiftElements;
   const int chunk = coarse * ((base + coarse - 1) / coarse);
   if (chunk >= std::ceil(run / h)) {
-    d.log.note("fem.domain",
+    d.log.note(keys::kFemDomain,
                fmt::format("fem.domain = \"fixed\"{}: the load runs {:.4g} m, not more than one "
                            "shift of {} elements",
                            o.domain == Domain::automatic ? " (auto)" : " (\"moving\" asked for)",
@@ -142,9 +143,10 @@ Decided<int> domain_shift(const FemOptions& o, const MovingLoad& L, double h, do
     return d;
   }
   d.value = chunk;
-  d.log.note("fem.domain", fmt::format("fem.domain = \"moving\"{}: the beam follows the load, {} "
-                                       "element{} dropped behind and added ahead every {:.4g} m",
-                                       automatic, chunk, chunk == 1 ? "" : "s", chunk * h));
+  d.log.note(keys::kFemDomain,
+             fmt::format("fem.domain = \"moving\"{}: the beam follows the load, {} "
+                         "element{} dropped behind and added ahead every {:.4g} m",
+                         automatic, chunk, chunk == 1 ? "" : "s", chunk * h));
   return d;
 }
 
@@ -175,7 +177,7 @@ Decided<Grading> grading(const FemOptions& o, const Grading& zone, bool moving, 
                          double x_start) {
   if (!(moving && zone.length > 0)) return {Grading{}, {}};
   Decided<Grading> d{zone, {}};
-  d.log.note("fem.coarse_factor",
+  d.log.note(keys::kFemCoarseFactor,
              fmt::format("fem.coarse_factor = {}{}: the rear {:.4g} m (from {:.4g} m behind the "
                          "load) in elements of {:.4g} m; the junction {:.4g} m behind the window, "
                          "over which the front decays by at least {:g}",
@@ -191,7 +193,7 @@ double beam_length(const FemOptions& o, double La, double La_front, double rear,
   if (std::isnan(o.length)) return length;
   if (o.length < length)
     throw InputError(
-        "fem.length",
+        keys::kFemLength,
         fmt::format("{} m is too short for the travel and window: needs >= {:.6g} m "
                     "(absorbing layers 2 × {:.4g}, buffers {:.4g} + {:.4g}, run {:.4g})",
                     o.length, length, La, rear, front, run));

@@ -22,7 +22,7 @@ namespace {
 Decided<Integrator> chosen_integrator(const FemOptions& o) {
   if (o.integrator != Integrator::automatic) return {o.integrator, {}};
   Decided<Integrator> d{Integrator::newmark, {}};
-  d.log.note("fem.integrator",
+  d.log.note(keys::kFemIntegrator,
              "fem.integrator = \"newmark\" (auto): a planned step count, the moving domain's "
              "shift at no cost, and the lower error per second on the paper's rail (docs/fem.md)");
   return d;
@@ -33,7 +33,7 @@ PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int ord
   PlanLog log;
   if (work.predicted_seconds > kLongRunSeconds)
     log.warn(
-        "fem.work_limit",
+        keys::kFemWorkLimit,
         fmt::format("a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps "
                     "at the measured {:g} ns per planned DOF-step, {})",
                     work.predicted_seconds, work.dofs, work.steps,

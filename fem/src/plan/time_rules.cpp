@@ -12,7 +12,7 @@ namespace tbeam::fem::planning {
 Decided<double> travel_time(const FemOptions& o, const Model& md, const MovingLoad& L) {
   if (!std::isnan(o.travel)) {
     if (!(L.v > 0))
-      throw InputError("fem.travel",
+      throw InputError(keys::kFemTravel,
                        "needs load.v > 0 (give the time through fem.ramp and defaults)");
     return {o.travel / L.v, {}};
   }
@@ -23,13 +23,14 @@ Decided<double> travel_time(const FemOptions& o, const Model& md, const MovingLo
     t_travel = std::log(1.0 / kDecayLevel) / sigma;
   } else {
     t_travel = 2.0;
-    d.log.warn("fem.travel",
+    d.log.warn(keys::kFemTravel,
                "no foundation damping: transients do not decay; travel fixed at 2 s of load time");
   }
   if (L.v > 0) t_travel = std::max(t_travel, (-o.x1_min) / L.v);
-  d.log.note("fem.travel", fmt::format("travel = {:.4g} s = ln(1e{})/(c_d/2m){}", t_travel,
-                                       std::lround(-std::log10(kDecayLevel)),
-                                       L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
+  d.log.note(keys::kFemTravel,
+             fmt::format("travel = {:.4g} s = ln(1e{})/(c_d/2m){}", t_travel,
+                         std::lround(-std::log10(kDecayLevel)),
+                         L.v > 0 ? fmt::format(" ({:.4g} m)", t_travel * L.v) : ""));
   d.value = t_travel;
   return d;
 }
@@ -43,7 +44,7 @@ Decided<Sampling> sampling(const FemOptions& o, const MovingLoad& L, double hn, 
     // ripple harmonics ≥ 16 of the crossing frequency, which are negligible.
     if (T > 0 && L.v > 0) spp = std::max(spp, static_cast<int>(std::ceil(16.0 * T * L.v / hn)));
     spp = std::min(spp, 4096);
-    d.log.note("fem.samples_per_period",
+    d.log.note(keys::kFemSamplesPerPeriod,
                fmt::format("fem.samples_per_period = {}: at least 16 per element crossing", spp));
   }
   Sampling& s = d.value;
@@ -67,11 +68,12 @@ Decided<double> automatic_step(const Model& md, const MovingLoad& L, double hn, 
   if (L.v > 0) target = std::min(target, hn / (4 * L.v));
   if (target > 1e299) target = 1e-3 * damping_factor;
   if (damping_factor < 1.0)
-    d.log.note("fem.dt", fmt::format("Newmark's T/64 scaled by sqrt(xi/0.1) = {:.3g} for the low "
-                                     "damping",
-                                     damping_factor));
+    d.log.note(keys::kFemDt,
+               fmt::format("Newmark's T/64 scaled by sqrt(xi/0.1) = {:.3g} for the low "
+                           "damping",
+                           damping_factor));
   if (md.xi() < 0.005)
-    d.log.warn("fem.dt",
+    d.log.warn(keys::kFemDt,
                "damping ratio below 0.005: the response near resonance is sensitive to the time "
                "step; check convergence in fem.dt");
   d.value = target;
@@ -83,7 +85,7 @@ Decided<double> phase_limited_step(const MovingLoad& L, const Scales& c, double 
   const double limit = kPhasePerStep / (c.pmax * L.v);
   if (!(limit < dt)) return {dt, {}};
   Decided<double> d{limit, {}};
-  d.log.note("fem.dt",
+  d.log.note(keys::kFemDt,
              fmt::format("Newmark's step {:.4g} s: max|p| v dt = {:g} for the element of order > "
                          "1 (the shortest wave's phase per step)",
                          limit, kPhasePerStep));
@@ -105,7 +107,7 @@ Decided<TimeGrid> time_grid(const FemOptions& o, double dt, double t_travel, con
   Decided<TimeGrid> d;
   const bool interpolated = !std::isnan(o.dt) && s.sample_dt > 0 && dt > s.sample_dt * (1 + 1e-9);
   if (interpolated && o.integrator == Integrator::newmark)
-    d.log.note("fem.dt",
+    d.log.note(keys::kFemDt,
                fmt::format("fem.dt = {:.4g} s is coarser than the sample spacing {:.4g} s: "
                            "Newmark interpolates the samples (cubic Hermite)",
                            dt, s.sample_dt));

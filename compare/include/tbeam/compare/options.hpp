@@ -8,6 +8,17 @@
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/options.hpp"
 
+/// The [compare] case keys, each named here once (compare.tol_<q> are made
+/// from the quantities' names; compare/src/options.cpp declares them all).
+namespace tbeam::keys {
+inline constexpr const char* kCompareNorm = "compare.norm";
+inline constexpr const char* kCompareWindow = "compare.window";
+inline constexpr const char* kCompareExcludeElements = "compare.exclude_elements";
+inline constexpr const char* kCompareXStart = "compare.x_start";
+inline constexpr const char* kComparePeriods = "compare.periods";
+inline constexpr const char* kCompareTMin = "compare.t_min";
+}  // namespace tbeam::keys
+
 namespace tbeam::compare {
 
 inline constexpr double kMinTolerance =

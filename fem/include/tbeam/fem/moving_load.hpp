@@ -59,7 +59,7 @@ struct FemResult {
 FemResult run_moving_load(const Model& model, const MovingLoad& load, const FemOptions& options,
                           const FemSetup& planned, ProgressSink* progress);
 
-/// Plans and runs; progress to default_progress_sink() if options.progress.
+/// Plans and runs, reporting no progress (the form above takes a sink).
 FemResult run_moving_load(const Model& model, const MovingLoad& load, const FemOptions& options);
 
 }  // namespace tbeam::fem

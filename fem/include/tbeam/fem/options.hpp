@@ -9,6 +9,40 @@
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/options.hpp"
 
+/// The [fem] case keys, each named here once: the table (fem/src/options.cpp)
+/// declares them under these names, and the planner's notes and refusals name
+/// them through these constants (as core/model_keys.hpp does for the model's).
+namespace tbeam::keys {
+inline constexpr const char* kFemLength = "fem.length";
+inline constexpr const char* kFemH = "fem.h";
+inline constexpr const char* kFemElementsPerWave = "fem.elements_per_wave";
+inline constexpr const char* kFemAbsorbLength = "fem.absorb_length";
+inline constexpr const char* kFemAbsorbStrength = "fem.absorb_strength";
+inline constexpr const char* kFemIntegrator = "fem.integrator";
+inline constexpr const char* kFemIdaLinearSolver = "fem.ida_linear_solver";
+inline constexpr const char* kFemRtol = "fem.rtol";
+inline constexpr const char* kFemAtol = "fem.atol";
+inline constexpr const char* kFemDt = "fem.dt";
+inline constexpr const char* kFemRhoInf = "fem.rho_inf";
+inline constexpr const char* kFemTravel = "fem.travel";
+inline constexpr const char* kFemRamp = "fem.ramp";
+inline constexpr const char* kFemPeriods = "fem.periods";
+inline constexpr const char* kFemWorkLimit = "fem.work_limit";
+inline constexpr const char* kFemSamplesPerPeriod = "fem.samples_per_period";
+inline constexpr const char* kFemX1Min = "fem.x1_min";
+inline constexpr const char* kFemX1Max = "fem.x1_max";
+inline constexpr const char* kFemDx1 = "fem.dx1";
+inline constexpr const char* kFemWaveFilter = "fem.wave_filter";
+inline constexpr const char* kFemDomain = "fem.domain";
+inline constexpr const char* kFemCoarseFactor = "fem.coarse_factor";
+inline constexpr const char* kFemElementOrder = "fem.element_order";
+inline constexpr const char* kFemDefect = "fem.defect";
+/// The keys that only one integrator reads: given under fem.integrator =
+/// "auto", they choose it (verify/resolved_case.cpp).
+inline constexpr const char* kIdaOnlyKeys[] = {kFemRtol, kFemAtol, kFemIdaLinearSolver};
+inline constexpr const char* kNewmarkOnlyKeys[] = {kFemDt, kFemRhoInf};
+}  // namespace tbeam::keys
+
 namespace tbeam::fem {
 
 inline constexpr double kAuto = kAutomatic;  ///< "choose from the case"
@@ -110,9 +144,6 @@ struct FemOptions {
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
   std::vector<double> history_x1;  ///< moving-frame points whose w(t) is recorded
-  /// Progress reported to fem's default sink (progress.hpp; the executable's
-  /// writes to stderr).
-  bool progress = false;
   /// Bench only: false runs IDA on SUNDIALS' own serial vector kernels
   /// instead of tbeam's compiled ones (nvector_kernels.hpp).
   bool ida_fast_vector_ops = true;

@@ -20,11 +20,4 @@ class ProgressSink {
   virtual void end() {}
 };
 
-/// The sink of runs that ask for progress (FemOptions::progress) without
-/// passing one (the three-argument run_moving_load); nullptr (the default):
-/// none. The executable sets its terminal sink here, so that runs made through
-/// verify/ report too. Set it before runs start, not while they run.
-void set_default_progress_sink(ProgressSink* sink);
-ProgressSink* default_progress_sink();
-
 }  // namespace tbeam::fem

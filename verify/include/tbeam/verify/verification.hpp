@@ -21,7 +21,7 @@ namespace tbeam::verify {
 struct VerifyRequest {
   std::string fe_results;  ///< another code's history file; empty: run tbeam's FE model
   std::optional<fem::FemOptions> options;  ///< replaces the case's [fem] section (studies)
-  bool progress = false;                   ///< FE progress line on stderr (a terminal only)
+  fem::ProgressSink* progress = nullptr;   ///< the FE run reports here (nullptr: not at all)
   /// Called with the FE plan before the run starts: its size, predicted time
   /// and warnings (a long or doubtful run is announced, not explained
   /// afterwards). Without it the warnings are returned in VerifyRun::warnings.
