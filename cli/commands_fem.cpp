@@ -82,7 +82,8 @@ auto blaming_x1(const FemArgs& f, Step&& step) -> decltype(step()) {
   try {
     return step();
   } catch (const InputError& e) {
-    const bool window = e.field().rfind("fem.x1", 0) == 0 || e.field() == keys::kFemDx1;
+    const bool window =
+        e.field() == keys::kFemX1Min || e.field() == keys::kFemX1Max || e.field() == keys::kFemDx1;
     if (!f.x1.empty() && window) throw InputError("--x1", fmt::format("'{}': {}", f.x1, e.what()));
     throw;
   }

@@ -45,7 +45,11 @@ TEST(Quartic, RandomSimpleRootsToTheirConditioning) {
   for (int t = 0; t < 2000; ++t) {
     const double scale = std::pow(10.0, u(rng));
     std::array<cplx, 4> r;
-    for (auto& x : r) x = scale * cplx(u(rng), u(rng));
+    for (auto& x : r) {  // one draw a statement: a call's argument order is unspecified
+      const double im = u(rng);
+      const double re = u(rng);
+      x = scale * cplx(re, im);
+    }
     const auto got = from_roots(r).roots;
     for (std::size_t i = 0; i < 4; ++i) {
       // |P'(r_i)| = Π_{j≠i} |r_i − r_j|; Σ|c_k||r|^k ≤ Π_j (|r_i| + |r_j|)

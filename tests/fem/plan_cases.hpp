@@ -50,7 +50,12 @@ inline std::vector<PlanCase> random_plan_cases(int count, unsigned seed = 21) {
     auto log_uniform = [&](double a, double b) {
       return std::exp(uniform(std::log(a), std::log(b)));
     };
-    c.model = plan_rail(log_uniform(5e6, 1e8), log_uniform(0.01, 0.4), uniform(0.0, 1e6));
+    // One draw a statement: the order of a call's arguments is unspecified (clang
+    // and GCC draw them in opposite orders), the sequence of cases must not be.
+    const double N = uniform(0.0, 1e6);
+    const double xi = log_uniform(0.01, 0.4);
+    const double ks = log_uniform(5e6, 1e8);
+    c.model = plan_rail(ks, xi, N);
     const double v = log_uniform(5.0, 0.9 * c.model.shear_wave_speed());
     const double omega = uniform(0, 1) < 0.25 ? 0.0 : uniform(0.2, 3.0) * c.model.omega0();
     c.load = plan_load(v, omega);

@@ -9,6 +9,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/range.hpp"
 #include "tbeam/verify/plots.hpp"
 
@@ -132,7 +133,7 @@ std::string render_figures(const ResolvedCase& rc, const std::string& dir) {
 
 std::vector<PaperFigure> paper_figures(const ResolvedCase& rc) {
   if (!std::isfinite(rc.omega_r))
-    throw InputError("load.v",
+    throw InputError(keys::kLoadV,
                      fmt::format("Figs 9-12 need a resonant frequency at v = {} m/s", rc.load.v));
   Model undamped = rc.c.model;
   undamped.cd = 0.0;

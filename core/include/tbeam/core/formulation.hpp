@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/options.hpp"
 
 namespace tbeam {
@@ -23,7 +24,7 @@ inline const char* to_string(Formulation f) {
 
 /// The formulation named `name`; InputError(field) naming the allowed values otherwise.
 inline Formulation parse_formulation(const std::string& name,
-                                     const std::string& field = "analytic.formulation") {
+                                     const std::string& field = keys::kAnalyticFormulation) {
   return choice_value(kFormulations, name, field);
 }
 
