@@ -127,11 +127,11 @@ int FeBeam::element_at(double x, double& xi) const {
 // A moving beam's front end is held at rest (w = θ = 0), the state the nodes
 // added there by shift() start in: with a free end, each shift would put a
 // new element between a moving node and one at rest — energy the shift adds —
-// and Newmark (ρ∞ = 1, no numerical damping) grew that into an instability
-// localised at the end node (measured: v = 200 m/s, ω = 4 ω_r, ×400 per
-// 0.01 s). Held, the element added ahead is at rest and the shift only drops
-// energy behind. The rows and columns become the identity's in K and M (zero
-// in C), the pattern unchanged, so the held DOFs stay zero.
+// and Newmark (ρ∞ = 1, no numerical damping) grows that into an instability
+// localised at the end node (docs/fem.md, "Absorbing layers, the moving
+// domain, grading", gives the run that showed it). Held, the element added
+// ahead is at rest and the shift only drops energy behind. The rows and columns become the
+// identity's in K and M (zero in C), the pattern unchanged, so the held DOFs stay zero.
 void FeBeam::clamp_last_node() {
   const int n = dofs();
   for (SparseMatrix* A : {&M_, &C_, &K_}) {

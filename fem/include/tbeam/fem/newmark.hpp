@@ -9,8 +9,8 @@
 // with αm = (2ρ∞ − 1)/(ρ∞ + 1), αf = ρ∞/(ρ∞ + 1), γ = ½ − αm + αf,
 // β = ¼ (1 − αm + αf)²: second order, unconditionally stable, and the spectral
 // radius of one step tends to ρ∞ as ω dt → ∞ (high-frequency damping) while it
-// is 1 − O((ω dt)⁴) for resolved frequencies (measured for ρ∞ = 0.5: energy
-// lost per step 1.4e-4 at ω dt = 0.25, 1.4e-3 at 0.46). ρ∞ = 1 is the average-acceleration
+// is 1 − O((ω dt)⁴) for resolved frequencies (docs/verification.md, "Convergence
+// studies", gives the damping per step measured for ρ∞ = 0.5). ρ∞ = 1 is the average-acceleration
 // rule (αm = αf = 0, γ = ½, β = ¼; the Chung–Hulbert formulas at ρ∞ = 1 give
 // the same steps): no numerical damping, and for C = 0, f = 0 it conserves
 // ½u̇ᵀMu̇ + ½uᵀKu to round-off. The effective matrix

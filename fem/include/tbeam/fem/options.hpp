@@ -119,13 +119,12 @@ struct FemOptions {
   double travel = kAuto;
   double ramp = kAuto;
   int periods = 2;
-  /// Measured cost 15–50 ns per DOF-step (Newmark–IDA, docs/benchmarks.md):
-  /// 2e10 is ~5 min (Newmark) to ~15 min (IDA) on a 2-core machine; the
-  /// bundled cases plan ≤ 1.1e9 (uic60_low_damping).
+  /// The largest planned DOFs × steps of a run (docs/fem.md, "Measured basis
+  /// of the planner's constants", gives what it costs and what the cases plan).
   double work_limit = 2e10;
   /// Samples must not be synchronous with node crossing (period h/v): if they
-  /// are, the crossing ripple aliases into a bias of the fit (measured: V off by
-  /// 4 % at ω = 2.5 ω_r, h = 0.04 m, where T/32 = h/v exactly).
+  /// are, the crossing ripple aliases into a bias of the fit (docs/fem.md,
+  /// "Measured basis of the planner's constants").
   int samples_per_period = 0;
   double x1_min = -20.0, x1_max = 20.0, dx1 = 0.1;
   /// Width σ (in element sizes h) of the moving-frame filter that removes the
