@@ -12,6 +12,7 @@
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
 #include "tbeam/fem/moving_load.hpp"
+#include "tbeam/interop/fe_history.hpp"
 
 namespace tbeam::cli {
 
@@ -125,21 +126,12 @@ void write_histories(const fem::FemOptions& o, const fem::FemResult& r, const st
   h.write(path);
 }
 
-/// The external-results format of compare/external.hpp (docs/verification.md,
-/// "Checking another FE code").
+/// The FE-history format other codes' results are read in
+/// (interop/fe_history.hpp; docs/verification.md, "Checking another FE code").
 void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
                             const std::string& path) {
   write_output(path, [&](std::ostream& out) {
-    out << "# tbeam-fe-history 1\n";
-    std::string source = rc.c.source;  // one comment line, whatever the path holds
-    for (char& c : source)
-      if (static_cast<unsigned char>(c) < 0x20) c = '?';
-    out << "# written by tbeam fem from " << source << "\n";
-    out << "# x_start = " << format_exact(r.setup.layout.x_start) << "\n";
-    out << "t,x,w,theta\n";
-    for (const auto& row : r.history.nodes)
-      out << format_exact(row[0]) << ',' << format_exact(row[1]) << ',' << format_exact(row[2])
-          << ',' << format_exact(row[3]) << '\n';
+    interop::write_fe_history(out, rc.c.source, r.setup.layout.x_start, r.history.nodes);
   });
 }
 
