@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/compare/order_gate.hpp"
 #include "tbeam/verify/closed_form.hpp"
 #include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
@@ -83,6 +84,11 @@ struct StudyArgs {
   std::string h, rtol, dt;
   int jobs = 1;
   std::string emit, json, out;
+  std::string fe_results;    ///< another code's files, one per run
+  std::string param = "h";   ///< with --fe-results and no list: the parameter the files state
+  std::string formal_order;  ///< "2" or "Phi=2,M=1": judge the orders (exit 0/1/3)
+  double order_band = compare::kDefaultOrderBand;
+  std::string junit;
 };
 ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect`: the study from run_*.json files written by emitted jobs.

@@ -13,6 +13,7 @@
 #include "tbeam/verify/process.hpp"
 #include "tbeam/verify/study.hpp"
 #include "tbeam/verify/study_emit.hpp"
+#include "tbeam/verify/study_files.hpp"
 #include "tbeam/verify/study_runner.hpp"
 #include "tbeam/verify/verification.hpp"
 
@@ -64,20 +65,43 @@ ExitCode cmd_verify(const CaseArgs& a, const std::string& json_path, const std::
 
 namespace {
 
-/// The study's table on stdout and its files; the rows from run_study or collect_study.
-ExitCode report_study(std::vector<verify::StudyRow> rows, verify::StudyParameter param,
-                      const std::string& csv_path, const std::string& json_path,
-                      const std::string& out_dir) {
-  const verify::Study s = verify::analyse_study(std::move(rows), param);
-  fmt::print("{}", verify::study_table(s));
-  if (!csv_path.empty()) verify::write_study_csv(s, csv_path);
-  if (!json_path.empty()) write_json(json_path, verify::study_json(s));
-  if (!out_dir.empty()) {
-    const auto warnings = verify::write_study_dir(s, out_dir);
-    print_warnings(warnings);
-    if (warnings.empty()) fmt::print("  plot: {}/convergence.png\n", out_dir);
+/// Where a study's reports go.
+struct StudyOutputs {
+  std::string csv, json, out, junit, case_name;
+};
+
+/// The exit code of a study: its verdict (study.hpp's study_verdict).
+ExitCode study_exit(const verify::Study& s) {
+  switch (verify::study_verdict(s)) {
+    case compare::Verdict::pass:
+      return ExitCode::ok;
+    case compare::Verdict::fail:
+      return ExitCode::gate_failed;
+    case compare::Verdict::cannot_judge:
+      break;
   }
-  return ExitCode::ok;
+  std::cerr << "tbeam: cannot judge the study: "
+            << (s.order ? s.order->reason : std::string("a run cannot be judged")) << '\n';
+  return ExitCode::cannot_judge;
+}
+
+/// The study's table on stdout and its files; the rows from run_study,
+/// collect_study or judge_study_files.
+ExitCode report_study(std::vector<verify::StudyRow> rows, verify::StudyParameter param,
+                      const StudyOutputs& to,
+                      const std::optional<compare::OrderGateOptions>& order = {}) {
+  const verify::Study s = verify::analyse_study(std::move(rows), param, order);
+  // Files first, the table last: a failed write leaves no "ORDER: PASS" on stdout.
+  if (!to.csv.empty()) verify::write_study_csv(s, to.csv);
+  if (!to.json.empty()) write_json(to.json, verify::study_json(s));
+  if (!to.junit.empty())
+    write_output(to.junit, [&](std::ostream& o) { o << verify::study_junit(s, to.case_name); });
+  std::vector<std::string> plot_warnings;
+  if (!to.out.empty()) plot_warnings = verify::write_study_dir(s, to.out);
+  fmt::print("{}", verify::study_table(s));
+  print_warnings(plot_warnings);
+  if (!to.out.empty() && plot_warnings.empty()) fmt::print("  plot: {}/convergence.png\n", to.out);
+  return study_exit(s);
 }
 
 /// `converge --emit`: the jobs written, and how to run and collect them.
@@ -93,21 +117,58 @@ ExitCode print_emitted_study(const ResolvedCase& rc, const verify::StudyValues& 
   return ExitCode::ok;
 }
 
-/// --csv, --json, --out and --emit can be written.
+/// --csv, --json, --junit, --out and --emit can be written.
 void check_study_outputs(const CaseArgs& a, const StudyArgs& study) {
   if (a.csv != "-") check_output_file(a.csv, "--csv");
   if (!study.json.empty()) check_output_file(study.json, "--json");
+  if (!study.junit.empty()) check_output_file(study.junit, "--junit");
   if (!study.out.empty()) check_output_dir(study.out, "--out");
   if (!study.emit.empty()) check_output_dir(study.emit, "--emit");
 }
 
 /// The files of a study of `runs` runs are distinct from CASE and each other.
-void check_study_paths(const CaseArgs& a, const StudyArgs& study, std::size_t runs) {
+void check_study_paths(const CaseArgs& a, const StudyArgs& study, std::size_t runs,
+                       const std::vector<std::string>& inputs = {}) {
   auto outputs = files_in("--out", study.out, verify::study_dir_files());
   for (const auto& f : files_in("--emit", study.emit, verify::emitted_study_files(runs)))
     outputs.push_back(f);
-  outputs.insert(outputs.begin(), {{"--csv", a.csv}, {"--json", study.json}});
-  check_distinct_paths(outputs, {{"CASE", a.case_path}});
+  outputs.insert(outputs.begin(),
+                 {{"--csv", a.csv}, {"--json", study.json}, {"--junit", study.junit}});
+  std::vector<std::pair<std::string, std::string>> read = {{"CASE", a.case_path}};
+  for (const auto& f : inputs) read.emplace_back("--fe-results", f);
+  check_distinct_paths(outputs, read);
+}
+
+/// The order gate's options, when formal orders are given; --junit needs them
+/// (a JUnit report is a judgement).
+std::optional<compare::OrderGateOptions> order_options(const StudyArgs& study) {
+  if (study.formal_order.empty()) {
+    if (!study.junit.empty())
+      throw InputError("--junit", "needs --formal-order (a JUnit report judges the orders)");
+    return std::nullopt;
+  }
+  auto o = compare::parse_formal_orders(study.formal_order, "--formal-order");
+  if (!(study.order_band > 0 && study.order_band <= 1))
+    throw InputError("--order-band", fmt::format("{} is outside (0, 1]", study.order_band));
+  o.band = study.order_band;
+  return o;
+}
+
+StudyOutputs study_outputs(const CaseArgs& a, const StudyArgs& study, const ResolvedCase& rc) {
+  return {a.csv == "-" ? "" : a.csv, study.json, study.out, study.junit, rc.c.name};
+}
+
+/// `converge CASE --fe-results F1,F2,…`: another code's runs judged as a study.
+ExitCode converge_files(const CaseArgs& a, const StudyArgs& study, const ResolvedCase& rc) {
+  if (!study.rtol.empty())
+    throw InputError("--rtol", "an order study of result files is in --h or --dt");
+  if (!study.emit.empty())
+    throw InputError("--emit", "has no effect with --fe-results (the runs are already made)");
+  const auto order = order_options(study);
+  const auto files = verify::study_files(study.fe_results, study.h, study.dt, study.param);
+  check_study_paths(a, study, 0, verify::study_file_inputs(files));
+  return report_study(verify::judge_study_files(rc, files), files.param,
+                      study_outputs(a, study, rc), order);
 }
 
 }  // namespace
@@ -115,20 +176,23 @@ void check_study_paths(const CaseArgs& a, const StudyArgs& study, std::size_t ru
 ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& study) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_study_outputs(a, study);
+  if (!study.fe_results.empty()) return converge_files(a, study, rc);
+  const auto order = order_options(study);
   const verify::StudyValues s = verify::study_values(study.h, study.rtol, study.dt);
   check_study_paths(a, study, s.values.size());
   if (!study.emit.empty()) {
-    if (a.csv != "-" || !study.json.empty() || !study.out.empty())
+    if (a.csv != "-" || !study.json.empty() || !study.out.empty() || order)
       throw InputError(a.csv != "-"          ? "--csv"
                        : !study.json.empty() ? "--json"
-                                             : "--out",
+                       : !study.out.empty()  ? "--out"
+                                             : "--formal-order",
                        "has no effect with --emit (no run is made; `tbeam collect` writes the "
                        "study)");
     return print_emitted_study(rc, s, study.emit);
   }
   verify::check_effective_steps(rc, s);
   const auto rows = verify::run_study(rc, s, study.jobs, print_warnings);
-  return report_study(rows, s.param, a.csv == "-" ? "" : a.csv, study.json, study.out);
+  return report_study(rows, s.param, study_outputs(a, study, rc), order);
 }
 
 ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
@@ -141,7 +205,8 @@ ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
   auto outputs = files_in("--out", out_dir, verify::study_dir_files());
   outputs.insert(outputs.begin(), {"--json", json_path});
   check_distinct_paths(outputs, inputs);
-  return report_study(verify::collect_study(dir, files, param), param, "", json_path, out_dir);
+  return report_study(verify::collect_study(dir, files, param), param,
+                      {"", json_path, out_dir, "", ""});
 }
 
 }  // namespace tbeam::cli

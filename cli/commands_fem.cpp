@@ -131,7 +131,11 @@ void write_histories(const fem::FemOptions& o, const fem::FemResult& r, const st
 void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
                             const std::string& path) {
   write_output(path, [&](std::ostream& out) {
-    interop::write_fe_history(out, rc.c.source, r.setup.layout.x_start, r.history.nodes);
+    interop::FeHistoryResolution resolution;  // what an order study reads back
+    resolution.h = r.setup.layout.h;
+    if (r.setup.integrator == fem::Integrator::newmark) resolution.dt = r.setup.dt;
+    interop::write_fe_history(out, rc.c.source, r.setup.layout.x_start, r.history.nodes,
+                              resolution);
   });
 }
 

@@ -167,6 +167,18 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
       ->capture_default_str();
   converge->add_option("--emit", g.study.emit,
                        "do not run: write one case file per run and jobs.txt here");
+  converge->add_option("--fe-results", g.study.fe_results,
+                       "another code's results, one file per run, comma-separated (--h/--dt: "
+                       "one value per file; else each file's stated resolution)");
+  converge
+      ->add_option("--param", g.study.param,
+                   "with --fe-results and no --h/--dt: h or dt, read from each file")
+      ->capture_default_str();
+  converge->add_option("--formal-order", g.study.formal_order,
+                       "judge the observed orders: P, or Phi=P1,Psi=P2,... (exit 0/1/3)");
+  converge->add_option("--order-band", g.study.order_band,
+                       "allowed |observed - formal| (default 0.3, docs/verification.md)");
+  converge->add_option("--junit", g.study.junit, "JUnit XML: one test case per judged quantity");
   converge->add_option("--json", g.study.json, "study as JSON");
   converge->add_option("--out", g.study.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(converge, [&g] { return cmd_converge(g.c, g.study); });

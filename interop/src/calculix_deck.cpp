@@ -308,6 +308,7 @@ CalculixRunInfo calculix_run_info(const FemSetup& s, const MovingLoad& L,
   CalculixRunInfo info;
   info.x_start = s.layout.x_start;
   info.dt = s.dt;
+  info.h = s.layout.h;
   info.t_min = s.t_sample;
   info.t_end = deck.t_end;
   info.output_dt = static_cast<double>(deck.output_stride) * s.dt;

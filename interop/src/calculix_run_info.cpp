@@ -101,6 +101,8 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
     info.*f.member = finite_field(j, f.name, path, f.required);
     if (f.member == &CalculixRunInfo::dt && !(info.dt > 0.0))  // before the optional fields
       throw bad(path, fmt::format("\"dt\" = {} s must be > 0", info.dt));
+    if (f.member == &CalculixRunInfo::h && !std::isnan(info.h) && !(info.h > 0.0))
+      throw bad(path, fmt::format("\"h\" = {} m must be > 0", info.h));
   }
   check_output_interval(info, path);
   if (j.contains(kSectionForces)) {

@@ -209,6 +209,8 @@ ExternalHistory assemble(const NodalSeries& s, const std::map<long, double>& x_o
   }
   ExternalHistory h;
   h.x_start = info.x_start;
+  h.h = info.h;
+  h.dt = info.dt;
   h.has_M = has_M;
   h.has_V = has_V;
   detail::fill_history(rows, path, h);

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <istream>
 #include <map>
 #include <ostream>
@@ -91,7 +92,11 @@ struct Reader {
   long count = 0;
   Rows rows;
 
+  bool have_h = false, have_dt = false;
+
   void comment(const std::string& line, const std::string& where) {
+    if (stated(line, kFeHistoryElementSizeKey, have_h, h.h, where)) return;
+    if (stated(line, kFeHistoryTimeStepKey, have_dt, h.dt, where)) return;
     const std::string key = kFeHistoryStartKey;
     const auto eq = line.find('='), at = line.find(key);
     if (eq == std::string::npos || at == std::string::npos || at > eq) return;
@@ -100,6 +105,26 @@ struct Reader {
     if (have_start) throw InputError(kFlag, fmt::format("{}: {} is given twice", where, key));
     h.x_start = finite_number(line.substr(eq + 1), fmt::format("{} ({})", where, key));
     have_start = true;
+  }
+
+  /// "# KEY = VALUE" with exactly `key`: the value (> 0) into `value`. False
+  /// for any other comment.
+  bool stated(const std::string& line, const std::string& key, bool& have, double& value,
+              const std::string& where) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) return false;
+    std::string name = line.substr(1, eq - 1);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    if (name != key) return false;
+    if (have_header)
+      throw InputError(kFlag, fmt::format("{}: {} must come before the header row", where, key));
+    if (have) throw InputError(kFlag, fmt::format("{}: {} is given twice", where, key));
+    value = finite_number(line.substr(eq + 1), fmt::format("{} ({})", where, key));
+    if (!(value > 0))
+      throw InputError(kFlag, fmt::format("{}: {} = {} must be > 0", where, key, value));
+    have = true;
+    return true;
   }
 
   void header(const std::vector<std::string>& cells, const std::string& where) {
@@ -178,13 +203,18 @@ bool starts_as_fe_history(std::string head) {
 }
 
 void write_fe_history(std::ostream& out, const std::string& source, double x_start,
-                      const std::vector<std::array<double, 4>>& rows) {
+                      const std::vector<std::array<double, 4>>& rows,
+                      const FeHistoryResolution& resolution) {
   out << version_line() << "\n";
   std::string comment = source;  // one comment line, whatever the path holds
   for (char& c : comment)
     if (static_cast<unsigned char>(c) < 0x20) c = '?';
   out << "# written by tbeam fem from " << comment << "\n";
   out << "# " << kFeHistoryStartKey << " = " << format_exact(x_start) << "\n";
+  if (!std::isnan(resolution.h))
+    out << "# " << kFeHistoryElementSizeKey << " = " << format_exact(resolution.h) << "\n";
+  if (!std::isnan(resolution.dt))
+    out << "# " << kFeHistoryTimeStepKey << " = " << format_exact(resolution.dt) << "\n";
   const auto& n = kFeHistoryColumns;
   out << n[kT] << ',' << n[kX] << ',' << n[kW] << ',' << n[kTheta] << '\n';
   for (const auto& row : rows)

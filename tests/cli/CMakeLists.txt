@@ -28,3 +28,7 @@ set_tests_properties(calculix_external PROPERTIES LABELS external TIMEOUT 600 SK
 # uses (a static cantilever, ~1 s); label `external`, skipped (77) without ccx.
 add_test(NAME calculix_b31 COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_b31.py)
 set_tests_properties(calculix_b31 PROPERTIES LABELS external TIMEOUT 120 SKIP_RETURN_CODE 77)
+# Another code's order of accuracy from its files (tbeam's own exported
+# histories and a manufactured first-order defect of them; ~15 s).
+tbeam_add_test(test_order_study verification SOURCES test_order_study.cpp LIBS tbeam_core)
+add_dependencies(test_order_study tbeam)

@@ -53,7 +53,7 @@ TEST(OrderGate, TheBandIsTheDecision) {
 }
 
 TEST(OrderGate, APreAsymptoticSeriesCannotBeJudged) {
-  // e = h² + 100 h⁴: successive orders 3.68, 3.24, 2.38 … far from agreeing at the finest pair.
+  // e = h² + 100 h⁴: successive orders 3.66, 3.12, 2.50, the finest two 0.62 apart.
   std::vector<double> e;
   for (double x : kR) e.push_back(x * x + 100 * std::pow(x, 4));
   const auto g = judge_phi(kR, e, 2.0);
@@ -94,8 +94,9 @@ TEST(OrderGate, FailBeatsCannotJudgeAndUngivenQuantitiesAreNotJudged) {
   EXPECT_FALSE(g.q[3].judged);  // V: not present
   EXPECT_EQ(g.q[2].verdict, Verdict::pass);
   // Nothing judged: cannot judge, never pass.
-  EXPECT_EQ(judge_orders(kR, e, {false, false, false, false}, parse_formal_orders("2", "f")).verdict,
-            Verdict::cannot_judge);
+  EXPECT_EQ(
+      judge_orders(kR, e, {false, false, false, false}, parse_formal_orders("2", "f")).verdict,
+      Verdict::cannot_judge);
 }
 
 TEST(OrderGate, FormalOrdersAreParsedWithErrorsNamingTheFlag) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <map>
 
@@ -18,6 +19,14 @@ namespace {
 
 using compare::kQuantities;
 using compare::kQuantityNames;
+
+/// sqrt(mean |q|²); NaN for an empty series.
+double rms(const std::vector<std::complex<double>>& q) {
+  if (q.empty()) return std::nan("");
+  double sum = 0;
+  for (const auto& z : q) sum += std::norm(z);
+  return std::sqrt(sum / static_cast<double>(q.size()));
+}
 
 StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) {
   StudyRow r{};
@@ -91,6 +100,24 @@ std::vector<std::string> study_notes(const Study& s) {
   return diagnostics;
 }
 
+/// The order gate over the study's runs; a run that cannot be judged makes
+/// the study cannot judge, naming it.
+compare::OrderGateResult judge_study_orders(const Study& s, const compare::OrderGateOptions& o) {
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    if (s.rows[i].verdict == compare::to_string(compare::Verdict::cannot_judge)) {
+      compare::OrderGateResult g;
+      g.reason = fmt::format(
+          "run {} ({} = {:.4g}{}) cannot be judged: {}", i + 1, to_string(s.param), s.rows[i].param,
+          s.rows[i].source.empty() ? "" : ", " + s.rows[i].source, s.rows[i].reason);
+      return g;
+    }
+  std::array<bool, kQuantities> present{};
+  for (int k = 0; k < kQuantities; ++k)
+    present[k] =
+        std::all_of(s.rows.begin(), s.rows.end(), [k](const StudyRow& r) { return r.present[k]; });
+  return compare::judge_orders(s.p, s.away, present, o);
+}
+
 }  // namespace
 
 /// Orders need two different parameter values: equal ones give ln(1) = 0 in a denominator.
@@ -131,11 +158,29 @@ StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std:
 }
 
 StudyRow study_row(const VerifyRun& run, StudyParameter param) {
+  const auto& fem = run.fem;
+  return study_row_at(run, param == StudyParameter::h ? run.v.h
+                           : param == StudyParameter::rtol
+                               ? fem.at("rtol").get<double>()
+                               : fem.at("time").at("newmark_dt").get<double>());
+}
+
+StudyRow study_row_at(const VerifyRun& run, double value) {
   StudyRow r{};
   const auto& fem = run.fem;
-  r.param = param == StudyParameter::h      ? run.v.h
-            : param == StudyParameter::rtol ? fem.at("rtol").get<double>()
-                                            : fem.at("time").at("newmark_dt").get<double>();
+  r.param = value;
+  r.verdict = compare::to_string(run.v.gate.verdict);
+  r.reason = run.v.gate.reason;
+  if (run.v.gate.verdict != compare::Verdict::cannot_judge) {
+    const auto& ref = compare::reference_series(run.v);
+    for (int k = 0; k < kQuantities; ++k) {
+      r.rms_fe[k] = rms(run.v.fe.q[k]);
+      r.rms_exact[k] = rms(ref.q[k]);
+    }
+  } else {
+    r.rms_fe.fill(std::nan(""));
+    r.rms_exact.fill(std::nan(""));
+  }
   for (int k = 0; k < kQuantities; ++k) {
     r.present[k] = run.v.fe.present[k];
     r.away[k] = run.v.away.q[k].rel_max;
@@ -147,9 +192,9 @@ StudyRow study_row(const VerifyRun& run, StudyParameter param) {
     r.functional_fe = run.v.fe.q[0][idx].real();
     r.functional_exact = compare::reference_series(run.v).q[0][idx].real();
   }
-  r.wall = fem.value("wall_seconds", 0.0);
-  r.integrator = fem.value("integrator", std::string());
-  r.rho_inf = fem.value("rho_inf", 1.0);
+  r.wall = fem.is_object() ? fem.value("wall_seconds", 0.0) : 0.0;
+  r.integrator = fem.is_object() ? fem.value("integrator", std::string()) : std::string();
+  r.rho_inf = fem.is_object() ? fem.value("rho_inf", 1.0) : 1.0;
   return r;
 }
 
@@ -157,11 +202,15 @@ StudyParameter study_parameter(const std::string& name, const std::string& field
   return choice_value(kStudyParameters, name, field);
 }
 
-Study analyse_study(std::vector<StudyRow> rows, StudyParameter param) {
+Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
+                    const std::optional<compare::OrderGateOptions>& order) {
   Study s;
   s.param = param;
-  std::sort(rows.begin(), rows.end(),
-            [](const auto& a, const auto& b) { return a.param > b.param; });
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+    if (std::isnan(a.param) || std::isnan(b.param))
+      return std::isnan(b.param) && !std::isnan(a.param);
+    return a.param > b.param;
+  });  // coarse to fine; a run whose value is unknown (it cannot be judged) last
   s.rows = std::move(rows);
   for (const auto& r : s.rows) {
     s.p.push_back(r.param);
@@ -175,105 +224,25 @@ Study analyse_study(std::vector<StudyRow> rows, StudyParameter param) {
   for (const auto& r : s.rows) f.push_back(r.functional_fe);
   s.richardson = compare::richardson(s.p, f);
   s.exact = s.rows.empty() ? 0 : s.rows.front().functional_exact;
+  for (int k = 0; k < kQuantities; ++k) {
+    std::vector<double> fk;
+    for (const auto& r : s.rows) fk.push_back(r.rms_fe[k]);
+    if (std::all_of(fk.begin(), fk.end(), [](double x) { return std::isfinite(x) && x > 0; }))
+      s.rms_richardson[k] = compare::richardson(s.p, fk);
+  }
+  if (order) {
+    s.order_options = order;
+    s.order = judge_study_orders(s, *order);
+  }
   return s;
 }
 
-std::string study_table(const Study& s) {
-  std::string out;
-  auto say = [&out](auto&&... args) {
-    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
-  };
-  const auto& rows = s.rows;
-  say("Convergence study in {} ({} runs); errors are rel_max against the corrected closed form\n\n",
-      to_string(s.param), rows.size());
-  say("  {:>10}", to_string(s.param));
-  for (int k = 0; k < kQuantities; ++k)
-    say(" {:>11} {:>6}", std::string(kQuantityNames[k]) + " away", "order");
-  say(" {:>11} {:>6} {:>9}\n", "Phi full", "order", "wall [s]");
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    say("  {:>10.4g}", rows[i].param);
-    for (int k = 0; k < kQuantities; ++k) {
-      if (!rows[i].present[k]) {
-        say(" {:>11} {:>6}", "-", "");
-        continue;
-      }
-      say(" {:>11.3e} {:>6}", s.away[k][i],
-          i == 0 ? "" : fmt::format("{:.2f}", s.orders[k][i - 1]));
-    }
-    say(" {:>11.3e} {:>6} {:>9.2f}\n", s.full[i],
-        i == 0 ? "" : fmt::format("{:.2f}", s.full_orders[i - 1]), rows[i].wall);
-  }
-  say("  {:>10}", "LS slope");
-  for (int k = 0; k < kQuantities; ++k)
-    say(" {:>11} {:>6.2f}", "", compare::fitted_order(s.p, s.away[k]));
-  say(" {:>11} {:>6.2f}\n", "", compare::fitted_order(s.p, s.full));
-  for (const auto& d : s.notes) say("  note: {}\n", d);
-  const auto& rich = s.richardson;
-  if (rich && !(std::isfinite(rich->extrapolated) && std::isfinite(rich->gci_fine)))
-    say("\n  Richardson on Re Phi(0): not computed (the three finest values give a non-finite "
-        "extrapolation)\n");
-  else if (rich)
-    say("\n  Richardson on Re Phi(0) (three finest runs): apparent order {:.3f}, extrapolated "
-        "{:.9e} m "
-        "(closed form {:.9e}, rel. diff {:.2e}), GCI_fine = {:.3e}{}\n",
-        rich->order, rich->extrapolated, s.exact,
-        std::abs(rich->extrapolated - s.exact) / std::abs(s.exact), rich->gci_fine,
-        rich->oscillatory ? " (oscillatory convergence)" : "");
-  return out;
-}
-
-nlohmann::json study_json(const Study& s) {
-  const auto& rows = s.rows;
-  nlohmann::json j;
-  j["parameter"] = to_string(s.param);
-  j["runs"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    nlohmann::json r = {{to_string(s.param), rows[i].param},
-                        {"wall_seconds", rows[i].wall},
-                        {"functional_fe", rows[i].functional_fe}};
-    for (int k = 0; k < kQuantities; ++k)
-      if (rows[i].present[k]) r[std::string(kQuantityNames[k]) + "_away"] = s.away[k][i];
-    r["Phi_full"] = s.full[i];
-    j["runs"].push_back(r);
-  }
-  for (int k = 0; k < kQuantities; ++k)
-    j["fitted_order"][kQuantityNames[k]] = compare::fitted_order(s.p, s.away[k]);
-  j["functional"] = {{"name", "Re Phi(0)"}, {"exact", s.exact}};
-  j["notes"] = s.notes;
-  if (const auto& rich = s.richardson)
-    j["functional"]["richardson"] = {{"order", rich->order},
-                                     {"extrapolated", rich->extrapolated},
-                                     {"gci_fine", rich->gci_fine},
-                                     {"oscillatory", rich->oscillatory}};
-  return j;
-}
-
-void write_study_csv(const Study& s, const std::string& path) {
-  CsvTable t({to_string(s.param), "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full",
-              "functional_fe", "wall_seconds"});
-  for (std::size_t i = 0; i < s.rows.size(); ++i)
-    t.add_row({s.rows[i].param, s.away[0][i], s.away[1][i], s.away[2][i], s.away[3][i], s.full[i],
-               s.rows[i].functional_fe, s.rows[i].wall});
-  t.write(path);
-}
-
-std::vector<std::string> study_dir_files() {
-  return {"convergence.csv", "convergence.json", "convergence.png"};
-}
-
-std::vector<std::string> write_study_dir(const Study& s, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  CsvTable t({to_string(s.param), "Phi_away", "Psi_away", "M_away", "V_away", "Phi_full"});
-  for (std::size_t i = 0; i < s.rows.size(); ++i)
-    t.add_row({s.rows[i].param, s.away[0][i], s.away[1][i], s.away[2][i], s.away[3][i], s.full[i]});
-  t.write(dir + "/convergence.csv");
-  write_json(dir + "/convergence.json", study_json(s));
-  if (!run_plot_script(verify_plot_script(), {dir, "--convergence"})) {
-    const std::string why = plots_missing_reason();
-    return {why.empty() ? "convergence plot not rendered"
-                        : "convergence plot not rendered (" + why + ")"};
-  }
-  return {};
+compare::Verdict study_verdict(const Study& s) {
+  if (s.order) return s.order->verdict;
+  for (const auto& r : s.rows)
+    if (r.verdict == compare::to_string(compare::Verdict::cannot_judge))
+      return compare::Verdict::cannot_judge;
+  return compare::Verdict::pass;
 }
 
 }  // namespace tbeam::verify

@@ -161,6 +161,9 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
       {"has_theta", h.has_theta}, {"has_M", h.has_M},        {"has_V", h.has_V},
       {"x_start", h.x_start},     {"node_spacing", spacing}};
   r.fem.update(about);
+  // The producer's resolution, for an order study that is given none.
+  if (!std::isnan(h.h)) r.fem["resolution"]["h"] = h.h;
+  if (!std::isnan(h.dt)) r.fem["resolution"]["dt"] = h.dt;
   for (int k = 0; k < compare::kQuantities; ++k)
     if (k < 2 || s.present[k]) {  // Phi and Psi always (the released keys), M and V when given
       r.fem["steady"]["offset"][compare::kQuantityNames[k]] = evidence.offset[k];

@@ -15,6 +15,7 @@
 //    "v": 200, "omega": 391.5,   optional: checked against the case judged
 //    "output_dt": 2.5e-4,   optional: the output interval [s], a whole number of
 //                           dt; the times read must be every one of them
+//    "h": 0.08,             optional: the deck's element size [m] (order studies)
 //    "section_forces": {"M": "SZX", "V": "-SXX"}}   optional: which components of
 //                           the .frd's section-force block (*EL FILE, SECTION
 //                           FORCES) are tbeam's M and V, with a sign
@@ -35,6 +36,7 @@ struct CalculixRunInfo {
   double t_end = kNotGiven;
   double v = kNotGiven, omega = kNotGiven;  ///< NaN: not given
   double output_dt = kNotGiven;             ///< the output interval (whole dt); NaN: not given
+  double h = kNotGiven;                     ///< the deck's element size [m]; NaN: not given
   std::string M_component, V_component;     ///< "SZX", "-SXX", …; empty: not read
   static constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 };
@@ -46,7 +48,7 @@ struct CalculixRunInfoNumber {
   double CalculixRunInfo::*member;
   bool required;
 };
-inline constexpr std::array<CalculixRunInfoNumber, 7> kCalculixRunInfoNumbers = {{
+inline constexpr std::array<CalculixRunInfoNumber, 8> kCalculixRunInfoNumbers = {{
     {"x_start", &CalculixRunInfo::x_start, true},
     {"dt", &CalculixRunInfo::dt, true},
     {"t_min", &CalculixRunInfo::t_min, false},
@@ -54,6 +56,7 @@ inline constexpr std::array<CalculixRunInfoNumber, 7> kCalculixRunInfoNumbers = 
     {"v", &CalculixRunInfo::v, false},
     {"omega", &CalculixRunInfo::omega, false},
     {"output_dt", &CalculixRunInfo::output_dt, false},
+    {"h", &CalculixRunInfo::h, false},
 }};
 
 /// Reads <stem>.tbeam.json; InputError naming the file and the bad field.

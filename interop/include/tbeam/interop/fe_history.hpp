@@ -7,6 +7,8 @@
 // File format ("tbeam FE history", CSV, documented in docs/verification.md):
 //   # tbeam-fe-history 1
 //   # x_start = 61.55            load position at t = 0 [m] (fixed frame); required
+//   # h = 0.08                   optional: the element size [m] of the run
+//   # dt = 5e-5                  optional: its fixed time step [s] (order studies)
 //   t,x,w[,theta][,M][,V]        one header row, columns in any order
 //   0.1788,50.0,-1.2e-05,3e-06   one row per (time, node), any order
 // t [s], x [m] node position, w [m] deflection (+y up); optional: theta [rad]
@@ -20,6 +22,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,10 @@ struct ExternalHistory {
   std::vector<double> times;                           ///< ascending
   std::vector<std::vector<double>> x, w, theta, M, V;  ///< per time: nodes sorted by x
   bool has_theta = false, has_M = false, has_V = false;
+  /// The run's resolution as its producer states it (an order study's
+  /// parameter when the command line gives none); NaN: not stated.
+  double h = kNotStated, dt = kNotStated;
+  static constexpr double kNotStated = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The format's first line is kFeHistoryMagic, a blank and kFeHistoryVersion;
@@ -37,6 +44,9 @@ struct ExternalHistory {
 inline constexpr const char* kFeHistoryMagic = "# tbeam-fe-history";
 inline constexpr int kFeHistoryVersion = 1;
 inline constexpr const char* kFeHistoryStartKey = "x_start";
+/// Optional comments "# h = <m>" and "# dt = <s>" before the header row.
+inline constexpr const char* kFeHistoryElementSizeKey = "h";
+inline constexpr const char* kFeHistoryTimeStepKey = "dt";
 inline constexpr std::array<const char*, 6> kFeHistoryColumns = {"t", "x", "w", "theta", "M", "V"};
 
 /// At most this many data rows are read (~1.2 GB in memory; a 143 MB ccx
@@ -54,9 +64,15 @@ ExternalHistory read_external_history(std::istream& in, const std::string& path)
 /// FE history.
 bool starts_as_fe_history(std::string head);
 
+/// The run's resolution as write_fe_history states it (NaN: not stated).
+struct FeHistoryResolution {
+  double h = ExternalHistory::kNotStated, dt = ExternalHistory::kNotStated;
+};
+
 /// Writes the format with columns t, x, w, theta (round-trip exact numbers);
 /// `source` goes on a comment line, control characters replaced by '?'.
 void write_fe_history(std::ostream& out, const std::string& source, double x_start,
-                      const std::vector<std::array<double, 4>>& rows);
+                      const std::vector<std::array<double, 4>>& rows,
+                      const FeHistoryResolution& resolution = {});
 
 }  // namespace tbeam::interop

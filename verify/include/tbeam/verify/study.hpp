@@ -1,8 +1,11 @@
 // tbeam/verify/study.hpp — convergence studies: a sequence of verify runs in
 // one parameter (h, rtol or dt), their observed orders, least-squares slopes,
-// Richardson extrapolation / GCI of Re Φ(0), and notes naming the error source
-// that dominates where a quantity stops converging (docs/verification.md,
-// "Convergence studies").
+// Richardson extrapolation / GCI of Re Φ(0) and of each quantity's RMS over
+// the window, notes naming the error source that dominates where a quantity
+// stops converging, and with formal orders the order gate
+// (compare/order_gate.hpp; docs/verification.md, "Convergence studies",
+// "Order verification"). The runs are tbeam's own (study_runner.hpp), emitted
+// jobs' (study_emit.hpp) or another code's files (study_files.hpp).
 #pragma once
 
 #include <array>
@@ -13,6 +16,7 @@
 
 #include "tbeam/compare/convergence.hpp"
 #include "tbeam/compare/metrics.hpp"
+#include "tbeam/compare/order_gate.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 
 namespace tbeam::verify {
@@ -36,12 +40,22 @@ struct StudyRow {
   double wall = 0;
   std::string integrator;  ///< "" for results not from tbeam fem
   double rho_inf = 1.0;    ///< Newmark only
+  std::string source;      ///< the results file judged; "" for tbeam's own run
+  /// The run's own verify verdict ("pass", "fail", "cannot_judge") and why it
+  /// cannot be judged; a study with a run that cannot be judged cannot judge.
+  std::string verdict = "pass", reason;
+  /// Each quantity's RMS amplitude over the full window, FE and closed form
+  /// (Richardson's functional per quantity; NaN when not known).
+  std::array<double, compare::kQuantities> rms_fe{}, rms_exact{};
 };
 
 /// Orders need distinct parameter values; InputError(field) names a repeated one.
 void require_distinct(std::vector<double> values, const std::string& field);
 /// A study row from a verify run in `param` (h, rtol or dt).
 StudyRow study_row(const struct VerifyRun& run, StudyParameter param);
+/// A study row from a verify run at the parameter value `value` (another
+/// code's file: given, or stated by the file; NaN when not known).
+StudyRow study_row_at(const struct VerifyRun& run, double value);
 /// A study row from a verify JSON; InputError naming `origin` if a key is missing.
 StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std::string& origin);
 
@@ -54,14 +68,28 @@ struct Study {
   std::vector<std::string> notes;
   std::optional<compare::Richardson> richardson;
   double exact = 0;  ///< the closed-form Re Φ(0)
+  /// Per quantity, Richardson on its RMS amplitude (three finest runs).
+  std::array<std::optional<compare::Richardson>, compare::kQuantities> rms_richardson;
+  /// With formal orders: the order gate's judgement (cannot judge, naming the
+  /// run, when a run cannot be judged).
+  std::optional<compare::OrderGateOptions> order_options;
+  std::optional<compare::OrderGateResult> order;
 };
 
-Study analyse_study(std::vector<StudyRow> rows, StudyParameter param);
+/// The rows sorted coarse to fine and analysed; with `order` the order gate.
+Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
+                    const std::optional<compare::OrderGateOptions>& order = {});
+/// The study's verdict: the order gate's when formal orders were given, else
+/// cannot_judge when a run cannot be judged, else pass (reported, not judged).
+compare::Verdict study_verdict(const Study& s);
 /// The table, the notes and the Richardson line, as `tbeam converge` prints them.
 std::string study_table(const Study& s);
 nlohmann::json study_json(const Study& s);
 /// The --csv contract: param,Phi_away,Psi_away,M_away,V_away,Phi_full,functional_fe,wall_seconds.
 void write_study_csv(const Study& s, const std::string& path);
+/// `converge --junit`: one test case per quantity given a formal order (the
+/// observed order in the message), one per run that cannot be judged.
+std::string study_junit(const Study& s, const std::string& case_name);
 /// The names write_study_dir creates.
 std::vector<std::string> study_dir_files();
 /// convergence.csv, convergence.json and the log-log plot in `dir`; the warnings.

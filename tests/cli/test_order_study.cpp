@@ -1,0 +1,120 @@
+// `tbeam converge --fe-results … --formal-order P`: another code's order of
+// accuracy judged from its files. The "other code" is tbeam's own FE run
+// through `tbeam fem --export-history` (the file format any code writes), and
+// a manufactured first-order defect of it: w and θ scaled by 1 + c h, which
+// adds an O(h) error of size c h to an O(h²) code (c chosen so that every run
+// passes the 1 % gate on its own).
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli_run.hpp"
+
+using namespace tbeam_test;
+
+namespace {
+
+const std::vector<std::string> kH = {"0.32", "0.16", "0.08"};
+/// The defect's size per metre of h: 2.5 % at h = 1 m, 0.2 % at the finest run.
+constexpr double kDefectPerMetre = 0.025;
+
+/// `tbeam fem --export-history` of the paper's case at element size h.
+std::string export_history(const fs::path& dir, const std::string& h) {
+  const std::string path = (dir / ("h" + h + ".csv")).string();
+  const auto r = run("fem " + kCase + " --set fem.h=" + h + " --export-history " + path);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return path;
+}
+
+/// The same file with w and θ (columns 3 and 4) scaled by `s`.
+std::string scaled(const std::string& path, double s) {
+  const std::string out_path = path.substr(0, path.size() - 4) + "_defect.csv";
+  std::ifstream in(path);
+  std::ofstream out(out_path);
+  out.precision(17);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') {
+      out << line << '\n';
+      continue;
+    }
+    std::stringstream ss(line);
+    std::vector<std::string> cells;
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    out << cells[0] << ',' << cells[1] << ',' << std::stod(cells[2]) * s << ','
+        << std::stod(cells[3]) * s << '\n';
+  }
+  return out_path;
+}
+
+std::string joined(const std::vector<std::string>& files) {
+  std::string s;
+  for (const auto& f : files) s += (s.empty() ? "" : ",") + f;
+  return s;
+}
+
+}  // namespace
+
+TEST(OrderStudy, AFirstOrderDefectPassesEveryRunAndFailsTheOrder) {
+  const fs::path dir = scratch_dir();
+  std::vector<std::string> exact, defect;
+  for (const auto& h : kH) {
+    exact.push_back(export_history(dir, h));
+    defect.push_back(scaled(exact.back(), 1.0 + kDefectPerMetre * std::stod(h)));
+  }
+  // The true histories: order 2 (each file states its h).
+  const auto good = run("converge " + kCase + " --fe-results " + joined(exact) +
+                        " --formal-order 2 --json " + (dir / "good.json").string());
+  EXPECT_EQ(good.code, 0) << good.out << good.err;
+  EXPECT_NE(good.out.find("ORDER: PASS"), std::string::npos) << good.out;
+  // Each run of the defect series passes the gate on its own …
+  for (const auto& f : defect) {
+    const auto v = run("verify " + kCase + " --fe-results " + f);
+    EXPECT_EQ(v.code, 0) << f << '\n' << v.out << v.err;
+  }
+  // … and the series fails the order study, naming the quantity and its order.
+  const std::string junit = (dir / "defect.xml").string();
+  const auto bad = run("converge " + kCase + " --fe-results " + joined(defect) +
+                       " --formal-order 2 --junit " + junit);
+  EXPECT_EQ(bad.code, 1) << bad.out << bad.err;
+  EXPECT_NE(bad.out.find("ORDER: FAIL — Phi: observed order 1.0"), std::string::npos) << bad.out;
+  std::ifstream in(junit);
+  std::stringstream xml;
+  xml << in.rdbuf();
+  EXPECT_NE(xml.str().find("<failure type=\"order\" message=\"Phi: observed order 1.0"),
+            std::string::npos)
+      << xml.str();
+  // Without a formal order the study is reported, not judged.
+  EXPECT_EQ(run("converge " + kCase + " --fe-results " + joined(defect)).code, 0);
+}
+
+TEST(OrderStudy, ResolutionsAreGivenOrStatedAndRefusedWhenNeither) {
+  const fs::path dir = scratch_dir();
+  const std::string f = export_history(dir, "0.32");
+  // A history that states no h: the line removed.
+  const std::string bare = (dir / "bare.csv").string();
+  {
+    std::ifstream in(f);
+    std::ofstream out(bare);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("# h =", 0) != 0) out << line << '\n';
+  }
+  const auto none =
+      run("converge " + kCase + " --fe-results " + bare + "," + f + " --formal-order 2");
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("--h: " + bare + " states no h"), std::string::npos) << none.err;
+  const auto count = run("converge " + kCase + " --fe-results " + bare + "," + f + " --h 0.3");
+  EXPECT_EQ(count.code, 2);
+  EXPECT_NE(count.err.find("--h: 1 values for 2 files"), std::string::npos) << count.err;
+  const auto twice = run("converge " + kCase + " --fe-results " + f + "," + f);
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.err.find("--fe-results"), std::string::npos) << twice.err;
+  // Two runs: orders but no judgement of them.
+  const auto two = run("converge " + kCase + " --fe-results " + bare + "," + f +
+                       " --h 0.5,0.32 --formal-order 2");
+  EXPECT_EQ(two.code, 3) << two.out << two.err;
+  EXPECT_NE(two.err.find("at least 3"), std::string::npos) << two.err;
+  const auto junit = run("converge " + kCase + " --fe-results " + f + " --junit x.xml");
+  EXPECT_EQ(junit.code, 2);
+  EXPECT_NE(junit.err.find("--junit"), std::string::npos) << junit.err;
+}
