@@ -85,6 +85,7 @@ struct StudyArgs {
   int jobs = 1;
   std::string emit, json, out;
   std::string fe_results;    ///< another code's files, one per run
+  std::string study_dir;     ///< a deck family's directory (export calculix --h/--dt)
   std::string param = "h";   ///< with --fe-results and no list: the parameter the files state
   std::string formal_order;  ///< "2" or "Phi=2,M=1": judge the orders (exit 0/1/3)
   double order_band = compare::kDefaultOrderBand;
@@ -98,7 +99,8 @@ ExitCode cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// `tbeam export calculix`: DIR/<name>.inp and DIR/<name>.tbeam.json.
 int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::string& name,
-                        bool section_forces);
+                        bool section_forces, const std::string& h_list = {},
+                        const std::string& dt_list = {});
 
 /// `tbeam sweep`'s flags (docs/sweeps.md).
 struct SweepArgs {

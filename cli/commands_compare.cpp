@@ -10,6 +10,7 @@
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/interop/calculix_results.hpp"
+#include "tbeam/verify/calculix_study.hpp"
 #include "tbeam/verify/process.hpp"
 #include "tbeam/verify/study.hpp"
 #include "tbeam/verify/study_emit.hpp"
@@ -165,7 +166,14 @@ ExitCode converge_files(const CaseArgs& a, const StudyArgs& study, const Resolve
   if (!study.emit.empty())
     throw InputError("--emit", "has no effect with --fe-results (the runs are already made)");
   const auto order = order_options(study);
-  const auto files = verify::study_files(study.fe_results, study.h, study.dt, study.param);
+  if (!study.study_dir.empty() &&
+      (!study.fe_results.empty() || !study.h.empty() || !study.dt.empty()))
+    throw InputError("--study",
+                     "the study file gives the runs and their values: no "
+                     "--fe-results, --h or --dt beside it");
+  const auto files = study.study_dir.empty()
+                         ? verify::study_files(study.fe_results, study.h, study.dt, study.param)
+                         : verify::read_calculix_study(study.study_dir, rc.c.name);
   check_study_paths(a, study, 0, verify::study_file_inputs(files));
   return report_study(verify::judge_study_files(rc, files), files.param,
                       study_outputs(a, study, rc), order);
@@ -176,7 +184,7 @@ ExitCode converge_files(const CaseArgs& a, const StudyArgs& study, const Resolve
 ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& study) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_study_outputs(a, study);
-  if (!study.fe_results.empty()) return converge_files(a, study, rc);
+  if (!study.fe_results.empty() || !study.study_dir.empty()) return converge_files(a, study, rc);
   const auto order = order_options(study);
   const verify::StudyValues s = verify::study_values(study.h, study.rtol, study.dt);
   check_study_paths(a, study, s.values.size());

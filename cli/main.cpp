@@ -170,6 +170,8 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   converge->add_option("--fe-results", g.study.fe_results,
                        "another code's results, one file per run, comma-separated (--h/--dt: "
                        "one value per file; else each file's stated resolution)");
+  converge->add_option("--study", g.study.study_dir,
+                       "a deck family's directory (export calculix --h/--dt) after ccx ran");
   converge
       ->add_option("--param", g.study.param,
                    "with --fe-results and no --h/--dt: h or dt, read from each file")
@@ -252,8 +254,13 @@ void add_export_commands(CLI::App& app, Args& g, Commands& cmds) {
   ccx->add_option("--name", g.export_name, "file stem of the deck")->capture_default_str();
   ccx->add_flag("--no-section-forces", g.no_section_forces,
                 "write displacements only: M and V are then not gated");
+  ccx->add_option("--h", g.study.h,
+                  "a deck family: one deck per element size [m] in DIR/run_NN/ and "
+                  "DIR/study.json (`converge --study DIR`)");
+  ccx->add_option("--dt", g.study.dt, "a deck family: one deck per time step [s]");
   cmds.emplace_back(ccx, [&g] {
-    return status(cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces));
+    return status(cmd_export_calculix(g.c, g.export_dir, g.export_name, !g.no_section_forces,
+                                      g.study.h, g.study.dt));
   });
 }
 

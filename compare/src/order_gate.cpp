@@ -30,14 +30,21 @@ int quantity_index(const std::string& name, const std::string& field) {
 }
 
 /// Why errors `e` (coarse to fine) give no order, or empty.
-std::string unusable_errors(const std::vector<double>& r, const std::vector<double>& e) {
+std::string unusable_errors(const std::vector<double>& r, const std::vector<double>& e,
+                            const std::vector<double>& floor) {
   for (std::size_t i = 0; i < e.size(); ++i) {
-    if (!std::isfinite(e[i]))
-      return fmt::format("the error at {:.4g} is not finite", r[i]);
+    if (i < floor.size() && e[i] <= floor[i])  // false for NaN: not known
+      return fmt::format(
+          "the error at {:.4g} is {:.3g}, not above the run's steadiness floor "
+          "{:.3g}: the start-up transient may be what is measured (a longer "
+          "run: fem.travel for tbeam's own)",
+          r[i], e[i], floor[i]);
+    if (!std::isfinite(e[i])) return fmt::format("the error at {:.4g} is not finite", r[i]);
     if (!(e[i] >= kOrderErrorFloor))
-      return fmt::format("the error at {:.4g} is {:.3g}, below {:.0e}: at the closed form's own "
-                         "accuracy, where no order can be measured (coarsen the series)",
-                         r[i], e[i], kOrderErrorFloor);
+      return fmt::format(
+          "the error at {:.4g} is {:.3g}, below {:.0e}: at the closed form's own "
+          "accuracy, where no order can be measured (coarsen the series)",
+          r[i], e[i], kOrderErrorFloor);
   }
   return {};
 }
@@ -49,13 +56,13 @@ double range_slope(const std::vector<double>& r, const std::vector<double>& e, s
   return fitted_order(rr, ee);
 }
 
-QuantityOrder judge_quantity(const std::vector<double>& r, const std::vector<double>& e, double P,
-                             double band) {
+QuantityOrder judge_quantity(const std::vector<double>& r, const std::vector<double>& e,
+                             const std::vector<double>& floor, double P, double band) {
   QuantityOrder q;
   q.judged = true;
   q.successive = observed_orders(r, e);
   q.observed = std::nan("");
-  if (const std::string why = unusable_errors(r, e); !why.empty()) {
+  if (const std::string why = unusable_errors(r, e, floor); !why.empty()) {
     q.reason = why;
     return q;
   }
@@ -75,9 +82,10 @@ QuantityOrder judge_quantity(const std::vector<double>& r, const std::vector<dou
   const bool within = std::abs(q.observed - P) <= band;
   q.verdict = within ? Verdict::pass : Verdict::fail;
   if (!within)
-    q.reason = fmt::format("observed order {:.2f} (least squares over runs {}–{}) is not within "
-                           "{:.2g} of the formal order {:.3g}",
-                           q.observed, q.range_first + 1, r.size(), band, P);
+    q.reason = fmt::format(
+        "observed order {:.2f} (least squares over runs {}–{}) is not within "
+        "{:.2g} of the formal order {:.3g}",
+        q.observed, q.range_first + 1, r.size(), band, P);
   return q;
 }
 
@@ -96,8 +104,7 @@ OrderGateOptions parse_formal_orders(const std::string& text, const std::string&
     if (eq == std::string::npos)
       throw InputError(field, fmt::format("'{}' is not QUANTITY=ORDER (e.g. Phi=2,M=1)", item));
     const int k = quantity_index(item.substr(0, eq), field);
-    if (o.formal[k])
-      throw InputError(field, fmt::format("{} is given twice", kQuantityNames[k]));
+    if (o.formal[k]) throw InputError(field, fmt::format("{} is given twice", kQuantityNames[k]));
     o.formal[k] = formal_order(item.substr(eq + 1), field);
   }
   return o;
@@ -106,18 +113,19 @@ OrderGateOptions parse_formal_orders(const std::string& text, const std::string&
 OrderGateResult judge_orders(const std::vector<double>& r,
                              const std::array<std::vector<double>, kQuantities>& e,
                              const std::array<bool, kQuantities>& present,
-                             const OrderGateOptions& options) {
+                             const OrderGateOptions& options, const ErrorFloors& floors) {
   OrderGateResult out;
   if (r.size() < kMinOrderRuns) {
-    out.reason = fmt::format("{} runs: an order study needs at least {} (two successive orders "
-                             "show whether the series is in its asymptotic range)",
-                             r.size(), kMinOrderRuns);
+    out.reason = fmt::format(
+        "{} runs: an order study needs at least {} (two successive orders "
+        "show whether the series is in its asymptotic range)",
+        r.size(), kMinOrderRuns);
     return out;
   }
   bool any_fail = false, any_cannot = false, any_judged = false;
   for (int k = 0; k < kQuantities; ++k) {
     if (!options.formal[k] || !present[k]) continue;
-    out.q[k] = judge_quantity(r, e[k], *options.formal[k], options.band);
+    out.q[k] = judge_quantity(r, e[k], floors[k], *options.formal[k], options.band);
     any_judged = true;
     const bool fails = out.q[k].verdict == Verdict::fail;
     const bool cannot = out.q[k].verdict == Verdict::cannot_judge;

@@ -183,6 +183,15 @@ bool FeBeam::element_load(double t, int& first_dof, ElementVector& fe) const {
   const int e = element_at(x, xi);
   const TimoshenkoElement& el = element(e);
   const double c = std::cos(load_.omega * t) * r;
+  if (layout_.load_snap != LoadSnap::none) {  // one end node of the element, any order
+    fe.setZero(el.dofs());
+    const bool rear = layout_.load_snap == LoadSnap::rear_node || xi < 0.5;
+    const int node = rear ? 0 : el.dofs() - 2;  // its deflection DOF; the rotation's next
+    fe(node) = load_.F0 * c;
+    fe(node + 1) = load_.M0 * c;
+    first_dof = this->first_dof(e);
+    return true;
+  }
   if (layout_.linear_load_split) {  // the element's end nodes only, for any order
     fe.setZero(el.dofs());
     fe(0) = load_.F0 * c * (1.0 - xi);

@@ -126,17 +126,37 @@ void write_foundation(std::ostream& out, const Model& md, const BeamLayout& b, i
                    [&](int i) { return fem::absorbing_rate(b, i * b.h) * md.m * trib(i); });
 }
 
+/// The share of the load a node carries when the load is `d` past it: its hat
+/// function, or under a snapping defect 1 or 0 (the node behind the load:
+/// 0 ≤ d < h; the nearest: −h/2 ≤ d < h/2), as FeBeam applies it.
+double snapped_share(const BeamLayout& b, double d) {
+  switch (b.load_snap) {
+    case fem::LoadSnap::rear_node:
+      return d >= 0.0 && d < b.h ? 1.0 : 0.0;
+    case fem::LoadSnap::nearest_node:
+      return d >= -0.5 * b.h && d < 0.5 * b.h ? 1.0 : 0.0;
+    case fem::LoadSnap::none:
+      break;
+  }
+  return std::max(0.0, 1.0 - std::abs(d) / b.h);
+}
+
 /// Per loaded node: its hat function at x_L(t) × cos ωt × r(t) at every
-/// increment, zero just outside (ccx interpolates linearly and holds the ends).
+/// increment, zero just outside (ccx interpolates linearly and holds the ends);
+/// under a snapping fem.defect 1 while the load is at the node (snapped_share).
 /// Returns the loaded nodes (0-based).
 std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const FemSetup& s, int n,
-                                  long steps) {
+                                  long steps, fem::Defect defect) {
   const BeamLayout& b = s.layout;
+  // fem.defect = "load_one_step_late": each increment the load of the one before.
+  const long lag = defect == fem::Defect::load_one_step_late ? 1 : 0;
   std::vector<int> loaded;
   for (int i = 0; i < n; ++i) {
     const double xi = i * b.h;
-    const double k_first = std::ceil((xi - b.h - b.x_start) / (L.v * s.dt) + 1e-9);
-    const double k_last = std::floor((xi + b.h - b.x_start) / (L.v * s.dt) - 1e-9);
+    const double k_first =
+        std::ceil((xi - b.h - b.x_start) / (L.v * s.dt) + 1e-9) + static_cast<double>(lag);
+    const double k_last =
+        std::floor((xi + b.h - b.x_start) / (L.v * s.dt) - 1e-9) + static_cast<double>(lag);
     const long k0 = std::max(0L, static_cast<long>(k_first));
     const long k1 = std::min(steps, static_cast<long>(k_last));
     if (k1 < k0) continue;
@@ -145,8 +165,10 @@ std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const 
     if (k0 > 0) fmt::print(out, "{}, 0.\n", num(static_cast<double>(k0 - 1) * s.dt));
     for (long k = k0; k <= k1; ++k) {
       const double t = static_cast<double>(k) * s.dt;
-      const double hat = std::max(0.0, 1.0 - std::abs(b.x_start + L.v * t - xi) / b.h);
-      fmt::print(out, "{}, {}\n", num(t), num(hat * std::cos(L.omega * t) * ramp_factor(b, t)));
+      const double tl = static_cast<double>(k - lag) * s.dt;  // the load's time
+      const double d = b.x_start + L.v * tl - xi;             // the load's distance past the node
+      const double hat = snapped_share(b, d);
+      fmt::print(out, "{}, {}\n", num(t), num(hat * std::cos(L.omega * tl) * ramp_factor(b, tl)));
     }
     fmt::print(out, "{}, 0.\n", num(static_cast<double>(k1 + 1) * s.dt));
   }
@@ -297,7 +319,7 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const M
   write_nodes(out, n, b.h);
   write_rail(out, md, rail, n);
   write_foundation(out, md, b, n, o);
-  const auto loaded = write_amplitudes(out, L, s, n, info.increments);
+  const auto loaded = write_amplitudes(out, L, s, n, info.increments, o.defect);
   info.output_nodes = write_output_set(out, L, s, o, n, info.t_end);
   write_step(out, L, s, loaded, info, section_forces);
   return info;

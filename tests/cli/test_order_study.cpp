@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_run.hpp"
@@ -117,4 +118,34 @@ TEST(OrderStudy, ResolutionsAreGivenOrStatedAndRefusedWhenNeither) {
   const auto junit = run("converge " + kCase + " --fe-results " + f + " --junit x.xml");
   EXPECT_EQ(junit.code, 2);
   EXPECT_NE(junit.err.find("--junit"), std::string::npos) << junit.err;
+}
+
+TEST(OrderStudy, AnIntegratorThatLostAnOrderPassesTheFinestRunAndFailsTheOrder) {
+  // fem.defect = "load_one_step_late": Newmark's step takes the load of the
+  // step before, an O(dt) delay (fem/options.hpp); dt follows h. Each run is
+  // tbeam's own FE run, with twice the planned travel (35.8 m on this case):
+  // the start-up transient then decays to 1e-8 instead of fem.travel's 1e-4,
+  // whose floor (4.1e-5 of max|Φ|) the h = 0.04 m error reaches otherwise.
+  const std::string runs_of =
+      " --h 0.16,0.08,0.04 --set fem.integrator=newmark --set fem.travel=72";
+  const fs::path dir = scratch_dir();
+  const std::string json = (dir / "study.json").string();
+  const auto r = run("converge " + kCase + runs_of +
+                     " --set fem.defect=load_one_step_late --formal-order Phi=2,Psi=2 --jobs 2 "
+                     "--json " +
+                     json);
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  const auto& runs = j.at("runs");
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[2].at("h").get<double>(), 0.04);
+  EXPECT_EQ(runs[2].at("verdict"),
+            "pass");  // every quantity within the 1 % gate at the finest mesh
+  const auto& phi = j.at("order_verification").at("quantities").at("Phi");
+  EXPECT_EQ(phi.at("verdict"), "fail");
+  EXPECT_NEAR(phi.at("observed").get<double>(), 1.0, 0.3);  // the delay's order
+  // The same study of the correct code passes the order gate.
+  const auto good = run("converge " + kCase + runs_of + " --formal-order Phi=2,Psi=2 --jobs 2");
+  EXPECT_EQ(good.code, 0) << good.out << good.err;
 }

@@ -109,3 +109,19 @@ TEST(OrderGate, FormalOrdersAreParsedWithErrorsNamingTheFlag) {
   for (const char* bad : {"", "0", "-1", "11", "two", "Phi=2,Phi=3", "W=2", "Phi", "Phi=nan"})
     expect_input_error([&] { parse_formal_orders(bad, "--formal-order"); }, "--formal-order");
 }
+
+TEST(OrderGate, AnErrorAtItsRunsSteadinessFloorCannotBeJudged) {
+  const auto e = power_law(kR, 0.01, 2.0);
+  std::array<std::vector<double>, kQuantities> errors;
+  errors[0] = e;
+  OrderGateOptions o;
+  o.formal[0] = 2.0;
+  ErrorFloors floors;
+  floors[0] = {std::nan(""), 0.0, e[2] / 2, e[3] * 1.01};  // the finest run's error below its floor
+  const auto g = judge_orders(kR, errors, {true, false, false, false}, o, floors);
+  EXPECT_EQ(g.verdict, Verdict::cannot_judge);
+  EXPECT_NE(g.reason.find("steadiness floor"), std::string::npos) << g.reason;
+  floors[0][3] = e[3] / 2;  // every error above its floor (NaN: not known)
+  EXPECT_EQ(judge_orders(kR, errors, {true, false, false, false}, o, floors).verdict,
+            Verdict::pass);
+}

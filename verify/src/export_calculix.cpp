@@ -46,14 +46,26 @@ std::vector<std::string> calculix_export_files(const std::string& dir, const std
   return {dir + "/" + name + ".inp", dir + "/" + name + ".tbeam.json"};
 }
 
+fem::FemSetup plan_calculix(const ResolvedCase& rc, const fem::FemOptions& options) {
+  const fem::FemOptions o = interop::calculix_options(rc.c.model, rc.load, options);
+  const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
+  interop::check_calculix_deck(rc.c.model, rc.load, s, o);
+  return s;
+}
+
 CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
                                const std::string& name, bool section_forces) {
+  return export_calculix(rc, dir, name, section_forces, fem_options(rc.c));
+}
+
+CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
+                               const std::string& name, bool section_forces,
+                               const fem::FemOptions& options) {
   const auto files = calculix_export_files(dir, name);
   const Model& md = rc.c.model;
-  const fem::FemOptions o = interop::calculix_options(md, rc.load, fem_options(rc.c));
-  const fem::FemSetup s = fem::plan(md, rc.load, o);
-  interop::check_calculix_deck(md, rc.load, s, o);  // refusals before anything is created
-  CalculixExport e{files[0], files[1], {}, s.dt, element_notes(md)};
+  const fem::FemOptions o = interop::calculix_options(md, rc.load, options);
+  const fem::FemSetup s = plan_calculix(rc, options);  // refusals before anything is created
+  CalculixExport e{files[0], files[1], {}, s.dt, s.layout.h, element_notes(md)};
   std::filesystem::create_directories(dir);
   write_output(e.deck_path, [&](std::ostream& out) {
     e.deck = interop::write_calculix_deck(out, md, rc.load, s, o,

@@ -115,7 +115,10 @@ compare::OrderGateResult judge_study_orders(const Study& s, const compare::Order
   for (int k = 0; k < kQuantities; ++k)
     present[k] =
         std::all_of(s.rows.begin(), s.rows.end(), [k](const StudyRow& r) { return r.present[k]; });
-  return compare::judge_orders(s.p, s.away, present, o);
+  compare::ErrorFloors floors;
+  for (int k = 0; k < kQuantities; ++k)
+    for (const auto& r : s.rows) floors[k].push_back(r.floor[k]);
+  return compare::judge_orders(s.p, s.away, present, o, floors);
 }
 
 }  // namespace
@@ -181,6 +184,13 @@ StudyRow study_row_at(const VerifyRun& run, double value) {
     r.rms_fe.fill(std::nan(""));
     r.rms_exact.fill(std::nan(""));
   }
+  r.floor.fill(std::nan(""));
+  if (fem.is_object() && fem.contains("steady"))  // another code's file: its measured drift
+    for (int k = 0; k < kQuantities; ++k)
+      if (fem["steady"]["drift"].contains(kQuantityNames[k]))
+        r.floor[k] = fem["steady"]["drift"][kQuantityNames[k]].get<double>();
+  if (fem.is_object() && fem.contains("transient_floor"))  // tbeam's run: its planned transient
+    r.floor.fill(fem["transient_floor"].get<double>());
   for (int k = 0; k < kQuantities; ++k) {
     r.present[k] = run.v.fe.present[k];
     r.away[k] = run.v.away.q[k].rel_max;

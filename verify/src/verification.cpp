@@ -106,6 +106,17 @@ void check_same(double given, double in_case, const char* what, const std::strin
                                  info_path, what, given, in_case));
 }
 
+/// The start-up transient the planned travel leaves, relative to max|Φ|: the
+/// deflection scale decayed by exp(−c_d/(2m) t_sample) (fem.travel's rule,
+/// docs/verification.md, "Order verification"). An error below it may be the
+/// transient's, not the discretisation's.
+double transient_floor(const Model& md, const fem::FemSetup& s, const compare::Series& reference) {
+  double peak = 0.0;
+  for (const auto& z : reference.q[0]) peak = std::max(peak, std::abs(z));
+  const double level = std::exp(-md.cd / (2.0 * md.m) * s.t_sample);
+  return peak > 0 ? level * s.deflection_scale / peak : std::nan("");
+}
+
 /// The file as an external history: the tbeam FE-history CSV, or ccx's .frd /
 /// .dat with the run information next to it.
 interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::string& path,
@@ -249,6 +260,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
                            res.stats.dofs, res.stats.steps, res.stats.wall_seconds);
     r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
                           rc.formulation);
+    r.fem["transient_floor"] =
+        transient_floor(rc.c.model, res.setup, compare::reference_series(r.v));
   } else {
     judge_external(rc, o, x1, fe_results, r);
   }

@@ -49,6 +49,10 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   PlanLog log;
   FemOptions o = options;
   o.integrator = take(chosen_integrator(options), log);
+  if (o.defect == Defect::load_one_step_late && o.integrator != Integrator::newmark)
+    throw InputError(keys::kFemDefect,
+                     "\"load_one_step_late\" delays Newmark's load by one "
+                     "step: it needs fem.integrator = \"newmark\"");
   const Scales c = wave_scales(md, L);
   const double deflection = deflection_scale(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
@@ -97,6 +101,9 @@ FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
   b.absorb_strength = a_max;
   b.ramp = ramp_time(o, t_travel);
   b.linear_load_split = o.defect == Defect::linear_load_split;
+  b.load_snap = o.defect == Defect::load_at_rear_node      ? LoadSnap::rear_node
+                : o.defect == Defect::load_at_nearest_node ? LoadSnap::nearest_node
+                                                           : LoadSnap::none;
   b.x_start = x_start;
   b.shift_elements = shift;
   b.coarse_factor = graded.factor;

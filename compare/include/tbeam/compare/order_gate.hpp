@@ -8,9 +8,12 @@
 // (convergence.hpp). For each quantity given a formal order (docs/verification.md,
 // "Order verification", states each rule with its reason):
 //   - cannot judge with fewer than kMinOrderRuns runs, an error that is zero,
-//     non-finite or below kOrderErrorFloor (the closed form's own accuracy),
-//     or a series not in the asymptotic range: the two finest successive
-//     orders differ by more than the band;
+//     non-finite, below kOrderErrorFloor (the closed form's own accuracy) or
+//     not above its run's steadiness floor (the fitted amplitude's change
+//     between the window's halves, when known: an error that small may be the
+//     start-up transient's, not the discretisation's), or a series not in the
+//     asymptotic range: the two finest successive orders differ by more than
+//     the band;
 //   - the asymptotic range: the finest three runs, extended coarser while each
 //     further successive order lies within the band of the finest one;
 //   - the judged order is the least-squares slope of ln e on ln r over that
@@ -50,17 +53,18 @@ struct OrderGateOptions {
 
 /// One quantity's order judgement.
 struct QuantityOrder {
-  bool judged = false;               ///< a formal order was given and the quantity is present
-  std::vector<double> successive;    ///< q_i, coarse to fine
-  std::size_t range_first = 0;       ///< the first run of the asymptotic range
-  double observed = 0.0;             ///< least-squares order over the range (NaN: none)
+  bool judged = false;             ///< a formal order was given and the quantity is present
+  std::vector<double> successive;  ///< q_i, coarse to fine
+  std::size_t range_first = 0;     ///< the first run of the asymptotic range
+  double observed = 0.0;           ///< least-squares order over the range (NaN: none)
   Verdict verdict = Verdict::cannot_judge;
-  std::string reason;                ///< why it failed or cannot be judged; empty on pass
+  std::string reason;  ///< why it failed or cannot be judged; empty on pass
 };
 
 struct OrderGateResult {
   Verdict verdict = Verdict::cannot_judge;
-  std::string reason;  ///< the first failing or unjudgeable quantity's reason, or a whole-series one
+  std::string
+      reason;  ///< the first failing or unjudgeable quantity's reason, or a whole-series one
   std::array<QuantityOrder, kQuantities> q;
 };
 
@@ -69,11 +73,15 @@ struct OrderGateResult {
 /// and in (0, 10]; InputError(field) otherwise.
 OrderGateOptions parse_formal_orders(const std::string& text, const std::string& field);
 
+/// Per quantity and run, the error below which the run cannot measure it
+/// (its steadiness floor; NaN or absent: not known).
+using ErrorFloors = std::array<std::vector<double>, kQuantities>;
+
 /// The judgement of errors `e[k][i]` at parameters `r[i]` (coarse to fine,
 /// r strictly decreasing); `present[k]`: the quantity is given by every run.
 OrderGateResult judge_orders(const std::vector<double>& r,
                              const std::array<std::vector<double>, kQuantities>& e,
                              const std::array<bool, kQuantities>& present,
-                             const OrderGateOptions& options);
+                             const OrderGateOptions& options, const ErrorFloors& floors = {});
 
 }  // namespace tbeam::compare

@@ -27,6 +27,9 @@ namespace tbeam::fem {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 using Vector = Eigen::VectorXd;
 
+/// Test only: where a load snapped to the mesh goes (FemOptions::defect).
+enum class LoadSnap { none, rear_node, nearest_node };
+
 struct BeamLayout {
   double length = 0.0;         ///< total length [m]
   double h = 0.0;              ///< element size [m] (an element of order p spans p node spacings)
@@ -41,6 +44,9 @@ struct BeamLayout {
   /// Test only (FemOptions::defect): the point force split linearly onto the two
   /// deflection DOFs, a deliberately worse load model for the gate's own test.
   bool linear_load_split = false;
+  /// Test only (FemOptions::defect): the whole load at one end node of the
+  /// element it is on, a load snapped to the mesh.
+  LoadSnap load_snap = LoadSnap::none;
   /// A domain that follows the load (fem.domain): each time the load has
   /// crossed this many elements the beam drops as many behind it and adds as
   /// many, at rest, ahead (FeBeam::shift); 0: a fixed beam.

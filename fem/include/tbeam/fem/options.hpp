@@ -71,14 +71,33 @@ inline constexpr Choice<Domain> kDomains[] = {
     {"auto", Domain::automatic}, {"moving", Domain::moving}, {"fixed", Domain::fixed}};
 
 /// Test only: `linear_load_split` distributes the force linearly onto the
-/// deflection DOFs; `foundation_damping_sign` flips c_d in the FE model;
-/// `foundation_stiffness` makes k_s kDefectStiffnessFactor times too stiff (a
-/// plausible input slip: Φ moves by ~3/4 of it). All exist to show that the
-/// comparison gate catches real errors; the CalculiX deck honours the last two.
-enum class Defect { none, linear_load_split, foundation_damping_sign, foundation_stiffness };
+/// deflection DOFs; `load_at_rear_node` applies the whole force (and couple)
+/// at the element's rear end node (the node behind the load: a position
+/// truncated to the mesh, an O(h) bias that a tolerance at one mesh misses and
+/// an order study catches); `load_at_nearest_node` at the nearer end node (a
+/// load rounded to the mesh: its position error averages out over each
+/// crossing, docs/verification.md, "Order verification"); `load_one_step_late`
+/// gives Newmark's step the load of the step before (an integrator that lost
+/// an order: an O(dt) delay; Newmark only); `foundation_damping_sign`
+/// flips c_d in the FE model; `foundation_stiffness` makes k_s
+/// kDefectStiffnessFactor times too stiff (a plausible input slip: Φ moves by
+/// ~3/4 of it). All exist to show that the gates catch real errors; the
+/// CalculiX deck honours all but linear_load_split.
+enum class Defect {
+  none,
+  linear_load_split,
+  load_at_rear_node,
+  load_at_nearest_node,
+  load_one_step_late,
+  foundation_damping_sign,
+  foundation_stiffness
+};
 inline constexpr Choice<Defect> kDefects[] = {
     {"none", Defect::none},
     {"linear_load_split", Defect::linear_load_split},
+    {"load_at_rear_node", Defect::load_at_rear_node},
+    {"load_at_nearest_node", Defect::load_at_nearest_node},
+    {"load_one_step_late", Defect::load_one_step_late},
     {"foundation_damping_sign", Defect::foundation_damping_sign},
     {"foundation_stiffness", Defect::foundation_stiffness}};
 /// Defect::foundation_stiffness: k_s × 1.03.

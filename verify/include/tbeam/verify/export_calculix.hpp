@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/fem/options.hpp"
+#include "tbeam/fem/plan.hpp"
 #include "tbeam/interop/calculix_deck.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 
@@ -16,6 +18,7 @@ struct CalculixExport {
   std::string deck_path, run_info_path;
   interop::CalculixDeckInfo deck;
   double dt = 0.0;                 ///< the deck's fixed increment [s]
+  double setup_h = 0.0;            ///< the deck's element size [m]
   std::vector<std::string> notes;  ///< where the deck's element differs from the case's model
 };
 
@@ -28,5 +31,11 @@ std::vector<std::string> calculix_export_files(const std::string& dir, const std
 /// files (each whole or not at all, core/output.hpp). `dir` is created.
 CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
                                const std::string& name, bool section_forces);
+/// The same with the FE options given (a run of a deck family, calculix_study.hpp).
+CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
+                               const std::string& name, bool section_forces,
+                               const fem::FemOptions& options);
+/// The plan and refusals alone (nothing written): the deck's setup.
+fem::FemSetup plan_calculix(const ResolvedCase& rc, const fem::FemOptions& options);
 
 }  // namespace tbeam::verify

@@ -47,6 +47,10 @@ struct StudyRow {
   /// Each quantity's RMS amplitude over the full window, FE and closed form
   /// (Richardson's functional per quantity; NaN when not known).
   std::array<double, compare::kQuantities> rms_fe{}, rms_exact{};
+  /// Each quantity's steadiness floor, relative: for another code's file the
+  /// fitted amplitude's change between the window's halves, for tbeam's run
+  /// the start-up transient its planned travel leaves; NaN: not known.
+  std::array<double, compare::kQuantities> floor{};
 };
 
 /// Orders need distinct parameter values; InputError(field) names a repeated one.
