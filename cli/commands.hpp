@@ -86,6 +86,7 @@ struct StudyArgs {
   std::string emit, json, out;
   std::string fe_results;    ///< another code's files, one per run
   std::string study_dir;     ///< a deck family's directory (export calculix --h/--dt)
+  std::string param_given;   ///< `collect DIR --study h|dt`: a sweep's order map
   std::string param = "h";   ///< with --fe-results and no list: the parameter the files state
   std::string formal_order;  ///< "2" or "Phi=2,M=1": judge the orders (exit 0/1/3)
   double order_band = compare::kDefaultOrderBand;
@@ -93,6 +94,8 @@ struct StudyArgs {
 };
 ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect`: the study from run_*.json files written by emitted jobs.
+/// `tbeam collect DIR --study h --formal-order P`: a sweep's order map.
+ExitCode cmd_collect_sweep_orders(const std::string& dir, const StudyArgs& study);
 ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
                      const std::string& json_path, const std::string& out_dir);
 ExitCode cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);

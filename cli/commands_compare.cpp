@@ -203,6 +203,18 @@ ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& study) {
   return report_study(rows, s.param, study_outputs(a, study, rc), order);
 }
 
+ExitCode cmd_collect_sweep_orders(const std::string& dir, const StudyArgs& study) {
+  if (study.formal_order.empty())
+    throw InputError("--formal-order", "--study needs the formal order(s) it judges");
+  const auto order = order_options(study);
+  const auto param = verify::study_parameter(study.param_given, "--study");
+  if (param == verify::StudyParameter::rtol)
+    throw InputError("--study", "an order map is in h or dt");
+  ExitCode code = ExitCode::ok;
+  fmt::print("{}", verify::collect_sweep_orders(dir, param, *order, code));
+  return code;
+}
+
 ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
                      const std::string& json_path, const std::string& out_dir) {
   if (!json_path.empty()) check_output_file(json_path, "--json");

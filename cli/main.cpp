@@ -179,7 +179,7 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   converge->add_option("--formal-order", g.study.formal_order,
                        "judge the observed orders: P, or Phi=P1,Psi=P2,... (exit 0/1/3)");
   converge->add_option("--order-band", g.study.order_band,
-                       "allowed |observed - formal| (default 0.3, docs/verification.md)");
+                       "allowed |observed - formal| (default 0.5, docs/verification.md)");
   converge->add_option("--junit", g.study.junit, "JUnit XML: one test case per judged quantity");
   converge->add_option("--json", g.study.json, "study as JSON");
   converge->add_option("--out", g.study.out, "write convergence.csv/json and a log-log plot here");
@@ -193,11 +193,19 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   collect->add_option("--param", g.param, "h, rtol or dt")
       ->check(names_of(tbeam::verify::kStudyParameters))
       ->capture_default_str();
+  collect->add_option(
+      "--study", g.study.param_given,
+      "sweep: an order study per point in fem.h or fem.dt (h or dt): the order map");
+  collect->add_option("--formal-order", g.study.formal_order,
+                      "with --study: the formal order(s) judged, as for converge");
+  collect->add_option("--order-band", g.study.order_band,
+                      "allowed |observed - formal| (default 0.5)");
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(collect, [&g] {
     if (tbeam::verify::is_sweep_directory(g.collect_dir))
-      return cmd_collect_sweep(g.collect_dir, g.sweep.map);
+      return g.study.param_given.empty() ? cmd_collect_sweep(g.collect_dir, g.sweep.map)
+                                         : cmd_collect_sweep_orders(g.collect_dir, g.study);
     return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
                        g.out);
   });

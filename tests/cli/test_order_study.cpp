@@ -149,3 +149,29 @@ TEST(OrderStudy, AnIntegratorThatLostAnOrderPassesTheFinestRunAndFailsTheOrder) 
   const auto good = run("converge " + kCase + runs_of + " --formal-order Phi=2,Psi=2 --jobs 2");
   EXPECT_EQ(good.code, 0) << good.out << good.err;
 }
+
+TEST(OrderStudy, ASweepOverHIsCollectedAsAnOrderMap) {
+  // Two damping ratios, each an order study over h: the correct code passes
+  // both, the one-step-late load fails both; a sweep that does not vary fem.h
+  // has no order map.
+  const fs::path dir = scratch_dir();
+  const std::string grid = " --grid fem.h=0.32,0.16,0.08 --grid foundation.xi=0.1,0.2 --jobs 2";
+  const std::string good = (dir / "good").string(), late = (dir / "late").string();
+  run("sweep " + kCase + grid + " --out " +
+      good);  // exit 1: h = 0.32 fails the 1 % gate at ξ = 0.2
+  const auto g = run("collect " + good + " --study h --formal-order Phi=2,Psi=2");
+  EXPECT_EQ(g.code, 0) << g.out << g.err;
+  EXPECT_NE(g.out.find("2 pass, 0 fail, 0 cannot judge"), std::string::npos) << g.out;
+  EXPECT_TRUE(fs::exists(good + "/orders.csv"));
+  run("sweep " + kCase + grid +
+      " --set fem.defect=load_one_step_late --set fem.integrator=newmark" + " --out " +
+      late);  // exit 1: coarse points fail the gate
+  const auto l = run("collect " + late + " --study h --formal-order Phi=2");
+  EXPECT_EQ(l.code, 1) << l.out << l.err;
+  EXPECT_NE(l.out.find("0 pass, 2 fail"), std::string::npos) << l.out;
+  const std::string flat = (dir / "flat").string();
+  run("sweep " + kCase + " --grid foundation.xi=0.1,0.2 --out " + flat);
+  const auto f = run("collect " + flat + " --study h --formal-order 2");
+  EXPECT_EQ(f.code, 2);
+  EXPECT_NE(f.err.find("--study"), std::string::npos) << f.err;
+}

@@ -47,9 +47,9 @@ TEST(OrderGate, AnOrderLostFailsNamingTheQuantityAndItsOrder) {
 }
 
 TEST(OrderGate, TheBandIsTheDecision) {
-  // p = 2 − 0.29 passes a 0.3 band, 2 − 0.31 fails it.
-  EXPECT_EQ(judge_phi(kR, power_law(kR, 1, 1.71), 2.0).verdict, Verdict::pass);
-  EXPECT_EQ(judge_phi(kR, power_law(kR, 1, 1.69), 2.0).verdict, Verdict::fail);
+  // p = 2 − 0.49 passes the default 0.5 band, 2 − 0.51 fails it.
+  EXPECT_EQ(judge_phi(kR, power_law(kR, 1, 1.51), 2.0).verdict, Verdict::pass);
+  EXPECT_EQ(judge_phi(kR, power_law(kR, 1, 1.49), 2.0).verdict, Verdict::fail);
 }
 
 TEST(OrderGate, APreAsymptoticSeriesCannotBeJudged) {

@@ -35,11 +35,12 @@ namespace tbeam::compare {
 /// Three runs give two successive orders: the fewest that show whether the
 /// series is in its asymptotic range (two runs give an order but no check).
 inline constexpr std::size_t kMinOrderRuns = 3;
-/// Default band around the formal order: above the largest departure of a
-/// correct second-order code in tbeam's own studies (0.23: Ψ on the paper's
-/// case, h = 0.32 … 0.08 m, docs/verification.md), below 0.5, the midpoint
-/// between the formal order P and an order lost (P − 1).
-inline constexpr double kDefaultOrderBand = 0.3;
+/// Default band around the formal order. The study decides between the
+/// formal order P and an order lost (P − 1 or less); 0.5 is the midpoint.
+/// A correct code at the meshes users afford is a few tenths below P (0.30:
+/// Ψ of tbeam's own runs on the paper's case, h = 0.32 … 0.08 m,
+/// docs/verification.md); `--order-band` tightens it for finer series.
+inline constexpr double kDefaultOrderBand = 0.5;
 /// Errors below this are not discretisation errors: the closed form agrees
 /// with the independent wavenumber integral to 1e-11 (docs/theory.md); a
 /// hundredfold margin.

@@ -21,8 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/compare/order_gate.hpp"
 #include "tbeam/core/options.hpp"
 #include "tbeam/verify/exit_code.hpp"
+#include "tbeam/verify/study.hpp"
 #include "tbeam/verify/sweep_status.hpp"
 
 namespace tbeam::verify {
@@ -129,5 +131,17 @@ void check_map_axes(const nlohmann::json& manifest, const std::vector<std::strin
 
 /// The file names collect_sweep writes into the directory.
 std::vector<std::string> sweep_output_files();
+
+/// `collect DIR --study h` (or dt): the points grouped by every swept key but
+/// fem.<param>, each group an order study judged by `order` (study.hpp): the
+/// order map. Writes DIR/orders.csv (the group's keys, each quantity's observed
+/// order, verdict, reason) and orders.json (each group's study JSON); returns
+/// the text; `exit_code` gets gate_failed when a group fails, else
+/// cannot_judge when one cannot be judged, else ok. InputError("--study") when
+/// the sweep does not vary fem.<param>.
+std::string collect_sweep_orders(const std::string& dir, StudyParameter param,
+                                 const compare::OrderGateOptions& order, ExitCode& exit_code);
+/// The file names collect_sweep_orders writes.
+std::vector<std::string> sweep_order_files();
 
 }  // namespace tbeam::verify
