@@ -1,3 +1,3 @@
-tbeam_add_test(test_compare unit SOURCES test_metrics.cpp test_convergence_math.cpp test_order_gate.cpp test_external.cpp LIBS tbeam_compare)
+tbeam_add_test(test_compare unit SOURCES test_metrics.cpp test_convergence_math.cpp test_order_gate.cpp test_sensitivity.cpp test_external.cpp LIBS tbeam_compare)
 tbeam_add_test(test_compare_studies verification SOURCES test_studies.cpp LIBS tbeam_compare)
 tbeam_add_test(test_compare_studies_long long SOURCES test_studies_long.cpp LIBS tbeam_compare)
