@@ -93,16 +93,35 @@ long node_id(const std::string& field, const std::string& where) {
   return whole_number(field, where, "a node id");
 }
 
+/// Fortran's E format without its E: a mantissa with a point (an optional
+/// sign, digits, '.', digits; a digit on at least one side of the point),
+/// then the exponent's sign and exactly three digits ("-1.231589-137",
+/// ".123457+101"). The position of that sign, or npos for any other text.
+std::size_t fortran_exponent_sign(const std::string& c) {
+  const auto digits = [&c](std::size_t from, std::size_t to) {
+    return from < to &&
+           std::all_of(c.begin() + static_cast<long>(from), c.begin() + static_cast<long>(to),
+                       [](unsigned char d) { return std::isdigit(d) != 0; });
+  };
+  if (c.size() < 6) return std::string::npos;  // ".1-100"
+  const std::size_t sign = c.size() - 4, start = (c[0] == '-' || c[0] == '+') ? 1 : 0;
+  const std::size_t point = c.find('.', start);
+  if ((c[sign] != '-' && c[sign] != '+') || !digits(sign + 1, c.size()) ||
+      point == std::string::npos || point >= sign)
+    return std::string::npos;
+  const bool before = point == start || digits(start, point),
+             after = point + 1 == sign || digits(point + 1, sign);
+  return before && after && sign - start > 1 ? sign : std::string::npos;
+}
+
 /// Every value of a ccx row as a finite number (detail::finite_row). Fortran
-/// drops the E of a three-digit exponent ("1.234567-100"): put it back.
+/// drops the E of a three-digit exponent ("1.234567-100"): that form alone is
+/// given its E back; anything else is read as it is.
 std::vector<double> ccx_values(std::vector<std::string> cells, const std::string& where,
                                int first_column) {
   for (auto& c : cells) {
     c = detail::trimmed(c);
-    const auto sign = c.find_last_of("+-");
-    if (c.find_first_of("eE") == std::string::npos && sign != std::string::npos && sign > 0 &&
-        std::isdigit(static_cast<unsigned char>(c[sign - 1])))
-      c.insert(sign, "E");
+    if (const auto sign = fortran_exponent_sign(c); sign != std::string::npos) c.insert(sign, "E");
   }
   return detail::finite_row(cells, where, first_column);
 }

@@ -38,7 +38,9 @@ long whole_number(const std::string& field, const std::string& where, const char
 long node_id(const std::string& field, const std::string& where);
 
 /// Every value of a ccx row as a finite number (detail::finite_row). Fortran
-/// drops the E of a three-digit exponent ("1.234567-100"): put it back.
+/// drops the E of a three-digit exponent ("1.234567-100"): exactly that form
+/// (a mantissa with a point, the exponent's sign, three digits) is read as the
+/// number it is; any other cell must be a plain decimal (finite_number).
 std::vector<double> ccx_values(std::vector<std::string> cells, const std::string& where,
                                int first_column);
 
