@@ -1,4 +1,4 @@
-add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/process.cpp src/sweep_plan.cpp src/sweep_points.cpp src/sweep_write.cpp src/sweep_point.cpp src/sweep_collect.cpp src/sweep_files.cpp src/verification.cpp src/report.cpp src/study.cpp src/export_calculix.cpp
+add_library(tbeam_verify src/resolved_case.cpp src/case_keys.cpp src/process.cpp src/sweep_plan.cpp src/sweep_points.cpp src/sweep_write.cpp src/sweep_point.cpp src/sweep_collect.cpp src/sweep_files.cpp src/verification.cpp src/report.cpp src/report_junit.cpp src/study.cpp src/export_calculix.cpp
                          src/study_runner.cpp src/study_emit.cpp src/summary.cpp src/figures.cpp src/closed_form.cpp
                          src/plots.cpp)
 add_library(tbeam::verify ALIAS tbeam_verify)

@@ -156,6 +156,8 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     const auto scale = amplitudes(s);
     *evidence = steady_evidence(h, L, x1, fit, s, scale, in_window, sample, exclude);
     evidence->drift = half_drift(first, second, scale, x1, exclude);
+    const auto in = std::find_if(h.times.begin(), h.times.end(), in_window);
+    if (in != h.times.end()) evidence->window_start = *in;
   }
   return s;
 }

@@ -26,6 +26,9 @@ OptionTable<GateOptions> make_gate_table() {
            "the gated window: away from the load, or all of it");
   t.number(keys::kCompareExcludeElements, &GateOptions::exclude_elements, Interval::closed(0, 1e4),
            "elements", "half-width of the zone around the load left out of the away window");
+  t.subset(keys::kCompareQuantities, &GateOptions::judged, kQuantityNames,
+           "the quantities judged; one left out takes no part in the verdict and the report "
+           "names it (e.g. \"Phi\" to judge a file whose section forces are not steady)");
   return t;
 }
 
@@ -53,6 +56,10 @@ const OptionTable<GateOptions>& gate_options_table() {
 const OptionTable<ExternalOptions>& external_options_table() {
   static const OptionTable<ExternalOptions> table = make_external_table();
   return table;
+}
+
+std::string judged_quantities_text(const GateOptions& g) {
+  return subset_text(kQuantityNames, g.judged);
 }
 
 void check(const GateOptions& g) {

@@ -1,5 +1,7 @@
 #include "tbeam/compare/verify.hpp"
 
+#include "tbeam/compare/external.hpp"
+
 namespace tbeam::compare {
 
 namespace {
@@ -58,7 +60,14 @@ Verification verify(const Model& m, const MovingLoad& L, const Series& fe, doubl
   v.away = paper ? v.paper_away : v.corrected_away;
   v.other_full = paper ? v.corrected_full : v.paper_full;
   v.other_away = paper ? v.corrected_away : v.paper_away;
-  v.gate = apply_gate(v.away, v.full, fe, reference_series(v), g, steady);
+  SteadyEvidence evidence;
+  if (steady) {
+    evidence = *steady;
+    evidence.decay_rate = m.cd / (2.0 * m.m);
+  }
+  v.gate = apply_gate(v.away, v.full, fe, reference_series(v), g, steady ? &evidence : nullptr);
+  // The series as judged: a quantity left out by compare.quantities is absent.
+  for (int k = 0; k < kQuantities; ++k) v.fe.present[k] = v.fe.present[k] && g.judged[k];
   return v;
 }
 

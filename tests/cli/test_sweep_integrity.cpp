@@ -178,15 +178,25 @@ TEST(SweepIntegrity, AnAlteredPointResultIsNeverCollectedAsAPass) {
   auto r = run("sweep " + kFast + " --grid load.v=100 --out " + dir.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string good = read(dir / "points/p00000.json");
-  // A point file that says pass over a result that says fail.
+  // A point file that says pass over a result that says fail (the result's
+  // own verdict follows its quantities' in the sorted keys).
   std::string forged = good;
-  const auto at = forged.find("\"verdict\": \"pass\"");
+  const auto at = forged.rfind("\"verdict\": \"pass\"");
   ASSERT_NE(at, std::string::npos);
   forged.replace(at, 17, "\"verdict\": \"fail\"");
   write(dir / "points/p00000.json", forged);
   r = run("collect " + dir.string());
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_NE(read(dir / "results.csv").find("says pass without"), std::string::npos);
+  // A quantity's own verdict against its pass flag.
+  forged = good;
+  const auto q = forged.find("\"verdict\": \"pass\"");
+  ASSERT_LT(q, at);
+  forged.replace(q, 17, "\"verdict\": \"fail\"");
+  write(dir / "points/p00000.json", forged);
+  r = run("collect " + dir.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_NE(read(dir / "results.csv").find("while its pass flag disagrees"), std::string::npos);
   // Deeply nested, and a status of the wrong type: not a result, no internal error.
   write(dir / "points/p00000.json", std::string(100000, '[') + std::string(100000, ']'));
   r = run("collect " + dir.string());

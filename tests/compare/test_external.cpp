@@ -171,3 +171,41 @@ TEST(External, TooFewSamplesToCompareTheHalvesCannotBeJudged) {
   h.times.resize(6), h.x.resize(6), h.w.resize(6), h.theta.resize(6), h.M.resize(6), h.V.resize(6);
   EXPECT_THROW(extract_steady_state(h, L, {-3, 2}, 2), CannotJudge);  // < 2 × kMinHalfSamples
 }
+
+// Where the case's foundation cannot let a start-up transient decay, the
+// reason says so instead of "run longer": undamped (decay rate 0), or a decay
+// time too long for the run (the window begins before the transient, taken
+// as large as the response, falls to the bound).
+TEST(External, AnUndampedFoundationIsNotAdvisedToRunLonger) {
+  SteadyEvidence e;
+  e.residual[0] = 0.163;  // measured on another code's undamped run
+  e.window_start = 0.2;
+  const GateOptions g;
+  const auto reason = [&](double rate) {
+    e.decay_rate = rate;
+    return quantity_steadiness_reason(0, e, g);
+  };
+  const std::string undamped = reason(0.0);
+  EXPECT_NE(undamped.find("Phi deviates"), std::string::npos) << undamped;
+  EXPECT_NE(undamped.find("an undamped foundation has no decaying start-up transient"),
+            std::string::npos)
+      << undamped;
+  EXPECT_NE(undamped.find("not reached by running longer"), std::string::npos) << undamped;
+  EXPECT_NE(undamped.find("judge a damped case (foundation.xi > 0)"), std::string::npos)
+      << undamped;
+  // ln(1/0.01) / 2 s⁻¹ = 2.3 s needed, the window begins at 0.2 s
+  const std::string light = reason(2.0);
+  EXPECT_NE(light.find("cannot decay in this run"), std::string::npos) << light;
+  EXPECT_NE(light.find("run past 2.3 s"), std::string::npos) << light;
+  // 2.3 / 100 s: decayed long before the window; the plain reason
+  const std::string damped = reason(100.0);
+  EXPECT_EQ(damped.find("undamped"), std::string::npos) << damped;
+  EXPECT_EQ(damped.find("cannot decay"), std::string::npos) << damped;
+  EXPECT_NE(damped.find("a start-up transient"), std::string::npos) << damped;
+  EXPECT_EQ(reason(std::nan("")), damped);  // not known: no claim either way
+  // the drift's advice likewise
+  e.residual[0] = 0.0;
+  e.drift[0] = 5e-3;
+  EXPECT_NE(reason(0.0).find("not reached by running longer"), std::string::npos) << reason(0.0);
+  EXPECT_NE(reason(100.0).find("run longer or raise compare.t_min"), std::string::npos);
+}

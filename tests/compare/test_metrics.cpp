@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "tbeam/compare/external.hpp"
 #include "tbeam/compare/gate.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/error.hpp"
@@ -127,6 +128,69 @@ TEST(Gate, CannotJudgeWithoutEvidence) {
   r = verdict(series(x, 1.05, 0.0), ref, 0.0);
   EXPECT_EQ(r.verdict, Verdict::fail);
   EXPECT_TRUE(r.reason.empty());
+}
+
+// Each quantity its own verdict; the run's the worst of them: any fail →
+// fail, else any cannot_judge → cannot_judge, else pass (gate.hpp). A
+// quantity that cannot be judged is never a pass, whatever its norm.
+TEST(Gate, EachQuantityItsOwnVerdictAndTheRunTheWorst) {
+  std::vector<double> x = {-1, -0.5, 0, 0.5, 1};
+  const Series ref = series(x, 1.0, 0.0);
+  SteadyEvidence unsteady_V;
+  unsteady_V.residual[3] = 0.05;  // V not a steady response; its norm is within tol
+  const auto gate = [&](double phi_scale, const GateOptions& g) {
+    Series s = series(x, 1.0, 0.0);
+    for (auto& z : s.q[0]) z *= phi_scale;
+    const auto e = errors(s, ref, 0.0);
+    return apply_gate(e, e, s, ref, g, &unsteady_V);
+  };
+  auto r = gate(1.02, GateOptions{});  // Phi 2e-2 > 1e-2
+  EXPECT_EQ(r.verdict, Verdict::fail);
+  EXPECT_TRUE(r.reason.empty()) << r.reason;  // the run's reason only with its cannot_judge
+  EXPECT_EQ(r.quantity_verdict[0], Verdict::fail);
+  EXPECT_EQ(r.quantity_verdict[1], Verdict::pass);
+  EXPECT_EQ(r.quantity_verdict[3], Verdict::cannot_judge);
+  EXPECT_LE(r.value[3], 1e-2);
+  EXPECT_FALSE(r.quantity_pass[3]);  // within tol, not judged: not a pass
+  EXPECT_NE(r.quantity_reason[3].find("V deviates"), std::string::npos) << r.quantity_reason[3];
+  EXPECT_TRUE(r.quantity_reason[0].empty());
+  EXPECT_FALSE(r.whole_run);
+
+  r = gate(1.005, GateOptions{});  // Phi within tol: V alone decides, and cannot
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_FALSE(r.pass);
+  EXPECT_EQ(r.quantity_verdict[0], Verdict::pass);
+  EXPECT_TRUE(r.quantity_pass[0]);
+  EXPECT_EQ(r.reason, r.quantity_reason[3]);
+
+  GateOptions without_V;
+  without_V.judged[3] = false;  // compare.quantities = "Phi,Psi,M"
+  r = gate(1.005, without_V);
+  EXPECT_EQ(r.verdict, Verdict::pass);
+  EXPECT_FALSE(r.quantity_pass[3]);  // left out: neither pass nor fail
+  EXPECT_TRUE(r.quantity_reason[3].empty());
+  EXPECT_EQ(gate(1.02, without_V).verdict, Verdict::fail);
+
+  // every quantity the file gives left out: nothing to judge, for the whole run
+  Series phi_only = series(x, 1.0, 0.0);
+  phi_only.present = {true, false, false, false};
+  GateOptions psi;
+  psi.judged = {false, true, false, false};
+  const auto e = errors(phi_only, ref, 0.0);
+  r = apply_gate(e, e, phi_only, ref, psi);
+  EXPECT_EQ(r.verdict, Verdict::cannot_judge);
+  EXPECT_TRUE(r.whole_run);
+  EXPECT_NE(r.reason.find("none of the quantities judged (compare.quantities = \"Psi\")"),
+            std::string::npos)
+      << r.reason;
+
+  // a whole-run reason: every quantity given cannot be judged, with that reason
+  const auto away = errors(phi_only, ref, 5.0);
+  r = apply_gate(away, e, phi_only, ref, GateOptions{});
+  EXPECT_TRUE(r.whole_run);
+  EXPECT_EQ(r.quantity_verdict[0], Verdict::cannot_judge);
+  EXPECT_FALSE(r.quantity_pass[0]);
+  EXPECT_EQ(r.quantity_reason[0], r.reason);
 }
 
 TEST(Metrics, NormsDoNotOverflowOrUnderflow) {

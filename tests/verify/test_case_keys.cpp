@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -110,7 +111,8 @@ TEST(CaseKeys, EachKeyIsDeclaredOnceWithHelpAndAnAllowedRange) {
                             "fem.wave_filter",
                             "fem.domain",
                             "fem.coarse_factor",
-                            "fem.element_order"};
+                            "fem.element_order",
+                            "compare.quantities"};
   for (const char* key : released) EXPECT_EQ(seen.count(key), 1u) << key << " is gone";
 }
 
@@ -122,6 +124,20 @@ TEST(CaseKeys, EveryModuleKeyRefusesAValueOutsideItsRangeNamingIt) {
       EXPECT_EQ(field_of_error({k.key + "=\"no_such_choice\""}), k.key);
       for (const auto& name : k.choices)
         EXPECT_EQ(field_of_error({k.key + "=\"" + name + "\""}), "") << k.key << " = " << name;
+      continue;
+    }
+    if (k.kind == OptionKind::text) {  // a list of names (compare.quantities)
+      ASSERT_GE(k.choices.size(), 2u) << k.key;
+      EXPECT_EQ(field_of_error({k.key + "=\"no_such_name\""}), k.key);
+      EXPECT_EQ(field_of_error({k.key + "=\"\""}), k.key);
+      EXPECT_EQ(field_of_error({k.key + "=\"" + k.choices[0] + "," + k.choices[0] + "\""}), k.key);
+      EXPECT_EQ(field_of_error({k.key + "=1"}), k.key);
+      std::string all;
+      for (const auto& name : k.choices) {
+        EXPECT_EQ(field_of_error({k.key + "=\"" + name + "\""}), "") << k.key << " = " << name;
+        all += (all.empty() ? "" : ", ") + name;
+      }
+      EXPECT_EQ(field_of_error({k.key + "=\"" + all + "\""}), "") << k.key << " = " << all;
       continue;
     }
     if (k.kind == OptionKind::integer) {
@@ -195,6 +211,28 @@ TEST(CaseKeys, RangeEdges) {
   EXPECT_EQ(field_of_error({"compare.periods=0"}), "compare.periods");  // 0 is the default only
   EXPECT_EQ(field_of_error({"fem.x1_min=0.5"}), "fem.x1_min");
   EXPECT_EQ(field_of_error({"fem.rho_inf=0"}), "");
+}
+
+// compare.quantities: the names of the quantities judged, in any order, each
+// once; a refusal names the key and every allowed name.
+TEST(CaseKeys, TheQuantitiesJudgedAreAListOfTheirNames) {
+  const auto judged = [](const std::string& value) {
+    return verify::gate_options(verify::resolve(kCase, {"compare.quantities=" + value}).c).judged;
+  };
+  EXPECT_EQ(judged("Phi"), (std::array<bool, 4>{true, false, false, false}));
+  EXPECT_EQ(judged("V, Phi"), (std::array<bool, 4>{true, false, false, true}));
+  EXPECT_EQ(verify::gate_options(verify::resolve(kCase, {}).c).judged,
+            (std::array<bool, 4>{true, true, true, true}));
+  try {
+    (void)judged("Phi,Mx");
+    ADD_FAILURE() << "accepted Mx";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "compare.quantities");
+    EXPECT_NE(std::string(e.what()).find("'Mx' is not one of the names"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"Phi\", \"Psi\", \"M\", \"V\""), std::string::npos)
+        << e.what();
+  }
 }
 
 // fem.integrator = "auto" never leaves a setting the user gave unused.

@@ -70,3 +70,27 @@ TEST(SweepFiles, AnotherBuildOrAQuantityAboveItsToleranceIsNotTaken) {
   EXPECT_NE(point_result_problem(above, manifest("verify", point), 0).find("disagree"),
             std::string::npos);
 }
+
+// A fail beside a quantity that could not be judged is taken (its own verdict
+// is cannot_judge, its flag false whatever its norm); a result that counts
+// such a quantity as passed is not.
+TEST(SweepFiles, AQuantityThatCannotBeJudgedNeverPasses) {
+  const json point = {{"index", 0}, {"set", json::array()}, {"case", kCaseText}};
+  json failed = result("fail", 1, kPassed);
+  failed["result"]["verdict"] = "fail";
+  failed["result"]["pass"] = false;
+  failed["result"]["quantities"]["Phi"] = {
+      {"pass", false}, {"verdict", "fail"}, {"rel_max", 2e-2}, {"tol", 1e-2}};
+  failed["result"]["quantities"]["V"] = {
+      {"pass", false}, {"verdict", "cannot_judge"}, {"rel_max", 1e-3}, {"tol", 1e-2}};
+  EXPECT_EQ(point_result_problem(failed, manifest("verify", point), 0), "");
+  json counted = failed;
+  counted["result"]["quantities"]["V"]["pass"] = true;
+  EXPECT_NE(point_result_problem(counted, manifest("verify", point), 0)
+                .find("V passed though it could not be judged"),
+            std::string::npos);
+  json passed = result("pass", 0, kPassed);
+  passed["result"]["quantities"]["V"] = failed["result"]["quantities"]["V"];
+  EXPECT_NE(point_result_problem(passed, manifest("verify", point), 0).find("V passed though"),
+            std::string::npos);
+}

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "report_text.hpp"
 #include "tbeam/compare/external.hpp"
 #include "tbeam/core/json.hpp"
 #include "tbeam/core/output.hpp"
@@ -43,6 +44,38 @@ const char* formulation_word(analytic::Formulation f) {
 
 }  // namespace
 
+namespace detail {
+
+std::string changed_settings_text(const VerifyRun& r) {
+  std::string list;
+  for (const auto& c : non_default_gate(r)) list += (list.empty() ? "" : "; ") + c;
+  return list;
+}
+
+std::string settings_note(const VerifyRun& r) {
+  const std::string list = changed_settings_text(r);
+  return list.empty() ? "" : fmt::format(" under non-default gate settings ({})", list);
+}
+
+bool left_out(const VerifyRun& r, int k) {
+  return !r.gate.judged[static_cast<std::size_t>(k)];
+}
+
+std::string left_out_text(const VerifyRun& r) {
+  return fmt::format("left out by {} = \"{}\"", keys::kCompareQuantities,
+                     compare::judged_quantities_text(r.gate));
+}
+
+bool has_own_verdict(const VerifyRun& r, int k) {
+  return r.v.fe.present[k] && !r.v.gate.whole_run;
+}
+
+}  // namespace detail
+
+using detail::has_own_verdict;
+using detail::left_out;
+using detail::settings_note;
+
 nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   nlohmann::json j;
   j["pass"] = r.v.gate.pass;
@@ -58,11 +91,14 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   j["source"] = r.source;
   j["h"] = r.v.h;
   const auto changed = non_default_gate(r);
-  j["gate"] = {{"norm", to_string(r.gate.norm)},
-               {"window", to_string(r.gate.window)},
-               {"exclude", r.v.away.exclude},
-               {"default_settings", changed.empty()},
-               {"non_default", changed}};
+  j["gate"] = {
+      {"norm", to_string(r.gate.norm)}, {"window", to_string(r.gate.window)},
+      {"exclude", r.v.away.exclude},    {"default_settings", changed.empty()},
+      {"non_default", changed},         {"quantities", compare::judged_quantities_text(r.gate)}};
+  nlohmann::json out = nlohmann::json::array();  // [] when every quantity is judged
+  for (int k = 0; k < kQuantities; ++k)
+    if (left_out(r, k)) out.push_back(kQuantityNames[k]);
+  j["gate"]["left_out"] = out;
   nlohmann::json q = nlohmann::json::object();  // {} even when nothing was judged
   for (int k = 0; k < kQuantities; ++k) {
     if (!r.v.fe.present[k]) continue;
@@ -77,7 +113,10 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
                             {"vs_paper_away", errors_json(r.v.paper_away.q[k])},
                             {"vs_paper_full", errors_json(r.v.paper_full.q[k])},
                             {"vs_corrected_away", errors_json(r.v.corrected_away.q[k])},
-                            {"vs_corrected_full", errors_json(r.v.corrected_full.q[k])}};
+                            {"vs_corrected_full", errors_json(r.v.corrected_full.q[k])},
+                            {"verdict", compare::to_string(r.v.gate.quantity_verdict[k])}};
+    if (r.v.gate.quantity_verdict[k] == compare::Verdict::cannot_judge)
+      q[kQuantityNames[k]]["cannot_judge"] = r.v.gate.quantity_reason[k];
   }
   j["quantities"] = q;
   // the deflection under the load: a scalar for convergence studies
@@ -94,30 +133,47 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
 
 namespace {
 
-/// "compare.tol_Phi = 0.05 (default 0.01); …", or "" under the defaults.
-std::string changed_settings_text(const VerifyRun& r) {
+/// "Phi, V": the quantities with their own verdict `verdict`.
+std::string quantities_with(const VerifyRun& r, compare::Verdict verdict) {
   std::string list;
-  for (const auto& c : non_default_gate(r)) list += (list.empty() ? "" : "; ") + c;
+  for (int k = 0; k < kQuantities; ++k)
+    if (has_own_verdict(r, k) && r.v.gate.quantity_verdict[k] == verdict)
+      list += (list.empty() ? "" : ", ") + std::string(kQuantityNames[k]);
   return list;
 }
 
-/// " under non-default gate settings (…)", or "" under the defaults: a
-/// verdict says what it was reached under.
-std::string settings_note(const VerifyRun& r) {
-  const std::string list = changed_settings_text(r);
-  return list.empty() ? "" : fmt::format(" under non-default gate settings ({})", list);
+}  // namespace
+
+namespace {
+
+/// The table's result for quantity k: "pass", `fail`, or "-" (cannot be judged).
+std::string result_word(const VerifyRun& r, int k, const char* fail) {
+  if (!has_own_verdict(r, k)) return "-";
+  switch (r.v.gate.quantity_verdict[k]) {
+    case compare::Verdict::pass:
+      return "pass";
+    case compare::Verdict::fail:
+      return fail;
+    case compare::Verdict::cannot_judge:
+      break;
+  }
+  return "-";
 }
 
 }  // namespace
 
 std::string result_line(const VerifyRun& r) {
   const auto& v = r.v;
-  if (v.gate.verdict == compare::Verdict::cannot_judge) return "CANNOT JUDGE — " + v.gate.reason;
+  const std::string passed = quantities_with(r, compare::Verdict::pass),
+                    cannot = quantities_with(r, compare::Verdict::cannot_judge);
+  if (v.gate.verdict == compare::Verdict::cannot_judge)
+    return "CANNOT JUDGE — " + v.gate.reason +
+           (passed.empty() ? ""
+                           : fmt::format(" ({} within tolerance: a run passes only when every "
+                                         "quantity judged does)",
+                                         passed));
   const std::string note = settings_note(r);
-  std::string failed;
-  for (int k = 0; k < kQuantities; ++k)
-    if (v.fe.present[k] && !v.gate.quantity_pass[k])
-      failed += (failed.empty() ? "" : ", ") + std::string(kQuantityNames[k]);
+  const std::string failed = quantities_with(r, compare::Verdict::fail);
   const double e_corr = v.corrected_away.q[0].rel_max, e_paper = v.paper_away.q[0].rel_max;
   std::string which;
   if (e_corr > r.gate.tol[0] && e_paper > r.gate.tol[0])
@@ -135,8 +191,9 @@ std::string result_line(const VerifyRun& r) {
   else
     which = "here the two formulations are within the FE accuracy of each other";
   if (v.gate.pass) return "PASS" + note + " — " + which;
-  return fmt::format("FAIL{} — {} above tolerance against the {} closed form; {}", note, failed,
-                     formulation_word(v.reference), which);
+  return fmt::format("FAIL{} — {} above tolerance against the {} closed form; {}{}", note, failed,
+                     formulation_word(v.reference),
+                     cannot.empty() ? "" : cannot + " cannot be judged (above); ", which);
 }
 
 namespace {
@@ -215,17 +272,18 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
       "(full)", "(away)", "gated", "tol", "result", "rel_max (away)");
   for (int k = 0; k < kQuantities; ++k) {
     if (!v.fe.present[k]) {
-      say("  {:<5} {:>12}\n", kQuantityNames[k], "not given");
+      say("  {:<5} {:>12}\n", kQuantityNames[k],
+          left_out(r, k) ? fmt::format("left out ({})", keys::kCompareQuantities) : "not given");
       continue;
     }
     say("  {:<5} {:>12.3e} {:>12.3e} {:>12.3e} {:>12.3f} {:>10.3e} {:>10.3e}  {:<6} {:>14.3e}\n",
         kQuantityNames[k], v.away.q[k].rel_max, v.away.q[k].rel_l2, v.full.q[k].rel_max,
-        v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k],
-        v.gate.verdict == compare::Verdict::cannot_judge ? "-"
-        : v.gate.quantity_pass[k]                        ? "pass"
-                                                         : "FAIL",
+        v.away.q[k].phase_max_deg, v.gate.value[k], r.gate.tol[k], result_word(r, k, "FAIL"),
         v.other_away.q[k].rel_max);
   }
+  for (int k = 0; k < kQuantities; ++k)
+    if (has_own_verdict(r, k) && v.gate.quantity_verdict[k] == compare::Verdict::cannot_judge)
+      say("  {}: cannot judge — {}\n", kQuantityNames[k], v.gate.quantity_reason[k]);
   say("{}", steady_lines(r));
   say("\n  RESULT: {}\n", result_line(r));
   return out;
@@ -233,94 +291,20 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
 
 namespace {
 
-/// Text as XML attribute content (also valid as element content): valid
-/// UTF-8 (core/text.hpp), markup escaped, control characters XML 1.0 forbids
-/// shown as '?'.
-std::string xml_escaped(const std::string& text) {
-  std::string out, utf8 = valid_utf8(text);
-  for (const char* bad : {"\xEF\xBF\xBE", "\xEF\xBF\xBF"})  // U+FFFE, U+FFFF: not XML 1.0
-    for (auto at = utf8.find(bad); at != std::string::npos; at = utf8.find(bad, at))
-      utf8.replace(at, 3, "?");
-  for (const unsigned char c : utf8) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      default:
-        out += (c < 0x20 && c != '\t') ? '?' : static_cast<char>(c);  // not allowed in XML 1.0
-    }
+/// Below the Markdown table: each quantity that cannot be judged, and those left out.
+std::string notes_markdown(const VerifyRun& r) {
+  std::string out, left;
+  for (int k = 0; k < kQuantities; ++k) {
+    if (has_own_verdict(r, k) && r.v.gate.quantity_verdict[k] == compare::Verdict::cannot_judge)
+      out +=
+          fmt::format("\n{}: cannot judge — {}\n", kQuantityNames[k], r.v.gate.quantity_reason[k]);
+    if (left_out(r, k)) left += (left.empty() ? "" : ", ") + std::string(kQuantityNames[k]);
   }
+  if (!left.empty()) out += fmt::format("\nNot judged: {}, {}.\n", left, detail::left_out_text(r));
   return out;
 }
 
 }  // namespace
-
-std::string verify_junit(const ResolvedCase& rc, const VerifyRun& r) {
-  const auto& v = r.v;
-  const bool cannot = v.gate.verdict == compare::Verdict::cannot_judge;
-  int failures = 0, errors = 0, skipped = 0;
-  std::string cases, gate_settings = changed_settings_text(r);
-  if (gate_settings.empty()) gate_settings = "defaults";
-  const std::string note = settings_note(r);
-  for (int k = 0; k < kQuantities; ++k) {
-    const std::string q = kQuantityNames[k];
-    cases += fmt::format("    <testcase classname=\"tbeam.verify.{}\" name=\"{}\">\n",
-                         xml_escaped(rc.c.name), q);
-    const std::string figures =
-        v.fe.present[k]
-            ? fmt::format(
-                  "{} = {:.4e} (tolerance {:g}){}; rel_max away {:.4e}, rel_l2 away {:.4e}, "
-                  "rel_max full {:.4e}, phase {:.3f} deg",
-                  to_string(r.gate.norm), v.gate.value[k], r.gate.tol[k], note, v.away.q[k].rel_max,
-                  v.away.q[k].rel_l2, v.full.q[k].rel_max, v.away.q[k].phase_max_deg)
-            : "";
-    // A run that cannot be judged is an error in every test case, given or
-    // not: a CI report must never show it as skipped (often read as fine).
-    if (cannot) {
-      ++errors;
-      cases += fmt::format("      <error type=\"{}\" message=\"{}\"/>\n",
-                           r.error_kind.empty() ? "cannot_judge" : r.error_kind,
-                           xml_escaped("cannot judge: " + v.gate.reason));
-    } else if (!v.fe.present[k]) {
-      ++skipped;
-      cases += "      <skipped message=\"not given by the FE results\"/>\n";
-    } else if (!v.gate.quantity_pass[k]) {
-      ++failures;
-      cases += fmt::format("      <failure type=\"gate\" message=\"{}\"/>\n",
-                           xml_escaped(q + " failed the gate: " + figures));
-    } else {
-      cases += fmt::format("      <system-out>{}</system-out>\n", xml_escaped(figures));
-    }
-    cases += "    </testcase>\n";
-  }
-  return fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<testsuites tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" skipped=\"{3}\">\n"
-      "  <testsuite name=\"tbeam verify {4}\" tests=\"{0}\" failures=\"{1}\" errors=\"{2}\" "
-      "skipped=\"{3}\">\n"
-      "    <properties>\n"
-      "      <property name=\"source\" value=\"{5}\"/>\n"
-      "      <property name=\"result\" value=\"{6}\"/>\n"
-      "      <property name=\"gate_settings\" value=\"{8}\"/>\n"
-      "    </properties>\n{7}  </testsuite>\n</testsuites>\n",
-      kQuantities, failures, errors, skipped, xml_escaped(rc.c.name), xml_escaped(r.source),
-      xml_escaped(result_line(r)), cases, xml_escaped(gate_settings));
-}
 
 std::vector<std::string> report_files() {
   return {"fe.csv",    "corrected.csv", "paper.csv",           "verify.json",
@@ -352,11 +336,9 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
     md << fmt::format("| {} | {:.3e} | {:.3e} | {:.3e} | {:.3f} | {:.3e} | {} | {:.3e} |\n",
                       kQuantityNames[k], r.v.away.q[k].rel_max, r.v.away.q[k].rel_l2,
                       r.v.full.q[k].rel_max, r.v.away.q[k].phase_max_deg, r.gate.tol[k],
-                      r.v.gate.verdict == compare::Verdict::cannot_judge ? "-"
-                      : r.v.gate.quantity_pass[k]                        ? "pass"
-                                                                         : "**FAIL**",
-                      r.v.other_away.q[k].rel_max);
+                      result_word(r, k, "**FAIL**"), r.v.other_away.q[k].rel_max);
   }
+  md << notes_markdown(r);
   md << "\n![Re/Im](response.png)\n\n![amplitude/"
         "phase](amplitude_phase.png)\n\n![error](error.png)\n\n";
   md << "## Case (as resolved)\n\n```toml\n";

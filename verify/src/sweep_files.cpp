@@ -133,7 +133,8 @@ std::string manifest_problem(const json& m) {
 }
 
 /// "" when every quantity of a verify result agrees with `pass` (each judged
-/// quantity's flag, and its gated norm against its tolerance), else why not.
+/// quantity's flag, and its gated norm against its tolerance; a quantity
+/// whose own verdict is cannot_judge passes in no case), else why not.
 std::string quantities_problem(const json& out, bool pass) {
   if (!out.contains("quantities") || !out["quantities"].is_object() || out["quantities"].empty())
     return "has no judged quantity";
@@ -143,6 +144,15 @@ std::string quantities_problem(const json& out, bool pass) {
   bool all = true;
   for (const auto& [q, e] : out["quantities"].items()) {
     const bool flag = e.value("pass", json()) == true;
+    const json verdict = e.value("verdict", json());
+    if (verdict == "cannot_judge") {
+      if (flag || pass) return fmt::format("says {} passed though it could not be judged", q);
+      all = false;
+      continue;
+    }
+    if (!verdict.is_null() && (verdict == "pass") != flag)
+      return fmt::format("says {}'s verdict is {} while its pass flag disagrees", q,
+                         verdict.dump());
     const bool within = e.contains(norm) && e[norm].is_number() && e.contains("tol") &&
                         e["tol"].is_number() && e[norm].get<double>() <= e["tol"].get<double>();
     if (flag != within) return fmt::format("says {} passed while its {} and tol disagree", q, norm);

@@ -193,6 +193,7 @@ VerifyRun not_judged(const ResolvedCase& rc, std::string reason, std::string sou
   r.v.reference = rc.formulation;
   r.v.fe.present = {false, false, false, false};
   r.v.gate.reason = std::move(reason);
+  r.v.gate.whole_run = true;
   r.source = std::move(source);
   return r;
 }

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ ExternalHistory from_time(ExternalHistory h, double t_min);
 struct SteadyEvidence {
   std::array<double, kQuantities> offset = {0, 0, 0, 0}, residual = {0, 0, 0, 0},
                                   drift = {0, 0, 0, 0};
+  /// The first time of the fitted window [s], in the file's time (the load
+  /// starts at t = 0 in an exported deck); NaN: not known.
+  double window_start = std::numeric_limits<double>::quiet_NaN();
+  /// The case's start-up decay rate c_d/(2m) [1/s] (eq 1: the foundation's
+  /// dashpot per mass), set by compare::verify; 0: an undamped foundation,
+  /// whose transient does not decay; NaN: not known. It only words the reason.
+  double decay_rate = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The drift between the window's halves may use this share of Φ's and Ψ's

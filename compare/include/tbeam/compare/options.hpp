@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/options.hpp"
@@ -17,6 +18,7 @@ inline constexpr const char* kCompareExcludeElements = "compare.exclude_elements
 inline constexpr const char* kCompareXStart = "compare.x_start";
 inline constexpr const char* kComparePeriods = "compare.periods";
 inline constexpr const char* kCompareTMin = "compare.t_min";
+inline constexpr const char* kCompareQuantities = "compare.quantities";
 }  // namespace tbeam::keys
 
 namespace tbeam::compare {
@@ -46,7 +48,13 @@ struct GateOptions {
   Norm norm = Norm::rel_max;
   Window window = Window::away;
   double exclude_elements = 3.0;  ///< half-width of the excluded zone, in element lengths
+  /// compare.quantities: the quantities the gate judges (Φ, Ψ, M, V); one
+  /// left out takes no part in the verdict, and the reports name it.
+  std::array<bool, kQuantities> judged = {true, true, true, true};
 };
+
+/// compare.quantities' value, "Phi,M" (the judged quantities in their order).
+std::string judged_quantities_text(const GateOptions& g);
 
 /// How another code's history is read (external.hpp).
 struct ExternalOptions {
@@ -55,7 +63,7 @@ struct ExternalOptions {
   double t_min = kAutomatic;    ///< rows before this time [s] are not used; NaN: all rows
 };
 
-/// The case keys compare.tol_*, norm, window, exclude_elements.
+/// The case keys compare.tol_*, norm, window, exclude_elements, quantities.
 const OptionTable<GateOptions>& gate_options_table();
 /// The case keys compare.x_start, compare.periods, compare.t_min.
 const OptionTable<ExternalOptions>& external_options_table();

@@ -16,7 +16,8 @@ namespace tbeam::compare {
 
 struct Verification {
   analytic::Formulation reference = analytic::Formulation::corrected;  ///< what the gate used
-  Series corrected, paper, fe;
+  Series corrected, paper;
+  Series fe;  ///< the FE series as judged: a quantity left out by compare.quantities is absent
   WindowErrors full, away;                      ///< FE against the reference formulation
   WindowErrors other_full, other_away;          ///< FE against the other formulation
   WindowErrors paper_full, paper_away;          ///< FE against the printed formulation (always)

@@ -18,6 +18,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -47,7 +49,7 @@ struct OptionInfo {
   std::string help;                  ///< what it means
   std::string allowed;               ///< allowed range or values, as errors print them
   std::string default_text;          ///< the default, or how the module chooses it; empty: required
-  std::vector<std::string> choices;  ///< kind == choice: the allowed names
+  std::vector<std::string> choices;  ///< the allowed names (a choice, or a text list of them)
   std::string exclusive_with;        ///< the other key of an "exactly one of" pair
   bool text_valued() const { return kind == OptionKind::choice || kind == OptionKind::text; }
 };
@@ -138,6 +140,48 @@ E choice_value(const Choice<E>* first, const Choice<E>* last, const std::string&
 template <class E, std::size_t N>
 E choice_value(const Choice<E> (&choices)[N], const std::string& name, const std::string& field) {
   return choice_value(choices, choices + N, name, field);
+}
+
+/// "Phi,M": the names whose flag is set, comma-separated, in `names`' order.
+template <std::size_t N>
+std::string subset_text(const std::array<const char*, N>& names, const std::array<bool, N>& on) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i)
+    if (on[i]) out += (out.empty() ? "" : ",") + std::string(names[i]);
+  return out;
+}
+
+/// The flags of `text`, a comma-separated list of names from `names` (blanks
+/// around a name ignored): each name at most once, at least one. InputError
+/// naming `key` and the allowed names otherwise.
+template <std::size_t N>
+std::array<bool, N> subset_value(const std::array<const char*, N>& names, const std::string& text,
+                                 const std::string& key) {
+  const std::vector<std::string> allowed(names.begin(), names.end());
+  const std::string rule = fmt::format(
+      "a comma-separated list of one or more of {}, each at most once", quoted_list(allowed));
+  std::array<bool, N> on{};
+  std::size_t from = 0;
+  bool any = false;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    std::string item = text.substr(from, comma - from);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    const auto at = std::find(allowed.begin(), allowed.end(), item);
+    if (at == allowed.end())
+      throw InputError(key, fmt::format("'{}' is not allowed ('{}' is not one of the names); "
+                                        "allowed: {}",
+                                        text, item, rule));
+    const auto i = static_cast<std::size_t>(at - allowed.begin());
+    if (on[i])
+      throw InputError(key, fmt::format("'{}' is not allowed ('{}' is listed twice); allowed: {}",
+                                        text, item, rule));
+    on[i] = any = true;
+    from = comma + 1;
+  }
+  if (!any) throw InputError(key, fmt::format("'{}' is not allowed; allowed: {}", text, rule));
+  return on;
 }
 
 /// The shortest decimal that reads back to `x`, in exponent form outside
@@ -242,6 +286,37 @@ class OptionTable {
       o.*field = choice_value(list.data(), list.data() + list.size(), *s, key);
     };
     e.check = [](const O&) {};  // an enum holds only its values
+    entries_.push_back(std::move(e));
+    return *this;
+  }
+
+  /// A subset of `names`, given as a comma-separated list (subset_value) and
+  /// stored as one flag per name; at least one set.
+  template <std::size_t N>
+  OptionTable& subset(std::string key, std::array<bool, N> O::*field,
+                      const std::array<const char*, N>& names, std::string help) {
+    const std::vector<std::string> list(names.begin(), names.end());
+    O defaults{};
+    OptionInfo info =
+        option_info(std::move(key), OptionKind::text, "", std::move(help),
+                    fmt::format("a comma-separated list of one or more of {}, each at most once",
+                                quoted_list(list)),
+                    fmt::format("\"{}\"", subset_text(names, defaults.*field)));
+    info.choices = list;
+    Entry e{info, {}, {}, {}};
+    e.text = [field, names](const O& o) {
+      return fmt::format("\"{}\"", subset_text(names, o.*field));
+    };
+    e.set = [field, names, key = info.key, allowed = info.allowed](const OptionValue& v, O& o) {
+      const auto* s = std::get_if<std::string>(&v);
+      if (!s) throw InputError(key, fmt::format("must be a string, {}", allowed));
+      o.*field = subset_value(names, *s, key);
+    };
+    e.check = [field, key = info.key, allowed = info.allowed](const O& o) {
+      const auto& on = o.*field;
+      if (std::none_of(on.begin(), on.end(), [](bool b) { return b; }))
+        throw InputError(key, fmt::format("lists no name; allowed: {}", allowed));
+    };
     entries_.push_back(std::move(e));
     return *this;
   }
