@@ -19,6 +19,7 @@ using namespace detail;
 ExternalHistory read_calculix_dat(std::istream& in, const std::string& path, std::istream& deck,
                                   const std::string& deck_path, const CalculixRunInfo& info) {
   const Deck d = read_deck(deck, deck_path);
+  check_deck_increment(d, info.dt, deck_path, calculix_run_info_path(path));
   std::map<std::string, std::vector<long>> set_cache;
   NodalSeries series;
   std::string line;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <sstream>
 
 #include "calculix_text.hpp"
@@ -76,7 +77,7 @@ Deck read_deck(std::istream& deck, const std::string& deck_path) {
   Deck d;
   std::string line;
   long lineno = 0, items = 0;
-  enum class In { other, nodes, nset, generate } state = In::other;
+  enum class In { other, nodes, nset, generate, dynamic } state = In::other;
   std::vector<SetItem>* set = nullptr;
   const auto add = [&](SetItem item, const std::string& where) {
     if (static_cast<double>(++items) > kMaxCalculixEntries)
@@ -94,7 +95,7 @@ Deck read_deck(std::istream& deck, const std::string& deck_path) {
       const auto p = deck_parameters(line);
       const auto name = p.find("NSET");
       if (key == "NODEFILE" && name != p.end()) d.node_file_set = name->second;
-      state = In::other;
+      state = key == "DYNAMIC" ? In::dynamic : In::other;
       if (key == "NODE" || key == "NSET") {
         state = key == "NODE" ? In::nodes : p.count("GENERATE") ? In::generate : In::nset;
         set = name == p.end() || name->second.empty() ? nullptr : &d.sets[name->second];
@@ -107,7 +108,11 @@ Deck read_deck(std::istream& deck, const std::string& deck_path) {
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(detail::trimmed(cell));
     if (!cells.empty() && cells.back().empty()) cells.pop_back();  // a trailing comma
-    if (state == In::nodes) {
+    if (state == In::dynamic) {                                    // "dt, t_step[, dt_min, dt_max]"
+      if (cells.empty()) throw bad(where, "a *DYNAMIC data line is 'dt, t_step[, …]'");
+      d.increments.push_back({detail::finite_number(cells[0], where), lineno});
+      state = In::other;
+    } else if (state == In::nodes) {
       if (cells.size() < 2) throw bad(where, "a *NODE line is 'id, x[, y, z]'");
       const long id = node_id(cells[0], where);
       if (static_cast<double>(d.x_of.size()) >= kMaxCalculixEntries)
@@ -136,6 +141,17 @@ Deck read_deck(std::istream& deck, const std::string& deck_path) {
   }
   if (d.x_of.empty()) throw bad(deck_path, "no *NODE lines in the deck");
   return d;
+}
+
+void check_deck_increment(const Deck& d, double dt, const std::string& deck_path,
+                          const std::string& info_path) {
+  for (const auto& inc : d.increments)
+    if (!(std::abs(inc.dt - dt) <= kDeckIncrementTolerance * std::abs(dt)))
+      throw bad(at_line(deck_path, inc.line),
+                fmt::format("the *DYNAMIC increment is {} s, the run information {} gives dt = "
+                            "{} s: the deck and its run information are of different runs "
+                            "(export both again, or give the deck's fixed increment as dt)",
+                            inc.dt, info_path, dt));
 }
 
 std::vector<long> set_nodes(const Deck& d, const std::string& name, const std::string& deck_path) {

@@ -18,11 +18,30 @@ struct SetItem {
   long line = 0;
 };
 
+/// A *DYNAMIC step's increment (the first value of its data line) and the
+/// line it is on.
+struct DynamicIncrement {
+  double dt = 0.0;
+  long line = 0;
+};
+
 struct Deck {
   std::map<long, double> x_of;
   std::map<std::string, std::vector<SetItem>> sets;
   std::string node_file_set;  ///< NSET= of the *NODE FILE line: the nodes a .frd lists
+  std::vector<DynamicIncrement> increments;  ///< every *DYNAMIC step's, in deck order
 };
+
+/// The exported deck prints dt to 14 significant digits (≤ 5e-14 relative):
+/// a *DYNAMIC increment further than this from the run information's dt is
+/// another run's.
+inline constexpr double kDeckIncrementTolerance = 1e-12;
+
+/// Every *DYNAMIC increment of the deck must be the run information's dt
+/// (within kDeckIncrementTolerance): InputError naming the deck's line, both
+/// values and `info_path` otherwise.
+void check_deck_increment(const Deck& d, double dt, const std::string& deck_path,
+                          const std::string& info_path);
 
 /// The deck's *NODE lines (each id once) and its node sets; *INCLUDE is refused.
 Deck read_deck(std::istream& deck, const std::string& deck_path);

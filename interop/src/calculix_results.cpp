@@ -73,6 +73,7 @@ ExternalHistory read_calculix_results(const std::string& path, const CalculixRun
     if (!deck) return read_calculix_frd(in, path, info);
     check_not_older(path, deck_path);
     const Deck d = read_deck(deck->stream(), deck_path);
+    check_deck_increment(d, info.dt, deck_path, calculix_run_info_path(path));
     // The .frd must list exactly the nodes the deck asked for (a node taken
     // out of every block is otherwise a smaller, self-consistent mesh).
     const auto output =

@@ -11,6 +11,8 @@
 //   * .dat: w from the "displacements … for set … and time" blocks, node
 //     coordinates from the *NODE lines of the deck <stem>.inp, the set's
 //     nodes from its *NODE, NSET= and *NSET lines.
+// With the deck beside them, every *DYNAMIC increment of the deck must be the
+// run information's dt.
 // Results older than their deck, a value given twice for one (time, node),
 // and a time whose printed digits cannot tell increments apart are refused.
 // A file that is not what its format says is refused naming file:line, not
