@@ -2,8 +2,6 @@
 // verify::export_calculix, and what to run next.
 #include <fmt/format.h>
 
-#include <filesystem>
-
 #include "commands.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/verify/export_calculix.hpp"
@@ -30,8 +28,8 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
   std::string sets;
   for (const auto& set : a.sets) sets += " --set " + verify::shell_word(set);
   fmt::print("run:    cd {} && ccx -i {}\nverify: tbeam verify {}{} --fe-results {}\n",
-             verify::shell_word(dir), verify::shell_word(name), verify::shell_word(a.case_path),
-             sets, verify::shell_word((std::filesystem::path(dir) / (name + ".frd")).string()));
+             verify::shell_word(e.dir), verify::shell_word(name), verify::shell_word(a.case_path),
+             sets, verify::shell_word(e.results_path));
   for (const auto& note : e.notes) fmt::print("note:   {}\n", note);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/output.hpp"
 #include "tbeam/interop/calculix_format.hpp"
 
@@ -19,31 +20,56 @@ namespace {
 /// below the gate); a J further off is noted.
 constexpr double kRotaryInertiaNote = 1e-4;
 
+/// With the load's frequency given as load.omega_ratio, ω = ratio × ω_r moves
+/// with the beam's k' and J: a --set of either must be given to export as well
+/// as to verify, else the run information's ω is not the judged case's.
+std::string same_set_clause(const ResolvedCase& rc, const char* key) {
+  if (!rc.c.has_omega_ratio()) return "";
+  return fmt::format(
+      "; this case gives {}, so omega = {} x omega_r moves with {}: export the deck again with "
+      "the same --set, or give export and verify both --set {}={} (this deck's omega); else "
+      "verify refuses the results as another case's",
+      keys::kLoadOmegaRatio, format_exact(rc.c.omega_ratio), key, keys::kLoadOmega,
+      format_exact(rc.load.omega));
+}
+
 /// Where ccx's B31 is not the case's beam: k' and the rotary inertia.
-std::vector<std::string> element_notes(const Model& md) {
+std::vector<std::string> element_notes(const ResolvedCase& rc) {
+  const Model& md = rc.c.model;
   std::vector<std::string> notes;
   if (md.kappa != interop::kCalculixB31Kappa)
     notes.push_back(fmt::format(
         "ccx's B31 is a Timoshenko beam with k' = {}, the case has k' = {}: add --set "
-        "beam.kappa={} (to export and verify) to judge the element against its own model form",
-        interop::kCalculixB31Kappa, md.kappa, interop::kCalculixB31Kappa));
+        "{}={} (to export and verify) to judge the element against its own model form{}",
+        interop::kCalculixB31Kappa, md.kappa, keys::kBeamKappa, interop::kCalculixB31Kappa,
+        same_set_clause(rc, keys::kBeamKappa)));
   const double rho_I = md.m * md.I / md.A;
   if (std::abs(md.J - rho_I) > kRotaryInertiaNote * rho_I)
     notes.push_back(fmt::format(
         "the deck's rotary inertia is rho I = m I/A = {:.6g} kg m, the case has J = {:.6g} "
-        "({:+.2g} %): --set beam.J={} judges the element against its own",
-        rho_I, md.J, 100.0 * (md.J / rho_I - 1.0), format_exact(rho_I)));
+        "({:+.2g} %): --set {}={} (to export and verify) judges the element against its own{}",
+        rho_I, md.J, 100.0 * (md.J / rho_I - 1.0), keys::kBeamJ, format_exact(rho_I),
+        same_set_clause(rc, keys::kBeamJ)));
   return notes;
 }
 
 }  // namespace
+
+std::string normal_dir(const std::string& dir) {
+  std::string out;
+  for (const char c : dir)
+    if (!(c == '/' && !out.empty() && out.back() == '/')) out += c;
+  if (out.size() > 1 && out.back() == '/') out.pop_back();
+  return out;
+}
 
 std::vector<std::string> calculix_export_files(const std::string& dir, const std::string& name) {
   if (name.empty() || name.find('/') != std::string::npos || name[0] == '.')
     throw InputError("--name", fmt::format("'{}': a file stem without '/' and not starting with "
                                            "'.'",
                                            name));
-  return {dir + "/" + name + ".inp", dir + "/" + name + ".tbeam.json"};
+  const std::string d = normal_dir(dir), stem = (d == "/" ? "" : d) + "/" + name;
+  return {stem + ".inp", stem + ".tbeam.json", stem + ".frd"};
 }
 
 CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
@@ -53,7 +79,7 @@ CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
   const fem::FemOptions o = interop::calculix_options(md, rc.load, fem_options(rc.c));
   const fem::FemSetup s = fem::plan(md, rc.load, o);
   interop::check_calculix_deck(md, rc.load, s, o);  // refusals before anything is created
-  CalculixExport e{files[0], files[1], {}, s.dt, element_notes(md)};
+  CalculixExport e{files[0], files[1], files[2], normal_dir(dir), {}, s.dt, element_notes(rc)};
   std::filesystem::create_directories(dir);
   write_output(e.deck_path, [&](std::ostream& out) {
     e.deck = interop::write_calculix_deck(out, md, rc.load, s, o,

@@ -14,13 +14,19 @@ namespace tbeam::verify {
 
 struct CalculixExport {
   std::string deck_path, run_info_path;
+  std::string results_path;  ///< the .frd ccx writes beside the deck
+  std::string dir;           ///< the directory as given, its repeated and trailing '/' dropped
   interop::CalculixDeckInfo deck;
   double dt = 0.0;                 ///< the deck's fixed increment [s]
   std::vector<std::string> notes;  ///< where the deck's element differs from the case's model
 };
 
-/// The two files' paths in `dir`; InputError naming --name for a stem with '/'
-/// or a leading '.'.
+/// `dir` with repeated '/' collapsed and a trailing '/' dropped ("run/" →
+/// "run"; "/" stays), so that the paths made from it print as they are meant.
+std::string normal_dir(const std::string& dir);
+
+/// The deck's, the run information's and the results' paths in `dir`
+/// (normal_dir); InputError naming --name for a stem with '/' or a leading '.'.
 std::vector<std::string> calculix_export_files(const std::string& dir, const std::string& name);
 
 /// Plans the run (the export's options, interop::calculix_options), refuses
