@@ -56,6 +56,10 @@ bool is_calculix_results(const std::string& path) {
   return !starts_as_fe_history(head);
 }
 
+bool is_calculix_dat(const std::string& path) {
+  return lower_extension(path) == ".dat" && is_calculix_results(path);
+}
+
 std::vector<std::string> fe_results_inputs(const std::string& path) {
   if (!is_calculix_results(path)) return {path};
   return {path, calculix_run_info_path(path), calculix_deck_path(path)};

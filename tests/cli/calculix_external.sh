@@ -50,6 +50,11 @@ verify "$work/defect" 1
 verify "$work/restart" 3
 grep -q "not steady" "$work/restart/verify.err" || { echo "FAIL: restart not called unsteady"; exit 1; }
 
+# The same run's .dat: U only, said.
+"$tbeam" verify "$case_file" --fe-results "$work/good/beam.dat" > "$work/dat.txt"
+grep -q "NOTE: M and V not read: a .dat holds U only" "$work/dat.txt" ||
+  { cat "$work/dat.txt"; echo "FAIL: the .dat's table does not say M and V are not read"; exit 1; }
+
 refused() {  # refused FILE PATTERN: verify exits 2 with a message matching PATTERN
   set +e
   "$tbeam" verify "$case_file" --fe-results "$1" > /dev/null 2> "$1.err"

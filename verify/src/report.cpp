@@ -251,6 +251,8 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
   };
   say("tbeam verify — case '{}' ({})\n", rc.c.name, rc.c.source);
   say("  FE: {}\n", r.source);
+  if (r.fem.is_object() && r.fem.contains("reading_notes"))
+    for (const auto& note : r.fem["reading_notes"]) say("  NOTE: {}\n", note.get<std::string>());
   say("  closed form: {} (reference) and {}; v = {} m/s, omega = {:.6g} rad/s\n",
       v.reference == analytic::Formulation::paper ? "paper (eqs 21-22 as printed)" : "corrected",
       v.reference == analytic::Formulation::paper ? "corrected" : "paper (eqs 21-22 as printed)",

@@ -118,6 +118,13 @@ interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::stri
   about["format"] = "calculix";
   about["run_information"] = info_path;
   if (!std::isnan(info.t_min)) about["t_min_of_run"] = info.t_min;
+  if (interop::is_calculix_dat(path))  // the reader chosen reads U only: said, not silent
+    about["reading_notes"] = {fmt::format("M and V not read: a .dat holds U only{}",
+                                          info.M_component.empty() && info.V_component.empty()
+                                              ? ""
+                                              : " (the run's .frd has the section forces "
+                                                "the run information names: judged "
+                                                "from it, the verdict may differ)")};
   return interop::read_calculix_results(path, info);
 }
 

@@ -39,6 +39,10 @@ namespace tbeam::interop {
 /// history (case-insensitive).
 bool is_calculix_results(const std::string& path);
 
+/// True for ccx results read by the .dat reader (is_calculix_results, not .frd):
+/// U only, no section forces.
+bool is_calculix_dat(const std::string& path);
+
 /// Every file `verify --fe-results path` reads: the path, and for ccx results
 /// its run information and its deck.
 std::vector<std::string> fe_results_inputs(const std::string& path);
