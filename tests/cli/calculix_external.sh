@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # CalculiX end to end (CTest label `external`): `tbeam export calculix` writes
 # the deck, ccx solves it, `tbeam verify --fe-results run.frd` judges it.
-#   1. the exported deck passes the gate (exit 0), and its JUnit report parses
-#      (python3's xml.etree) with Phi passed and Psi, M, V skipped;
+#   1. the CI job of docs/external-codes.md, its script entries run as written
+#      (each a whole command; tbeam on PATH, in a copy of the source tree's
+#      layout): the exported deck passes the gate (exit 0), and its JUnit
+#      report parses (python3's xml.etree) with Phi passed and Psi, M, V
+#      skipped; its .dat passes too, with the note that M and V are not read;
 #   2. the deck with the foundation 3 % too stiff (fem.defect) fails (exit 1);
 #   3. the deck split into two *STEPs at the start of sampling (ccx restarts its
 #      integrator, the kick) is refused as not steady (exit 3), its JUnit an
@@ -16,24 +19,41 @@
 set -euo pipefail
 tbeam="$1"
 src="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$src/../.." && pwd)"
 case_file="$src/data/ccx_fast.toml"
 command -v ccx >/dev/null || { echo "ccx not installed (Debian calculix-ccx): skipped"; exit 77; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-"$tbeam" export calculix "$case_file" "$work/good" --no-section-forces
+# The CI job's script entries, from the docs as written (the set-up entries,
+# apt-get and cmake --install, left out: tbeam is put on PATH here).
+job="$work/job"
+mkdir -p "$job/bin"
+ln -s "$root/tests" "$job/tests"
+printf '#!/bin/sh\nexec "%s" "$@"\n' "$tbeam" > "$job/bin/tbeam"
+chmod +x "$job/bin/tbeam"
+python3 "$src/ci_job_script.py" "$root/docs/external-codes.md" > "$job/script.sh"
+grep -q "tbeam verify" "$job/script.sh" || { cat "$job/script.sh"; echo "FAIL: no verify in the job"; exit 1; }
+
 "$tbeam" export calculix "$case_file" "$work/defect" --no-section-forces \
   --set fem.defect=foundation_stiffness
+"$tbeam" export calculix "$case_file" "$work/base" --no-section-forces  # the job's deck
 mkdir "$work/restart"
-cp "$work/good/beam.tbeam.json" "$work/restart/"
+cp "$work/base/beam.tbeam.json" "$work/restart/"
 t_min="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["t_min"])' \
-  "$work/good/beam.tbeam.json")"
-python3 "$src/calculix_restart.py" "$work/good/beam.inp" "$t_min" > "$work/restart/beam.inp"
+  "$work/base/beam.tbeam.json")"
+python3 "$src/calculix_restart.py" "$work/base/beam.inp" "$t_min" > "$work/restart/beam.inp"
 
+run_job() {  # every entry must succeed: the verify entry's exit 0 is the pass
+  (cd "$job" && PATH="$job/bin:$PATH" bash -euo pipefail script.sh > job.log 2>&1) ||
+    { tail -30 "$job/job.log"; echo "FAIL: the documented CI job failed"; exit 1; }
+}
 run_ccx() { (cd "$1" && ccx -i beam > ccx.log 2>&1) || { tail -20 "$1/ccx.log"; exit 1; }; }
-run_ccx "$work/good" & good=$!
+run_job & good=$!
 run_ccx "$work/defect" & defect=$!
 wait "$good"; wait "$defect"
+ln -s "$job/run" "$work/good"
+grep "RESULT" "$job/job.log"
 run_ccx "$work/restart"
 
 verify() {  # verify DIR EXPECTED_EXIT
@@ -45,7 +65,6 @@ verify() {  # verify DIR EXPECTED_EXIT
   cat "$1/verify.txt" "$1/verify.err"
   if [ "$code" -ne "$2" ]; then echo "FAIL: $1: exit $code, expected $2"; exit 1; fi
 }
-verify "$work/good" 0
 verify "$work/defect" 1
 verify "$work/restart" 3
 grep -q "not steady" "$work/restart/verify.err" || { echo "FAIL: restart not called unsteady"; exit 1; }
