@@ -122,24 +122,32 @@ OrderGateResult judge_orders(const std::vector<double>& r,
         r.size(), kMinOrderRuns);
     return out;
   }
+  for (int k = 0; k < kQuantities; ++k)
+    if (options.formal[k] && present[k])
+      out.q[k] = judge_quantity(r, e[k], floors[k], *options.formal[k], options.band);
+  settle_order_verdict(out);
+  return out;
+}
+
+void settle_order_verdict(OrderGateResult& g) {
   bool any_fail = false, any_cannot = false, any_judged = false;
+  g.reason.clear();
   for (int k = 0; k < kQuantities; ++k) {
-    if (!options.formal[k] || !present[k]) continue;
-    out.q[k] = judge_quantity(r, e[k], floors[k], *options.formal[k], options.band);
+    if (!g.q[k].judged) continue;
     any_judged = true;
-    const bool fails = out.q[k].verdict == Verdict::fail;
-    const bool cannot = out.q[k].verdict == Verdict::cannot_judge;
+    const bool fails = g.q[k].verdict == Verdict::fail;
+    const bool cannot = g.q[k].verdict == Verdict::cannot_judge;
     if ((fails && !any_fail) || (cannot && !any_fail && !any_cannot))
-      out.reason = fmt::format("{}: {}", kQuantityNames[k], out.q[k].reason);
+      g.reason = fmt::format("{}: {}", kQuantityNames[k], g.q[k].reason);
     any_fail = any_fail || fails;
     any_cannot = any_cannot || cannot;
   }
   if (!any_judged) {
-    out.reason = "no quantity given a formal order is given by the runs";
-    return out;
+    g.verdict = Verdict::cannot_judge;
+    g.reason = "no quantity given a formal order is given by the runs";
+    return;
   }
-  out.verdict = any_fail ? Verdict::fail : any_cannot ? Verdict::cannot_judge : Verdict::pass;
-  return out;
+  g.verdict = any_fail ? Verdict::fail : any_cannot ? Verdict::cannot_judge : Verdict::pass;
 }
 
 }  // namespace tbeam::compare

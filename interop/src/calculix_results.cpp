@@ -56,6 +56,10 @@ bool is_calculix_results(const std::string& path) {
   return !starts_as_fe_history(head);
 }
 
+bool is_calculix_dat(const std::string& path) {
+  return lower_extension(path) == ".dat" && is_calculix_results(path);
+}
+
 std::vector<std::string> fe_results_inputs(const std::string& path) {
   if (!is_calculix_results(path)) return {path};
   return {path, calculix_run_info_path(path), calculix_deck_path(path)};
@@ -73,6 +77,7 @@ ExternalHistory read_calculix_results(const std::string& path, const CalculixRun
     if (!deck) return read_calculix_frd(in, path, info);
     check_not_older(path, deck_path);
     const Deck d = read_deck(deck->stream(), deck_path);
+    check_deck_increment(d, info.dt, deck_path, calculix_run_info_path(path));
     // The .frd must list exactly the nodes the deck asked for (a node taken
     // out of every block is otherwise a smaller, self-consistent mesh).
     const auto output =

@@ -66,3 +66,27 @@ TEST(VerifyStudy, ARowFromARunEqualsTheRowReadBackFromItsJson) {
     EXPECT_EQ(a.rho_inf, b.rho_inf);
   }
 }
+
+TEST(VerifyStudy, AQuantityARunCannotJudgeIsTheOnlyOneTheStudyCannotJudge) {
+  // Φ at order 2 in every run; V's ripple makes it unjudgeable in the middle
+  // run (its own reason, as ccx's section forces give): Φ is still judged.
+  std::vector<StudyRow> rows = {row(0.4, 1.6e-2, 1e-2, "", 1), row(0.2, 4e-3, 5e-3, "", 1),
+                                row(0.1, 1e-3, 2.5e-3, "", 1)};
+  rows[1].verdict = "cannot_judge";
+  rows[1].quantity_reason[3] = "V: not steady";
+  const auto phi = compare::parse_formal_orders("Phi=2", "--formal-order");
+  EXPECT_EQ(analyse_study(rows, StudyParameter::h, phi).order->verdict, compare::Verdict::pass);
+  const auto both = compare::parse_formal_orders("Phi=2,V=1", "--formal-order");
+  const Study s = analyse_study(rows, StudyParameter::h, both);
+  EXPECT_EQ(s.order->q[0].verdict, compare::Verdict::pass);
+  EXPECT_EQ(s.order->q[3].verdict, compare::Verdict::cannot_judge);
+  EXPECT_NE(s.order->reason.find("run 2"), std::string::npos) << s.order->reason;
+  EXPECT_EQ(study_verdict(s), compare::Verdict::cannot_judge);
+  // A run with a whole-run reason: the study cannot judge, naming it.
+  rows[1].quantity_reason[3].clear();
+  rows[1].reason = "nothing to judge";
+  const Study w = analyse_study(rows, StudyParameter::h, phi);
+  EXPECT_EQ(w.order->verdict, compare::Verdict::cannot_judge);
+  EXPECT_NE(w.order->reason.find("run 2 (h = 0.2) cannot be judged"), std::string::npos)
+      << w.order->reason;
+}

@@ -102,13 +102,23 @@ std::vector<std::string> study_notes(const Study& s) {
 
 /// The order gate over the study's runs; a run that cannot be judged makes
 /// the study cannot judge, naming it.
+/// True when row `r` cannot be judged at all (a whole-run reason).
+bool cannot_judge_at_all(const StudyRow& r) {
+  return r.verdict == compare::to_string(compare::Verdict::cannot_judge) &&
+         std::all_of(r.quantity_reason.begin(), r.quantity_reason.end(),
+                     [](const std::string& q) { return q.empty(); });
+}
+
+std::string run_name(const Study& s, std::size_t i) {
+  return fmt::format("run {} ({} = {:.4g}{})", i + 1, to_string(s.param), s.rows[i].param,
+                     s.rows[i].source.empty() ? "" : ", " + s.rows[i].source);
+}
+
 compare::OrderGateResult judge_study_orders(const Study& s, const compare::OrderGateOptions& o) {
   for (std::size_t i = 0; i < s.rows.size(); ++i)
-    if (s.rows[i].verdict == compare::to_string(compare::Verdict::cannot_judge)) {
+    if (cannot_judge_at_all(s.rows[i])) {
       compare::OrderGateResult g;
-      g.reason = fmt::format(
-          "run {} ({} = {:.4g}{}) cannot be judged: {}", i + 1, to_string(s.param), s.rows[i].param,
-          s.rows[i].source.empty() ? "" : ", " + s.rows[i].source, s.rows[i].reason);
+      g.reason = fmt::format("{} cannot be judged: {}", run_name(s, i), s.rows[i].reason);
       return g;
     }
   std::array<bool, kQuantities> present{};
@@ -118,7 +128,20 @@ compare::OrderGateResult judge_study_orders(const Study& s, const compare::Order
   compare::ErrorFloors floors;
   for (int k = 0; k < kQuantities; ++k)
     for (const auto& r : s.rows) floors[k].push_back(r.floor[k]);
-  return compare::judge_orders(s.p, s.away, present, o, floors);
+  auto g = compare::judge_orders(s.p, s.away, present, o, floors);
+  // A quantity a run could not judge (its own reason) cannot be judged here.
+  bool overridden = false;
+  for (int k = 0; k < kQuantities; ++k)
+    for (std::size_t i = 0; i < s.rows.size() && g.q[k].judged; ++i)
+      if (!s.rows[i].quantity_reason[k].empty()) {
+        g.q[k].verdict = compare::Verdict::cannot_judge;
+        g.q[k].reason =
+            fmt::format("{} cannot judge it: {}", run_name(s, i), s.rows[i].quantity_reason[k]);
+        overridden = true;
+        break;
+      }
+  if (overridden) compare::settle_order_verdict(g);
+  return g;
 }
 
 }  // namespace
@@ -174,6 +197,10 @@ StudyRow study_row_at(const VerifyRun& run, double value) {
   r.param = value;
   r.verdict = compare::to_string(run.v.gate.verdict);
   r.reason = run.v.gate.reason;
+  if (!run.v.gate.whole_run)
+    for (int k = 0; k < kQuantities; ++k)
+      if (run.v.fe.present[k] && run.v.gate.quantity_verdict[k] == compare::Verdict::cannot_judge)
+        r.quantity_reason[k] = run.v.gate.quantity_reason[k];
   if (run.v.gate.verdict != compare::Verdict::cannot_judge) {
     const auto& ref = compare::reference_series(run.v);
     for (int k = 0; k < kQuantities; ++k) {
@@ -247,11 +274,14 @@ Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
   return s;
 }
 
+bool whole_run_cannot_judge(const StudyRow& r) {
+  return cannot_judge_at_all(r);
+}
+
 compare::Verdict study_verdict(const Study& s) {
   if (s.order) return s.order->verdict;
   for (const auto& r : s.rows)
-    if (r.verdict == compare::to_string(compare::Verdict::cannot_judge))
-      return compare::Verdict::cannot_judge;
+    if (whole_run_cannot_judge(r)) return compare::Verdict::cannot_judge;
   return compare::Verdict::pass;
 }
 

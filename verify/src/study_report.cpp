@@ -198,7 +198,7 @@ std::string study_junit(const Study& s, const std::string& case_name) {
         xml_escaped(case_name), xml_escaped(name), body);
   };
   for (std::size_t i = 0; i < s.rows.size(); ++i)
-    if (s.rows[i].verdict == compare::to_string(compare::Verdict::cannot_judge)) {
+    if (whole_run_cannot_judge(s.rows[i])) {
       ++errors;
       testcase(fmt::format("run {}", i + 1),
                fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",

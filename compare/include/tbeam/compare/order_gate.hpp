@@ -85,4 +85,8 @@ OrderGateResult judge_orders(const std::vector<double>& r,
                              const std::array<bool, kQuantities>& present,
                              const OrderGateOptions& options, const ErrorFloors& floors = {});
 
+/// The overall verdict and reason from the quantities' (the rule above);
+/// for callers that mark a quantity cannot judge for a reason of their own.
+void settle_order_verdict(OrderGateResult& g);
+
 }  // namespace tbeam::compare

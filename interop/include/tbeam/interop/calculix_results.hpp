@@ -11,6 +11,8 @@
 //   * .dat: w from the "displacements … for set … and time" blocks, node
 //     coordinates from the *NODE lines of the deck <stem>.inp, the set's
 //     nodes from its *NODE, NSET= and *NSET lines.
+// With the deck beside them, every *DYNAMIC increment of the deck must be the
+// run information's dt.
 // Results older than their deck, a value given twice for one (time, node),
 // and a time whose printed digits cannot tell increments apart are refused.
 // A file that is not what its format says is refused naming file:line, not
@@ -36,6 +38,10 @@ namespace tbeam::interop {
 /// True for a path ending in .frd, or in .dat unless the file is a tbeam FE
 /// history (case-insensitive).
 bool is_calculix_results(const std::string& path);
+
+/// True for ccx results read by the .dat reader (is_calculix_results, not .frd):
+/// U only, no section forces.
+bool is_calculix_dat(const std::string& path);
 
 /// Every file `verify --fe-results path` reads: the path, and for ccx results
 /// its run information and its deck.

@@ -44,6 +44,9 @@ struct StudyRow {
   /// The run's own verify verdict ("pass", "fail", "cannot_judge") and why it
   /// cannot be judged; a study with a run that cannot be judged cannot judge.
   std::string verdict = "pass", reason;
+  /// Why each quantity cannot be judged in this run (empty: judged or not given);
+  /// a run whose verdict is cannot_judge with none of these cannot be judged at all.
+  std::array<std::string, compare::kQuantities> quantity_reason;
   /// Each quantity's RMS amplitude over the full window, FE and closed form
   /// (Richardson's functional per quantity; NaN when not known).
   std::array<double, compare::kQuantities> rms_fe{}, rms_exact{};
@@ -84,8 +87,11 @@ struct Study {
 Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
                     const std::optional<compare::OrderGateOptions>& order = {});
 /// The study's verdict: the order gate's when formal orders were given, else
-/// cannot_judge when a run cannot be judged, else pass (reported, not judged).
+/// cannot_judge when a run cannot be judged at all, else pass (reported, not judged).
 compare::Verdict study_verdict(const Study& s);
+/// True when row `r` cannot be judged at all: a whole-run reason, not one
+/// quantity's (that quantity alone then cannot be judged in the study).
+bool whole_run_cannot_judge(const StudyRow& r);
 /// The table, the notes and the Richardson line, as `tbeam converge` prints them.
 std::string study_table(const Study& s);
 nlohmann::json study_json(const Study& s);
