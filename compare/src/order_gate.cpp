@@ -68,6 +68,14 @@ QuantityOrder judge_quantity(const std::vector<double>& r, const std::vector<dou
   }
   const std::size_t m = q.successive.size();  // n − 1 ≥ 2
   const double finest = q.successive[m - 1], next = q.successive[m - 2];
+  if (finest < kStallOrder) {
+    q.reason = fmt::format(
+        "the error stalls ({:.3g} at {:.4g}, successive order {:.2f}): another error dominates "
+        "that this parameter does not refine (in a dt study the mesh's, in an h study a fixed "
+        "step's); refine it too, or with this one",
+        e.back(), r.back(), finest);
+    return q;
+  }
   if (!(std::abs(finest - next) <= band)) {
     q.reason = fmt::format(
         "not in the asymptotic range: the two finest successive orders {:.2f} and {:.2f} differ "

@@ -125,3 +125,13 @@ TEST(OrderGate, AnErrorAtItsRunsSteadinessFloorCannotBeJudged) {
   EXPECT_EQ(judge_orders(kR, errors, {true, false, false, false}, o, floors).verdict,
             Verdict::pass);
 }
+
+TEST(OrderGate, AStallIsNotAnOrder) {
+  // e = 1e-2 h² + 3.5e-3: a dt study over a fixed mesh's error (successive
+  // orders 0.27, 0.08, 0.02): cannot judge, not a fail at order 0.
+  std::vector<double> e;
+  for (double x : kR) e.push_back(1e-2 * x * x + 3.5e-3);
+  const auto g = judge_phi(kR, e, 2.0);
+  EXPECT_EQ(g.verdict, Verdict::cannot_judge);
+  EXPECT_NE(g.reason.find("stalls"), std::string::npos) << g.reason;
+}

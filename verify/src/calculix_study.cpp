@@ -87,7 +87,9 @@ CalculixStudyExport export_calculix_study(const ResolvedCase& rc, const std::str
     e.runs.push_back(export_calculix(rc, dir + "/" + sub, name, section_forces, options[i]));
     e.run_dirs.push_back(dir + "/" + sub);
     e.predicted_seconds += e.runs.back().deck.predicted_seconds;
-    study["runs"].push_back({{"value", sorted[i]},
+    // the value the deck runs: fem.dt is rounded to whole steps per sample (fem plan)
+    const double value = values.param == StudyParameter::h ? sorted[i] : e.runs.back().dt;
+    study["runs"].push_back({{"value", value},
                              {"deck", sub + "/" + name + ".inp"},
                              {"results", sub + "/" + name + ".frd"}});
   }

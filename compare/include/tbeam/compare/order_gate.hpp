@@ -11,9 +11,10 @@
 //     non-finite, below kOrderErrorFloor (the closed form's own accuracy) or
 //     not above its run's steadiness floor (the fitted amplitude's change
 //     between the window's halves, when known: an error that small may be the
-//     start-up transient's, not the discretisation's), or a series not in the
-//     asymptotic range: the two finest successive orders differ by more than
-//     the band;
+//     start-up transient's, not the discretisation's), an error that stalls
+//     (the finest successive order below kStallOrder: another error dominates,
+//     which this parameter does not refine), or a series not in the asymptotic
+//     range: the two finest successive orders differ by more than the band;
 //   - the asymptotic range: the finest three runs, extended coarser while each
 //     further successive order lies within the band of the finest one;
 //   - the judged order is the least-squares slope of ln e on ln r over that
@@ -41,6 +42,11 @@ inline constexpr std::size_t kMinOrderRuns = 3;
 /// Ψ of tbeam's own runs on the paper's case, h = 0.32 … 0.08 m,
 /// docs/verification.md); `--order-band` tightens it for finer series.
 inline constexpr double kDefaultOrderBand = 0.5;
+/// The finest successive order below which the error stalls (it falls by
+/// less than 16 % over a halving): what dominates is not refined by this
+/// parameter — in a dt study the mesh's error, in an h study a fixed step's —
+/// and the series says nothing of its order.
+inline constexpr double kStallOrder = 0.25;
 /// Errors below this are not discretisation errors: the closed form agrees
 /// with the independent wavenumber integral to 1e-11 (docs/theory.md); a
 /// hundredfold margin.
