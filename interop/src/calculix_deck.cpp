@@ -325,9 +325,10 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const M
   return info;
 }
 
-CalculixRunInfo calculix_run_info(const FemSetup& s, const MovingLoad& L,
+CalculixRunInfo calculix_run_info(const FemSetup& s, const Model& md, const MovingLoad& L,
                                   const CalculixDeckInfo& deck, bool section_forces) {
   CalculixRunInfo info;
+  info.case_values = case_fingerprint(md, L);
   info.x_start = s.layout.x_start;
   info.dt = s.dt;
   info.h = s.layout.h;

@@ -13,6 +13,7 @@
 #include "calculix_text.hpp"
 #include "tbeam/core/input.hpp"
 #include "tbeam/core/json.hpp"
+#include "tbeam/core/model_keys.hpp"
 #include "tbeam/core/options.hpp"
 #include "tbeam/interop/calculix_format.hpp"
 
@@ -29,11 +30,30 @@ constexpr const char* kMomentKey = "M";
 constexpr const char* kShearKey = "V";
 
 /// Every field name, numeric ones from kCalculixRunInfoNumbers.
+constexpr const char* kCaseValues = "case";
+
 std::vector<std::string> field_names() {
   std::vector<std::string> names = {"format", "version"};
   for (const auto& f : kCalculixRunInfoNumbers) names.emplace_back(f.name);
   names.emplace_back(kSectionForces);
+  names.emplace_back(kCaseValues);
   return names;
+}
+
+/// The "case" object: each key one of case_fingerprint's, each value finite.
+std::map<std::string, double> case_values(const nlohmann::json& c, const std::string& path) {
+  if (!c.is_object()) throw bad(path, fmt::format("\"{}\" must be an object", kCaseValues));
+  const auto known = case_fingerprint(Model{}, MovingLoad{});
+  std::map<std::string, double> out;
+  for (const auto& item : c.items()) {
+    if (!known.count(item.key()))
+      throw bad(path, fmt::format("\"{}\": unknown key \"{}\"", kCaseValues, item.key()));
+    if (!item.value().is_number() || !std::isfinite(item.value().get<double>()))
+      throw bad(path,
+                fmt::format("\"{}\".\"{}\" must be a finite number", kCaseValues, item.key()));
+    out[item.key()] = item.value().get<double>();
+  }
+  return out;
 }
 
 double finite_field(const nlohmann::json& j, const char* key, const std::string& path,
@@ -87,6 +107,27 @@ void check_output_interval(const CalculixRunInfo& info, const std::string& path)
 
 }  // namespace
 
+std::map<std::string, double> case_fingerprint(const Model& md, const MovingLoad& L) {
+  return {{keys::kBeamE, md.E},         {keys::kBeamG, md.G},         {keys::kBeamA, md.A},
+          {keys::kBeamI, md.I},         {keys::kBeamKappa, md.kappa}, {keys::kBeamM, md.m},
+          {keys::kBeamJ, md.J},         {keys::kBeamN, md.N},         {keys::kFoundationKs, md.ks},
+          {keys::kFoundationCd, md.cd}, {keys::kLoadF0, L.F0},        {keys::kLoadM0, L.M0},
+          {keys::kLoadV, L.v},          {keys::kLoadOmega, L.omega}};
+}
+
+std::string fingerprint_difference(const std::map<std::string, double>& recorded,
+                                   const std::map<std::string, double>& judged) {
+  if (recorded.empty()) return {};  // run information written without it (by hand)
+  for (const auto& [key, value] : judged) {
+    const auto it = recorded.find(key);
+    if (it == recorded.end()) return fmt::format("{} is not recorded", key);
+    const double r = it->second;
+    if (!(std::abs(r - value) <= 1e-9 * std::max(std::abs(r), std::abs(value))))
+      return fmt::format("{} = {} there, {} in the case judged", key, r, value);
+  }
+  return {};
+}
+
 std::string calculix_force_name(CalculixForce f) {
   return (f.sign < 0 ? "-" : "") +
          std::string(kCalculixForceNames[static_cast<std::size_t>(f.column)]);
@@ -105,6 +146,7 @@ CalculixRunInfo parse_calculix_run_info(const std::string& text, const std::stri
       throw bad(path, fmt::format("\"h\" = {} m must be > 0", info.h));
   }
   check_output_interval(info, path);
+  if (j.contains(kCaseValues)) info.case_values = case_values(j[kCaseValues], path);
   if (j.contains(kSectionForces)) {
     const auto& forces = j[kSectionForces];
     if (!forces.is_object())
@@ -134,6 +176,7 @@ void write_calculix_run_info(std::ostream& out, const CalculixRunInfo& info) {
     if (f.required || !std::isnan(info.*f.member)) j[f.name] = info.*f.member;
   if (!info.M_component.empty()) j[kSectionForces][kMomentKey] = info.M_component;
   if (!info.V_component.empty()) j[kSectionForces][kShearKey] = info.V_component;
+  for (const auto& [key, value] : info.case_values) j[kCaseValues][key] = value;
   out << dump_exact(j) << '\n';
 }
 

@@ -91,14 +91,14 @@ CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
   const Model& md = rc.c.model;
   const fem::FemOptions o = interop::calculix_options(md, rc.load, options);
   const fem::FemSetup s = plan_calculix(rc, options);  // refusals before anything is created
-  CalculixExport e{files[0], files[1], files[2], normal_dir(dir), {}, s.dt, s.layout.h,
-                   element_notes(rc)};
+  CalculixExport e{files[0], files[1], files[2],   normal_dir(dir),
+                   {},       s.dt,     s.layout.h, element_notes(rc)};
   std::filesystem::create_directories(dir);
   write_output(e.deck_path, [&](std::ostream& out) {
     e.deck = interop::write_calculix_deck(out, md, rc.load, s, o,
                                           fmt::format("tbeam case {}", rc.c.name), section_forces);
   });
-  const auto info = interop::calculix_run_info(s, rc.load, e.deck, section_forces);
+  const auto info = interop::calculix_run_info(s, md, rc.load, e.deck, section_forces);
   write_output(e.run_info_path,
                [&](std::ostream& out) { interop::write_calculix_run_info(out, info); });
   return e;

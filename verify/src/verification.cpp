@@ -126,6 +126,14 @@ interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::stri
   const auto info = interop::read_calculix_run_info(info_path);
   check_same(info.v, rc.load.v, "v", info_path);
   check_same(info.omega, rc.load.omega, "omega", info_path);
+  const std::string differs = interop::fingerprint_difference(
+      info.case_values, interop::case_fingerprint(rc.c.model, rc.load));
+  if (!differs.empty())
+    throw InputError("--fe-results",
+                     fmt::format("{} records the case the deck was exported from: {}: the "
+                                 "results are of another case (export the deck from this one, "
+                                 "with the same --set)",
+                                 info_path, differs));
   about["format"] = "calculix";
   about["run_information"] = info_path;
   if (!std::isnan(info.t_min)) about["t_min_of_run"] = info.t_min;

@@ -79,8 +79,10 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& model, cons
 
 /// The run information for the deck written (calculix_run_info.hpp): the
 /// load's start, the increment, the sampling window and output interval, the
-/// case's v and ω, and with `section_forces` which components are M and V.
-CalculixRunInfo calculix_run_info(const fem::FemSetup& s, const MovingLoad& load,
-                                  const CalculixDeckInfo& deck, bool section_forces);
+/// case's v and ω, its fingerprint (case_fingerprint of `model` and `load`),
+/// and with `section_forces` which components are M and V.
+CalculixRunInfo calculix_run_info(const fem::FemSetup& s, const Model& model,
+                                  const MovingLoad& load, const CalculixDeckInfo& deck,
+                                  bool section_forces);
 
 }  // namespace tbeam::interop

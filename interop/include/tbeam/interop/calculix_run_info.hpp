@@ -16,6 +16,9 @@
 //    "output_dt": 2.5e-4,   optional: the output interval [s], a whole number of
 //                           dt; the times read must be every one of them
 //    "h": 0.08,             optional: the deck's element size [m] (order studies)
+//    "case": {"beam.E": 2e11, …}   optional: every physical value of the case the
+//                           deck was exported from (case_fingerprint); results
+//                           judged against a case that differs in any are refused
 //    "section_forces": {"M": "SZX", "V": "-SXX"}}   optional: which components of
 //                           the .frd's section-force block (*EL FILE, SECTION
 //                           FORCES) are tbeam's M and V, with a sign
@@ -25,7 +28,10 @@
 #include <array>
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <string>
+
+#include "tbeam/core/model.hpp"
 
 namespace tbeam::interop {
 
@@ -34,10 +40,11 @@ struct CalculixRunInfo {
   double dt = 0.0;
   double t_min = kNotGiven;
   double t_end = kNotGiven;
-  double v = kNotGiven, omega = kNotGiven;  ///< NaN: not given
-  double output_dt = kNotGiven;             ///< the output interval (whole dt); NaN: not given
-  double h = kNotGiven;                     ///< the deck's element size [m]; NaN: not given
-  std::string M_component, V_component;     ///< "SZX", "-SXX", …; empty: not read
+  double v = kNotGiven, omega = kNotGiven;    ///< NaN: not given
+  double output_dt = kNotGiven;               ///< the output interval (whole dt); NaN: not given
+  double h = kNotGiven;                       ///< the deck's element size [m]; NaN: not given
+  std::string M_component, V_component;       ///< "SZX", "-SXX", …; empty: not read
+  std::map<std::string, double> case_values;  ///< "case": key → value; empty: not given
   static constexpr double kNotGiven = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -58,6 +65,15 @@ inline constexpr std::array<CalculixRunInfoNumber, 8> kCalculixRunInfoNumbers = 
     {"output_dt", &CalculixRunInfo::output_dt, false},
     {"h", &CalculixRunInfo::h, false},
 }};
+
+/// The physical values that identify a case, by case key: beam.E, G, A, I,
+/// kappa, m, J, N, foundation.ks, cd, load.F0, M0, v, omega.
+std::map<std::string, double> case_fingerprint(const Model& model, const MovingLoad& load);
+
+/// The first key whose value in `recorded` differs from `judged` (relative
+/// 1e-9) or is missing from it, with both values; empty when they agree.
+std::string fingerprint_difference(const std::map<std::string, double>& recorded,
+                                   const std::map<std::string, double>& judged);
 
 /// Reads <stem>.tbeam.json; InputError naming the file and the bad field.
 CalculixRunInfo read_calculix_run_info(const std::string& path);
