@@ -76,6 +76,27 @@ using detail::has_own_verdict;
 using detail::left_out;
 using detail::settings_note;
 
+namespace {
+
+nlohmann::json sensitivity_json(const compare::CaseSensitivity& s) {
+  nlohmann::json j = {{"factor", compare::kDetectFactor},
+                      {"undetectable", s.undetectable},
+                      {"inputs", nlohmann::json::object()}};
+  for (const auto& i : s.inputs) {
+    nlohmann::json e = {
+        {"key", i.input.key}, {"value", i.value}, {"zero", i.zero}, {"detectable", i.detectable}};
+    for (int k = 0; k < kQuantities; ++k)
+      if (s.gated[k]) {
+        e["per_percent"][kQuantityNames[k]] = i.per_percent[k];
+        e["at_factor"][kQuantityNames[k]] = i.at_detect[k];
+      }
+    j["inputs"][i.input.name] = e;
+  }
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   nlohmann::json j;
   j["pass"] = r.v.gate.pass;
@@ -119,6 +140,7 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
       q[kQuantityNames[k]]["cannot_judge"] = r.v.gate.quantity_reason[k];
   }
   j["quantities"] = q;
+  if (r.sensitivity) j["sensitivity"] = sensitivity_json(*r.sensitivity);
   // the deflection under the load: a scalar for convergence studies
   const auto it = std::find(r.v.fe.x1.begin(), r.v.fe.x1.end(), 0.0);
   if (it != r.v.fe.x1.end()) {
@@ -287,6 +309,7 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
     if (has_own_verdict(r, k) && v.gate.quantity_verdict[k] == compare::Verdict::cannot_judge)
       say("  {}: cannot judge — {}\n", kQuantityNames[k], v.gate.quantity_reason[k]);
   say("{}", steady_lines(r));
+  if (const std::string d = detectability_line(r); !d.empty()) say("  {}\n", d);
   say("\n  RESULT: {}\n", result_line(r));
   return out;
 }
@@ -341,6 +364,8 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
                       result_word(r, k, "**FAIL**"), r.v.other_away.q[k].rel_max);
   }
   md << notes_markdown(r);
+  if (const std::string d = detectability_line(r); !d.empty())
+    md << "\nDetectability: " << d << ".\n";
   md << "\n![Re/Im](response.png)\n\n![amplitude/"
         "phase](amplitude_phase.png)\n\n![error](error.png)\n\n";
   md << "## Case (as resolved)\n\n```toml\n";

@@ -281,7 +281,28 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   } else {
     judge_external(rc, o, x1, fe_results, r);
   }
+  if (!(r.v.gate.verdict == compare::Verdict::cannot_judge && r.v.gate.whole_run))
+    r.sensitivity = compare::case_sensitivity(rc.c.model, rc.load, rc.formulation, r.v.fe.x1,
+                                              r.v.away.exclude, r.gate, r.v.fe.present);
   return r;
+}
+
+std::string detectability_line(const VerifyRun& r) {
+  if (!r.sensitivity) return {};
+  std::string seen, unseen;
+  for (const auto& i : r.sensitivity->inputs) {
+    if (i.zero) continue;
+    std::string& list = i.detectable ? seen : unseen;
+    list += (list.empty() ? "" : ", ") + std::string(i.input.name);
+  }
+  const double percent = (compare::kDetectFactor - 1.0) * 100.0;
+  if (unseen.empty())
+    return fmt::format("this case detects a {:g} % error of every input ({})", percent, seen);
+  return fmt::format(
+      "this case detects a {:g} % error of {}; not of {} (it moves no gated "
+      "quantity past its tolerance: docs/verification.md, \"What a case can "
+      "detect\")",
+      percent, seen.empty() ? "no input" : seen, unseen);
 }
 
 ExitCode exit_code(const VerifyRun& r) {

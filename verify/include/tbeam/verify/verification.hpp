@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tbeam/compare/sensitivity.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
@@ -42,7 +43,14 @@ struct VerifyRun {
   /// their documented defaults: the gate's, and for another code's file also
   /// how it was read (compare.x_start, periods, t_min).
   std::vector<std::string> non_default;
+  /// What this case can detect (compare/sensitivity.hpp): each physical input
+  /// wrong by 1 % and 3 %, on the gated quantities; absent when nothing was judged.
+  std::optional<compare::CaseSensitivity> sensitivity;
 };
+
+/// The sentence naming the inputs whose 3 % error this case can and cannot
+/// detect (the table's and the report's line); empty without a sensitivity.
+std::string detectability_line(const VerifyRun& r);
 
 /// One cross-validation. With nothing to judge (e.g. no load) the FE run is
 /// not made and the verdict is cannot_judge with the reason.
