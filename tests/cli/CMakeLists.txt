@@ -32,3 +32,9 @@ set_tests_properties(calculix_b31 PROPERTIES LABELS external TIMEOUT 120 SKIP_RE
 # histories and a manufactured first-order defect of them; ~15 s).
 tbeam_add_test(test_order_study verification SOURCES test_order_study.cpp LIBS tbeam_core)
 add_dependencies(test_order_study tbeam)
+# CalculiX's observed order in h from a deck family (~30 min of ccx): labels
+# `external;long`, outside the default run; skipped (77) without ccx.
+add_test(NAME calculix_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_order.sh
+         $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calculix_order PROPERTIES LABELS "external;long" TIMEOUT 5400
+                                               SKIP_RETURN_CODE 77)
