@@ -73,14 +73,8 @@ struct StudyOutputs {
 
 /// The exit code of a study: its verdict (study.hpp's study_verdict).
 ExitCode study_exit(const verify::Study& s) {
-  switch (verify::study_verdict(s)) {
-    case compare::Verdict::pass:
-      return ExitCode::ok;
-    case compare::Verdict::fail:
-      return ExitCode::gate_failed;
-    case compare::Verdict::cannot_judge:
-      break;
-  }
+  const ExitCode code = verify::exit_code(verify::study_verdict(s));
+  if (code != ExitCode::cannot_judge) return code;
   std::cerr << "tbeam: cannot judge the study: "
             << (s.order ? s.order->reason : std::string("a run cannot be judged")) << '\n';
   return ExitCode::cannot_judge;

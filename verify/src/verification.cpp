@@ -306,7 +306,11 @@ std::string detectability_line(const VerifyRun& r) {
 }
 
 ExitCode exit_code(const VerifyRun& r) {
-  switch (r.v.gate.verdict) {
+  return exit_code(r.v.gate.verdict);
+}
+
+ExitCode exit_code(compare::Verdict verdict) {
+  switch (verdict) {
     case compare::Verdict::pass:
       return ExitCode::ok;
     case compare::Verdict::fail:

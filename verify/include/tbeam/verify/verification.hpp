@@ -66,6 +66,8 @@ VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& reque
 /// The exit code of a verify run's verdict: ok (pass), gate_failed (fail),
 /// cannot_judge.
 ExitCode exit_code(const VerifyRun& r);
+/// The exit code of a verdict (a run's, or a study's): ok, gate_failed, cannot_judge.
+ExitCode exit_code(compare::Verdict verdict);
 
 /// VerifyRun::non_default, "compare.tol_Phi = 0.05 (default 0.01)" each;
 /// empty under the defaults.
