@@ -97,7 +97,8 @@ ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& s);
 /// `tbeam collect DIR --study h --formal-order P`: a sweep's order map.
 ExitCode cmd_collect_sweep_orders(const std::string& dir, const StudyArgs& study);
 ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
-                     const std::string& json_path, const std::string& out_dir);
+                     const std::string& json_path, const std::string& out_dir,
+                     const StudyArgs& study);
 ExitCode cmd_figures(const CaseArgs& a, const std::string& out_dir, bool plots);
 
 /// `tbeam export calculix`: DIR/<name>.inp and DIR/<name>.tbeam.json.

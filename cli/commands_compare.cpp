@@ -140,6 +140,8 @@ std::optional<compare::OrderGateOptions> order_options(const StudyArgs& study) {
   if (study.formal_order.empty()) {
     if (!study.junit.empty())
       throw InputError("--junit", "needs --formal-order (a JUnit report judges the orders)");
+    if (study.order_band != compare::kDefaultOrderBand)
+      throw InputError("--order-band", "needs --formal-order (the band is around it)");
     return std::nullopt;
   }
   auto o = compare::parse_formal_orders(study.formal_order, "--formal-order");
@@ -210,7 +212,9 @@ ExitCode cmd_collect_sweep_orders(const std::string& dir, const StudyArgs& study
 }
 
 ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
-                     const std::string& json_path, const std::string& out_dir) {
+                     const std::string& json_path, const std::string& out_dir,
+                     const StudyArgs& study) {
+  const auto order = order_options(study);
   if (!json_path.empty()) check_output_file(json_path, "--json");
   if (!out_dir.empty()) check_output_dir(out_dir, "--out");
   std::vector<std::pair<std::string, std::string>> inputs;
@@ -220,7 +224,7 @@ ExitCode cmd_collect(const std::string& dir, verify::StudyParameter param,
   outputs.insert(outputs.begin(), {"--json", json_path});
   check_distinct_paths(outputs, inputs);
   return report_study(verify::collect_study(dir, files, param), param,
-                      {"", json_path, out_dir, "", ""});
+                      {"", json_path, out_dir, "", ""}, order);
 }
 
 }  // namespace tbeam::cli

@@ -197,17 +197,24 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
       "--study", g.study.param_given,
       "sweep: an order study per point in fem.h or fem.dt (h or dt): the order map");
   collect->add_option("--formal-order", g.study.formal_order,
-                      "with --study: the formal order(s) judged, as for converge");
+                      "judge the observed orders, as for converge (a sweep: with --study)");
   collect->add_option("--order-band", g.study.order_band,
                       "allowed |observed - formal| (default 0.5)");
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
   cmds.emplace_back(collect, [&g] {
-    if (tbeam::verify::is_sweep_directory(g.collect_dir))
+    if (tbeam::verify::is_sweep_directory(g.collect_dir)) {
+      if (g.study.param_given.empty() && !g.study.formal_order.empty())
+        throw tbeam::InputError("--formal-order", "a sweep's order map needs --study h or dt");
       return g.study.param_given.empty() ? cmd_collect_sweep(g.collect_dir, g.sweep.map)
                                          : cmd_collect_sweep_orders(g.collect_dir, g.study);
+    }
+    if (!g.study.param_given.empty())
+      throw tbeam::InputError("--study",
+                              "is for a sweep directory; DIR holds an emitted study "
+                              "(its parameter is --param)");
     return cmd_collect(g.collect_dir, tbeam::verify::study_parameter(g.param, "--param"), g.json,
-                       g.out);
+                       g.out, g.study);
   });
 
   auto* figures = app.add_subcommand("figures", "the paper's Figs 5-12 as CSV + PNG");

@@ -175,3 +175,21 @@ TEST(OrderStudy, ASweepOverHIsCollectedAsAnOrderMap) {
   EXPECT_EQ(f.code, 2);
   EXPECT_NE(f.err.find("--study"), std::string::npos) << f.err;
 }
+
+TEST(OrderStudy, AnEmittedStudyIsJudgedWhenCollectedWithAFormalOrder) {
+  // The jobs of `converge --emit` run as a scheduler would, then `collect
+  // --formal-order` judges them (never reported as judged without it).
+  const fs::path dir = scratch_dir();
+  const std::string emit = (dir / "emit").string();
+  ASSERT_EQ(run("converge " + kCase + " --h 0.32,0.16,0.08 --emit " + emit).code, 0);
+  std::ifstream jobs(emit + "/jobs.txt");
+  for (std::string line; std::getline(jobs, line);) {
+    const int status = std::system(line.c_str());  // 0 or 1: a coarse run may fail the 1 % gate
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) <= 1) << line;
+  }
+  const auto judged = run("collect " + emit + " --formal-order Phi=2");
+  EXPECT_EQ(judged.code, 0) << judged.out << judged.err;
+  EXPECT_NE(judged.out.find("ORDER: PASS"), std::string::npos) << judged.out;
+  EXPECT_EQ(run("collect " + emit + " --study h --formal-order 2").code, 2);
+  EXPECT_EQ(run("collect " + emit + " --order-band 0.2").code, 2);
+}
