@@ -84,9 +84,12 @@ struct StudyArgs {
   std::string h, rtol, dt;
   int jobs = 1;
   std::string emit, json, out;
-  std::string fe_results;    ///< another code's files, one per run
-  std::string study_dir;     ///< a deck family's directory (export calculix --h/--dt)
-  std::string param_given;   ///< `collect DIR --study h|dt`: a sweep's order map
+  std::string fe_results;              ///< another code's files, one per run
+  std::string study_dir;               ///< a deck family's directory (export calculix --h/--dt)
+  std::string param_given;             ///< `collect DIR --study h|dt`: a sweep's order map
+  bool jobs_given = false;             ///< --jobs was given (it has no effect on files)
+  bool param_given_converge = false;   ///< converge's --param was given
+  bool collect_outputs_given = false;  ///< collect's --json, --out, --map or --param was given
   std::string param = "h";   ///< with --fe-results and no list: the parameter the files state
   std::string formal_order;  ///< "2" or "Phi=2,M=1": judge the orders (exit 0/1/3)
   double order_band = compare::kDefaultOrderBand;

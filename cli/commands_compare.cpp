@@ -145,8 +145,10 @@ std::optional<compare::OrderGateOptions> order_options(const StudyArgs& study) {
     return std::nullopt;
   }
   auto o = compare::parse_formal_orders(study.formal_order, "--formal-order");
-  if (!(study.order_band > 0 && study.order_band <= 1))
-    throw InputError("--order-band", fmt::format("{} is outside (0, 1]", study.order_band));
+  // Above 0.5 an order lost (P − 1) would pass: the band decides between them.
+  if (!(study.order_band > 0 && study.order_band <= compare::kDefaultOrderBand))
+    throw InputError("--order-band", fmt::format("{} is outside (0, {}]", study.order_band,
+                                                 compare::kDefaultOrderBand));
   o.band = study.order_band;
   return o;
 }
@@ -161,6 +163,13 @@ ExitCode converge_files(const CaseArgs& a, const StudyArgs& study, const Resolve
     throw InputError("--rtol", "an order study of result files is in --h or --dt");
   if (!study.emit.empty())
     throw InputError("--emit", "has no effect with --fe-results (the runs are already made)");
+  if (study.jobs_given)
+    throw InputError("--jobs", "has no effect with --fe-results (the files are read in turn)");
+  if (study.param_given_converge &&
+      (!study.h.empty() || !study.dt.empty() || !study.study_dir.empty()))
+    throw InputError("--param",
+                     "has no effect beside --h, --dt or --study (they name the "
+                     "parameter)");
   const auto order = order_options(study);
   if (!study.study_dir.empty() &&
       (!study.fe_results.empty() || !study.h.empty() || !study.dt.empty()))
@@ -170,7 +179,10 @@ ExitCode converge_files(const CaseArgs& a, const StudyArgs& study, const Resolve
   const auto files = study.study_dir.empty()
                          ? verify::study_files(study.fe_results, study.h, study.dt, study.param)
                          : verify::read_calculix_study(study.study_dir, rc.c.name);
-  check_study_paths(a, study, 0, verify::study_file_inputs(files));
+  auto inputs = verify::study_file_inputs(files);
+  if (!study.study_dir.empty())
+    inputs.push_back(study.study_dir + "/" + verify::kCalculixStudyFile);
+  check_study_paths(a, study, 0, inputs);
   return report_study(verify::judge_study_files(rc, files), files.param,
                       study_outputs(a, study, rc), order);
 }
@@ -182,6 +194,10 @@ ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& study) {
   check_study_outputs(a, study);
   if (!study.fe_results.empty() || !study.study_dir.empty()) return converge_files(a, study, rc);
   const auto order = order_options(study);
+  if (order && !study.rtol.empty())
+    throw InputError("--formal-order",
+                     "an rtol study has no formal order (IDA's tolerance is "
+                     "not a step): judge --h or --dt studies");
   const verify::StudyValues s = verify::study_values(study.h, study.rtol, study.dt);
   check_study_paths(a, study, s.values.size());
   if (!study.emit.empty()) {
@@ -200,6 +216,10 @@ ExitCode cmd_converge(const CaseArgs& a, const StudyArgs& study) {
 }
 
 ExitCode cmd_collect_sweep_orders(const std::string& dir, const StudyArgs& study) {
+  if (study.collect_outputs_given)
+    throw InputError("--study",
+                     "writes orders.csv and orders.json in DIR: --json, --out, --map "
+                     "and --param have no effect beside it");
   if (study.formal_order.empty())
     throw InputError("--formal-order", "--study needs the formal order(s) it judges");
   const auto order = order_options(study);

@@ -183,7 +183,15 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
   converge->add_option("--junit", g.study.junit, "JUnit XML: one test case per judged quantity");
   converge->add_option("--json", g.study.json, "study as JSON");
   converge->add_option("--out", g.study.out, "write convergence.csv/json and a log-log plot here");
-  cmds.emplace_back(converge, [&g] { return cmd_converge(g.c, g.study); });
+  cmds.emplace_back(converge, [&g, converge] {
+    g.study.jobs_given = converge->count("--jobs") > 0;
+    g.study.param_given_converge = converge->count("--param") > 0;
+    if (g.study.param_given_converge && g.study.fe_results.empty())
+      throw tbeam::InputError("--param",
+                              "is for --fe-results without --h/--dt (tbeam's own "
+                              "runs take the parameter from --h, --rtol or --dt)");
+    return cmd_converge(g.c, g.study);
+  });
 
   auto* collect = app.add_subcommand(
       "collect", "the outputs of a sweep directory, or a convergence study from emitted jobs");
@@ -202,10 +210,15 @@ void add_study_commands(CLI::App& app, Args& g, Commands& cmds) {
                       "allowed |observed - formal| (default 0.5)");
   collect->add_option("--json", g.json, "study as JSON");
   collect->add_option("--out", g.out, "write convergence.csv/json and a log-log plot here");
-  cmds.emplace_back(collect, [&g] {
+  cmds.emplace_back(collect, [&g, collect] {
+    g.study.collect_outputs_given = collect->count("--json") + collect->count("--out") +
+                                        collect->count("--map") + collect->count("--param") >
+                                    0;
     if (tbeam::verify::is_sweep_directory(g.collect_dir)) {
-      if (g.study.param_given.empty() && !g.study.formal_order.empty())
-        throw tbeam::InputError("--formal-order", "a sweep's order map needs --study h or dt");
+      if (g.study.param_given.empty() &&
+          (!g.study.formal_order.empty() || collect->count("--order-band") > 0))
+        throw tbeam::InputError(g.study.formal_order.empty() ? "--order-band" : "--formal-order",
+                                "a sweep's order map needs --study h or dt");
       return g.study.param_given.empty() ? cmd_collect_sweep(g.collect_dir, g.sweep.map)
                                          : cmd_collect_sweep_orders(g.collect_dir, g.study);
     }

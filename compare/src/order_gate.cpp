@@ -104,6 +104,7 @@ OrderGateOptions parse_formal_orders(const std::string& text, const std::string&
   if (text.find('=') == std::string::npos) {
     const double p = formal_order(text, field);
     for (auto& f : o.formal) f = p;
+    o.all = true;
     return o;
   }
   std::stringstream ss(text);
@@ -130,6 +131,14 @@ OrderGateResult judge_orders(const std::vector<double>& r,
         r.size(), kMinOrderRuns);
     return out;
   }
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (!std::isfinite(r[i]) || !(r[i] > 0) || (i > 0 && !(r[i] < r[i - 1]))) {
+      out.reason = fmt::format(
+          "the runs' parameters must be finite, > 0 and strictly "
+          "decreasing from coarse to fine (run {}: {})",
+          i + 1, r[i]);
+      return out;
+    }
   for (int k = 0; k < kQuantities; ++k)
     if (options.formal[k] && present[k])
       out.q[k] = judge_quantity(r, e[k], floors[k], *options.formal[k], options.band);

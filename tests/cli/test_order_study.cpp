@@ -87,6 +87,12 @@ TEST(OrderStudy, AFirstOrderDefectPassesEveryRunAndFailsTheOrder) {
       << xml.str();
   // Without a formal order the study is reported, not judged.
   EXPECT_EQ(run("converge " + kCase + " --fe-results " + joined(defect)).code, 0);
+  // A quantity named with a formal order that the files do not give (M) cannot
+  // be judged: the study never passes on the others alone.
+  const auto named =
+      run("converge " + kCase + " --fe-results " + joined(exact) + " --formal-order Phi=2,M=1");
+  EXPECT_EQ(named.code, 3) << named.out << named.err;
+  EXPECT_NE(named.out.find("given by no run"), std::string::npos) << named.out;
 }
 
 TEST(OrderStudy, ResolutionsAreGivenOrStatedAndRefusedWhenNeither) {
@@ -115,6 +121,22 @@ TEST(OrderStudy, ResolutionsAreGivenOrStatedAndRefusedWhenNeither) {
                        " --h 0.5,0.32 --formal-order 2");
   EXPECT_EQ(two.code, 3) << two.out << two.err;
   EXPECT_NE(two.err.find("at least 3"), std::string::npos) << two.err;
+  // A value given must be the one the file states.
+  const auto stated = run("converge " + kCase + " --fe-results " + bare + "," + f + " --h 0.5,0.3");
+  EXPECT_EQ(stated.code, 2);
+  EXPECT_NE(stated.err.find("states h = 0.32, the study gives 0.3"), std::string::npos)
+      << stated.err;
+  // Flags that would loosen or not act are refused, naming themselves.
+  for (const auto& [args, flag] : std::vector<std::pair<std::string, std::string>>{
+           {" --formal-order 2 --order-band 0.6", "--order-band"},
+           {" --order-band 0.2", "--order-band"},
+           {" --jobs 2", "--jobs"},
+           {" --h 0.5,0.32 --param dt", "--param"}}) {
+    const auto r = run("converge " + kCase + " --fe-results " + bare + "," + f + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.err.find(flag), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_EQ(run("converge " + kCase + " --rtol 1e-4,1e-5 --formal-order 1").code, 2);
   const auto junit = run("converge " + kCase + " --fe-results " + f + " --junit x.xml");
   EXPECT_EQ(junit.code, 2);
   EXPECT_NE(junit.err.find("--junit"), std::string::npos) << junit.err;

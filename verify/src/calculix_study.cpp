@@ -126,8 +126,10 @@ StudyFiles read_calculix_study(const std::string& dir_given, const std::string& 
                        fmt::format("{} is not there: run ccx first (cd {} && ccx -i {})", file,
                                    (std::filesystem::path(file).parent_path()).string(),
                                    std::filesystem::path(file).stem().string()));
+    if (std::find(s.files.begin(), s.files.end(), file) != s.files.end())
+      throw bad(path, fmt::format("runs[{}]: the results {} are another run's too", i, results));
     s.files.push_back(file);
-    s.values.push_back(value);
+    s.values.push_back(value);  // checked against the run information's own (study_files)
   }
   return s;
 }

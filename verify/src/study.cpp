@@ -28,6 +28,21 @@ double rms(const std::vector<std::complex<double>>& q) {
   return std::sqrt(sum / static_cast<double>(q.size()));
 }
 
+/// Each quantity's steadiness floor from a verify JSON's "fem": another code's
+/// measured drift, tbeam's planned transient; NaN where not known.
+std::array<double, kQuantities> evidence_floor(const nlohmann::json& fem) {
+  std::array<double, kQuantities> floor;
+  floor.fill(std::nan(""));
+  if (!fem.is_object()) return floor;
+  if (fem.contains("steady") && fem["steady"].contains("drift"))
+    for (int k = 0; k < kQuantities; ++k)
+      if (fem["steady"]["drift"].contains(kQuantityNames[k]))
+        floor[k] = fem["steady"]["drift"][kQuantityNames[k]].get<double>();
+  if (fem.contains("transient_floor") && fem["transient_floor"].is_number())
+    floor.fill(fem["transient_floor"].get<double>());
+  return floor;
+}
+
 StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) {
   StudyRow r{};
   if (param == StudyParameter::h)
@@ -36,9 +51,13 @@ StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) 
     r.param = j.at("fem").at("rtol").get<double>();
   else
     r.param = j.at("fem").at("time").at("newmark_dt").get<double>();
+  const auto left_out = j.contains("gate") && j["gate"].contains("left_out")
+                            ? j["gate"]["left_out"]
+                            : nlohmann::json::array();
   for (int k = 0; k < kQuantities; ++k) {
     const auto& q = j.at("quantities");
-    r.present[k] = q.contains(kQuantityNames[k]);
+    r.present[k] = q.contains(kQuantityNames[k]) &&
+                   std::find(left_out.begin(), left_out.end(), kQuantityNames[k]) == left_out.end();
     if (!r.present[k]) continue;
     r.away[k] = q.at(kQuantityNames[k]).at("away").at("rel_max").get<double>();
     r.full[k] = q.at(kQuantityNames[k]).at("full").at("rel_max").get<double>();
@@ -53,6 +72,14 @@ StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) 
     r.integrator = j["fem"]["integrator"].get<std::string>();
   if (j.contains("fem") && j["fem"].contains("rho_inf"))
     r.rho_inf = j["fem"]["rho_inf"].get<double>();
+  r.verdict = j.value("verdict", std::string("pass"));
+  r.reason = j.value("cannot_judge", std::string());
+  r.floor = evidence_floor(j.contains("fem") ? j["fem"] : nlohmann::json());
+  for (int k = 0; k < kQuantities; ++k)
+    if (r.present[k] && j["quantities"][kQuantityNames[k]].contains("cannot_judge"))
+      r.quantity_reason[k] = j["quantities"][kQuantityNames[k]]["cannot_judge"].get<std::string>();
+  r.rms_fe.fill(std::nan(""));
+  r.rms_exact.fill(std::nan(""));
   return r;
 }
 
@@ -121,16 +148,27 @@ compare::OrderGateResult judge_study_orders(const Study& s, const compare::Order
       g.reason = fmt::format("{} cannot be judged: {}", run_name(s, i), s.rows[i].reason);
       return g;
     }
-  std::array<bool, kQuantities> present{};
-  for (int k = 0; k < kQuantities; ++k)
-    present[k] =
-        std::all_of(s.rows.begin(), s.rows.end(), [k](const StudyRow& r) { return r.present[k]; });
+  std::array<bool, kQuantities> present{}, some{};
+  for (int k = 0; k < kQuantities; ++k) {
+    const auto given = [k](const StudyRow& r) { return r.present[k]; };
+    present[k] = std::all_of(s.rows.begin(), s.rows.end(), given);
+    some[k] = std::any_of(s.rows.begin(), s.rows.end(), given);
+  }
   compare::ErrorFloors floors;
   for (int k = 0; k < kQuantities; ++k)
     for (const auto& r : s.rows) floors[k].push_back(r.floor[k]);
   auto g = compare::judge_orders(s.p, s.away, present, o, floors);
-  // A quantity a run could not judge (its own reason) cannot be judged here.
+  // A quantity a run could not judge (its own reason) cannot be judged here,
+  // nor one given a formal order that not every run gives (a bare order skips
+  // only the quantities no run gives).
   bool overridden = false;
+  for (int k = 0; k < kQuantities; ++k)
+    if (o.formal[k] && !present[k] && (some[k] || !o.all) && s.rows.size() >= 3) {
+      g.q[k].judged = true;
+      g.q[k].verdict = compare::Verdict::cannot_judge;
+      g.q[k].reason = some[k] ? "given by some runs only" : "given by no run";
+      overridden = true;
+    }
   for (int k = 0; k < kQuantities; ++k)
     for (std::size_t i = 0; i < s.rows.size() && g.q[k].judged; ++i)
       if (!s.rows[i].quantity_reason[k].empty()) {
@@ -211,15 +249,9 @@ StudyRow study_row_at(const VerifyRun& run, double value) {
     r.rms_fe.fill(std::nan(""));
     r.rms_exact.fill(std::nan(""));
   }
-  r.floor.fill(std::nan(""));
-  if (fem.is_object() && fem.contains("steady"))  // another code's file: its measured drift
-    for (int k = 0; k < kQuantities; ++k)
-      if (fem["steady"]["drift"].contains(kQuantityNames[k]))
-        r.floor[k] = fem["steady"]["drift"][kQuantityNames[k]].get<double>();
-  if (fem.is_object() && fem.contains("transient_floor"))  // tbeam's run: its planned transient
-    r.floor.fill(fem["transient_floor"].get<double>());
+  r.floor = evidence_floor(fem);
   for (int k = 0; k < kQuantities; ++k) {
-    r.present[k] = run.v.fe.present[k];
+    r.present[k] = run.v.fe.present[k] && run.gate.judged[static_cast<std::size_t>(k)];
     r.away[k] = run.v.away.q[k].rel_max;
     r.full[k] = run.v.full.q[k].rel_max;
   }
@@ -257,14 +289,17 @@ Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
   for (int k = 0; k < kQuantities; ++k) s.orders[k] = compare::observed_orders(s.p, s.away[k]);
   s.full_orders = compare::observed_orders(s.p, s.full);
   s.notes = study_notes(s);
+  const bool finite_params =
+      std::all_of(s.p.begin(), s.p.end(), [](double x) { return std::isfinite(x); });
   std::vector<double> f;
   for (const auto& r : s.rows) f.push_back(r.functional_fe);
-  s.richardson = compare::richardson(s.p, f);
+  if (finite_params) s.richardson = compare::richardson(s.p, f);
   s.exact = s.rows.empty() ? 0 : s.rows.front().functional_exact;
   for (int k = 0; k < kQuantities; ++k) {
     std::vector<double> fk;
     for (const auto& r : s.rows) fk.push_back(r.rms_fe[k]);
-    if (std::all_of(fk.begin(), fk.end(), [](double x) { return std::isfinite(x) && x > 0; }))
+    if (finite_params &&
+        std::all_of(fk.begin(), fk.end(), [](double x) { return std::isfinite(x) && x > 0; }))
       s.rms_richardson[k] = compare::richardson(s.p, fk);
   }
   if (order) {

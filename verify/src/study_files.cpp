@@ -3,7 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -19,6 +21,9 @@ namespace tbeam::verify {
 namespace {
 
 constexpr const char* kFilesFlag = "--fe-results";
+/// A value and a file's statement of it agree to this relative difference:
+/// both are written round-trip exact, so only a decimal given by hand differs.
+constexpr double kSameValue = 1e-9;
 
 std::vector<std::string> split_commas(const std::string& list) {
   std::vector<std::string> items;
@@ -47,11 +52,24 @@ std::vector<double> file_values(const std::string& list, const std::string& flag
 
 /// The value a run of `param` has: given, or stated by its file.
 double run_value(const StudyFiles& s, std::size_t i, const VerifyRun& run) {
-  if (!std::isnan(s.values[i])) return s.values[i];
-  if (run.v.gate.verdict == compare::Verdict::cannot_judge && !run.fem.contains("resolution"))
-    return std::nan("");  // not read far enough to state it; the row says why
   const char* name = to_string(s.param);
-  const auto& stated = run.fem.contains("resolution") ? run.fem["resolution"] : nlohmann::json();
+  const bool has =
+      run.fem.is_object() && run.fem.contains("resolution") && run.fem["resolution"].contains(name);
+  if (!std::isnan(s.values[i])) {
+    const double given = s.values[i];
+    if (has) {  // a value given must be the one the file states
+      const double stated = run.fem["resolution"][name].get<double>();
+      if (!(std::abs(stated - given) <= kSameValue * std::max(std::abs(stated), given)))
+        throw InputError(std::string("--") + name,
+                         fmt::format("{} states {} = {}, the study gives {}: the files and "
+                                     "their values are out of step",
+                                     s.files[i], name, format_exact(stated), format_exact(given)));
+    }
+    return given;
+  }
+  if (run.v.gate.verdict == compare::Verdict::cannot_judge && run.v.gate.whole_run && !has)
+    return std::nan("");  // not read far enough to state it; the row says why
+  const auto& stated = has ? run.fem["resolution"] : nlohmann::json();
   if (!stated.contains(name))
     throw InputError(std::string("--") + name,
                      fmt::format("{} states no {} (the FE history's '# {} = …' comment, the "

@@ -47,8 +47,18 @@ StudyRow point_row(const std::string& dir, const nlohmann::json& m, const nlohma
     return row;
   }
   try {
-    StudyRow r = row_from_json((*found)["result"], param, path);
-    r.param = value;  // the swept value, whatever the file's own mesh spacing
+    const nlohmann::json& result = (*found)["result"];
+    StudyRow r = row_from_json(result, param, path);
+    // The value the run states (the step Newmark ran, fem.dt rounded to whole
+    // steps per sample; another code's stated resolution), else the swept one.
+    const auto& fem = result.contains("fem") ? result["fem"] : nlohmann::json();
+    const char* name = to_string(param);
+    const bool stated =
+        fem.is_object() && fem.contains("resolution") && fem["resolution"].contains(name);
+    if (stated)
+      r.param = fem["resolution"][name].get<double>();
+    else if (!(param == StudyParameter::dt && fem.is_object() && fem.contains("time")))
+      r.param = value;
     r.source = path;
     r.verdict = compare::to_string(status == SweepStatus::pass ? compare::Verdict::pass
                                                                : compare::Verdict::fail);
@@ -69,7 +79,9 @@ std::vector<Group> groups_of(const std::string& dir, const nlohmann::json& m,
     for (const auto& kv : p["set"]) {
       const std::string k = kv[0].get<std::string>(), v = kv[1].get<std::string>();
       if (k == key) {
-        value = std::strtod(v.c_str(), nullptr);
+        char* end = nullptr;
+        value = std::strtod(v.c_str(), &end);
+        if (end != v.c_str() + v.size()) value = std::nan("");
         swept = true;
       } else {
         at.at.emplace_back(k, v);

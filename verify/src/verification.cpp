@@ -281,9 +281,13 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   } else {
     judge_external(rc, o, x1, fe_results, r);
   }
-  if (!(r.v.gate.verdict == compare::Verdict::cannot_judge && r.v.gate.whole_run))
+  if (!(r.v.gate.verdict == compare::Verdict::cannot_judge && r.v.gate.whole_run)) {
+    std::array<bool, compare::kQuantities> gated{};
+    for (int k = 0; k < compare::kQuantities; ++k)
+      gated[k] = r.v.fe.present[k] && r.gate.judged[static_cast<std::size_t>(k)];
     r.sensitivity = compare::case_sensitivity(rc.c.model, rc.load, rc.formulation, r.v.fe.x1,
-                                              r.v.away.exclude, r.gate, r.v.fe.present);
+                                              r.v.away.exclude, r.gate, gated);
+  }
   return r;
 }
 

@@ -56,6 +56,9 @@ struct OrderGateOptions {
   /// The formal order expected of each quantity; nullopt: reported, not judged.
   std::array<std::optional<double>, kQuantities> formal{};
   double band = kDefaultOrderBand;
+  /// One order for every quantity ("--formal-order 2"): a quantity no run
+  /// gives is then not judged; named ones ("Phi=2") must be given by every run.
+  bool all = false;
 };
 
 /// One quantity's order judgement.
