@@ -127,23 +127,16 @@ std::vector<std::string> study_notes(const Study& s) {
   return diagnostics;
 }
 
-/// The order gate over the study's runs; a run that cannot be judged makes
-/// the study cannot judge, naming it.
-/// True when row `r` cannot be judged at all (a whole-run reason).
-bool cannot_judge_at_all(const StudyRow& r) {
-  return r.verdict == compare::to_string(compare::Verdict::cannot_judge) &&
-         std::all_of(r.quantity_reason.begin(), r.quantity_reason.end(),
-                     [](const std::string& q) { return q.empty(); });
-}
-
 std::string run_name(const Study& s, std::size_t i) {
   return fmt::format("run {} ({} = {:.4g}{})", i + 1, to_string(s.param), s.rows[i].param,
                      s.rows[i].source.empty() ? "" : ", " + s.rows[i].source);
 }
 
+/// The order gate over the study's runs; a run that cannot be judged makes
+/// the study cannot judge, naming it.
 compare::OrderGateResult judge_study_orders(const Study& s, const compare::OrderGateOptions& o) {
   for (std::size_t i = 0; i < s.rows.size(); ++i)
-    if (cannot_judge_at_all(s.rows[i])) {
+    if (whole_run_cannot_judge(s.rows[i])) {
       compare::OrderGateResult g;
       g.reason = fmt::format("{} cannot be judged: {}", run_name(s, i), s.rows[i].reason);
       return g;
@@ -310,7 +303,9 @@ Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
 }
 
 bool whole_run_cannot_judge(const StudyRow& r) {
-  return cannot_judge_at_all(r);
+  return r.verdict == compare::to_string(compare::Verdict::cannot_judge) &&
+         std::all_of(r.quantity_reason.begin(), r.quantity_reason.end(),
+                     [](const std::string& q) { return q.empty(); });
 }
 
 compare::Verdict study_verdict(const Study& s) {

@@ -17,11 +17,16 @@ namespace {
 using compare::kQuantities;
 using compare::kQuantityNames;
 
-/// The per-quantity Richardson lines and the runs' own verdicts (files).
-void say_runs_and_richardson(const Study& s, std::string& out) {
-  auto say = [&out](auto&&... args) {
+/// fmt::format_to onto the end of `out`: the reports' one way to write a line.
+auto appender(std::string& out) {
+  return [&out](auto&&... args) {
     fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
   };
+}
+
+/// The per-quantity Richardson lines and the runs' own verdicts (files).
+void say_runs_and_richardson(const Study& s, std::string& out) {
+  const auto say = appender(out);
   for (std::size_t i = 0; i < s.rows.size(); ++i)
     if (!s.rows[i].source.empty())
       say("  run {}: {} ({}){}\n", i + 1, s.rows[i].source, s.rows[i].verdict,
@@ -45,9 +50,7 @@ void say_runs_and_richardson(const Study& s, std::string& out) {
 /// The order gate's lines: each judged quantity and the verdict.
 void say_order(const Study& s, std::string& out) {
   if (!s.order) return;
-  auto say = [&out](auto&&... args) {
-    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
-  };
+  const auto say = appender(out);
   const auto& g = *s.order;
   say("\n  Order verification (band ±{:.2g} around the formal order; docs/verification.md):\n",
       s.order_options->band);
@@ -96,9 +99,7 @@ nlohmann::json order_json(const Study& s) {
 
 std::string study_table(const Study& s) {
   std::string out;
-  auto say = [&out](auto&&... args) {
-    fmt::format_to(std::back_inserter(out), std::forward<decltype(args)>(args)...);
-  };
+  const auto say = appender(out);
   const auto& rows = s.rows;
   say("Convergence study in {} ({} runs); errors are rel_max against the corrected closed form\n\n",
       to_string(s.param), rows.size());
