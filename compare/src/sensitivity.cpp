@@ -5,19 +5,9 @@
 
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
-#include "tbeam/core/model_keys.hpp"
 
 namespace tbeam::compare {
 namespace {
-
-/// The case with input `i` (physical_inputs' order) times `f`; the value it had.
-double perturb(Model& md, MovingLoad& L, std::size_t i, double f) {
-  double* const targets[] = {&md.m, &md.J, &md.E, &md.kappa, &md.ks,  &md.cd,
-                             &md.N, &L.F0, &L.M0, &L.v,      &L.omega};
-  const double value = *targets[i];
-  *targets[i] = value * f;
-  return value;
-}
 
 /// The gated change of each quantity from `base` to the closed form with input i × f.
 std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
@@ -28,7 +18,7 @@ std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
   d.fill(std::nan(""));
   Model m = md;
   MovingLoad l = L;
-  perturb(m, l, i, f);
+  scale_physical_input(m, l, i, f);
   try {
     const Series s = closed_form(m, l, form, base.x1);
     const WindowErrors e = errors(s, base, g.window == Window::away ? exclude : 0.0);
@@ -42,15 +32,6 @@ std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
 
 }  // namespace
 
-const std::vector<PhysicalInput>& physical_inputs() {
-  static const std::vector<PhysicalInput> inputs = {
-      {"m", keys::kBeamM},        {"J", keys::kBeamJ},          {"EI", keys::kBeamE},
-      {"k'AG", keys::kBeamKappa}, {"k_s", keys::kFoundationKs}, {"c_d", keys::kFoundationCd},
-      {"N", keys::kBeamN},        {"F0", keys::kLoadF0},        {"M0", keys::kLoadM0},
-      {"v", keys::kLoadV},        {"omega", keys::kLoadOmega}};
-  return inputs;
-}
-
 CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic::Formulation f,
                                  const std::vector<double>& x1, double exclude,
                                  const GateOptions& g, const std::array<bool, kQuantities>& gated) {
@@ -61,9 +42,7 @@ CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic:
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     InputSensitivity s;
     s.input = inputs[i];
-    Model m = md;
-    MovingLoad l = L;
-    s.value = perturb(m, l, i, 1.0);
+    s.value = physical_input_value(md, L, i);
     s.zero = s.value == 0.0;
     s.per_percent = change(md, L, f, base, i, kSensitivityFactor, exclude, g);
     s.at_detect = change(md, L, f, base, i, kDetectFactor, exclude, g);

@@ -39,11 +39,15 @@ void check_result(const FemResult& r, const MovingLoad& L) {
 
 }  // namespace
 
-FemResult run_moving_load(const Model& md, const MovingLoad& L, const FemOptions& o,
+FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, const FemOptions& o,
                           const FemSetup& planned, ProgressSink* sink) {
   FemResult res;
   res.setup = planned;
   const FemSetup& s = res.setup;
+  // The whole run, its moving frame included, is of the case it is built from (FeCase).
+  const FeCase fe = with_input_error(case_model, case_load, o);
+  const Model& md = fe.model;
+  const MovingLoad& L = fe.load;
   FeBeam beam(with_defect(md, o.defect), L, s.layout);
   res.stats.dofs = beam.dofs();
   res.stats.integrator = s.integrator;

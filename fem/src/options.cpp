@@ -111,10 +111,24 @@ OptionTable<FemOptions> make_table() {
       fmt::format("automatic: 2 above v = {} c_shear, 1 below (docs/fem.md)", num(kSpeedAnchor)));
   t.choice(keys::kFemDefect, &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
+  t.choice(keys::kFemDefectInput, &O::defect_input, kDefectInputs,
+           "test only: the physical input the FE run (or the exported deck) is given "
+           "fem.defect_factor times too large, the rest of the case unchanged (EI through E, "
+           "k'AG through k'; docs/verification.md, \"What a case can detect\")");
+  t.number(keys::kFemDefectFactor, &O::defect_factor, Interval::closed(0.5, 2.0), "",
+           "test only: the factor of fem.defect_input's error");
   return t;
 }
 
 }  // namespace
+
+FeCase with_input_error(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  FeCase fe{md, L};
+  if (o.defect_input >= 0)
+    scale_physical_input(fe.model, fe.load, static_cast<std::size_t>(o.defect_input),
+                         o.defect_factor);
+  return fe;
+}
 
 Model with_defect(Model model, Defect defect) {
   if (defect == Defect::foundation_damping_sign) model.cd = -model.cd;  // test only: a wrong sign

@@ -12,6 +12,7 @@
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/model_keys.hpp"
+#include "tbeam/core/physical_input.hpp"
 #include "tbeam/fem/beam.hpp"
 #include "tbeam/interop/calculix_format.hpp"
 
@@ -274,9 +275,28 @@ FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) 
 
 namespace {
 
+/// The case the deck is written from (fem::FeCase: fem.defect_input's error in
+/// it). k'AG's error goes through G, the deck's shear coefficient being ccx's
+/// own; J cannot be wrong alone, a B31 deck's rotary inertia being ρI.
+fem::FeCase deck_case(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  if (o.defect_input >= 0 &&
+      static_cast<std::size_t>(o.defect_input) == physical_input_index("J").value())
+    throw InputError(keys::kFemDefectInput,
+                     "\"J\": a B31 deck's rotary inertia is rho I = m I/A, set by beam.m and "
+                     "the section; it cannot be wrong alone in a deck (allowed: any other "
+                     "input, or \"none\")");
+  fem::FeCase fe = fem::with_input_error(md, L, o);
+  fe.model.G *= fe.model.kappa / md.kappa;
+  fe.model.kappa = md.kappa;
+  return fe;
+}
+
 /// The deck's counts, and every refusal, before anything is written.
-CalculixDeckInfo deck_info(const Model& md, const MovingLoad& L, const FemSetup& s,
+CalculixDeckInfo deck_info(const Model& case_model, const MovingLoad& case_load, const FemSetup& s,
                            const FemOptions& o) {
+  const fem::FeCase fe = deck_case(case_model, case_load, o);
+  const Model& md = fe.model;
+  const MovingLoad& L = fe.load;
   check_modelable(md, L, s);
   const BeamLayout& b = s.layout;
   CalculixDeckInfo info;
@@ -308,10 +328,14 @@ void check_calculix_deck(const Model& md, const MovingLoad& L, const FemSetup& s
   (void)deck_info(md, L, s, o);
 }
 
-CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& md, const MovingLoad& L,
-                                     const FemSetup& s, const FemOptions& o,
-                                     const std::string& title, bool section_forces) {
-  CalculixDeckInfo info = deck_info(md, L, s, o);
+CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& case_model,
+                                     const MovingLoad& case_load, const FemSetup& s,
+                                     const FemOptions& o, const std::string& title,
+                                     bool section_forces) {
+  CalculixDeckInfo info = deck_info(case_model, case_load, s, o);
+  const fem::FeCase fe = deck_case(case_model, case_load, o);
+  const Model& md = fe.model;
+  const MovingLoad& L = fe.load;
   const BeamLayout& b = s.layout;
   const int n = info.beam_nodes;
   const Section rail = section(md);

@@ -38,3 +38,10 @@ add_test(NAME calculix_order COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_o
          $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calculix_order PROPERTIES LABELS "external;long" TIMEOUT 5400
                                                SKIP_RETURN_CODE 77)
+# The CI set (cases/ci_*.toml) detects what its sensitivity says: tbeam's FE
+# with each detectable input 3 % wrong fails `verify` (~4 min): labels
+# `verification;long`, outside the default run.
+add_test(NAME ci_set_detects COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_set_detects.sh
+         $<TARGET_FILE:tbeam> ${PROJECT_SOURCE_DIR}/cases WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(ci_set_detects PROPERTIES LABELS "verification;long" TIMEOUT 1800
+                                               ENVIRONMENT "CI=1")

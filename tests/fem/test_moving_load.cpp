@@ -11,6 +11,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/physical_input.hpp"
 #include "tbeam/fem/moving_load.hpp"
 #include "uic60_rail.hpp"
 
@@ -535,4 +536,35 @@ TEST(MovingDomain, RefusedWhereItCannotApplyAndAutoFallsBack) {
   EXPECT_EQ(fem::plan(m, load(0.0), a).layout.shift_elements, 1);
   a.history_x = {10.0};
   EXPECT_EQ(fem::plan(m, load(0.0), a).layout.shift_elements, 0);
+}
+
+// fem.defect_input: the FE run of the case with one input wrong is the run of
+// that case, whole: its plan, its load and its moving frame (FeCase).
+TEST(FemInputError, TheRunIsTheRunOfTheCaseWithThatInputWrong) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(300.0);
+  fem::FemOptions wrong = window5("newmark");
+  wrong.defect_input = static_cast<int>(physical_input_index("v").value());
+  MovingLoad fast = L;
+  fast.v *= fem::kDefaultDefectFactor;
+  const auto a = fem::run_moving_load(m, L, wrong);
+  const auto b = fem::run_moving_load(m, fast, window5("newmark"));
+  EXPECT_EQ(a.setup.t_end, b.setup.t_end);
+  EXPECT_EQ(largest_difference(a, b), 0.0);  // the same arithmetic: bit for bit
+}
+
+TEST(FemInputError, AForceWrongBy3PercentScalesTheResponseBy1_03) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(300.0);
+  fem::FemOptions wrong = window5("newmark");
+  wrong.defect_input = static_cast<int>(physical_input_index("F0").value());
+  const auto right = fem::run_moving_load(m, L, window5("newmark"));
+  const auto scaled = fem::run_moving_load(m, L, wrong);
+  // The model is linear in F0: q(1.03 F0) = 1.03 q(F0), to the integrator's
+  // round-off (its tolerances are relative to the planned deflection scale).
+  constexpr double kLinearityTolerance = 1e-9;
+  for (std::size_t j = 0; j < right.points.size(); ++j)
+    EXPECT_LT(std::abs(scaled.points[j].Phi - fem::kDefaultDefectFactor * right.points[j].Phi),
+              kLinearityTolerance * std::abs(right.points[j].Phi) + 1e-15)
+        << "x1 = " << right.points[j].x1;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/physical_input.hpp"
 #include "tbeam/interop/calculix_deck.hpp"
 #include "uic60_rail.hpp"
 
@@ -101,6 +102,42 @@ TEST(CalculixDeck, DamperSignDefectFlipsTheFoundationDamping) {
   EXPECT_NEAR(
       total_of(lines_of(d.text), "DASHPOTA", "EDASH") / (d.model.cd * d.setup.layout.length), -1.0,
       1e-12);
+}
+
+/// The number on the line after `keyword` (its first field).
+double first_field_after(const std::string& text, const std::string& keyword, int field = 0) {
+  const auto lines = lines_of(text);
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+    if (lines[i].rfind(keyword, 0) == 0) {
+      std::string row = lines[i + 1];
+      for (int f = 0; f < field; ++f) row = row.substr(row.find(',') + 1);
+      return std::stod(row);
+    }
+  return std::nan("");
+}
+
+TEST(CalculixDeck, AnInputErrorIsWrittenThroughTheFieldCalculixReads) {
+  FemOptions o;
+  const Deck base = make_deck(0.0, o);
+  o.defect_input = static_cast<int>(physical_input_index("m").value());
+  const Deck heavy = make_deck(0.0, o);  // density m/A, 3 % high
+  EXPECT_NEAR(first_field_after(heavy.text, "*DENSITY") / first_field_after(base.text, "*DENSITY"),
+              kDefaultDefectFactor, 1e-12);
+  // k'AG through G: nu = E/(2G) - 1 with G 3 % high, E unchanged
+  o.defect_input = static_cast<int>(physical_input_index("k'AG").value());
+  const Deck shear = make_deck(0.0, o);
+  const double E = first_field_after(shear.text, "*ELASTIC");
+  const double nu = first_field_after(shear.text, "*ELASTIC", 1);
+  EXPECT_NEAR(E / (2.0 * (1.0 + nu)) / shear.model.G, kDefaultDefectFactor, 1e-12);
+  EXPECT_EQ(E, first_field_after(base.text, "*ELASTIC"));
+  // J alone cannot be wrong in a B31 deck: refused, naming the key
+  o.defect_input = static_cast<int>(physical_input_index("J").value());
+  try {
+    make_deck(0.0, o);
+    ADD_FAILURE() << "a J error in a B31 deck was written";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), keys::kFemDefectInput);
+  }
 }
 
 /// Amplitude tables per node id: (time, value) rows.

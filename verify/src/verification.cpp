@@ -293,15 +293,19 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
 
 std::string detectability_line(const VerifyRun& r) {
   if (!r.sensitivity) return {};
-  std::string seen, unseen;
+  std::string seen, unseen, zero;
   for (const auto& i : r.sensitivity->inputs) {
-    if (i.zero) continue;
+    if (i.zero) {
+      zero += (zero.empty() ? "" : ", ") + std::string(i.input.name);
+      continue;
+    }
     std::string& list = i.detectable ? seen : unseen;
     list += (list.empty() ? "" : ", ") + std::string(i.input.name);
   }
   const double percent = (compare::kDetectFactor - 1.0) * 100.0;
   if (unseen.empty())
-    return fmt::format("this case detects a {:g} % error of every input ({})", percent, seen);
+    return fmt::format("this case detects a {:g} % error of every input ({}){}", percent, seen,
+                       zero.empty() ? "" : fmt::format("; {} are 0 here", zero));
   return fmt::format(
       "this case detects a {:g} % error of {}; not of {} (it moves no gated "
       "quantity past its tolerance: docs/verification.md, \"What a case can "

@@ -41,11 +41,30 @@ PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int ord
   return log;
 }
 
+/// The case with fem.defect_input wrong must still be one tbeam can run:
+/// InputError naming fem.defect_factor otherwise.
+void validate_input_error(const Model& md, const MovingLoad& L) {
+  try {
+    validate(md, L);
+  } catch (const InputError& e) {
+    throw InputError(keys::kFemDefectFactor,
+                     fmt::format("the case with fem.defect_input wrong is not one tbeam can run "
+                                 "({})",
+                                 e.what()));
+  }
+}
+
 }  // namespace
 
-FemSetup plan(const Model& md, const MovingLoad& L, const FemOptions& options) {
-  validate(md, L);
+FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
+  validate(case_model, case_load);
   check(options);
+  // The run is planned for the case it is built from (fem.defect_input: the case with one input
+  // wrong).
+  const FeCase fe = with_input_error(case_model, case_load, options);
+  const Model& md = fe.model;
+  const MovingLoad& L = fe.load;
+  if (options.defect_input >= 0) validate_input_error(md, L);
   PlanLog log;
   FemOptions o = options;
   o.integrator = take(chosen_integrator(options), log);

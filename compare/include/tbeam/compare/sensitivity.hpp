@@ -19,6 +19,7 @@
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/compare/options.hpp"
 #include "tbeam/core/model.hpp"
+#include "tbeam/core/physical_input.hpp"
 
 namespace tbeam::compare {
 
@@ -26,14 +27,6 @@ namespace tbeam::compare {
 inline constexpr double kDetectFactor = 1.03;
 /// The change reported per unit: 1 %.
 inline constexpr double kSensitivityFactor = 1.01;
-
-/// One physical input: its name as people write it and the case key it comes from.
-struct PhysicalInput {
-  const char* name;  ///< "m", "EI", "k'AG", …
-  const char* key;   ///< the case key whose value sets it
-};
-/// m, J, EI, k'AG, k_s, c_d, N, F0, M0, v, ω (each declared here once).
-const std::vector<PhysicalInput>& physical_inputs();
 
 struct InputSensitivity {
   PhysicalInput input;

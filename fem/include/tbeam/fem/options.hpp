@@ -8,6 +8,7 @@
 
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/options.hpp"
+#include "tbeam/core/physical_input.hpp"
 
 /// The [fem] case keys, each named here once: the table (fem/src/options.cpp)
 /// declares them under these names, and the planner's notes and refusals name
@@ -37,6 +38,8 @@ inline constexpr const char* kFemDomain = "fem.domain";
 inline constexpr const char* kFemCoarseFactor = "fem.coarse_factor";
 inline constexpr const char* kFemElementOrder = "fem.element_order";
 inline constexpr const char* kFemDefect = "fem.defect";
+inline constexpr const char* kFemDefectInput = "fem.defect_input";
+inline constexpr const char* kFemDefectFactor = "fem.defect_factor";
 /// The keys that only one integrator reads: given under fem.integrator =
 /// "auto", they choose it (verify/resolved_case.cpp).
 inline constexpr const char* kIdaOnlyKeys[] = {kFemRtol, kFemAtol, kFemIdaLinearSolver};
@@ -103,6 +106,34 @@ inline constexpr Choice<Defect> kDefects[] = {
 /// Defect::foundation_stiffness: k_s × 1.03.
 inline constexpr double kDefectStiffnessFactor = 1.03;
 
+/// fem.defect_input (test only): the physical input (physical_input.hpp) the
+/// FE run or the deck is given wrong, fem.defect_factor times its value; -1:
+/// none. The names are the physical inputs' own.
+inline constexpr Choice<int> kDefectInputs[] = {{"none", -1},
+                                                {kPhysicalInputNames[0], 0},
+                                                {kPhysicalInputNames[1], 1},
+                                                {kPhysicalInputNames[2], 2},
+                                                {kPhysicalInputNames[3], 3},
+                                                {kPhysicalInputNames[4], 4},
+                                                {kPhysicalInputNames[5], 5},
+                                                {kPhysicalInputNames[6], 6},
+                                                {kPhysicalInputNames[7], 7},
+                                                {kPhysicalInputNames[8], 8},
+                                                {kPhysicalInputNames[9], 9},
+                                                {kPhysicalInputNames[10], 10}};
+static_assert(std::size(kDefectInputs) == kPhysicalInputCount + 1);
+/// fem.defect_factor's default: a 3 % slip, the error a case is asked to
+/// detect (compare/sensitivity.hpp, kDetectFactor).
+inline constexpr double kDefaultDefectFactor = 1.03;
+
+/// The case an FE run (or an exported deck) is built from: the case with
+/// fem.defect_input times fem.defect_factor (the whole run is of that case:
+/// plan, load, beam and moving frame); the case itself when it is "none".
+struct FeCase {
+  Model model;
+  MovingLoad load;
+};
+
 /// The model an FE run (or an exported deck) is built from under `defect`:
 /// c_d negated or k_s × kDefectStiffnessFactor; the model itself otherwise
 /// (linear_load_split is in the load, not the model).
@@ -158,6 +189,8 @@ struct FemOptions {
   /// 3 Lagrange (3 or 4 nodes); 0: automatic (plan.hpp).
   int element_order = 0;
   Defect defect = Defect::none;
+  int defect_input = -1;  ///< an index of physical_inputs(); -1: none
+  double defect_factor = kDefaultDefectFactor;
 
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded
@@ -169,6 +202,9 @@ struct FemOptions {
   /// in the FE-history format of interop/fe_history.hpp.
   bool export_history = false;
 };
+
+/// The case the FE run or the deck of options `o` is built from (FeCase).
+FeCase with_input_error(const Model& md, const MovingLoad& L, const FemOptions& o);
 
 /// The case keys fem.*: the one declaration of each.
 const OptionTable<FemOptions>& options_table();

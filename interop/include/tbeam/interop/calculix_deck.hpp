@@ -71,7 +71,9 @@ void check_calculix_deck(const Model& model, const MovingLoad& load, const fem::
                          const fem::FemOptions& o);
 
 /// fem.defect = foundation_damping_sign writes −c_d, foundation_stiffness
-/// k_s × kDefectStiffnessFactor (the gate's own tests). Without
+/// k_s × kDefectStiffnessFactor (the gate's own tests); fem.defect_input
+/// writes the deck of the case with that input wrong (k'AG through G; "J" is
+/// refused: a B31 deck's rotary inertia is ρI). Without
 /// `section_forces` the deck writes displacements only (M and V not gated).
 CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& model, const MovingLoad& load,
                                      const fem::FemSetup& s, const fem::FemOptions& o,
