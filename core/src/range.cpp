@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "tbeam/core/error.hpp"
 
@@ -74,6 +75,17 @@ std::vector<double> decimal_grid(double from, double to, double step) {
     out.push_back(usable ? snapped : x);
   }
   return out;
+}
+
+std::vector<double> parse_value_list(const std::string& text, const std::string& field,
+                                     double max_points) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto r = parse_range(item, field, max_points);
+    values.insert(values.end(), r.begin(), r.end());
+  }
+  return values;
 }
 
 }  // namespace tbeam

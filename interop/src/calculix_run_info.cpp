@@ -122,7 +122,7 @@ std::string fingerprint_difference(const std::map<std::string, double>& recorded
     const auto it = recorded.find(key);
     if (it == recorded.end()) return fmt::format("{} is not recorded", key);
     const double r = it->second;
-    if (!(std::abs(r - value) <= 1e-9 * std::max(std::abs(r), std::abs(value))))
+    if (!(std::abs(r - value) <= kFingerprintTolerance * std::max(std::abs(r), std::abs(value))))
       return fmt::format("{} = {} there, {} in the case judged", key, r, value);
   }
   return {};

@@ -35,11 +35,8 @@ std::vector<std::string> split_commas(const std::string& list) {
 /// The values of `--h` or `--dt`, one per file.
 std::vector<double> file_values(const std::string& list, const std::string& flag,
                                 std::size_t files) {
-  std::vector<double> values;
-  for (const auto& item : split_commas(list)) {
-    const auto r = parse_range(item, flag, static_cast<double>(kMaxStudyRuns));
-    values.insert(values.end(), r.begin(), r.end());
-  }
+  const std::vector<double> values =
+      parse_value_list(list, flag, static_cast<double>(kMaxStudyRuns));
   if (values.size() != files)
     throw InputError(flag, fmt::format("{} values for {} files: give one per file of {}, in the "
                                        "same order",

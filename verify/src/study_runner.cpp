@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <exception>
 #include <future>
-#include <sstream>
 
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/output.hpp"
@@ -55,11 +54,7 @@ StudyValues study_values(const std::string& h_list, const std::string& rtol_list
                                  : StudyParameter::dt;
   const std::string list = !h_list.empty() ? h_list : !rtol_list.empty() ? rtol_list : dt_list;
   const std::string flag = std::string("--") + to_string(s.param);
-  std::stringstream ss(list);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const auto r = parse_range(item, flag, 1e3);
-    s.values.insert(s.values.end(), r.begin(), r.end());
-  }
+  s.values = parse_value_list(list, flag, 1e3);
   if (s.values.size() < 2) throw InputError(flag, "a study needs at least two values");
   if (s.values.size() > kMaxStudyRuns)
     throw InputError(flag, fmt::format("{} values; a study allows at most {} runs (each is a "

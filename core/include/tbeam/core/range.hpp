@@ -13,6 +13,11 @@ namespace tbeam {
 std::vector<double> parse_range(const std::string& text, const std::string& field,
                                 double max_points = 1e7);
 
+/// A comma-separated list "V1,V2,…" whose items are each a number or a
+/// FROM:TO:STEP range (parse_range, each bounded by `max_points`), in order.
+std::vector<double> parse_value_list(const std::string& text, const std::string& field,
+                                     double max_points = 1e7);
+
 /// from, from + step, … ≤ to (within 1e-9 step), each snapped to the decimal
 /// places of from, to and step (−20:20:0.1 gives 12.3, not 12.300000000000004).
 /// The caller bounds the count.

@@ -70,8 +70,16 @@ inline constexpr std::array<CalculixRunInfoNumber, 8> kCalculixRunInfoNumbers = 
 /// kappa, m, J, N, foundation.ks, cd, load.F0, M0, v, omega.
 std::map<std::string, double> case_fingerprint(const Model& model, const MovingLoad& load);
 
+/// The relative difference above which a recorded physical value is another
+/// case's. The run information is written round-trip exact and the case read
+/// back is resolved by the same code, so one case agrees to the bit; 1e-9
+/// leaves room for a value derived along another path (ω from omega_ratio,
+/// c_d from ξ) and is 1e3 below the smallest edit a user makes to a value of
+/// six significant digits.
+inline constexpr double kFingerprintTolerance = 1e-9;
+
 /// The first key whose value in `recorded` differs from `judged` (relative
-/// 1e-9) or is missing from it, with both values; empty when they agree.
+/// kFingerprintTolerance) or is missing from it, with both values; empty when they agree.
 std::string fingerprint_difference(const std::map<std::string, double>& recorded,
                                    const std::map<std::string, double>& judged);
 
