@@ -27,7 +27,8 @@ TEST(Range, BadInputNamesTheField) {
 }
 
 TEST(ValueList, ItemsAreNumbersOrRangesInOrderAndErrorsNameTheField) {
-  EXPECT_EQ(tbeam::parse_value_list("0.4,0.1:0.3:0.1", "--h"), (std::vector<double>{0.4, 0.1, 0.2, 0.3}));
+  EXPECT_EQ(tbeam::parse_value_list("0.4,0.1:0.3:0.1", "--h"),
+            (std::vector<double>{0.4, 0.1, 0.2, 0.3}));
   try {
     tbeam::parse_value_list("0.4,x", "--h");
     FAIL() << "a list with a word in it was read";

@@ -188,51 +188,60 @@ void write_study_csv(const Study& s, const std::string& path) {
   t.write(path);
 }
 
-std::string study_junit(const Study& s, const std::string& case_name) {
+namespace {
+
+/// The JUnit test cases of a study, counted.
+struct JunitCases {
   int tests = 0, failures = 0, errors = 0;
-  std::string cases;
-  const auto testcase = [&](const std::string& name, const std::string& body) {
+  std::string xml;
+  std::string case_name;
+  void add(const std::string& name, const std::string& body) {
     ++tests;
-    cases += fmt::format(
-        "    <testcase classname=\"tbeam.converge.{}\" name=\"{}\">\n{}    "
-        "</testcase>\n",
+    xml += fmt::format(
+        "    <testcase classname=\"tbeam.converge.{}\" name=\"{}\">\n{}    </testcase>\n",
         xml_escaped(case_name), xml_escaped(name), body);
-  };
-  for (std::size_t i = 0; i < s.rows.size(); ++i)
-    if (whole_run_cannot_judge(s.rows[i])) {
-      ++errors;
-      testcase(fmt::format("run {}", i + 1),
-               fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",
-                           xml_escaped(s.rows[i].source + ": " + s.rows[i].reason)));
-    }
-  if (s.order)
-    for (int k = 0; k < kQuantities; ++k) {
-      const auto& formal = s.order_options->formal[k];
-      const auto& q = s.order->q[k];
-      if (!formal || !q.judged) continue;
-      const std::string figures = fmt::format(
-          "{}: observed order {:.3f} (least squares over runs {}-{}), formal {:.3g}, band {:.2g}",
-          kQuantityNames[k], q.observed, q.range_first + 1, s.rows.size(), *formal,
-          s.order_options->band);
-      if (q.verdict == compare::Verdict::pass) {
-        testcase(kQuantityNames[k],
-                 fmt::format("      <system-out>{}</system-out>\n", xml_escaped(figures)));
-      } else if (q.verdict == compare::Verdict::fail) {
-        ++failures;
-        testcase(kQuantityNames[k], fmt::format("      <failure type=\"order\" message=\"{}\"/>\n",
-                                                xml_escaped(figures + ": " + q.reason)));
-      } else {
-        ++errors;
-        testcase(kQuantityNames[k],
-                 fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",
-                             xml_escaped(kQuantityNames[k] + std::string(": ") + q.reason)));
-      }
-    }
-  if (s.order && s.order->verdict == compare::Verdict::cannot_judge && tests == 0) {
-    ++errors;  // a whole-series reason (too few runs, nothing judged): never an empty report
-    testcase("order study", fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n",
-                                        xml_escaped(s.order->reason)));
   }
+  void error(const std::string& name, const std::string& message) {
+    ++errors;
+    add(name,
+        fmt::format("      <error type=\"cannot_judge\" message=\"{}\"/>\n", xml_escaped(message)));
+  }
+};
+
+/// One test case for quantity k of a study judged for its order.
+void add_order_case(JunitCases& c, const Study& s, int k) {
+  const auto& formal = s.order_options->formal[k];
+  const auto& q = s.order->q[k];
+  if (!formal || !q.judged) return;
+  const std::string figures = fmt::format(
+      "{}: observed order {:.3f} (least squares over runs {}-{}), formal {:.3g}, band {:.2g}",
+      kQuantityNames[k], q.observed, q.range_first + 1, s.rows.size(), *formal,
+      s.order_options->band);
+  if (q.verdict == compare::Verdict::pass) {
+    c.add(kQuantityNames[k],
+          fmt::format("      <system-out>{}</system-out>\n", xml_escaped(figures)));
+  } else if (q.verdict == compare::Verdict::fail) {
+    ++c.failures;
+    c.add(kQuantityNames[k], fmt::format("      <failure type=\"order\" message=\"{}\"/>\n",
+                                         xml_escaped(figures + ": " + q.reason)));
+  } else {
+    c.error(kQuantityNames[k], kQuantityNames[k] + std::string(": ") + q.reason);
+  }
+}
+
+}  // namespace
+
+std::string study_junit(const Study& s, const std::string& case_name) {
+  JunitCases c;
+  c.case_name = case_name;
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    if (whole_run_cannot_judge(s.rows[i]))
+      c.error(fmt::format("run {}", i + 1), s.rows[i].source + ": " + s.rows[i].reason);
+  if (s.order)
+    for (int k = 0; k < kQuantities; ++k) add_order_case(c, s, k);
+  // a whole-series reason (too few runs, nothing judged): never an empty report
+  if (s.order && s.order->verdict == compare::Verdict::cannot_judge && c.tests == 0)
+    c.error("order study", s.order->reason);
   return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<testsuites tests=\"{0}\" failures=\"{1}\" errors=\"{2}\">\n"
@@ -242,8 +251,8 @@ std::string study_junit(const Study& s, const std::string& case_name) {
       "      <property name=\"runs\" value=\"{5}\"/>\n"
       "      <property name=\"result\" value=\"{6}\"/>\n"
       "    </properties>\n{7}  </testsuite>\n</testsuites>\n",
-      tests, failures, errors, xml_escaped(case_name), to_string(s.param), s.rows.size(),
-      compare::to_string(study_verdict(s)), cases);
+      c.tests, c.failures, c.errors, xml_escaped(case_name), to_string(s.param), s.rows.size(),
+      compare::to_string(study_verdict(s)), c.xml);
 }
 
 std::vector<std::string> study_dir_files() {

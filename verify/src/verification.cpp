@@ -147,6 +147,64 @@ interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::stri
   return interop::read_calculix_results(path, info);
 }
 
+/// The file must hold the `periods` load periods a fit at ω needs:
+/// CannotJudge under one period, InputError naming compare.periods above the span.
+void check_periods_held(const compare::ExternalHistory& h, const MovingLoad& L, int periods) {
+  if (!(L.omega > 0)) return;
+  // samples cover [t, t + spacing) each: n samples span n × spacing
+  const double n = static_cast<double>(h.times.size());
+  const double spacing = n > 1 ? (h.times.back() - h.times.front()) / (n - 1) : 0.0;
+  const double span = spacing * n, T = 2 * M_PI / L.omega;
+  if (span < T * (1 - 1e-6))
+    throw CannotJudge(
+        fmt::format("the file spans {:.6g} s, less than one load period of {:.6g} "
+                    "s: a steady state cannot be fitted from it",
+                    span, T));
+  if (periods * T > span * (1 + 1e-6))
+    throw InputError(keys::kComparePeriods,
+                     fmt::format("{} load periods of {:.6g} s are asked for, the file spans "
+                                 "{:.6g} s ({:.3g} periods): allowed range [1, {}]",
+                                 periods, T, span, span / T,
+                                 std::max(1, static_cast<int>(std::floor(span / T * (1 + 1e-6))))));
+}
+
+/// The external mesh's node spacing (the median at the last time; `fallback`
+/// without two nodes): the excluded zone's unit.
+double node_spacing(const compare::ExternalHistory& h, double fallback) {
+  std::vector<double> dx;
+  for (std::size_t i = 1; i < h.x.back().size(); ++i)
+    dx.push_back(h.x.back()[i] - h.x.back()[i - 1]);
+  if (dx.empty()) return fallback;
+  std::nth_element(dx.begin(), dx.begin() + static_cast<long>(dx.size() / 2), dx.end());
+  return dx[dx.size() / 2];
+}
+
+/// What verify's JSON says of the file: its shape, resolution and steadiness evidence.
+nlohmann::json external_json(const compare::ExternalHistory& h, const std::string& file,
+                             double spacing, const nlohmann::json& about,
+                             const compare::SteadyEvidence& evidence,
+                             const std::array<bool, compare::kQuantities>& present) {
+  nlohmann::json j = {{"file", file},
+                      {"times", h.times.size()},
+                      {"nodes_last_time", h.x.back().size()},
+                      {"has_theta", h.has_theta},
+                      {"has_M", h.has_M},
+                      {"has_V", h.has_V},
+                      {"x_start", h.x_start},
+                      {"node_spacing", spacing}};
+  j.update(about);
+  // The producer's resolution, for an order study that is given none.
+  if (!std::isnan(h.h)) j["resolution"]["h"] = h.h;
+  if (!std::isnan(h.dt)) j["resolution"]["dt"] = h.dt;
+  for (int k = 0; k < compare::kQuantities; ++k)
+    if (k < 2 || present[k]) {  // Phi and Psi always (the released keys), M and V when given
+      j["steady"]["offset"][compare::kQuantityNames[k]] = evidence.offset[k];
+      j["steady"]["residual"][compare::kQuantityNames[k]] = evidence.residual[k];
+      j["steady"]["drift"][compare::kQuantityNames[k]] = evidence.drift[k];
+    }
+  return j;
+}
+
 /// Another code's history, reduced the same way as ours and judged.
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
                     const std::string& fe_results, VerifyRun& r) {
@@ -155,47 +213,12 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
   auto h = compare::from_time(read_fe_results(rc, fe_results, about), ext.t_min);
   if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
   const int periods = ext.periods > 0 ? ext.periods : o.periods;
-  if (rc.load.omega > 0) {  // the file must hold the periods asked for
-    // samples cover [t, t + spacing) each: n samples span n × spacing
-    const double n = static_cast<double>(h.times.size());
-    const double spacing = n > 1 ? (h.times.back() - h.times.front()) / (n - 1) : 0.0;
-    const double span = spacing * n, T = 2 * M_PI / rc.load.omega;
-    if (span < T * (1 - 1e-6))
-      throw CannotJudge(
-          fmt::format("the file spans {:.6g} s, less than one load period of {:.6g} s: "
-                      "a steady state cannot be fitted from it",
-                      span, T));
-    if (periods * T > span * (1 + 1e-6))
-      throw InputError(
-          keys::kComparePeriods,
-          fmt::format("{} load periods of {:.6g} s are asked for, the file spans "
-                      "{:.6g} s ({:.3g} periods): allowed range [1, {}]",
-                      periods, T, span, span / T,
-                      std::max(1, static_cast<int>(std::floor(span / T * (1 + 1e-6))))));
-  }
-  // excluded zone from the node spacing of the external mesh
-  std::vector<double> dx;
-  for (std::size_t i = 1; i < h.x.back().size(); ++i)
-    dx.push_back(h.x.back()[i] - h.x.back()[i - 1]);
-  std::nth_element(dx.begin(), dx.begin() + static_cast<long>(dx.size() / 2), dx.end());
-  const double spacing = dx.empty() ? o.dx1 : dx[dx.size() / 2];
+  check_periods_held(h, rc.load, periods);
+  const double spacing = node_spacing(h, o.dx1);
   compare::SteadyEvidence evidence;
   const auto s = compare::extract_steady_state(h, rc.load, x1, periods, &evidence,
                                                r.gate.exclude_elements * spacing);
-  r.fem = {
-      {"file", fe_results},       {"times", h.times.size()}, {"nodes_last_time", h.x.back().size()},
-      {"has_theta", h.has_theta}, {"has_M", h.has_M},        {"has_V", h.has_V},
-      {"x_start", h.x_start},     {"node_spacing", spacing}};
-  r.fem.update(about);
-  // The producer's resolution, for an order study that is given none.
-  if (!std::isnan(h.h)) r.fem["resolution"]["h"] = h.h;
-  if (!std::isnan(h.dt)) r.fem["resolution"]["dt"] = h.dt;
-  for (int k = 0; k < compare::kQuantities; ++k)
-    if (k < 2 || s.present[k]) {  // Phi and Psi always (the released keys), M and V when given
-      r.fem["steady"]["offset"][compare::kQuantityNames[k]] = evidence.offset[k];
-      r.fem["steady"]["residual"][compare::kQuantityNames[k]] = evidence.residual[k];
-      r.fem["steady"]["drift"][compare::kQuantityNames[k]] = evidence.drift[k];
-    }
+  r.fem = external_json(h, fe_results, spacing, about, evidence, s.present);
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
   r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation, &evidence);
