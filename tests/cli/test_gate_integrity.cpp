@@ -449,7 +449,7 @@ TEST(GateIntegrity, AFailedWriteLeavesNoResultOnStdout) {
   EXPECT_LT(t, kNoHangSeconds);
 }
 
-TEST(GateIntegrity, CollectNeedsEveryEmittedRunJudged) {
+TEST(GateIntegrity, CollectNeedsEveryEmittedRunAndCannotJudgeAnUnjudgedOne) {
   const fs::path d = scratch_dir() / "study";
   ASSERT_EQ(run("converge " + kConstant + " --h 0.16,0.08,0.04 --emit " + d.string()).code, 0);
   auto write = [&](int i, double h, const std::string& extra) {
@@ -462,10 +462,17 @@ TEST(GateIntegrity, CollectNeedsEveryEmittedRunJudged) {
   const auto missing = run("collect " + d.string());
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.err.find("run_01.json"), std::string::npos) << missing.err;
+  // a run that could not be judged is a row the study cannot judge (exit 3, as
+  // converge run here gives), not a refused input
   write(1, 0.08, R"(, "verdict": "cannot_judge", "cannot_judge": "no load")");
   const auto unjudged = run("collect " + d.string());
-  EXPECT_EQ(unjudged.code, 2) << unjudged.out;
-  EXPECT_NE(unjudged.err.find("could not be judged"), std::string::npos) << unjudged.err;
+  EXPECT_EQ(unjudged.code, 3) << unjudged.out;
+  EXPECT_NE(unjudged.err.find("cannot judge"), std::string::npos) << unjudged.err;
+  const auto ordered = run("collect " + d.string() + " --formal-order 2");
+  EXPECT_EQ(ordered.code, 3) << ordered.out;
+  EXPECT_NE(ordered.out.find("no load"), std::string::npos) << ordered.out;
+  write(1, 0.08, R"(, "verdict": "maybe")");
+  EXPECT_EQ(run("collect " + d.string()).code, 2);  // not a verdict verify writes
   write(1, 0.08, "");
   EXPECT_EQ(run("collect " + d.string()).code, 0);
 }

@@ -102,6 +102,8 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   j["pass"] = r.v.gate.pass;
   j["verdict"] = compare::to_string(r.v.gate.verdict);
   if (!r.v.gate.reason.empty()) j["cannot_judge"] = r.v.gate.reason;
+  // the run as a whole was not judged (every quantity for the run's reason)
+  if (r.v.gate.verdict == compare::Verdict::cannot_judge) j["whole_run"] = r.v.gate.whole_run;
   if (!r.error_kind.empty()) j["error_kind"] = r.error_kind;
   j["reference"] = analytic::to_string(r.v.reference);
   j["case"] = {{"name", rc.c.name},

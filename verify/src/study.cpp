@@ -43,8 +43,16 @@ std::array<double, kQuantities> evidence_floor(const nlohmann::json& fem) {
   return floor;
 }
 
+/// An error norm as verify's JSON writes it: a number, or null for NaN (a
+/// quantity that was not judged).
+double error_or_nan(const nlohmann::json& v) {
+  return v.is_null() ? std::nan("") : v.get<double>();
+}
+
 StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) {
   StudyRow r{};
+  r.rms_fe.fill(std::nan(""));
+  r.rms_exact.fill(std::nan(""));
   if (param == StudyParameter::h)
     r.param = j.at("h").get<double>();
   else if (param == StudyParameter::rtol)
@@ -59,8 +67,8 @@ StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) 
     r.present[k] = q.contains(kQuantityNames[k]) &&
                    std::find(left_out.begin(), left_out.end(), kQuantityNames[k]) == left_out.end();
     if (!r.present[k]) continue;
-    r.away[k] = q.at(kQuantityNames[k]).at("away").at("rel_max").get<double>();
-    r.full[k] = q.at(kQuantityNames[k]).at("full").at("rel_max").get<double>();
+    r.away[k] = error_or_nan(q.at(kQuantityNames[k]).at("away").at("rel_max"));
+    r.full[k] = error_or_nan(q.at(kQuantityNames[k]).at("full").at("rel_max"));
   }
   if (j.contains("functional")) {
     r.functional_fe = j["functional"]["fe"].get<double>();
@@ -75,11 +83,11 @@ StudyRow row_from_json_unchecked(const nlohmann::json& j, StudyParameter param) 
   r.verdict = j.value("verdict", std::string("pass"));
   r.reason = j.value("cannot_judge", std::string());
   r.floor = evidence_floor(j.contains("fem") ? j["fem"] : nlohmann::json());
+  r.source = j.value("source", std::string());
+  if (j.value("whole_run", false)) return r;  // the run's reason, no quantity's own
   for (int k = 0; k < kQuantities; ++k)
     if (r.present[k] && j["quantities"][kQuantityNames[k]].contains("cannot_judge"))
       r.quantity_reason[k] = j["quantities"][kQuantityNames[k]]["cannot_judge"].get<std::string>();
-  r.rms_fe.fill(std::nan(""));
-  r.rms_exact.fill(std::nan(""));
   return r;
 }
 
@@ -190,18 +198,22 @@ void require_distinct(std::vector<double> values, const std::string& field) {
 /// One study row from a verify JSON; `origin` names the file in errors.
 StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std::string& origin) {
   try {
-    if (j.value("verdict", std::string()) == "cannot_judge")
-      throw InputError(origin,
-                       fmt::format("this run could not be judged ({}): a study needs "
-                                   "judged runs",
-                                   j.value("cannot_judge", std::string("no reason given"))));
+    // A run that cannot be judged (as a whole or in a quantity) is a row of
+    // the study with its reason, as in a study run here: the study cannot
+    // judge what it could not (judge_study_orders), never a refused input.
     StudyRow r = row_from_json_unchecked(j, param);
     if (!(std::isfinite(r.param) && r.param > 0))
       throw InputError(origin, fmt::format("{} = {} is not a usable study parameter (finite, > 0)",
                                            to_string(param), r.param));
+    if (r.verdict != "pass" && r.verdict != "fail" && r.verdict != "cannot_judge")
+      throw InputError(origin,
+                       fmt::format("verdict \"{}\" is not pass, fail or cannot_judge", r.verdict));
+    const bool whole = whole_run_cannot_judge(r);
+    if (whole && r.reason.empty()) r.reason = "no reason given";
     for (int k = 0; k < kQuantities; ++k)
-      if (r.present[k] && !(r.away[k] >= 0 && r.full[k] >= 0))  // NaN or negative: not judged
-        throw InputError(origin, fmt::format("{} has no finite error (a run that was not judged)",
+      if (r.present[k] && !whole && r.quantity_reason[k].empty() &&
+          !(r.away[k] >= 0 && r.full[k] >= 0))  // NaN or negative, yet said to be judged
+        throw InputError(origin, fmt::format("{} has no finite error though its run was judged",
                                              kQuantityNames[k]));
     return r;
   } catch (const nlohmann::json::exception& e) {
