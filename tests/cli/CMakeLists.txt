@@ -45,3 +45,9 @@ add_test(NAME ci_set_detects COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ci_set_det
          $<TARGET_FILE:tbeam> ${PROJECT_SOURCE_DIR}/cases WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(ci_set_detects PROPERTIES LABELS "verification;long" TIMEOUT 1800
                                                ENVIRONMENT "CI=1")
+# The CalculiX walk-through of docs/external-codes.md, run as written (~6 min
+# of ccx): labels `external;long`; skipped (77) without ccx.
+add_test(NAME calculix_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_walkthrough.sh
+         $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calculix_walkthrough PROPERTIES LABELS "external;long" TIMEOUT 1800
+                                                     SKIP_RETURN_CODE 77)
