@@ -76,7 +76,9 @@ ExitCode study_exit(const verify::Study& s) {
   const ExitCode code = verify::exit_code(verify::study_verdict(s));
   if (code != ExitCode::cannot_judge) return code;
   std::cerr << "tbeam: cannot judge the study: "
-            << (s.order ? s.order->reason : std::string("a run cannot be judged")) << '\n';
+            << (s.order ? s.order->reason
+                        : std::string("a run, or a quantity of one, cannot be judged"))
+            << '\n';
   return ExitCode::cannot_judge;
 }
 

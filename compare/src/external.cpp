@@ -27,8 +27,11 @@ double lagrange4(const std::vector<double>& xs, const std::vector<double>& ys, d
     throw InputError("--fe-results", fmt::format("{}: fewer than 4 nodes at one time", what));
   if (x < xs.front() || x > xs.back())
     throw InputError("--fe-results",
-                     fmt::format("{}: x = {} m lies outside the nodes given [{}, {}] m", what, x,
-                                 xs.front(), xs.back()));
+                     fmt::format("{}: x = {} m lies outside the nodes given [{}, {}] m (the "
+                                 "window is placed at x_start + v t with the case's load.v and "
+                                 "compare.x_start: a file whose load moved at another speed, "
+                                 "or started elsewhere, does not hold it)",
+                                 what, x, xs.front(), xs.back()));
   auto it = std::upper_bound(xs.begin(), xs.end(), x);
   std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - xs.begin() - 2, 0));
   i = std::min(i, n - 4);

@@ -1,7 +1,9 @@
 // What a case can detect (sensitivity.hpp).
 #include "tbeam/compare/sensitivity.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
@@ -46,8 +48,14 @@ CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic:
     s.zero = s.value == 0.0;
     s.per_percent = change(md, L, f, base, i, kSensitivityFactor, exclude, g);
     s.at_detect = change(md, L, f, base, i, kDetectFactor, exclude, g);
+    s.margin = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < kQuantities; ++k)
-      if (gated[k] && s.at_detect[k] > g.tol[k]) s.detectable = true;
+      if (gated[k] && std::isfinite(s.at_detect[k]))
+        s.margin = std::max(s.margin, s.at_detect[k] - g.tol[k]);
+    s.detectable = s.margin > 0.0;
+    if (s.detectable && !s.zero &&
+        (out.smallest_margin < 0 || s.margin < out.inputs[out.smallest_margin].margin))
+      out.smallest_margin = static_cast<int>(out.inputs.size());
     if (!s.zero && !s.detectable) out.undetectable.push_back(s.input.name);
     out.inputs.push_back(s);
   }

@@ -12,6 +12,7 @@ cases="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 status=0
+tested=""
 printf '%-16s %-6s %10s %10s  %s\n' case input predicted measured result
 for case_file in "$cases"/ci_*.toml; do
   stem="$(basename "$case_file" .toml)"
@@ -26,6 +27,7 @@ import json, sys
 s = json.load(open(sys.argv[1]))["sensitivity"]["inputs"]
 print("\n".join(n for n, i in s.items() if i["detectable"] and not i["zero"]))' "$work/base.json")"
   while IFS= read -r input; do
+    tested="$tested$input"$'\n'
     rc=0
     "$tbeam" verify "$case_file" --set "fem.defect_input=\"$input\"" --json "$work/wrong.json" \
       >/dev/null 2>"$work/err" || rc=$?
@@ -40,5 +42,9 @@ print("%.3g %.3g" % (pred, meas))' "$work/base.json" "$work/wrong.json" "$input"
     if [ "$rc" -ne 1 ]; then verdict="NOT CAUGHT (exit $rc)"; status=1; fi
     printf '%-16s %-6s %10s %10s  %s\n' "$stem" "$input" ${row} "$verdict"
   done <<<"$inputs"
+done
+# the set's claim: every physical input is among those tested (and caught)
+for input in m J EI "k'AG" k_s c_d N F0 M0 v omega; do
+  grep -qxF "$input" <<<"$tested" || { echo "no case of the set detects $input"; status=1; }
 done
 exit "$status"

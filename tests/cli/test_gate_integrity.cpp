@@ -463,14 +463,17 @@ TEST(GateIntegrity, CollectNeedsEveryEmittedRunAndCannotJudgeAnUnjudgedOne) {
   EXPECT_EQ(missing.code, 2) << missing.out;
   EXPECT_NE(missing.err.find("run_01.json"), std::string::npos) << missing.err;
   // a run that could not be judged is a row the study cannot judge (exit 3, as
-  // converge run here gives), not a refused input
-  write(1, 0.08, R"(, "verdict": "cannot_judge", "cannot_judge": "no load")");
+  // converge run here gives), not a refused input: verify's own JSON of a run
+  // with nothing to judge (it writes h = 0 and no FE block), its value the job's
+  ASSERT_EQ(
+      run("verify " + kConstant + " --set load.F0=0 --json " + (d / fmt_name(1)).string()).code, 3);
   const auto unjudged = run("collect " + d.string());
-  EXPECT_EQ(unjudged.code, 3) << unjudged.out;
+  EXPECT_EQ(unjudged.code, 3) << unjudged.out << unjudged.err;
   EXPECT_NE(unjudged.err.find("cannot judge"), std::string::npos) << unjudged.err;
   const auto ordered = run("collect " + d.string() + " --formal-order 2");
-  EXPECT_EQ(ordered.code, 3) << ordered.out;
-  EXPECT_NE(ordered.out.find("no load"), std::string::npos) << ordered.out;
+  EXPECT_EQ(ordered.code, 3) << ordered.out << ordered.err;
+  EXPECT_NE(ordered.out.find("nothing to judge"), std::string::npos) << ordered.out;
+  EXPECT_NE(ordered.out.find("h = 0.08"), std::string::npos) << ordered.out;
   write(1, 0.08, R"(, "verdict": "maybe")");
   EXPECT_EQ(run("collect " + d.string()).code, 2);  // not a verdict verify writes
   write(1, 0.08, "");

@@ -553,6 +553,19 @@ TEST(FemInputError, TheRunIsTheRunOfTheCaseWithThatInputWrong) {
   EXPECT_EQ(largest_difference(a, b), 0.0);  // the same arithmetic: bit for bit
 }
 
+TEST(FemInputError, IdaOnTheMovingDomainRunsTheCaseWithThatInputWrong) {
+  const Model m = rail(0.1);
+  const MovingLoad L = load(300.0);
+  fem::FemOptions wrong = on_domain(window5("ida"), fem::Domain::moving);
+  wrong.defect_input = static_cast<int>(physical_input_index("k_s").value());
+  Model stiff = m;
+  stiff.ks *= fem::kDefaultDefectFactor;
+  const auto a = fem::run_moving_load(m, L, wrong);
+  const auto b = fem::run_moving_load(stiff, L, on_domain(window5("ida"), fem::Domain::moving));
+  EXPECT_GT(a.setup.layout.shift_elements, 0);
+  EXPECT_EQ(largest_difference(a, b), 0.0);
+}
+
 TEST(FemInputError, AForceWrongBy3PercentScalesTheResponseBy1_03) {
   const Model m = rail(0.1);
   const MovingLoad L = load(300.0);
@@ -560,8 +573,8 @@ TEST(FemInputError, AForceWrongBy3PercentScalesTheResponseBy1_03) {
   wrong.defect_input = static_cast<int>(physical_input_index("F0").value());
   const auto right = fem::run_moving_load(m, L, window5("newmark"));
   const auto scaled = fem::run_moving_load(m, L, wrong);
-  // The model is linear in F0: q(1.03 F0) = 1.03 q(F0), to the integrator's
-  // round-off (its tolerances are relative to the planned deflection scale).
+  // The model is linear in F0 and Newmark's step is a linear map of the
+  // load: q(1.03 F0) = 1.03 q(F0) to round-off.
   constexpr double kLinearityTolerance = 1e-9;
   for (std::size_t j = 0; j < right.points.size(); ++j)
     EXPECT_LT(std::abs(scaled.points[j].Phi - fem::kDefaultDefectFactor * right.points[j].Phi),

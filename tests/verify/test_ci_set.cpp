@@ -28,8 +28,7 @@ std::set<std::string> detected(const std::string& stem,
   const fem::FemOptions o = fem_options(rc.c);
   const compare::GateOptions g = gate_options(rc.c);
   const double h = fem::plan(rc.c.model, rc.load, o).layout.h;
-  std::vector<double> x1;
-  for (double x = o.x1_min; x <= o.x1_max + 1e-9; x += o.dx1) x1.push_back(x);
+  const std::vector<double> x1 = fem::window_points(o);  // verify's window
   const auto s = compare::case_sensitivity(rc.c.model, rc.load, rc.formulation, x1,
                                            g.exclude_elements * h, g, gated);
   std::set<std::string> out;
@@ -49,13 +48,18 @@ TEST(CiSet, TogetherTheThreeCasesDetectEveryInput) {
   for (const char* name : kPhysicalInputNames) EXPECT_TRUE(all.count(name)) << name;
 }
 
+// The set's design (the cases' headers): J and k'AG need the shear-speed case.
 TEST(CiSet, OnlyTheShearSpeedCaseDetectsJAndShearStiffness) {
   const auto fast = detected("ci_shear_speed");
   EXPECT_TRUE(fast.count("J") && fast.count("k'AG"));
-  for (const char* stem : {"ci_harmonic", "ci_axial_couple"})
-    EXPECT_FALSE(detected(stem).count("J") || detected(stem).count("k'AG")) << stem;
+  for (const char* stem : {"ci_harmonic", "ci_axial_couple"}) {
+    const auto d = detected(stem);
+    EXPECT_FALSE(d.count("J") || d.count("k'AG")) << stem;
+  }
 }
 
+// What a CalculiX deck without section forces is checked on: the seven
+// inputs ci_harmonic's header names, from Φ alone.
 TEST(CiSet, TheHarmonicCaseDetectsItsInputsOnDeflectionAlone) {
   const std::set<std::string> expected = {"m", "EI", "k_s", "c_d", "F0", "v", "omega"};
   EXPECT_EQ(detected("ci_harmonic", {true, false, false, false}), expected);

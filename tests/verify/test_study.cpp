@@ -82,6 +82,8 @@ TEST(VerifyStudy, AQuantityARunCannotJudgeIsTheOnlyOneTheStudyCannotJudge) {
   EXPECT_EQ(s.order->q[3].verdict, compare::Verdict::cannot_judge);
   EXPECT_NE(s.order->reason.find("run 2"), std::string::npos) << s.order->reason;
   EXPECT_EQ(study_verdict(s), compare::Verdict::cannot_judge);
+  // Reported without formal orders, the study is not "ok" over an unjudged quantity.
+  EXPECT_EQ(study_verdict(analyse_study(rows, StudyParameter::h)), compare::Verdict::cannot_judge);
   // A run with a whole-run reason: the study cannot judge, naming it.
   rows[1].quantity_reason[3].clear();
   rows[1].reason = "nothing to judge";

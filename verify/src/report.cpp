@@ -83,14 +83,21 @@ nlohmann::json sensitivity_json(const compare::CaseSensitivity& s) {
                       {"undetectable", s.undetectable},
                       {"inputs", nlohmann::json::object()}};
   for (const auto& i : s.inputs) {
-    nlohmann::json e = {
-        {"key", i.input.key}, {"value", i.value}, {"zero", i.zero}, {"detectable", i.detectable}};
+    nlohmann::json e = {{"key", i.input.key},
+                        {"value", i.value},
+                        {"zero", i.zero},
+                        {"detectable", i.detectable},
+                        {"margin", i.margin}};
     for (int k = 0; k < kQuantities; ++k)
       if (s.gated[k]) {
         e["per_percent"][kQuantityNames[k]] = i.per_percent[k];
         e["at_factor"][kQuantityNames[k]] = i.at_detect[k];
       }
     j["inputs"][i.input.name] = e;
+  }
+  if (s.smallest_margin >= 0) {
+    const auto& i = s.inputs[static_cast<std::size_t>(s.smallest_margin)];
+    j["smallest_margin"] = {{"input", i.input.name}, {"margin", i.margin}};
   }
   return j;
 }

@@ -195,8 +195,46 @@ void require_distinct(std::vector<double> values, const std::string& field) {
                                           format_exact(values[i])));
 }
 
+namespace {
+
+/// A verify JSON of a run not judged as a whole: its "whole_run", or (a file
+/// written before it) every quantity's reason the run's own.
+bool whole_run_unjudged_json(const nlohmann::json& j) {
+  if (j.value("verdict", std::string()) != "cannot_judge") return false;
+  if (j.contains("whole_run")) return j["whole_run"] == true;
+  const std::string reason = j.value("cannot_judge", std::string());
+  if (!j.contains("quantities") || !j["quantities"].is_object()) return true;
+  for (const auto& [name, q] : j["quantities"].items())
+    if (!q.is_object() || q.value("cannot_judge", std::string()) != reason) return false;
+  return true;
+}
+
+/// The row of a run not judged as a whole: its verdict, reason and source;
+/// its value when the JSON has a usable one, else NaN (the caller knows it
+/// from the job that ran it: a run in numerical trouble writes h = 0).
+StudyRow unjudged_row(const nlohmann::json& j, StudyParameter param) {
+  StudyRow r{};
+  r.verdict = compare::to_string(compare::Verdict::cannot_judge);
+  r.reason = j.value("cannot_judge", std::string("no reason given"));
+  r.source = j.value("source", std::string());
+  r.away.fill(std::nan(""));
+  r.full.fill(std::nan(""));
+  r.rms_fe.fill(std::nan(""));
+  r.rms_exact.fill(std::nan(""));
+  r.param = std::nan("");
+  try {
+    const double value = row_from_json_unchecked(j, param).param;
+    if (std::isfinite(value) && value > 0) r.param = value;
+  } catch (const nlohmann::json::exception&) {  // no value in the file: the job's
+  }
+  return r;
+}
+
+}  // namespace
+
 /// One study row from a verify JSON; `origin` names the file in errors.
 StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std::string& origin) {
+  if (whole_run_unjudged_json(j)) return unjudged_row(j, param);
   try {
     // A run that cannot be judged (as a whole or in a quantity) is a row of
     // the study with its reason, as in a study run here: the study cannot
@@ -208,10 +246,8 @@ StudyRow row_from_json(const nlohmann::json& j, StudyParameter param, const std:
     if (r.verdict != "pass" && r.verdict != "fail" && r.verdict != "cannot_judge")
       throw InputError(origin,
                        fmt::format("verdict \"{}\" is not pass, fail or cannot_judge", r.verdict));
-    const bool whole = whole_run_cannot_judge(r);
-    if (whole && r.reason.empty()) r.reason = "no reason given";
     for (int k = 0; k < kQuantities; ++k)
-      if (r.present[k] && !whole && r.quantity_reason[k].empty() &&
+      if (r.present[k] && r.quantity_reason[k].empty() &&
           !(r.away[k] >= 0 && r.full[k] >= 0))  // NaN or negative, yet said to be judged
         throw InputError(origin, fmt::format("{} has no finite error though its run was judged",
                                              kQuantityNames[k]));
@@ -322,8 +358,11 @@ bool whole_run_cannot_judge(const StudyRow& r) {
 
 compare::Verdict study_verdict(const Study& s) {
   if (s.order) return s.order->verdict;
+  // unjudged: a run, or a quantity of one, that could not be judged (its
+  // errors are not the study's); a run that failed the gate is a study's row
   for (const auto& r : s.rows)
-    if (whole_run_cannot_judge(r)) return compare::Verdict::cannot_judge;
+    if (r.verdict == compare::to_string(compare::Verdict::cannot_judge))
+      return compare::Verdict::cannot_judge;
   return compare::Verdict::pass;
 }
 

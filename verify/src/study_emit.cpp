@@ -63,8 +63,9 @@ int jobs_listed(const std::string& dir) {
 /// A run_NN.json of an emitted study must be one of jobs.txt's runs and hold
 /// the parameter value its run_NN.toml was emitted with (a stale result of an
 /// earlier study in the same directory would otherwise be mixed in). `got` is
-/// the value the study row read from the JSON.
-void check_belongs_to_study(const fs::path& json, StudyParameter param, double got, int listed) {
+/// the value the study row read from the JSON; NaN (a run not judged that wrote
+/// none) is set to the emitted value.
+void check_belongs_to_study(const fs::path& json, StudyParameter param, double& got, int listed) {
   if (listed < 0) return;
   const std::string stem = json.stem().string();  // run_NN
   int index = -1;
@@ -75,7 +76,11 @@ void check_belongs_to_study(const fs::path& json, StudyParameter param, double g
   const auto text = read_regular_file_if_present((json.parent_path() / (stem + ".toml")).string(),
                                                  kMaxStudyFile, "DIR");
   const auto emitted = emitted_value(text.value_or(""), param);
-  if (!emitted) return;  // not emitted by converge: nothing to compare
+  if (!emitted) return;   // not emitted by converge: nothing to compare
+  if (std::isnan(got)) {  // a run not judged, that wrote no value: the job's
+    got = *emitted;
+    return;
+  }
   // h and rtol are used as given; a dt is rounded to whole steps per sample,
   // down by less than a factor 2 (fem plan: dt = s/ceil(s/dt))
   const double tol = param == StudyParameter::dt ? 0.5 : 1e-12;
@@ -167,6 +172,10 @@ std::vector<StudyRow> collect_study(const std::string& dir, const std::vector<st
     const nlohmann::json j = parse_json_text(text, "DIR", file);
     rows.push_back(row_from_json(j, param, file));
     check_belongs_to_study(file, param, rows.back().param, listed);
+    if (std::isnan(rows.back().param))
+      throw InputError("DIR", fmt::format("{}: this run could not be judged ({}) and its {} is "
+                                          "known neither from it nor from an emitted case file",
+                                          file, rows.back().reason, to_string(param)));
   }
   // An emitted study lists its runs in jobs.txt: every one must have its result.
   require_every_result(dir, listed);

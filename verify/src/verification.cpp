@@ -10,6 +10,7 @@
 #include "tbeam/compare/options.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/physical_input.hpp"
 #include "tbeam/interop/calculix_results.hpp"
 
 namespace tbeam::verify {
@@ -163,7 +164,9 @@ void check_periods_held(const compare::ExternalHistory& h, const MovingLoad& L, 
   if (periods * T > span * (1 + 1e-6))
     throw InputError(keys::kComparePeriods,
                      fmt::format("{} load periods of {:.6g} s are asked for, the file spans "
-                                 "{:.6g} s ({:.3g} periods): allowed range [1, {}]",
+                                 "{:.6g} s ({:.3g} periods; the period is the case's "
+                                 "load.omega: a file sampled for another frequency spans "
+                                 "another number of them): allowed range [1, {}]",
                                  periods, T, span, span / T,
                                  std::max(1, static_cast<int>(std::floor(span / T * (1 + 1e-6))))));
 }
@@ -274,12 +277,42 @@ std::vector<std::string> non_default_gate(const VerifyRun& r) {
   return r.non_default;
 }
 
+/// The deliberate FE errors are tbeam's own run's and an exported deck's:
+/// another code's results are judged against the case as given, so a
+/// fem.defect* key there would be accepted and ignored (InputError naming it).
+void refuse_defects_for_results(const fem::FemOptions& o) {
+  const char* given = o.defect != fem::Defect::none ? keys::kFemDefect
+                      : o.defect_input >= 0         ? keys::kFemDefectInput
+                                                    : nullptr;
+  if (given)
+    throw InputError(given,
+                     "makes tbeam's own FE run (or an exported deck) wrong; another code's "
+                     "results are judged against the case as given: leave it out with "
+                     "--fe-results");
+}
+
+/// What a deliberately wrong run is, said in its report.
+std::vector<std::string> defect_warnings(const fem::FemOptions& o) {
+  std::vector<std::string> w;
+  if (o.defect != fem::Defect::none)
+    w.push_back(fmt::format("fem.defect = \"{}\" (test only): the FE model is deliberately wrong",
+                            fem::to_string(o.defect)));
+  if (o.defect_input >= 0)
+    w.push_back(fmt::format(
+        "fem.defect_input = \"{}\" (test only): the FE run is of the case "
+        "with {} x {:g}",
+        physical_inputs()[static_cast<std::size_t>(o.defect_input)].name,
+        physical_inputs()[static_cast<std::size_t>(o.defect_input)].name, o.defect_factor));
+  return w;
+}
+
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const std::string& fe_results = request.fe_results;
   VerifyRun r;
   r.gate = gate_options(rc.c);
   r.non_default = changed_settings(rc, !fe_results.empty());
   fem::FemOptions o = request.options ? *request.options : fem_options(rc.c);
+  if (!fe_results.empty()) refuse_defects_for_results(o);
   const auto x1 = fem::window_points(o);
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
   const auto reason = compare::reference_cannot_judge_reason(
@@ -297,6 +330,11 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
                            to_string(res.stats.integrator),
                            order > 1 ? fmt::format(", order-{} elements", order) : "",
                            res.stats.dofs, res.stats.steps, res.stats.wall_seconds);
+    // a deliberately wrong run says so wherever its source is shown (table, report, JUnit, JSON)
+    for (auto& w : defect_warnings(o)) {
+      r.source += "; " + w;
+      r.warnings.push_back(std::move(w));
+    }
     r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
                           rc.formulation);
     r.fem["transient_floor"] =
@@ -316,24 +354,32 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
 
 std::string detectability_line(const VerifyRun& r) {
   if (!r.sensitivity) return {};
+  const auto& sens = *r.sensitivity;
   std::string seen, unseen, zero;
-  for (const auto& i : r.sensitivity->inputs) {
-    if (i.zero) {
-      zero += (zero.empty() ? "" : ", ") + std::string(i.input.name);
-      continue;
-    }
-    std::string& list = i.detectable ? seen : unseen;
+  int zeros = 0;
+  for (const auto& i : sens.inputs) {
+    std::string& list = i.zero ? zero : i.detectable ? seen : unseen;
     list += (list.empty() ? "" : ", ") + std::string(i.input.name);
+    zeros += i.zero;
   }
   const double percent = (compare::kDetectFactor - 1.0) * 100.0;
-  if (unseen.empty())
-    return fmt::format("this case detects a {:g} % error of every input ({}){}", percent, seen,
-                       zero.empty() ? "" : fmt::format("; {} are 0 here", zero));
-  return fmt::format(
-      "this case detects a {:g} % error of {}; not of {} (it moves no gated "
-      "quantity past its tolerance: docs/verification.md, \"What a case can "
-      "detect\")",
-      percent, seen.empty() ? "no input" : seen, unseen);
+  std::string line =
+      unseen.empty()
+          ? fmt::format("this case detects a {:g} % error of every input ({})", percent, seen)
+          : fmt::format(
+                "this case detects a {:g} % error of {}; not of {} (it moves no gated "
+                "quantity past its tolerance: docs/verification.md, \"What a case can "
+                "detect\")",
+                percent, seen.empty() ? "no input" : seen, unseen);
+  if (sens.smallest_margin >= 0) {
+    const auto& i = sens.inputs[static_cast<std::size_t>(sens.smallest_margin)];
+    line += fmt::format(
+        "; the smallest margin, {}'s, is {:.2g}: a code whose own error is larger "
+        "may hide it",
+        i.input.name, i.margin);
+  }
+  if (zeros > 0) line += fmt::format("; {} {} 0 here", zero, zeros == 1 ? "is" : "are");
+  return line;
 }
 
 ExitCode exit_code(const VerifyRun& r) {

@@ -41,6 +41,27 @@ PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int ord
   return log;
 }
 
+/// fem.defect_input must change the run: a non-zero input, a factor other
+/// than 1; and fem.defect_factor is fem.defect_input's (InputError naming the key).
+void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o) {
+  if (o.defect_input < 0) {
+    if (o.defect_factor != kDefaultDefectFactor)
+      throw InputError(keys::kFemDefectFactor,
+                       "is the factor of fem.defect_input's error: give fem.defect_input too");
+    return;
+  }
+  const auto i = static_cast<std::size_t>(o.defect_input);
+  if (physical_input_value(md, L, i) == 0.0)
+    throw InputError(keys::kFemDefectInput,
+                     fmt::format("\"{}\" is 0 in this case: it has no relative error (allowed: "
+                                 "an input that is not 0, or \"none\")",
+                                 physical_inputs()[i].name));
+  if (o.defect_factor == 1.0)
+    throw InputError(keys::kFemDefectFactor,
+                     "1 makes no error: allowed [0.5, 2] but not 1 (or fem.defect_input = "
+                     "\"none\")");
+}
+
 /// The case with fem.defect_input wrong must still be one tbeam can run:
 /// InputError naming fem.defect_factor otherwise.
 void validate_input_error(const Model& md, const MovingLoad& L) {
@@ -59,6 +80,7 @@ void validate_input_error(const Model& md, const MovingLoad& L) {
 FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
   validate(case_model, case_load);
   check(options);
+  check_input_error(case_model, case_load, options);
   // The run is planned for the case it is built from (fem.defect_input: the case with one input
   // wrong).
   const FeCase fe = with_input_error(case_model, case_load, options);

@@ -23,8 +23,13 @@
 
 namespace tbeam::compare {
 
-/// The input error a case is asked to detect: 3 % (a plausible input slip).
-inline constexpr double kDetectFactor = 1.03;
+// The physical inputs were declared here before core/ held them: the old
+// names stay valid for code built against this header.
+using tbeam::physical_inputs;
+using tbeam::PhysicalInput;
+
+/// The input error a case is asked to detect (physical_input.hpp).
+inline constexpr double kDetectFactor = kInputErrorFactor;
 /// The change reported per unit: 1 %.
 inline constexpr double kSensitivityFactor = 1.01;
 
@@ -35,6 +40,9 @@ struct InputSensitivity {
   std::array<double, kQuantities> per_percent{};  ///< Δ_k(1.01)
   std::array<double, kQuantities> at_detect{};    ///< Δ_k(kDetectFactor)
   bool detectable = false;                        ///< Δ_k(kDetectFactor) > tol_k for a gated k
+  /// max over gated k of Δ_k(kDetectFactor) − tol_k: a code whose own error
+  /// exceeds it may hide this input's error (it can cancel the change)
+  double margin = 0.0;
 };
 
 struct CaseSensitivity {
@@ -42,6 +50,8 @@ struct CaseSensitivity {
   std::vector<std::string>
       undetectable;  ///< names of the inputs (not zero) this case cannot detect
   std::array<bool, kQuantities> gated{};
+  /// The detectable input with the smallest margin (its index in inputs; -1: none).
+  int smallest_margin = -1;
 };
 
 /// The sensitivity of the closed form (formulation `f`) on `x1` with the

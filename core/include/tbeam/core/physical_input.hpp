@@ -24,6 +24,11 @@ inline constexpr const char* kPhysicalInputNames[] = {"m", "J",  "EI", "k'AG", "
                                                       "N", "F0", "M0", "v",    "omega"};
 inline constexpr std::size_t kPhysicalInputCount = std::size(kPhysicalInputNames);
 
+/// The input error a case is asked to detect and the FE's deliberate input
+/// error's default: 3 %, a plausible slip in an input (docs/verification.md,
+/// "What a case can detect").
+inline constexpr double kInputErrorFactor = 1.03;
+
 /// One physical input: its name as people write it and the case key it comes from.
 struct PhysicalInput {
   const char* name;  ///< "m", "EI", "k'AG", …

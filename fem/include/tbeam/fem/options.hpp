@@ -104,7 +104,7 @@ inline constexpr Choice<Defect> kDefects[] = {
     {"foundation_damping_sign", Defect::foundation_damping_sign},
     {"foundation_stiffness", Defect::foundation_stiffness}};
 /// Defect::foundation_stiffness: k_s × 1.03.
-inline constexpr double kDefectStiffnessFactor = 1.03;
+inline constexpr double kDefectStiffnessFactor = kInputErrorFactor;
 
 /// fem.defect_input (test only): the physical input (physical_input.hpp) the
 /// FE run or the deck is given wrong, fem.defect_factor times its value; -1:
@@ -122,9 +122,9 @@ inline constexpr Choice<int> kDefectInputs[] = {{"none", -1},
                                                 {kPhysicalInputNames[9], 9},
                                                 {kPhysicalInputNames[10], 10}};
 static_assert(std::size(kDefectInputs) == kPhysicalInputCount + 1);
-/// fem.defect_factor's default: a 3 % slip, the error a case is asked to
-/// detect (compare/sensitivity.hpp, kDetectFactor).
-inline constexpr double kDefaultDefectFactor = 1.03;
+/// fem.defect_factor's default: the error a case is asked to detect
+/// (core/physical_input.hpp).
+inline constexpr double kDefaultDefectFactor = kInputErrorFactor;
 
 /// The case an FE run (or an exported deck) is built from: the case with
 /// fem.defect_input times fem.defect_factor (the whole run is of that case:

@@ -87,7 +87,8 @@ struct Study {
 Study analyse_study(std::vector<StudyRow> rows, StudyParameter param,
                     const std::optional<compare::OrderGateOptions>& order = {});
 /// The study's verdict: the order gate's when formal orders were given, else
-/// cannot_judge when a run cannot be judged at all, else pass (reported, not judged).
+/// cannot_judge when a run, or a quantity of one, cannot be judged, else pass
+/// (reported, not judged: a run that failed the gate is a row like any other).
 compare::Verdict study_verdict(const Study& s);
 /// True when row `r` cannot be judged at all: a whole-run reason, not one
 /// quantity's (that quantity alone then cannot be judged in the study).
