@@ -50,9 +50,11 @@ CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic:
     s.at_detect = change(md, L, f, base, i, kDetectFactor, exclude, g);
     s.margin = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < kQuantities; ++k)
-      if (gated[k] && std::isfinite(s.at_detect[k]))
+      if (gated[k] && !std::isnan(s.at_detect[k]))
         s.margin = std::max(s.margin, s.at_detect[k] - g.tol[k]);
     s.detectable = s.margin > 0.0;
+    if (s.zero || s.margin == -std::numeric_limits<double>::infinity())
+      s.margin = std::nan("");  // no error exists, or its change is not known
     if (s.detectable && !s.zero &&
         (out.smallest_margin < 0 || s.margin < out.inputs[out.smallest_margin].margin))
       out.smallest_margin = static_cast<int>(out.inputs.size());

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 
 #include "cli_run.hpp"
 
@@ -478,6 +479,48 @@ TEST(GateIntegrity, CollectNeedsEveryEmittedRunAndCannotJudgeAnUnjudgedOne) {
   EXPECT_EQ(run("collect " + d.string()).code, 2);  // not a verdict verify writes
   write(1, 0.08, "");
   EXPECT_EQ(run("collect " + d.string()).code, 0);
+}
+
+// A deliberate input error that would change nothing, or that another code's
+// results would silently ignore, is refused naming the key, on every path.
+TEST(GateIntegrity, AnInputErrorThatChangesNothingIsRefused) {
+  const std::string ci = "cases/ci_harmonic.toml";
+  expect_bad_input("verify " + ci + " --set fem.defect_input='\"N\"'", "fem.defect_input");
+  expect_bad_input("fem " + ci + " --set fem.defect_input='\"m\"' --set fem.defect_factor=1",
+                   "fem.defect_factor");
+  expect_bad_input("verify " + ci + " --set fem.defect_factor=1.5", "fem.defect_factor");
+  expect_bad_input("converge " + ci + " --h 0.3,0.15 --emit " + (scratch_dir() / "e").string() +
+                       " --set fem.defect_factor=0.9",
+                   "fem.defect_factor");
+  expect_bad_input("export calculix " + ci + " " + (scratch_dir() / "x").string() +
+                       " --set fem.defect_input='\"M0\"'",
+                   "fem.defect_input");
+  // nothing to judge is still bad input when the key is
+  expect_bad_input("verify " + kConstant + " --set load.F0=0 --set fem.defect_input='\"F0\"'",
+                   "fem.defect_input");
+}
+
+TEST(GateIntegrity, AnotherCodesResultsRefuseTheDeliberateErrors) {
+  const fs::path d = scratch_dir();
+  const std::string ci = "cases/ci_harmonic.toml", h = (d / "h.csv").string();
+  ASSERT_EQ(run("fem " + ci + " --export-history " + h + " --csv /dev/null").code, 0);
+  expect_bad_input("verify " + ci + " --fe-results " + h + " --set fem.defect_input='\"m\"'",
+                   "fem.defect_input");
+  expect_bad_input("verify " + ci + " --fe-results " + h + " --set fem.defect=foundation_stiffness",
+                   "fem.defect");
+  // export's next command judges against the case as given, even when the
+  // case file itself holds the defect
+  const fs::path wrong = d / "wrong.toml";
+  std::ifstream in(ci);
+  std::ofstream(wrong) << in.rdbuf() << "defect_input = \"m\"\ndefect_factor = 1.1\n";
+  const auto e = run("export calculix " + wrong.string() + " " + (d / "deck").string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  const auto at = e.out.find("verify: tbeam verify ");
+  ASSERT_NE(at, std::string::npos) << e.out;
+  std::string line = e.out.substr(at + 8, e.out.find('\n', at) - at - 8);
+  line.replace(line.find("--fe-results"), std::string::npos, "--fe-results " + h);
+  const auto judged = run(line.substr(std::string("tbeam ").size()));
+  EXPECT_NE(judged.code, 2) << line << "\n" << judged.err;
 }
 
 TEST(GateIntegrity, MoreKeysNamedAndHistoriesStricter) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "tbeam/compare/sensitivity.hpp"
 #include "tbeam/compare/verify.hpp"
@@ -46,6 +47,13 @@ TEST(Sensitivity, TheResponseIsLinearInTheLoad) {
   EXPECT_TRUE(of(s, "F0").detectable);
   EXPECT_TRUE(of(s, "M0").zero);  // no couple: no relative error of it exists
   EXPECT_FALSE(std::count(s.undetectable.begin(), s.undetectable.end(), "M0"));
+  // the margin: Δ − tol = 0.03 − 0.01, the largest over the gated quantities
+  EXPECT_NEAR(of(s, "F0").margin, 0.02, 1e-12);
+  EXPECT_TRUE(std::isnan(of(s, "M0").margin));  // no error of a zero input exists
+  ASSERT_GE(s.smallest_margin, 0);
+  const auto& least = s.inputs[static_cast<std::size_t>(s.smallest_margin)];
+  for (const auto& i : s.inputs)
+    if (i.detectable) EXPECT_LE(least.margin, i.margin) << i.input.name;
 }
 
 TEST(Sensitivity, DensityIsInvisibleAtOmegaZeroAndSeenAtOmega300) {

@@ -84,6 +84,9 @@ TEST(VerifyStudy, AQuantityARunCannotJudgeIsTheOnlyOneTheStudyCannotJudge) {
   EXPECT_EQ(study_verdict(s), compare::Verdict::cannot_judge);
   // Reported without formal orders, the study is not "ok" over an unjudged quantity.
   EXPECT_EQ(study_verdict(analyse_study(rows, StudyParameter::h)), compare::Verdict::cannot_judge);
+  rows[1].verdict = "fail";  // a failed run's unjudged quantity: still not judged
+  EXPECT_EQ(study_verdict(analyse_study(rows, StudyParameter::h)), compare::Verdict::cannot_judge);
+  rows[1].verdict = "cannot_judge";
   // A run with a whole-run reason: the study cannot judge, naming it.
   rows[1].quantity_reason[3].clear();
   rows[1].reason = "nothing to judge";

@@ -36,7 +36,8 @@ ResolvedCase resolve_case(Case c) {
   validate(rc.c.model, rc.load);
   // Every module's keys are range-checked now, whichever the command uses:
   // bad input is refused before any work.
-  (void)fem_options(rc.c);
+  // a deliberate input error that would change nothing, refused here for every command
+  fem::check_input_error(rc.c.model, rc.load, fem_options(rc.c));
   (void)gate_options(rc.c);
   (void)external_options(rc.c);
   return rc;

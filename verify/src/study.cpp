@@ -360,9 +360,11 @@ compare::Verdict study_verdict(const Study& s) {
   if (s.order) return s.order->verdict;
   // unjudged: a run, or a quantity of one, that could not be judged (its
   // errors are not the study's); a run that failed the gate is a study's row
-  for (const auto& r : s.rows)
-    if (r.verdict == compare::to_string(compare::Verdict::cannot_judge))
-      return compare::Verdict::cannot_judge;
+  for (const auto& r : s.rows) {
+    if (whole_run_cannot_judge(r)) return compare::Verdict::cannot_judge;
+    for (int k = 0; k < kQuantities; ++k)  // a failed run's unjudged quantities too
+      if (r.present[k] && !r.quantity_reason[k].empty()) return compare::Verdict::cannot_judge;
+  }
   return compare::Verdict::pass;
 }
 

@@ -41,8 +41,21 @@ PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int ord
   return log;
 }
 
-/// fem.defect_input must change the run: a non-zero input, a factor other
-/// than 1; and fem.defect_factor is fem.defect_input's (InputError naming the key).
+/// The case with fem.defect_input wrong must still be one tbeam can run:
+/// InputError naming fem.defect_factor otherwise.
+void validate_input_error(const Model& md, const MovingLoad& L) {
+  try {
+    validate(md, L);
+  } catch (const InputError& e) {
+    throw InputError(keys::kFemDefectFactor,
+                     fmt::format("the case with fem.defect_input wrong is not one tbeam can run "
+                                 "({})",
+                                 e.what()));
+  }
+}
+
+}  // namespace
+
 void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o) {
   if (o.defect_input < 0) {
     if (o.defect_factor != kDefaultDefectFactor)
@@ -61,21 +74,6 @@ void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o
                      "1 makes no error: allowed [0.5, 2] but not 1 (or fem.defect_input = "
                      "\"none\")");
 }
-
-/// The case with fem.defect_input wrong must still be one tbeam can run:
-/// InputError naming fem.defect_factor otherwise.
-void validate_input_error(const Model& md, const MovingLoad& L) {
-  try {
-    validate(md, L);
-  } catch (const InputError& e) {
-    throw InputError(keys::kFemDefectFactor,
-                     fmt::format("the case with fem.defect_input wrong is not one tbeam can run "
-                                 "({})",
-                                 e.what()));
-  }
-}
-
-}  // namespace
 
 FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
   validate(case_model, case_load);

@@ -41,7 +41,8 @@ struct InputSensitivity {
   std::array<double, kQuantities> at_detect{};    ///< Δ_k(kDetectFactor)
   bool detectable = false;                        ///< Δ_k(kDetectFactor) > tol_k for a gated k
   /// max over gated k of Δ_k(kDetectFactor) − tol_k: a code whose own error
-  /// exceeds it may hide this input's error (it can cancel the change)
+  /// exceeds it may hide this input's error (it can cancel the change); NaN
+  /// for a zero input or a change not known (the perturbed case singular)
   double margin = 0.0;
 };
 

@@ -114,6 +114,11 @@ FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& opti
 
 PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
 
+/// fem.defect_input must change the run: an input that is not 0, a factor
+/// other than 1; fem.defect_factor needs fem.defect_input (InputError naming
+/// the key). plan() checks it; so does resolving a case, for every command.
+void check_input_error(const Model& model, const MovingLoad& load, const FemOptions& options);
+
 /// Moving-frame wave numbers p (roots of the PDE's symbol) used to size the run.
 std::vector<std::complex<double>> pde_wave_numbers(const Model& model, const MovingLoad& load);
 
