@@ -511,7 +511,7 @@ TEST(GateIntegrity, AnotherCodesResultsRefuseTheDeliberateErrors) {
   // export's next command judges against the case as given, even when the
   // case file itself holds the defect
   const fs::path wrong = d / "wrong.toml";
-  std::ifstream in(ci);
+  std::ifstream in(fs::path(TBEAM_SOURCE_DIR) / ci);
   std::ofstream(wrong) << in.rdbuf() << "defect_input = \"m\"\ndefect_factor = 1.1\n";
   const auto e = run("export calculix " + wrong.string() + " " + (d / "deck").string());
   ASSERT_EQ(e.code, 0) << e.err;

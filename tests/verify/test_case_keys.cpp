@@ -122,8 +122,11 @@ TEST(CaseKeys, EveryModuleKeyRefusesAValueOutsideItsRangeNamingIt) {
   for (const auto& k : verify::module_keys()) {
     if (k.kind == OptionKind::choice) {
       EXPECT_EQ(field_of_error({k.key + "=\"no_such_choice\""}), k.key);
+      // every name accepted (N and M0 made non-zero: fem.defect_input refuses
+      // an input that is 0, which has no relative error)
       for (const auto& name : k.choices)
-        EXPECT_EQ(field_of_error({k.key + "=\"" + name + "\""}), "") << k.key << " = " << name;
+        EXPECT_EQ(field_of_error({k.key + "=\"" + name + "\"", "beam.N=1e5", "load.M0=100"}), "")
+            << k.key << " = " << name;
       continue;
     }
     if (k.kind == OptionKind::text) {  // a list of names (compare.quantities)
