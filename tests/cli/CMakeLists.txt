@@ -51,3 +51,9 @@ add_test(NAME calculix_walkthrough COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calc
          $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calculix_walkthrough PROPERTIES LABELS "external;long" TIMEOUT 1800
                                                      SKIP_RETURN_CODE 77)
+# A deck defect (the load one increment late) that passes verify run by run and
+# fails the order study: labels `external;long`; skipped (77) without ccx.
+add_test(NAME calculix_order_defect COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_order_defect.sh
+         $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calculix_order_defect PROPERTIES LABELS "external;long" TIMEOUT 5400
+                                                      SKIP_RETURN_CODE 77)
