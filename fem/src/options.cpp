@@ -113,10 +113,12 @@ OptionTable<FemOptions> make_table() {
            "test only: a deliberate FE error that the gate must catch");
   t.choice(keys::kFemDefectInput, &O::defect_input, kDefectInputs,
            "test only: the physical input the FE run (or the exported deck) is given "
-           "fem.defect_factor times too large, the rest of the case unchanged (EI through E, "
-           "k'AG through k'; docs/verification.md, \"What a case can detect\")");
+           "fem.defect_factor times its value, the rest of the case unchanged (EI through E, "
+           "k'AG through k'; an input that is 0 is refused; docs/verification.md, \"What a "
+           "case can detect\")");
   t.number(keys::kFemDefectFactor, &O::defect_factor, Interval::closed(0.5, 2.0), "",
-           "test only: the factor of fem.defect_input's error");
+           "test only: the factor of fem.defect_input's error (not 1; only with "
+           "fem.defect_input)");
   return t;
 }
 
