@@ -12,22 +12,10 @@ namespace tbeam::cli {
 
 namespace {
 
-/// The --set words for the commands that judge the deck's results: the
-/// case's own settings, without the fem.defect* keys (the deck's deliberate
-/// error; its results are judged against the case as given), and undoing one
-/// the case file itself sets.
-std::string judging_sets(const std::vector<std::string>& sets, const ResolvedCase& rc) {
+/// " --set A --set B" for the commands that judge the deck's results.
+std::string judging_words(const ResolvedCase& rc, const std::vector<std::string>& sets) {
   std::string out;
-  for (const auto& set : sets)
-    if (set.rfind("fem.defect", 0) != 0) out += " --set " + verify::shell_word(set);
-  const fem::FemOptions o = verify::fem_options(rc.c);
-  if (o.defect != fem::Defect::none)
-    out += " --set " + verify::shell_word(std::string(keys::kFemDefect) + "=\"none\"");
-  if (o.defect_input >= 0)
-    out += " --set " + verify::shell_word(std::string(keys::kFemDefectInput) + "=\"none\"");
-  if (o.defect_input >= 0 && o.defect_factor != fem::kDefaultDefectFactor)
-    out += " --set " + verify::shell_word(
-                           fmt::format("{}={}", keys::kFemDefectFactor, fem::kDefaultDefectFactor));
+  for (const auto& set : verify::judging_sets(rc, sets)) out += " --set " + verify::shell_word(set);
   return out;
 }
 
@@ -48,7 +36,7 @@ int export_calculix_study(const CaseArgs& a, const ResolvedCase& rc, const std::
                values.param == verify::StudyParameter::h ? r.setup_h : r.dt, r.deck.beam_nodes,
                r.deck.increments, r.dt, r.deck.predicted_seconds);
   }
-  const std::string sets = judging_sets(a.sets, rc);
+  const std::string sets = judging_words(rc, a.sets);
   const std::string where = std::filesystem::path(e.study_path).parent_path().string();
   fmt::print("  and {} (the study file)\nccx:    ~{:.0f} s predicted for all {} runs\n",
              e.study_path, e.predicted_seconds, e.runs.size());
@@ -82,7 +70,7 @@ int cmd_export_calculix(const CaseArgs& a, const std::string& dir, const std::st
       "ccx:    ~{:.0f} s predicted (measured {:g} s per beam node and increment, ccx "
       "2.20, one core)\n",
       e.deck.predicted_seconds, interop::kCalculixSecondsPerNodeIncrement);
-  const std::string sets = judging_sets(a.sets, rc);
+  const std::string sets = judging_words(rc, a.sets);
   fmt::print("run:    cd {} && ccx -i {}\nverify: tbeam verify {}{} --fe-results {}\n",
              verify::shell_word(e.dir), verify::shell_word(name), verify::shell_word(a.case_path),
              sets, verify::shell_word(e.results_path));

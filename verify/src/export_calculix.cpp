@@ -104,4 +104,17 @@ CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
   return e;
 }
 
+std::vector<std::string> judging_sets(const ResolvedCase& rc,
+                                      const std::vector<std::string>& sets) {
+  std::vector<std::string> out;
+  for (const auto& set : sets)
+    if (set.rfind("fem.defect", 0) != 0) out.push_back(set);
+  const fem::FemOptions o = fem_options(rc.c);
+  if (o.defect != fem::Defect::none) out.push_back(std::string(keys::kFemDefect) + "=\"none\"");
+  if (o.defect_input >= 0) out.push_back(std::string(keys::kFemDefectInput) + "=\"none\"");
+  if (o.defect_input >= 0 && o.defect_factor != fem::kDefaultDefectFactor)
+    out.push_back(fmt::format("{}={}", keys::kFemDefectFactor, fem::kDefaultDefectFactor));
+  return out;
+}
+
 }  // namespace tbeam::verify

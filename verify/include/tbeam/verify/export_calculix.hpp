@@ -44,4 +44,10 @@ CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
 /// The plan and refusals alone (nothing written): the deck's setup.
 fem::FemSetup plan_calculix(const ResolvedCase& rc, const fem::FemOptions& options);
 
+/// The --set assignments for the commands that judge the deck's results: the
+/// export's `sets` without the fem.defect* keys (the deck's deliberate error:
+/// its results are judged against the case as given), plus those undoing a
+/// defect the case file of `rc` itself holds.
+std::vector<std::string> judging_sets(const ResolvedCase& rc, const std::vector<std::string>& sets);
+
 }  // namespace tbeam::verify
