@@ -41,7 +41,7 @@ void integrate_ida(IdaSolver& solver, FeBeam& beam, const std::vector<double>& o
             std::copy(ypt, ypt + yp.size(), yp.begin());
           }
         },
-        step);
+        step, [&] { return observe.done(); });
     stats.steps += st.steps;
     stats.residual_evals += st.residual_evals;
     stats.jacobian_evals += st.jacobian_evals;
@@ -49,7 +49,7 @@ void integrate_ida(IdaSolver& solver, FeBeam& beam, const std::vector<double>& o
     stats.nonlinear_iters += st.nonlinear_iters;
     stats.nonlinear_conv_fails += st.nonlinear_conv_fails;
     stats.error_test_fails += st.error_test_fails;
-    if (!shifts) break;
+    if (!shifts || observe.done()) break;
     step = st.last_step;
     t0 = segment.back();
     shift_if_due(beam, t0, due, {y.data(), y.data() + n, yp.data(), yp.data() + n});

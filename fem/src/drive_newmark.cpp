@@ -13,7 +13,8 @@ void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
                                [&](double t, Vector& out) { beam.load_vector(t - late, out); },
                                [&](double t, Vector& u, Vector& v, Vector& a) {
                                  return shift_if_due(beam, t, due, {u.data(), v.data(), a.data()});
-                               }};
+                               },
+                               [&](double) { return observe.done(); }};
   const auto st = integrate_newmark(
       problem, {s.dt, outputs.back(), o.rho_inf}, outputs,
       [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);

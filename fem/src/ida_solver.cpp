@@ -215,7 +215,7 @@ IdaSolver::~IdaSolver() = default;
 
 IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
                           const std::vector<double>& outputs, const Observer& observer,
-                          double init_step) {
+                          double init_step, const std::function<bool()>& stop) {
   Impl& s = *impl_;
   void* mem = s.mem.get();
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(s.y.get()));
@@ -255,6 +255,7 @@ IdaStats IdaSolver::solve(double t0, const std::vector<double>& y0, const std::v
                       flag_name, t, tout, s.last_message));
     }
     observer(t, N_VGetArrayPointer(s.y.get()), N_VGetArrayPointer(s.yp.get()));
+    if (stop && stop()) break;
   }
   IdaStats st;
   check(IDAGetNumSteps(mem, &st.steps), "IDAGetNumSteps");

@@ -66,6 +66,7 @@ FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, 
   res.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   res.points = observe.steady_state();
+  res.steady = observe.stop();
   check_result(res, L);
   return res;
 }

@@ -160,6 +160,7 @@ NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptio
       ++st.load_evals;
     }
     if (progress && k % progress_every == 0) progress(t);
+    if (problem.stop && problem.stop(t)) break;
   }
   return st;
 }

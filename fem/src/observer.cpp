@@ -15,12 +15,32 @@ Observer::Observer(const Model& md, const MovingLoad& L, const FemOptions& o, co
       x1_(window_points(o)),
       fit_(x1_.size(), L.omega),
       u_(beam.dofs()),
-      filter_(wave_filter(o.wave_filter * s.layout.h)) {}
+      filter_(wave_filter(o.wave_filter * s.layout.h)),
+      monitor_(s, x1_, L.omega) {}
 
 void Observer::operator()(double t, const double* u) {
+  if (done_) return;
+  const SteadyMonitor::Role role = monitor_.role(t);
+  const bool histories = !o_.history_x.empty() || !o_.history_x1.empty();
+  if (role == SteadyMonitor::Role::none && !histories) return;
   std::copy(u, u + beam_.dofs(), u_.data());
   record_histories(t);
-  if (t < s_.t_sample - 1e-9 * s_.dt) return;
+  if (role == SteadyMonitor::Role::check) check_sample(t);
+  if (role == SteadyMonitor::Role::final) final_sample(t);
+}
+
+void Observer::check_sample(double t) {
+  const double xl = beam_.load_position(t);
+  const auto& points = monitor_.points();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    double q[4] = {0, 0, 0, 0};
+    window_quantities(points[i], xl, q);
+    monitor_.add_check(t, i, q);
+  }
+  monitor_.end_check_sample(t);
+}
+
+void Observer::final_sample(double t) {
   const double xl = beam_.load_position(t);
   if (o_.export_history) export_nodes(t, xl);
   for (std::size_t j = 0; j < x1_.size(); ++j) {
@@ -28,6 +48,7 @@ void Observer::operator()(double t, const double* u) {
     window_quantities(j, xl, q);
     fit_.add(t, j, q);
   }
+  done_ = monitor_.end_final_sample();
 }
 
 void Observer::window_quantities(std::size_t j, double xl, double* q) const {

@@ -1,6 +1,7 @@
 // fem/src/observer.hpp — what the integrators call at each output time: the
-// histories, the exported nodal history, and the moving-frame least-squares fit
-// of Φ, Ψ, M, V over whole load periods (moving_load.hpp; docs/fem.md,
+// histories, the exported nodal history, the checks of the stop on evidence
+// (steady_monitor.hpp), and the moving-frame least-squares fit of Φ, Ψ, M, V
+// over whole load periods of the final window (moving_load.hpp; docs/fem.md,
 // "Steady state and the wave filter").
 #pragma once
 
@@ -9,6 +10,7 @@
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/period_fit.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "steady_monitor.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 namespace tbeam::fem {
@@ -24,12 +26,19 @@ class Observer {
   /// The fitted Φ, Ψ, M, V at each window point.
   std::vector<SteadyPoint> steady_state() const;
 
+  /// The final window is complete: the run may stop (the stop on evidence).
+  bool done() const { return done_; }
+  /// How the run ended.
+  SteadyStop stop() const { return monitor_.result(); }
+
  private:
   /// Φ, Ψ, M, V at x from the nodal vector.
   void quantities(double x, double* q) const;
   /// Φ, Ψ, M, V at window point j, filtered (fem.wave_filter) off the load.
   void window_quantities(std::size_t j, double xl, double* q) const;
   void record_histories(double t);
+  void check_sample(double t);
+  void final_sample(double t);
   void export_nodes(double t, double xl);
 
   const Model& md_;
@@ -41,6 +50,8 @@ class Observer {
   PeriodFit<4> fit_;
   Vector u_;
   WaveFilter filter_;
+  SteadyMonitor monitor_;
+  bool done_ = false;
 };
 
 }  // namespace tbeam::fem

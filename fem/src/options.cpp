@@ -119,6 +119,17 @@ OptionTable<FemOptions> make_table() {
   t.number(keys::kFemDefectFactor, &O::defect_factor, Interval::closed(0.5, 2.0), "",
            "test only: the factor of fem.defect_input's error (not 1; only with "
            "fem.defect_input)");
+  t.choice(keys::kFemStop, &O::stop, kStopRules,
+           "when the run ends: \"evidence\" checks the moving window as the load travels and "
+           "ends one fitted window after the transient left is bounded below fem.steady_tol; "
+           "\"planned\" runs the planned travel (the bound either way); \"auto\": evidence, "
+           "planned when fem.travel or histories are given and in convergence studies of "
+           "tbeam's own runs (docs/fem.md, \"Stop on evidence\")");
+  t.number(keys::kFemSteadyTol, &O::steady_tol, Interval::closed(1e-8, 0.1), "",
+           fmt::format("the stop on evidence: the bound on the start-up transient left in Phi and "
+                       "Psi, relative to their largest value over the window (M, V: {} x)",
+                       num(kForceSteadyFactor)),
+           "1e-4; in verify a hundredth of the smallest tolerance gated");
   return t;
 }
 

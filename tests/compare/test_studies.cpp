@@ -18,6 +18,7 @@ TEST(Study, ElementSizeConvergence) {
   for (double hi : h) {
     fem::FemOptions o;
     o.integrator = fem::Integrator::newmark;
+    o.stop = fem::StopRule::planned;  // as converge runs them: the finest error above the transient
     o.h = hi;
     const auto r = fem::run_moving_load(m, L, o);
     const auto v = verify(m, L, from_fem(r), r.setup.layout.h, GateOptions{});

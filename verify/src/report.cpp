@@ -272,6 +272,30 @@ std::string steady_lines(const VerifyRun& r) {
   return out;
 }
 
+/// "  stop: …": where tbeam's FE run ended and the evidence (docs/fem.md,
+/// "Stop on evidence"); empty for another code's results.
+std::string stop_line(const nlohmann::json& fem) {
+  if (!fem.is_object() || !fem.contains("stop")) return {};
+  const auto& st = fem["stop"];
+  const auto number = [](const nlohmann::json& x) {
+    return x.is_number() ? fmt::format("{:.2g}", x.get<double>()) : std::string("-");
+  };
+  const auto& b = st["bound"];
+  const std::string bounds = fmt::format("Phi {}, Psi {}, M {}, V {}", number(b["Phi"]),
+                                         number(b["Psi"]), number(b["M"]), number(b["V"]));
+  const double planned = st["planned_travel"].get<double>();
+  if (st["on_evidence"].get<bool>())
+    return fmt::format("  stop: on evidence after {:.4g} m of the planned {:.4g} m (the transient "
+                       "left is below {}; fem.steady_tol {:g})\n",
+                       st["travel"].get<double>(), planned, bounds,
+                       st["steady_tol"].get<double>());
+  if (st["rule"] == "planned")
+    return fmt::format("  stop: at the planned end, {:.4g} m of travel\n", planned);
+  return fmt::format("  stop: at the planned end, {:.4g} m of travel: none of {} checks passed "
+                     "(the last bounds {}; fem.steady_tol {:g})\n",
+                     planned, st["checks"].get<int>(), bounds, st["steady_tol"].get<double>());
+}
+
 }  // namespace
 
 std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
@@ -282,6 +306,7 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
   };
   say("tbeam verify — case '{}' ({})\n", rc.c.name, rc.c.source);
   say("  FE: {}\n", r.source);
+  out += stop_line(r.fem);
   if (r.fem.is_object() && r.fem.contains("reading_notes"))
     for (const auto& note : r.fem["reading_notes"]) say("  NOTE: {}\n", note.get<std::string>());
   say("  closed form: {} (reference) and {}; v = {} m/s, omega = {:.6g} rad/s\n",

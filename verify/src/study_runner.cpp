@@ -91,6 +91,9 @@ fem::FemOptions study_run_options(fem::FemOptions o, StudyParameter param, doubl
       break;
   }
   if (const auto integrator = study_integrator(param)) o.integrator = *integrator;
+  // The study's finest error must stay above the start-up transient: the
+  // planned travel (docs/fem.md, "Stop on evidence").
+  if (o.stop == fem::StopRule::automatic) o.stop = fem::StopRule::planned;
   return o;
 }
 

@@ -107,11 +107,14 @@ void check_same(double given, double in_case, const char* what, const std::strin
                                  info_path, what, given, in_case));
 }
 
-/// The start-up transient the planned travel leaves, relative to max|Φ|: the
+/// The start-up transient the run leaves, relative to max|Φ|: on evidence,
+/// the bound its last check measured on Φ; at the planned end, the
 /// deflection scale decayed by exp(−c_d/(2m) t_sample) (fem.travel's rule,
 /// docs/verification.md, "Order verification"). An error below it may be the
 /// transient's, not the discretisation's.
-double transient_floor(const Model& md, const fem::FemSetup& s, const compare::Series& reference) {
+double transient_floor(const Model& md, const fem::FemResult& r, const compare::Series& reference) {
+  if (r.steady.on_evidence) return r.steady.bound[0];
+  const fem::FemSetup& s = r.setup;
   double peak = 0.0;
   for (const auto& z : reference.q[0]) peak = std::max(peak, std::abs(z));
   const double level = std::exp(-md.cd / (2.0 * md.m) * s.t_sample);
@@ -306,6 +309,25 @@ std::vector<std::string> defect_warnings(const fem::FemOptions& o) {
   return w;
 }
 
+namespace {
+
+/// fem.steady_tol's default under a gate, as a share of the smallest
+/// tolerance gated: the transient tbeam's own run may leave stays below its
+/// discretisation error at the defaults (~1e-4 of max|Φ| against the default
+/// 1e-2; docs/fem.md, "Stop on evidence"), so the arbiter's errors are its
+/// mesh's and step's.
+constexpr double kSteadyShareOfTolerance = 0.01;
+
+/// fem.steady_tol's default under the gate `g`, within the key's range.
+double steady_tol_for(const compare::GateOptions& g) {
+  double tol = 1.0;
+  for (std::size_t k = 0; k < g.tol.size(); ++k)
+    if (g.judged[k]) tol = std::min(tol, g.tol[k]);
+  return std::clamp(kSteadyShareOfTolerance * tol, 1e-8, 0.1);
+}
+
+}  // namespace
+
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const std::string& fe_results = request.fe_results;
   VerifyRun r;
@@ -313,6 +335,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   r.non_default = changed_settings(rc, !fe_results.empty());
   fem::FemOptions o = request.options ? *request.options : fem_options(rc.c);
   if (!fe_results.empty()) refuse_defects_for_results(o);
+  if (std::isnan(o.steady_tol)) o.steady_tol = steady_tol_for(r.gate);
   const auto x1 = fem::window_points(o);
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
   const auto reason = compare::reference_cannot_judge_reason(
@@ -338,7 +361,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
     r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
                           rc.formulation);
     r.fem["transient_floor"] =
-        transient_floor(rc.c.model, res.setup, compare::reference_series(r.v));
+        transient_floor(rc.c.model, res, compare::reference_series(r.v));
   } else {
     judge_external(rc, o, x1, fe_results, r);
   }

@@ -132,6 +132,7 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   s.dt = grid.dt;
   s.t_sample = grid.t_sample;
   s.t_end = grid.t_end;
+  s.travel_speed = L.v;
   BeamLayout& b = s.layout;
   b.h = h;
   b.element_order = order;
@@ -148,6 +149,12 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   b.coarse_factor = graded.factor;
   b.coarse_length = graded.length;
   b.length = elements * h;
+  // When the run ends: on evidence of its checks, or at the planned end (the bound).
+  s.stop = take(stop_rule(o, md, samples), log);
+  if (s.stop == StopRule::evidence) {
+    s.checks = take(steady_checks(o, md, L, c, samples, grid, b.ramp), log);
+    if (s.checks.starts.empty()) s.stop = StopRule::planned;
+  }
   check_size_and_work(o, elements, length, b, s.t_end, s.dt);
   s.work = planned_work(s, o.integrator);
   log.append(long_run_warning(s.work, o.integrator, order));

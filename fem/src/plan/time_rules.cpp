@@ -124,6 +124,65 @@ double ramp_time(const FemOptions& o, double t_travel) {
   return std::isnan(o.ramp) ? std::max(0.25 * t_travel, 1e-9) : o.ramp;
 }
 
+Decided<StopRule> stop_rule(const FemOptions& o, const Model& md, const Sampling& s) {
+  const bool histories = !o.history_x.empty() || !o.history_x1.empty();
+  if (o.stop == StopRule::evidence && histories)
+    throw InputError(keys::kFemStop,
+                     "\"evidence\" ends the run early, and the histories asked for would end "
+                     "with it: allowed with histories: \"planned\" or \"auto\"");
+  if (o.stop == StopRule::planned) return {StopRule::planned, {}};
+  if (o.stop == StopRule::automatic && (!std::isnan(o.travel) || histories)) {
+    Decided<StopRule> d{StopRule::planned, {}};
+    d.log.note(keys::kFemStop,
+               fmt::format("fem.stop = \"planned\" (auto): {} given", histories ? "histories"
+                                                                                 : "fem.travel"));
+    return d;
+  }
+  Decided<StopRule> d{StopRule::evidence, {}};
+  if (!(md.cd > 0) || !(s.sample_dt > 0)) {
+    d.value = StopRule::planned;
+    d.log.note(keys::kFemStop,
+               !(md.cd > 0) ? "fem.stop = \"planned\": an undamped transient gives no decay "
+                              "to judge it by"
+                            : "fem.stop = \"planned\": a load at rest with omega = 0 has no "
+                              "windows to compare");
+  }
+  return d;
+}
+
+Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
+                                    const Scales& c, const Sampling& s, const TimeGrid& g,
+                                    double ramp) {
+  Decided<SteadyChecks> d;
+  SteadyChecks& k = d.value;
+  k.tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
+  k.window = s.samples * s.sample_dt;
+  k.decay_rate = md.cd / (2 * md.m) * md.m / (md.m + md.J * c.pmax * c.pmax);
+  const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
+  const double first = std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
+  const double last = g.t_sample - 2 * k.window;  // a check and its final window before the plan's
+  double spacing = std::max(lag / kChecksPerLag, 2 * k.window);
+  spacing = std::max(spacing, (last - first) / kMaxSteadyChecks);
+  for (double t = first; t <= last * (1 + 1e-12); t += spacing)
+    k.starts.push_back(std::ceil(t / g.dt - 1e-9) * g.dt);
+  while (!k.starts.empty() && k.starts.back() > last + 1e-9 * g.dt) k.starts.pop_back();
+  k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
+  if (static_cast<int>(k.starts.size()) <= k.lag) {
+    k.starts.clear();
+    d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
+    return d;
+  }
+  d.log.note(keys::kFemStop,
+             fmt::format("fem.stop = \"evidence\"{}: {} checks of the window every {:.4g} s "
+                         "from {:.4g} s, each against the one {:.4g} s before (the transient "
+                         "falls by >= {:g} at {:.4g} 1/s); stop when what is left is below "
+                         "fem.steady_tol = {:g}",
+                         o.stop == StopRule::automatic ? " (auto)" : "", k.starts.size(), spacing,
+                         k.starts.front(), k.lag * spacing, std::exp(k.decay_rate * k.lag * spacing), k.decay_rate,
+                         k.tol));
+  return d;
+}
+
 std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
   const int nsamples = o.periods * s.samples_per_period;
   std::vector<double> outputs;
@@ -134,6 +193,9 @@ std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
     for (long k = stride; static_cast<double>(k) * s.dt < s.t_sample - 1e-9 * s.dt; k += stride)
       outputs.push_back(static_cast<double>(k) * s.dt);
   }
+  // The stop on evidence's checks, each a window and the final window after it.
+  for (double t0 : s.checks.starts)
+    for (int k = 0; k < 2 * nsamples; ++k) outputs.push_back(t0 + k * s.sample_dt);
   for (int k = 0; k < nsamples; ++k) {
     // On the Newmark grid when dt ≤ sample_dt (the plan makes t_sample and
     // sample_dt whole numbers of steps); interpolated by Newmark otherwise.

@@ -58,6 +58,20 @@ Decided<TimeGrid> time_grid(const FemOptions& o, double dt, double t_travel, con
 /// The load's ramp [s]: fem.ramp, or a quarter of the travel.
 double ramp_time(const FemOptions& o, double t_travel);
 
+/// fem.stop resolved: "auto" is evidence unless fem.travel or histories are
+/// given; evidence needs a damped foundation and a moving or oscillating
+/// load (noted when it falls back to the planned end).
+Decided<StopRule> stop_rule(const FemOptions& o, const Model& md, const Sampling& s);
+
+/// The checks of the stop on evidence, from the ramp's end (and the rear
+/// window edge's entry) to the planned final window, kChecksPerLag per lag
+/// ln(1/kSteadyLagDecay)/σ and at least two windows apart; σ = c_d/(2m)
+/// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
+/// dashpot acts on (noted). Empty when fewer than lag + 1 checks fit.
+Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
+                                    const Scales& c, const Sampling& s, const TimeGrid& g,
+                                    double ramp);
+
 /// The run's output times: the samples, and the whole run on the travel's step
 /// grid when histories are asked for.
 std::vector<double> output_times(const FemOptions& o, const FemSetup& s);

@@ -80,10 +80,11 @@ class IdaSolver {
   /// the time reached and IDA's flag. May be called again: each call starts
   /// afresh (IDAReInit) with the same callbacks and options; the statistics
   /// returned are those of that call. `init_step` > 0 replaces the options'
-  /// first step for this call (a restart that knows its step size).
+  /// first step for this call (a restart that knows its step size). `stop`,
+  /// if given, is asked after each output: true ends the call there.
   IdaStats solve(double t0, const std::vector<double>& y0, const std::vector<double>& yp0,
                  const std::vector<double>& outputs, const Observer& observer,
-                 double init_step = 0.0);
+                 double init_step = 0.0, const std::function<bool()>& stop = {});
 
   struct Impl;
 

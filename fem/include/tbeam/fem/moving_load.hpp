@@ -13,6 +13,7 @@
 
 #include <array>
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,20 @@ struct FemStats {
   double wall_seconds = 0.0;
 };
 
+/// How the run ended (docs/fem.md, "Stop on evidence").
+struct SteadyStop {
+  bool on_evidence = false;   ///< after a check that passed; false: at the planned end
+  double window_start = 0.0;  ///< the fitted window's start [s]
+  int checks = 0;             ///< checks judged
+  /// What the last check judged bounds the transient left by, per quantity
+  /// (Φ, Ψ, M, V), relative to its largest value over the checked points; NaN:
+  /// no check judged.
+  std::array<double, 4> bound{};
+  double bound_time = std::numeric_limits<double>::quiet_NaN();  ///< that check's start [s]
+  /// Every check judged: its start [s] and its bounds (Φ, Ψ, M, V).
+  std::vector<std::array<double, 5>> judged;
+};
+
 struct History {
   std::vector<std::array<double, 4>> nodes;  ///< export_history: rows (t, x, w, θ)
   std::vector<double> t;
@@ -51,6 +66,7 @@ struct FemResult {
   FemSetup setup;
   std::vector<SteadyPoint> points;
   FemStats stats;
+  SteadyStop steady;
   History history;
 };
 

@@ -49,6 +49,9 @@ struct NewmarkProblem {
   /// the new indexing.
   std::function<bool(double, Eigen::VectorXd&, Eigen::VectorXd&, Eigen::VectorXd&)> after_step =
       nullptr;
+  /// Optional, after each step, its outputs and after_step: stop(t) true ends
+  /// the integration at t (before t_end).
+  std::function<bool(double)> stop = nullptr;
 };
 
 struct NewmarkOptions {

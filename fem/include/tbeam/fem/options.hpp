@@ -40,6 +40,8 @@ inline constexpr const char* kFemElementOrder = "fem.element_order";
 inline constexpr const char* kFemDefect = "fem.defect";
 inline constexpr const char* kFemDefectInput = "fem.defect_input";
 inline constexpr const char* kFemDefectFactor = "fem.defect_factor";
+inline constexpr const char* kFemStop = "fem.stop";
+inline constexpr const char* kFemSteadyTol = "fem.steady_tol";
 /// The keys that only one integrator reads: given under fem.integrator =
 /// "auto", they choose it (verify/resolved_case.cpp).
 inline constexpr const char* kIdaOnlyKeys[] = {kFemRtol, kFemAtol, kFemIdaLinearSolver};
@@ -72,6 +74,17 @@ inline constexpr Choice<IdaLinearSolver> kIdaLinearSolvers[] = {
 enum class Domain { automatic, moving, fixed };
 inline constexpr Choice<Domain> kDomains[] = {
     {"auto", Domain::automatic}, {"moving", Domain::moving}, {"fixed", Domain::fixed}};
+
+/// When the run ends: `evidence` checks the moving window while the load
+/// travels and ends one fitted window after the transient left in it is
+/// bounded below fem.steady_tol (docs/fem.md, "Stop on evidence"); `planned`
+/// runs the planned travel; `auto` is `evidence` unless fem.travel or
+/// histories are given, or a convergence study of tbeam's own runs it.
+/// The planned travel is the bound either way.
+enum class StopRule { automatic, evidence, planned };
+inline constexpr Choice<StopRule> kStopRules[] = {{"auto", StopRule::automatic},
+                                                  {"evidence", StopRule::evidence},
+                                                  {"planned", StopRule::planned}};
 
 /// Test only: `linear_load_split` distributes the force linearly onto the
 /// deflection DOFs; `load_at_rear_node` applies the whole force (and couple)
@@ -148,6 +161,9 @@ inline const char* to_string(IdaLinearSolver x) {
 inline const char* to_string(Domain x) {
   return choice_name(kDomains, x);
 }
+inline const char* to_string(StopRule x) {
+  return choice_name(kStopRules, x);
+}
 inline const char* to_string(Defect x) {
   return choice_name(kDefects, x);
 }
@@ -191,6 +207,12 @@ struct FemOptions {
   Defect defect = Defect::none;
   int defect_input = -1;  ///< an index of physical_inputs(); -1: none
   double defect_factor = kDefaultDefectFactor;
+  StopRule stop = StopRule::automatic;
+  /// The stop on evidence: the bound on the transient left in Φ and Ψ,
+  /// relative to their largest value over the checked points (M and V:
+  /// kForceSteadyFactor times it); NaN: kDefaultSteadyTol, or in verify a
+  /// hundredth of the smallest tolerance gated.
+  double steady_tol = kAuto;
 
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded

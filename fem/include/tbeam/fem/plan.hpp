@@ -35,6 +35,28 @@ inline constexpr double kMaxExportRows = 2e7;    ///< rows (t, x, w, θ) of an e
 /// transients at the start of sampling (docs/fem.md, "Buffers and layers").
 inline constexpr double kDecayLevel = 1e-4;
 
+/// The stop on evidence (docs/fem.md, "Stop on evidence"): the window fitted
+/// at check k is compared with the latest one at least a lag earlier, over
+/// which the transient's envelope falls by kSteadyLagDecay or more (checks
+/// kChecksPerLag per lag, unless two fitted windows are longer); the
+/// difference D then bounds what is left by D ρ/(1 − ρ), ρ = e^{−σ Δt} (σ the
+/// transient's slowest decay rate, Δt between the two).
+inline constexpr double kSteadyLagDecay = 0.5;
+inline constexpr int kChecksPerLag = 4;
+/// fem.steady_tol's default: below the FE's own discretisation error at its
+/// defaults (~1e-4 of max|Φ|, docs/fem.md), a hundredth of the gate's
+/// default tolerance.
+inline constexpr double kDefaultSteadyTol = 1e-4;
+/// M and V, recovered with a node-crossing ripple, are stopped on at this
+/// many times fem.steady_tol (the gate's drift rule for them, a tenth as strict).
+inline constexpr double kForceSteadyFactor = 10.0;
+/// The checks fit at most this many window points, none within
+/// kSteadyCheckExclude elements of the load (where the crossing ripple is).
+inline constexpr int kSteadyCheckPoints = 41;
+inline constexpr double kSteadyCheckExclude = 3.0;
+/// At most this many checks in a run (their spacing grows to fit).
+inline constexpr int kMaxSteadyChecks = 1000;
+
 /// A run predicted longer than this [s] is announced with a warning.
 inline constexpr double kLongRunSeconds = 120.0;
 
@@ -92,6 +114,17 @@ struct PlannedWork {
   double predicted_seconds = 0.0;
 };
 
+/// The checks of the stop on evidence: at each start a window of the final
+/// fit's length is fitted on the checked points; if it passes, the next
+/// window is the final one. Empty: the run stops at its planned end.
+struct SteadyChecks {
+  std::vector<double> starts;  ///< check windows' starts t_k [s], whole steps, ascending
+  int lag = kChecksPerLag;     ///< check k is judged against check k − lag (≥ 1)
+  double decay_rate = 0.0;     ///< σ: the transient's envelope falls at least as e^{−σ t} [1/s]
+  double window = 0.0;         ///< one fitted window, samples × sample_dt [s]
+  double tol = kDefaultSteadyTol;  ///< fem.steady_tol, resolved
+};
+
 /// The resolved run: every automatic choice made, with the reason for each.
 struct FemSetup {
   BeamLayout layout;
@@ -106,6 +139,9 @@ struct FemSetup {
   std::vector<std::string> warnings;        ///< log's warnings' texts, in order
   PlannedWork work;                         ///< planned DOFs, steps and the predicted FE time
   Integrator integrator = Integrator::ida;  ///< the one that runs (never automatic)
+  StopRule stop = StopRule::planned;        ///< the one that applies (never automatic)
+  SteadyChecks checks;                      ///< StopRule::evidence: the checks
+  double travel_speed = 0.0;                ///< the run's load speed v [m/s]: travel = v t
 };
 
 /// The plan of the run of `options` on `model` under `load`. Throws InputError
