@@ -15,4 +15,4 @@ target_sources(tbeam_fem PRIVATE
   src/plan/scales.cpp src/plan/mesh.cpp src/plan/layers.cpp src/plan/time_rules.cpp
   src/plan/limits.cpp src/plan/planner.cpp
   src/observer.cpp
-  src/steady_monitor.cpp src/wave_filter.cpp src/drive_newmark.cpp src/drive_ida.cpp)
+  src/steady_monitor.cpp src/moving_frame_start.cpp src/wave_filter.cpp src/drive_newmark.cpp src/drive_ida.cpp)

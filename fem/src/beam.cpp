@@ -158,6 +158,7 @@ double absorbing_rate(const BeamLayout& layout, double x) {
 }
 
 double ramp_factor(const BeamLayout& layout, double t) {
+  if (layout.ramp == 0.0) return 1.0;  // no ramp: the full load from t = 0
   if (t <= 0.0) return 0.0;
   if (t >= layout.ramp) return 1.0;
   const double s = std::sin(0.5 * M_PI * t / layout.ramp);
@@ -179,29 +180,32 @@ bool FeBeam::element_load(double t, int& first_dof, ElementVector& fe) const {
     throw NumericalError(
         fmt::format("the load left the beam at t = {} s (x = {} m, beam [{}, {}] m)", t,
                     x + origin(), origin(), origin() + layout_.length));
+  load_shape(x, first_dof, fe);
+  fe *= std::cos(load_.omega * t) * r;
+  return true;
+}
+
+void FeBeam::load_shape(double x, int& first_dof, ElementVector& fe) const {
   double xi = 0.0;
   const int e = element_at(x, xi);
   const TimoshenkoElement& el = element(e);
-  const double c = std::cos(load_.omega * t) * r;
+  first_dof = this->first_dof(e);
   if (layout_.load_snap != LoadSnap::none) {  // one end node of the element, any order
     fe.setZero(el.dofs());
     const bool rear = layout_.load_snap == LoadSnap::rear_node || xi < 0.5;
     const int node = rear ? 0 : el.dofs() - 2;  // its deflection DOF; the rotation's next
-    fe(node) = load_.F0 * c;
-    fe(node + 1) = load_.M0 * c;
-    first_dof = this->first_dof(e);
-    return true;
+    fe(node) = load_.F0;
+    fe(node + 1) = load_.M0;
+    return;
   }
   if (layout_.linear_load_split) {  // the element's end nodes only, for any order
     fe.setZero(el.dofs());
-    fe(0) = load_.F0 * c * (1.0 - xi);
-    fe(el.dofs() - 2) = load_.F0 * c * xi;
+    fe(0) = load_.F0 * (1.0 - xi);
+    fe(el.dofs() - 2) = load_.F0 * xi;
   } else {
-    fe = load_.F0 * c * el.deflection(xi);
+    fe = load_.F0 * el.deflection(xi);
   }
-  fe += load_.M0 * c * el.rotation(xi);
-  first_dof = this->first_dof(e);
-  return true;
+  fe += load_.M0 * el.rotation(xi);
 }
 
 FeBeam::Field FeBeam::field(const Vector& u, double x) const {

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "drivers.hpp"
+#include <Eigen/SparseCholesky>
+
 #include "tbeam/core/error.hpp"
 #include "tbeam/fem/first_order.hpp"
 #include "tbeam/fem/ida_solver.hpp"
@@ -13,13 +15,29 @@
 namespace tbeam::fem {
 namespace {
 
-/// IDA from rest over `outputs`. A moving beam is integrated shift by shift:
+/// y = (u, u̇) and y' = (u̇, ü) at t = 0 from `start`: ü = M⁻¹ (f(0) − C u̇ − K u).
+void consistent_start(const FeBeam& beam, const InitialState& start, std::vector<double>& y,
+                      std::vector<double>& yp) {
+  const int n = beam.dofs();
+  Vector f;
+  beam.load_vector(0.0, f);
+  const Eigen::SimplicialLDLT<SparseMatrix> mass(beam.M());
+  const Vector a = mass.solve(f - beam.C() * start.v - beam.K() * start.u);
+  std::copy(start.u.data(), start.u.data() + n, y.begin());
+  std::copy(start.v.data(), start.v.data() + n, y.begin() + n);
+  std::copy(start.v.data(), start.v.data() + n, yp.begin());
+  std::copy(a.data(), a.data() + n, yp.begin() + n);
+}
+
+/// IDA from rest (or `start`) over `outputs`. A moving beam is integrated shift by shift:
 /// IDA stops at each shift time, the state (u, u̇ and their derivatives) is
 /// shifted, and IDA restarts there (IDAReInit, order 1, the last step size).
 void integrate_ida(IdaSolver& solver, FeBeam& beam, const std::vector<double>& outputs,
-                   Observer& observe, const Progress& progress, FemStats& stats) {
+                   const InitialState* start, Observer& observe, const Progress& progress,
+                   FemStats& stats) {
   const int n = beam.dofs();
   std::vector<double> y(2 * static_cast<std::size_t>(n), 0.0), yp(y.size(), 0.0), segment;
+  if (start) consistent_start(beam, *start, y, yp);
   double t0 = 0.0, step = 0.0;
   std::size_t next = 0;
   while (next < outputs.size()) {
@@ -104,8 +122,8 @@ std::string too_much_work(const NumericalError& e, const IdaOptions& io, const F
 }  // namespace
 
 void run_ida(FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup& s,
-             const std::vector<double>& outputs, Observer& observe, const Progress& progress,
-             FemStats& stats) {
+             const std::vector<double>& outputs, const InitialState* start, Observer& observe,
+             const Progress& progress, FemStats& stats) {
   const FirstOrderBeam dae(beam);
   const int n = beam.dofs();
   // Progress from the residual's time: IDA reports through the travel too
@@ -135,7 +153,7 @@ void run_ida(FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup&
   }
   stats.ida_linear_solver = to_string(o.ida_linear_solver);
   try {
-    integrate_ida(*solver, beam, outputs, observe, progress, stats);
+    integrate_ida(*solver, beam, outputs, start, observe, progress, stats);
   } catch (const NumericalError& e) {
     if (std::string(e.what()).find("IDA_TOO_MUCH_WORK") == std::string::npos) throw;
     throw NumericalError(too_much_work(e, io, o, n));

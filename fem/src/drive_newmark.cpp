@@ -4,8 +4,8 @@
 namespace tbeam::fem {
 
 void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
-                 const std::vector<double>& outputs, Observer& observe, const Progress& progress,
-                 FemStats& stats) {
+                 const std::vector<double>& outputs, const InitialState* start, Observer& observe,
+                 const Progress& progress, FemStats& stats) {
   double due = beam.next_shift_time(0.0);
   // fem.defect = "load_one_step_late" (test only): the step's load is the one before's.
   const double late = o.defect == Defect::load_one_step_late ? s.dt : 0.0;
@@ -14,7 +14,9 @@ void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
                                [&](double t, Vector& u, Vector& v, Vector& a) {
                                  return shift_if_due(beam, t, due, {u.data(), v.data(), a.data()});
                                },
-                               [&](double) { return observe.done(); }};
+                               [&](double) { return observe.done(); },
+                               start ? &start->u : nullptr,
+                               start ? &start->v : nullptr};
   const auto st = integrate_newmark(
       problem, {s.dt, outputs.back(), o.rho_inf}, outputs,
       [&](double t, const Vector& u, const Vector&) { observe(t, u.data()); }, progress);

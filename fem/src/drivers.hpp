@@ -9,6 +9,7 @@
 
 #include "observer.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "tbeam/fem/moving_frame_start.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 namespace tbeam::fem {
@@ -31,13 +32,15 @@ inline bool shift_if_due(FeBeam& beam, double t, double& due,
 
 /// Newmark (or generalized-α, fem.rho_inf) at the plan's step; a moving beam
 /// shifts at the first step past each crossing.
+/// From `start` (null: rest).
 void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
-                 const std::vector<double>& outputs, Observer& observe, const Progress& progress,
-                 FemStats& stats);
+                 const std::vector<double>& outputs, const InitialState* start, Observer& observe,
+                 const Progress& progress, FemStats& stats);
 
 /// IDA at fem.rtol; a moving beam is integrated shift by shift.
+/// From `start` (null: rest).
 void run_ida(FeBeam& beam, const Model& md, const FemOptions& o, const FemSetup& s,
-             const std::vector<double>& outputs, Observer& observe, const Progress& progress,
-             FemStats& stats);
+             const std::vector<double>& outputs, const InitialState* start, Observer& observe,
+             const Progress& progress, FemStats& stats);
 
 }  // namespace tbeam::fem

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <memory>
 
 #include "drivers.hpp"
 #include "observer.hpp"
@@ -58,10 +59,13 @@ FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, 
   const Progress progress = [sink](double t) {
     if (sink) sink->report(t);
   };
+  std::unique_ptr<InitialState> initial;  // null: from rest
+  if (s.start == Start::moving_frame)
+    initial = std::make_unique<InitialState>(moving_frame_start(beam));
   if (s.integrator == Integrator::newmark)
-    run_newmark(beam, o, s, outputs, observe, progress, res.stats);
+    run_newmark(beam, o, s, outputs, initial.get(), observe, progress, res.stats);
   else
-    run_ida(beam, md, o, s, outputs, observe, progress, res.stats);
+    run_ida(beam, md, o, s, outputs, initial.get(), observe, progress, res.stats);
   if (sink) sink->end();
   res.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

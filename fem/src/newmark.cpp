@@ -93,11 +93,13 @@ NewmarkStats integrate_newmark(const NewmarkProblem& problem, const NewmarkOptio
   Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n), a(n), f(n), f_old(n),
                   rhs(n);
   NewmarkStats st;
+  if (problem.u0) u = *problem.u0;
+  if (problem.v0) v = *problem.v0;
   load(0.0, f);
   ++st.load_evals;
   {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass(M);
-    a = mass.solve(f);  // consistent start: M a0 = f(0) − C v0 − K u0 with u0 = v0 = 0
+    a = mass.solve(f - C * v - K * u);  // consistent start: M a0 = f(0) − C v0 − K u0
   }
   // Newmark coefficients: a_{n+1} = c0 (u_{n+1} − u_n) − c2 v_n − c3 a_n,
   // v_{n+1} = c1 (u_{n+1} − u_n) − c4 v_n − c5 a_n.

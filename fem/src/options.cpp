@@ -130,6 +130,12 @@ OptionTable<FemOptions> make_table() {
                        "Psi, relative to their largest value over the window (M, V: {} x)",
                        num(kForceSteadyFactor)),
            "1e-4; in verify a hundredth of the smallest tolerance gated");
+  t.choice(keys::kFemStart, &O::start, kStarts,
+           "how the run starts: \"rest\" from rest under a load ramped over fem.ramp; "
+           "\"moving_frame\" from the FE model's own moving-frame steady state (finite "
+           "differences in x on its mesh, nothing from the closed form) under the full load; "
+           "\"auto\": moving_frame when the run stops on evidence, rest when it runs a "
+           "planned travel (docs/fem.md, \"The start\")");
   return t;
 }
 

@@ -8,16 +8,17 @@ namespace tbeam::fem {
 
 namespace {
 
-/// Every `stride`-th of the window points at least `exclude` from the load, at
-/// most kSteadyCheckPoints of them.
-std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude) {
-  std::vector<std::size_t> away;
-  for (std::size_t j = 0; j < x1.size(); ++j)
-    if (std::abs(x1[j]) >= exclude) away.push_back(j);
-  const std::size_t stride = (away.size() + kSteadyCheckPoints - 1) / kSteadyCheckPoints;
+/// The window points at least `exclude` from the load, each the first at
+/// least `spacing` beyond the one before (the window's own spacing if finer).
+std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
+                                        double spacing) {
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < away.size(); i += std::max<std::size_t>(stride, 1))
-    out.push_back(away[i]);
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    if (std::abs(x1[j]) < exclude) continue;
+    if (out.empty() || x1[j] - x1[out.back()] >= spacing * (1 - 1e-9) ||
+        (x1[j] > 0 && x1[out.back()] < 0))  // the front side starts afresh
+      out.push_back(j);
+  }
   return out;
 }
 
@@ -25,7 +26,7 @@ std::vector<std::size_t> checked_points(const std::vector<double>& x1, double ex
 
 SteadyMonitor::SteadyMonitor(const FemSetup& s, const std::vector<double>& x1, double omega)
     : s_(s),
-      points_(checked_points(x1, kSteadyCheckExclude * s.layout.h)),
+      points_(checked_points(x1, kSteadyCheckExclude * s.layout.h, s.checks.point_spacing)),
       omega_(omega),
       samples_(s.sample_dt > 0 ? static_cast<int>(std::lround(s.checks.window / s.sample_dt)) : 1),
       fit_(points_.size(), omega),

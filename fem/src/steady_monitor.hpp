@@ -22,8 +22,8 @@ namespace tbeam::fem {
 
 class SteadyMonitor {
  public:
-  /// `x1`: the window points; the checks use at most kSteadyCheckPoints of
-  /// them, none within kSteadyCheckExclude × h of the load.
+  /// `x1`: the window points; the checks use those SteadyChecks::point_spacing
+  /// apart, none within kSteadyCheckExclude × h of the load.
   SteadyMonitor(const FemSetup& s, const std::vector<double>& x1, double omega);
 
   enum class Role { none, check, final };

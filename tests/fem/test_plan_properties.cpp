@@ -121,8 +121,8 @@ TEST(PlanProperties, BuffersAndTravelReachTheStatedDecay) {
     const double decay_front = test::slowest_decay(c.model, c.load, true);
     ASSERT_GT(decay_rear, 1e-9);  // damped cases: both sides decay
     ASSERT_GT(decay_front, 1e-9);
-    EXPECT_LE(std::exp(-decay_rear * rear), fem::kDecayLevel * (1 + kRound));
-    EXPECT_LE(std::exp(-decay_front * front), fem::kDecayLevel * (1 + kRound));
+    EXPECT_LE(std::exp(-decay_rear * rear), fem::kBufferLevel * (1 + kRound));
+    EXPECT_LE(std::exp(-decay_front * front), fem::kBufferLevel * (1 + kRound));
     EXPECT_GE(rear, -c.options.x1_min + 2 - kRound);
     EXPECT_GE(front, c.options.x1_max + 2 - kRound);
     // transients e^{−c_d t/2m} decayed by the start of sampling

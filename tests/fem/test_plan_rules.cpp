@@ -71,7 +71,7 @@ TEST(PlanRules, TheOutrunningWaveIsTheFirstWhoseGroupVelocityReachesTheLoad) {
 
 TEST(PlanRules, ABufferReachesTheDecayLevelAndTheWindowEdge) {
   const auto d = buffer_length(0.05, 20.0, "rear");
-  EXPECT_LE(std::exp(-0.05 * d.value), fem::kDecayLevel * (1 + 1e-12));
+  EXPECT_LE(std::exp(-0.05 * d.value), fem::kBufferLevel * (1 + 1e-12));
   EXPECT_TRUE(d.log.entries().empty());
   EXPECT_EQ(buffer_length(10.0, 20.0, "front").value, 22.0);  // fast decay: the edge + 2 m
   const auto undamped = buffer_length(0.0, 20.0, "front");

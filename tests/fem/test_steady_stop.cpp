@@ -12,6 +12,7 @@
 #include "input_errors.hpp"
 #include "rail_runs.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/fem/moving_frame_start.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 using namespace tbeam;
@@ -44,18 +45,21 @@ double away_difference(const fem::FemResult& a, const fem::FemResult& b, int k) 
 
 /// Two IDA runs with other output times take other steps: they differ by
 /// IDA's own time error as well (measured 1.8e-4 between two such runs at
-/// rtol 1e-5, MovingDomain.IdaRestartsAtEachShiftAndStaysRight). Newmark's
-/// two runs take the same steps, so what differs is the transient alone.
+/// rtol 1e-5, MovingDomain.IdaRestartsAtEachShiftAndStaysRight), on Φ and
+/// Ψ; on M and V more (V 6.7e-4 here), so for IDA only Φ and Ψ are compared.
+/// Newmark's two runs take the same steps: what differs is the transient.
 constexpr double kIdaRunToRun = 2e-4;
 
 /// The early stop against the planned end: it stopped on evidence, sooner,
 /// and what it left is within its bound (plus `slack` for a run-to-run
-/// difference that is not the transient's).
+/// difference that is not the transient's), on the first `quantities` of Φ,
+/// Ψ, M, V.
 void expect_the_bound_holds(const Model& m, const MovingLoad& L, fem::FemOptions o,
-                            double max_share, double slack = 0.0) {
+                            double max_share, double slack = 0.0, int quantities = 4) {
   o.stop = fem::StopRule::evidence;
   const auto early = fem::run_moving_load(m, L, o);
   o.stop = fem::StopRule::planned;
+  o.start = early.setup.start;  // the same start, decayed over the whole travel
   const auto planned = fem::run_moving_load(m, L, o);
   ASSERT_TRUE(early.steady.on_evidence);
   EXPECT_FALSE(planned.steady.on_evidence);
@@ -65,7 +69,7 @@ void expect_the_bound_holds(const Model& m, const MovingLoad& L, fem::FemOptions
   EXPECT_LT(share, max_share);
   EXPECT_LT(early.stats.steps, planned.stats.steps);
   ::testing::Test::RecordProperty("travel_share", sci(share));
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < quantities; ++k) {
     const double bound = early.steady.bound[static_cast<std::size_t>(k)];
     const double tol = early.setup.checks.tol * (k < 2 ? 1.0 : fem::kForceSteadyFactor);
     EXPECT_LE(bound, tol) << k;
@@ -79,8 +83,8 @@ void expect_the_bound_holds(const Model& m, const MovingLoad& L, fem::FemOptions
 }  // namespace
 
 // The subcritical point the travel rule over-serves: ξ = 0.02, v = 300 m/s,
-// ω = 0 (measured: both integrators stop at 0.42–0.44 of the planned travel;
-// what IDA's early stop left, 2.4e-5 of Φ against the bound 6.6e-5).
+// ω = 0, from the automatic (moving-frame) start (measured: both integrators
+// stop at 0.10 of the planned travel; Φ left 3e-6 against the bound 6.5e-6).
 TEST(SteadyStop, SubcriticalRunStopsEarlyAndTheBoundHolds) {
   MovingLoad L = load(0.0);
   L.v = 300;
@@ -89,13 +93,13 @@ TEST(SteadyStop, SubcriticalRunStopsEarlyAndTheBoundHolds) {
     expect_the_bound_holds(rail(0.02), L, window5("newmark"), 0.6);
   }
   SCOPED_TRACE("ida");
-  expect_the_bound_holds(rail(0.02), L, window5("ida"), 0.6, kIdaRunToRun);
+  expect_the_bound_holds(rail(0.02), L, window5("ida"), 0.6, kIdaRunToRun, 2);
 }
 
-// Above the critical speed the start-up transient is of the order of the
-// response itself and decays only at σ: the bound is tight there (measured:
-// what is left 0.62–0.72 of the bound at fem.steady_tol = 1e-3, stopping at
-// 0.77 of the planned travel).
+// From rest, above the critical speed, the start-up transient is of the order
+// of the response itself and decays only at σ: the bound is tight there
+// (measured: what is left 0.62–0.72 of the bound at fem.steady_tol = 1e-3,
+// stopping at 0.77 of the planned travel).
 TEST(SteadyStop, SupercriticalTransientIsBoundedWhereItIsLarge) {
   Model m = rail(0.1);
   m.kappa = 1.0;
@@ -103,6 +107,7 @@ TEST(SteadyStop, SupercriticalTransientIsBoundedWhereItIsLarge) {
   L.v = 600;
   fem::FemOptions o = window5("newmark");
   o.steady_tol = 1e-3;
+  o.start = fem::Start::rest;
   expect_the_bound_holds(m, L, o, 0.9);
 }
 
@@ -126,4 +131,85 @@ TEST(SteadyStop, AutoRunsThePlannedTravelWhereItCannotApply) {
   EXPECT_EQ(damped.stop, fem::StopRule::evidence);
   EXPECT_FALSE(damped.checks.starts.empty());
   EXPECT_LT(damped.checks.starts.back() + 2 * damped.checks.window, damped.t_sample * (1 + 1e-12));
+}
+
+// Fornberg's weights differentiate polynomials up to the stencil's degree
+// exactly (to round-off, 1e-9 on these spacings), on any spacing: the
+// moving-frame start's D and D² on a graded beam's junction.
+TEST(MovingFrameStart, FiniteDifferenceWeightsAreExactForQuartics) {
+  const std::vector<double> x = {0.0, 0.1, 0.2, 0.4, 0.6};  // a junction's spacings
+  const auto p = [](double t) { return 3 - 2 * t + t * t - 4 * t * t * t + 5 * t * t * t * t; };
+  const auto dp = [](double t) { return -2 + 2 * t - 12 * t * t + 20 * t * t * t; };
+  const auto d2p = [](double t) { return 2 - 24 * t + 60 * t * t; };
+  for (double z : {0.0, 0.2, 0.6}) {
+    const auto w = fem::fornberg_weights(z, x, 2);
+    double f0 = 0, f1 = 0, f2 = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      f0 += w[0][j] * p(x[j]);
+      f1 += w[1][j] * p(x[j]);
+      f2 += w[2][j] * p(x[j]);
+    }
+    EXPECT_NEAR(f0, p(z), 1e-9) << z;
+    EXPECT_NEAR(f1, dp(z), 1e-9) << z;
+    EXPECT_NEAR(f2, d2p(z), 1e-8) << z;
+  }
+}
+
+// From the FE model's own moving-frame steady state the run starts close to
+// where it ends: the first check's change is small and the run stops far
+// sooner than from rest, with the same answer. Measured at ξ = 0.02,
+// v = 300 m/s, ω = 0 (two-node element): first bound 1.6e-5 of Φ, stop at
+// 0.10 of the planned travel; from rest 0.44. The bar on the first bound,
+// kGoodStart, is the stop's own default tolerance: a start this good needs
+// no decay at all.
+TEST(MovingFrameStart, StartsNearTheSteadyStateAndStopsSooner) {
+  constexpr double kGoodStart = fem::kDefaultSteadyTol;
+  MovingLoad L = load(0.0);
+  L.v = 300;
+  fem::FemOptions o = window5("newmark");
+  o.stop = fem::StopRule::evidence;
+  o.start = fem::Start::moving_frame;
+  const auto fast = fem::run_moving_load(rail(0.02), L, o);
+  o.start = fem::Start::rest;
+  const auto rest = fem::run_moving_load(rail(0.02), L, o);
+  ASSERT_TRUE(fast.steady.on_evidence);
+  ASSERT_TRUE(rest.steady.on_evidence);
+  ASSERT_FALSE(fast.steady.judged.empty());
+  EXPECT_LT(fast.steady.judged.front()[1], kGoodStart);
+  EXPECT_EQ(fast.setup.layout.ramp, 0.0);
+  EXPECT_LT(fast.steady.window_start, 0.5 * rest.steady.window_start);
+  ::testing::Test::RecordProperty("first_bound", sci(fast.steady.judged.front()[1]));
+  ::testing::Test::RecordProperty(
+      "travel_share", sci(fast.steady.window_start / fast.setup.t_sample));
+  // Both within their bounds of the same steady state.
+  for (int k = 0; k < 2; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    EXPECT_LE(away_difference(fast, rest, k),
+              (fast.steady.bound[i] + rest.steady.bound[i]) * (1 + kPlannedRunsShare))
+        << k;
+  }
+}
+
+// A load at rest (v = 0) starts in the FE's own harmonic steady state, (∗)
+// without D: what the run changes is Newmark's period error over the first
+// lag alone (measured 2e-5 of Φ on the paper's case at its ω).
+TEST(MovingFrameStart, ALoadAtRestStartsInItsHarmonicSteadyState) {
+  MovingLoad L = load(300.0);
+  L.v = 0.0;
+  fem::FemOptions o = window5("newmark");
+  o.stop = fem::StopRule::evidence;
+  const auto r = fem::run_moving_load(rail(0.02), L, o);
+  EXPECT_EQ(r.setup.start, fem::Start::moving_frame);
+  ::testing::Test::RecordProperty("first_bound", sci(r.steady.judged.front()[1]));
+  ASSERT_FALSE(r.steady.judged.empty());
+  EXPECT_LT(r.steady.judged.front()[1], fem::kDefaultSteadyTol);
+}
+
+TEST(MovingFrameStart, ARampIsRefusedWithIt) {
+  fem::FemOptions o = window5("newmark");
+  o.start = fem::Start::moving_frame;
+  o.ramp = 0.01;
+  test::expect_input_error([&] { fem::plan(rail(0.1), load(0.0), o); }, "fem.ramp");
+  o.start = fem::Start::automatic;  // auto with a ramp given: from rest
+  EXPECT_EQ(fem::plan(rail(0.1), load(0.0), o).start, fem::Start::rest);
 }

@@ -21,7 +21,7 @@ Decided<double> buffer_length(double decay, double window_edge, const char* side
                            side));
     return d;
   }
-  d.value = std::max(window_edge + 2.0, std::log(1.0 / kDecayLevel) / decay);
+  d.value = std::max(window_edge + 2.0, std::log(1.0 / kBufferLevel) / decay);
   return d;
 }
 

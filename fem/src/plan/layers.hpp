@@ -10,7 +10,7 @@
 namespace tbeam::fem::planning {
 
 /// The buffer from the load to one absorbing layer [m]: the steady field,
-/// decaying at `decay` [1/m], falls to kDecayLevel over it, and it reaches at
+/// decaying at `decay` [1/m], falls to kBufferLevel over it, and it reaches at
 /// least 2 m past the window edge; a field that does not decay is warned of
 /// and gets the edge + 10 m. `side` is "front" or "rear".
 Decided<double> buffer_length(double decay, double window_edge, const char* side);

@@ -151,10 +151,11 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   b.length = elements * h;
   // When the run ends: on evidence of its checks, or at the planned end (the bound).
   s.stop = take(stop_rule(o, md, samples), log);
-  if (s.stop == StopRule::evidence) {
+  s.start = take(start_rule(o, s.stop), log);
+  if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
+  if (s.stop == StopRule::evidence)  // the checks from the ramp's end
     s.checks = take(steady_checks(o, md, L, c, samples, grid, b.ramp), log);
-    if (s.checks.starts.empty()) s.stop = StopRule::planned;
-  }
+  if (s.checks.starts.empty()) s.stop = StopRule::planned;
   check_size_and_work(o, elements, length, b, s.t_end, s.dt);
   s.work = planned_work(s, o.integrator);
   log.append(long_run_warning(s.work, o.integrator, order));

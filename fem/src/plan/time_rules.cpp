@@ -150,6 +150,23 @@ Decided<StopRule> stop_rule(const FemOptions& o, const Model& md, const Sampling
   return d;
 }
 
+Decided<Start> start_rule(const FemOptions& o, StopRule stop) {
+  Start start = o.start;
+  if (start == Start::automatic)
+    start = stop == StopRule::evidence && std::isnan(o.ramp) ? Start::moving_frame : Start::rest;
+  if (start == Start::moving_frame && !std::isnan(o.ramp))
+    throw InputError(keys::kFemRamp,
+                     "the moving-frame start (fem.start) starts under the full load: a ramp has "
+                     "nothing to do; allowed with fem.ramp: fem.start = \"rest\"");
+  Decided<Start> d{start, {}};
+  if (start == Start::moving_frame)
+    d.log.note(keys::kFemStart,
+               fmt::format("fem.start = \"moving_frame\"{}: from the FE model's own "
+                           "moving-frame steady state, under the full load",
+                           o.start == Start::automatic ? " (auto)" : ""));
+  return d;
+}
+
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
                                     double ramp) {
@@ -159,9 +176,14 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
   k.window = s.samples * s.sample_dt;
   k.decay_rate = md.cd / (2 * md.m) * md.m / (md.m + md.J * c.pmax * c.pmax);
   const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
-  const double first = std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
+  // From rest the wake behind the load forms as the load passes: the checks
+  // wait until the window's rear edge is over ground it has crossed. A
+  // moving-frame start has the wake in it (ramp 0).
+  // (One step in at the earliest: an output is after the run's start.)
+  const double first = ramp == 0.0 ? g.dt : std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
   const double last = g.t_sample - 2 * k.window;  // a check and its final window before the plan's
-  double spacing = std::max(lag / kChecksPerLag, 2 * k.window);
+  k.point_spacing = 2 * M_PI / (kSteadyCheckPointsPerWave * c.pmax);
+  double spacing = std::max(lag / kChecksPerLag, kMinCheckSpacing * k.window);
   spacing = std::max(spacing, (last - first) / kMaxSteadyChecks);
   for (double t = first; t <= last * (1 + 1e-12); t += spacing)
     k.starts.push_back(std::ceil(t / g.dt - 1e-9) * g.dt);

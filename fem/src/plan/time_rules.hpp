@@ -63,9 +63,15 @@ double ramp_time(const FemOptions& o, double t_travel);
 /// load (noted when it falls back to the planned end).
 Decided<StopRule> stop_rule(const FemOptions& o, const Model& md, const Sampling& s);
 
+/// fem.start resolved: "auto" is the moving-frame start when the run stops
+/// on evidence and no fem.ramp is given, from rest otherwise (noted);
+/// fem.ramp with the moving-frame start is refused (it starts under the full
+/// load).
+Decided<Start> start_rule(const FemOptions& o, StopRule stop);
+
 /// The checks of the stop on evidence, from the ramp's end (and the rear
 /// window edge's entry) to the planned final window, kChecksPerLag per lag
-/// ln(1/kSteadyLagDecay)/σ and at least two windows apart; σ = c_d/(2m)
+/// ln(1/kSteadyLagDecay)/σ and at least kMinCheckSpacing windows apart; σ = c_d/(2m)
 /// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
 /// dashpot acts on (noted). Empty when fewer than lag + 1 checks fit.
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,

@@ -40,7 +40,7 @@ struct BeamLayout {
   double absorb_length_front = 0.0;
   double absorb_strength = 0.0;  ///< a_max [1/s]
   double x_start = 0.0;          ///< load position at t = 0 [m]
-  double ramp = 0.0;             ///< ramp duration [s]
+  double ramp = 0.0;             ///< ramp duration [s]; 0: none, the full load from t = 0
   /// Test only (FemOptions::defect): the point force split linearly onto the two
   /// deflection DOFs, a deliberately worse load model for the gate's own test.
   bool linear_load_split = false;
@@ -68,7 +68,8 @@ double front_layer_length(const BeamLayout& layout);
 /// Absorbing-layer damping rate a(x) [1/s] of the layout (a_max s³, s the
 /// depth into the layer over its length, each end its own length).
 double absorbing_rate(const BeamLayout& layout, double x);
-/// The load's ramp r(t) = sin²(π t / 2 t_ramp) for t < t_ramp, 1 after.
+/// The load's ramp r(t) = sin²(π t / 2 t_ramp) for t < t_ramp, 1 after; with
+/// t_ramp = 0, 1 from t = 0 on (a run started from a steady state).
 double ramp_factor(const BeamLayout& layout, double t);
 
 class FeBeam {
@@ -125,6 +126,10 @@ class FeBeam {
   /// are `fe`. Returns false (and leaves the outputs alone) while the ramp is
   /// still zero.
   bool element_load(double t, int& first_dof, ElementVector& fe) const;
+  /// The load's distribution at x (from the beam's first node) at unit time
+  /// factor: F0 and M0 through the element's shape functions (or as
+  /// layout().load_snap / linear_load_split say).
+  void load_shape(double x, int& first_dof, ElementVector& fe) const;
   /// Absorbing-layer damping rate a(x) [1/s], x from the beam's first node.
   double absorbing_rate(double x) const { return fem::absorbing_rate(layout_, x); }
 

@@ -52,6 +52,10 @@ struct NewmarkProblem {
   /// Optional, after each step, its outputs and after_step: stop(t) true ends
   /// the integration at t (before t_end).
   std::function<bool(double)> stop = nullptr;
+  /// Optional: the state (u, u̇) at t = 0, of M.rows() entries each; null:
+  /// rest. ü(0) = M⁻¹ (f(0) − C u̇ − K u).
+  const Eigen::VectorXd* u0 = nullptr;
+  const Eigen::VectorXd* v0 = nullptr;
 };
 
 struct NewmarkOptions {
@@ -62,7 +66,8 @@ struct NewmarkOptions {
 
 using NewmarkObserver = std::function<void(double, const Eigen::VectorXd&, const Eigen::VectorXd&)>;
 
-/// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)) with step dt up
+/// Integrates from t = 0 with u = u̇ = 0 (so ü(0) = M⁻¹ f(0)), or from the
+/// problem's u0, v0, with step dt up
 /// to t_end. `observer(t, u, u̇)` is called for each of the ascending `outputs`
 /// in (0, t_end]: at a step when the output is within 1e-9 dt of it, otherwise
 /// from the cubic Hermite interpolant of (u, u̇) over the step that contains it.

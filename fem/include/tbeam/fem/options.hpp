@@ -42,6 +42,7 @@ inline constexpr const char* kFemDefectInput = "fem.defect_input";
 inline constexpr const char* kFemDefectFactor = "fem.defect_factor";
 inline constexpr const char* kFemStop = "fem.stop";
 inline constexpr const char* kFemSteadyTol = "fem.steady_tol";
+inline constexpr const char* kFemStart = "fem.start";
 /// The keys that only one integrator reads: given under fem.integrator =
 /// "auto", they choose it (verify/resolved_case.cpp).
 inline constexpr const char* kIdaOnlyKeys[] = {kFemRtol, kFemAtol, kFemIdaLinearSolver};
@@ -85,6 +86,15 @@ enum class StopRule { automatic, evidence, planned };
 inline constexpr Choice<StopRule> kStopRules[] = {{"auto", StopRule::automatic},
                                                   {"evidence", StopRule::evidence},
                                                   {"planned", StopRule::planned}};
+
+/// How the run starts: `rest` from rest under a load ramped over fem.ramp;
+/// `moving_frame` from the FE model's own moving-frame steady state
+/// (moving_frame_start.hpp) under the full load; `auto` is `moving_frame`
+/// when the run stops on evidence, which bounds what the start leaves, and
+/// `rest` when it runs a planned travel (docs/fem.md, "The start").
+enum class Start { automatic, rest, moving_frame };
+inline constexpr Choice<Start> kStarts[] = {
+    {"auto", Start::automatic}, {"rest", Start::rest}, {"moving_frame", Start::moving_frame}};
 
 /// Test only: `linear_load_split` distributes the force linearly onto the
 /// deflection DOFs; `load_at_rear_node` applies the whole force (and couple)
@@ -164,6 +174,9 @@ inline const char* to_string(Domain x) {
 inline const char* to_string(StopRule x) {
   return choice_name(kStopRules, x);
 }
+inline const char* to_string(Start x) {
+  return choice_name(kStarts, x);
+}
 inline const char* to_string(Defect x) {
   return choice_name(kDefects, x);
 }
@@ -213,6 +226,7 @@ struct FemOptions {
   /// kForceSteadyFactor times it); NaN: kDefaultSteadyTol, or in verify a
   /// hundredth of the smallest tolerance gated.
   double steady_tol = kAuto;
+  Start start = Start::automatic;
 
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded

@@ -31,9 +31,13 @@ inline constexpr double kMaxElements = 2e6;      ///< node spacings of the beam 
 inline constexpr double kMaxSteps = 1e7;         ///< time steps of a run
 inline constexpr double kMaxExportRows = 2e7;    ///< rows (t, x, w, θ) of an exported history
 
-/// Relative level to which the steady field has decayed at a buffer's end and
-/// transients at the start of sampling (docs/fem.md, "Buffers and layers").
+/// Relative level to which transients have decayed at the start of sampling
+/// (the planned travel; docs/fem.md, "Travel, sampling and step").
 inline constexpr double kDecayLevel = 1e-4;
+/// Relative level to which the steady field has decayed at a buffer's end:
+/// what the layer reflects comes back through the buffer again (docs/fem.md,
+/// "Buffers and layers", gives the error measured against the level).
+inline constexpr double kBufferLevel = 1e-3;
 
 /// The stop on evidence (docs/fem.md, "Stop on evidence"): the window fitted
 /// at check k is compared with the latest one at least a lag earlier, over
@@ -50,10 +54,15 @@ inline constexpr double kDefaultSteadyTol = 1e-4;
 /// M and V, recovered with a node-crossing ripple, are stopped on at this
 /// many times fem.steady_tol (the gate's drift rule for them, a tenth as strict).
 inline constexpr double kForceSteadyFactor = 10.0;
-/// The checks fit at most this many window points, none within
-/// kSteadyCheckExclude elements of the load (where the crossing ripple is).
-inline constexpr int kSteadyCheckPoints = 41;
+/// The checks fit every window point a stride apart that keeps this many per
+/// shortest wave 2π/max|p| (no wave of the transient hides between them),
+/// none within kSteadyCheckExclude elements of the load (where the crossing
+/// ripple is).
+inline constexpr double kSteadyCheckPointsPerWave = 8.0;
 inline constexpr double kSteadyCheckExclude = 3.0;
+/// Checks are at least this many fitted windows apart: the checks' own fits
+/// cost at most 1/kMinCheckSpacing of the sampling's share of the run.
+inline constexpr double kMinCheckSpacing = 4.0;
 /// At most this many checks in a run (their spacing grows to fit).
 inline constexpr int kMaxSteadyChecks = 1000;
 
@@ -122,6 +131,7 @@ struct SteadyChecks {
   int lag = kChecksPerLag;     ///< check k is judged against check k − lag (≥ 1)
   double decay_rate = 0.0;     ///< σ: the transient's envelope falls at least as e^{−σ t} [1/s]
   double window = 0.0;         ///< one fitted window, samples × sample_dt [s]
+  double point_spacing = 0.0;  ///< the checked points at least this far apart [m]
   double tol = kDefaultSteadyTol;  ///< fem.steady_tol, resolved
 };
 
@@ -140,6 +150,7 @@ struct FemSetup {
   PlannedWork work;                         ///< planned DOFs, steps and the predicted FE time
   Integrator integrator = Integrator::ida;  ///< the one that runs (never automatic)
   StopRule stop = StopRule::planned;        ///< the one that applies (never automatic)
+  Start start = Start::rest;                ///< the one that applies (never automatic)
   SteadyChecks checks;                      ///< StopRule::evidence: the checks
   double travel_speed = 0.0;                ///< the run's load speed v [m/s]: travel = v t
 };

@@ -1,0 +1,123 @@
+#include "tbeam/fem/moving_frame_start.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <complex>
+
+#include "tbeam/core/error.hpp"
+
+namespace tbeam::fem {
+
+using cplx = std::complex<double>;
+using CSparse = Eigen::SparseMatrix<cplx>;
+
+std::vector<std::vector<double>> fornberg_weights(double z, const std::vector<double>& x, int m) {
+  const int n = static_cast<int>(x.size()) - 1;
+  std::vector<std::vector<double>> c(static_cast<std::size_t>(m + 1),
+                                     std::vector<double>(x.size(), 0.0));
+  double c1 = 1.0, c4 = x[0] - z;
+  c[0][0] = 1.0;
+  for (int i = 1; i <= n; ++i) {
+    const int mn = std::min(i, m);
+    double c2 = 1.0;
+    const double c5 = c4;
+    c4 = x[static_cast<std::size_t>(i)] - z;
+    for (int j = 0; j < i; ++j) {
+      const double c3 = x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)];
+      c2 *= c3;
+      if (j == i - 1)
+        for (int k = mn; k >= 1; --k)
+          c[k][i] = c1 * (k * c[k - 1][i - 1] - c5 * c[k][i - 1]) / c2;
+      if (j == i - 1) c[0][i] = -c1 * c5 * c[0][i - 1] / c2;
+      for (int k = mn; k >= 1; --k) c[k][j] = (c4 * c[k][j] - k * c[k - 1][j]) / c3;
+      c[0][j] = c4 * c[0][j] / c3;
+    }
+    c1 = c2;
+  }
+  return c;
+}
+
+namespace {
+
+/// Five points: D is fourth order, D² third (fourth on a uniform spacing).
+constexpr int kStencil = 5;
+
+/// D and D² on the beam's DOFs: each node's w and θ from the five nearest
+/// nodes (shifted inwards at the ends).
+void derivative_operators(const FeBeam& beam, CSparse& D, CSparse& D2) {
+  const int nodes = beam.nodes(), n = beam.dofs();
+  std::vector<Eigen::Triplet<cplx>> t1, t2;
+  for (int i = 0; i < nodes; ++i) {
+    const int first = std::clamp(i - kStencil / 2, 0, std::max(0, nodes - kStencil));
+    std::vector<double> x;
+    for (int j = first; j < std::min(first + kStencil, nodes); ++j) x.push_back(beam.node_x(j));
+    const auto w = fornberg_weights(beam.node_x(i), x, 2);
+    for (std::size_t j = 0; j < x.size(); ++j)
+      for (int d = 0; d < 2; ++d) {
+        const int row = 2 * i + d, col = 2 * (first + static_cast<int>(j)) + d;
+        t1.emplace_back(row, col, w[1][j]);
+        t2.emplace_back(row, col, w[2][j]);
+      }
+  }
+  D.resize(n, n);
+  D2.resize(n, n);
+  D.setFromTriplets(t1.begin(), t1.end());
+  D2.setFromTriplets(t2.begin(), t2.end());
+}
+
+/// The load's complex amplitude on the DOFs at t = 0 (F0, M0 at x_L(0)).
+Vector load_amplitude(const FeBeam& beam) {
+  Vector f = Vector::Zero(beam.dofs());
+  int first = 0;
+  ElementVector fe;
+  beam.load_shape(beam.load_position(0.0) - beam.origin(), first, fe);
+  f.segment(first, fe.size()) = fe;
+  return f;
+}
+
+}  // namespace
+
+InitialState moving_frame_start(const FeBeam& beam) {
+  const int n = beam.dofs();
+  const double v = beam.load().v, w = beam.load().omega;
+  CSparse D, D2;
+  derivative_operators(beam, D, D2);
+  const CSparse M = beam.M().cast<cplx>(), C = beam.C().cast<cplx>(), K = beam.K().cast<cplx>();
+  CSparse I(n, n);
+  I.setIdentity();
+  const cplx iw(0.0, w);
+  // (iω − vD)² = −ω² I − 2iωv D + v² D²
+  const CSparse time_derivative = iw * I - v * D;
+  const CSparse second = (-w * w) * I - (2.0 * iw * v) * D + (v * v) * D2;
+  CSparse A = K + C * time_derivative + M * second;
+  Eigen::VectorXcd F = load_amplitude(beam).cast<cplx>();
+  if (beam.layout().shift_elements > 0) {  // the moving beam's held front node (FeBeam)
+    A.prune([n](Eigen::Index r, Eigen::Index c, const cplx&) { return r < n - 2 || r == c; });
+    for (int d = n - 2; d < n; ++d) {
+      A.coeffRef(d, d) = 1.0;
+      F(d) = 0.0;
+    }
+  }
+  A.makeCompressed();
+  Eigen::SparseLU<CSparse> lu;
+  lu.compute(A);
+  if (lu.info() != Eigen::Success)
+    throw NumericalError(fmt::format(
+        "the moving-frame start: its matrix is singular (v = {} m/s, omega = {} rad/s, {} DOFs): "
+        "{}; give fem.start = \"rest\"",
+        v, w, n, lu.lastErrorMessage()));
+  const Eigen::VectorXcd U = lu.solve(F);
+  InitialState s;
+  s.u = U.real();
+  s.v = (time_derivative * U).real();
+  if (!s.u.allFinite() || !s.v.allFinite())
+    throw NumericalError(fmt::format(
+        "the moving-frame start is not finite (v = {} m/s, omega = {} rad/s, {} DOFs); give "
+        "fem.start = \"rest\"",
+        v, w, n));
+  return s;
+}
+
+}  // namespace tbeam::fem
