@@ -182,8 +182,15 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   if (!f.history.empty()) write_histories(o, r, f.history);
   if (!f.export_history.empty()) write_exported_history(rc, r, f.export_history);
   t.write(a.csv);
-  std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s\n", r.stats.dofs,
-                           r.stats.steps, to_string(r.stats.integrator), r.stats.wall_seconds);
+  const double v = r.setup.travel_speed;
+  const std::string stop =
+      r.steady.on_evidence
+          ? fmt::format("stopped on evidence after {:.4g} m of the planned {:.4g} m",
+                        v * r.steady.window_start, v * r.setup.t_sample)
+          : fmt::format("the planned {:.4g} m of travel", v * r.setup.t_sample);
+  std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s; {}\n", r.stats.dofs,
+                           r.stats.steps, to_string(r.stats.integrator), r.stats.wall_seconds,
+                           stop);
   return 0;
 }
 

@@ -1,13 +1,12 @@
 #include <fmt/format.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "drivers.hpp"
-#include <Eigen/SparseCholesky>
-
 #include "tbeam/core/error.hpp"
 #include "tbeam/fem/first_order.hpp"
 #include "tbeam/fem/ida_solver.hpp"

@@ -9,7 +9,9 @@ void run_newmark(FeBeam& beam, const FemOptions& o, const FemSetup& s,
   double due = beam.next_shift_time(0.0);
   // fem.defect = "load_one_step_late" (test only): the step's load is the one before's.
   const double late = o.defect == Defect::load_one_step_late ? s.dt : 0.0;
-  const NewmarkProblem problem{beam.M(), beam.C(), beam.K(),
+  const NewmarkProblem problem{beam.M(),
+                               beam.C(),
+                               beam.K(),
                                [&](double t, Vector& out) { beam.load_vector(t - late, out); },
                                [&](double t, Vector& u, Vector& v, Vector& a) {
                                  return shift_if_due(beam, t, due, {u.data(), v.data(), a.data()});

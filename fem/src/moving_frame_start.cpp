@@ -28,8 +28,7 @@ std::vector<std::vector<double>> fornberg_weights(double z, const std::vector<do
       const double c3 = x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)];
       c2 *= c3;
       if (j == i - 1)
-        for (int k = mn; k >= 1; --k)
-          c[k][i] = c1 * (k * c[k - 1][i - 1] - c5 * c[k][i - 1]) / c2;
+        for (int k = mn; k >= 1; --k) c[k][i] = c1 * (k * c[k - 1][i - 1] - c5 * c[k][i - 1]) / c2;
       if (j == i - 1) c[0][i] = -c1 * c5 * c[0][i - 1] / c2;
       for (int k = mn; k >= 1; --k) c[k][j] = (c4 * c[k][j] - k * c[k - 1][j]) / c3;
       c[0][j] = c4 * c[0][j] / c3;

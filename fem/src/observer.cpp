@@ -32,9 +32,11 @@ void Observer::operator()(double t, const double* u) {
 void Observer::check_sample(double t) {
   const double xl = beam_.load_position(t);
   const auto& points = monitor_.points();
+  // Unfiltered (fem.wave_filter): what is steady cancels between two checks,
+  // filtered or not, and the filter's taps would multiply the checks' cost.
   for (std::size_t i = 0; i < points.size(); ++i) {
     double q[4] = {0, 0, 0, 0};
-    window_quantities(points[i], xl, q);
+    quantities(xl + x1_[points[i]], q);
     monitor_.add_check(t, i, q);
   }
   monitor_.end_check_sample(t);

@@ -7,10 +7,10 @@
 
 #include <vector>
 
+#include "steady_monitor.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/period_fit.hpp"
 #include "tbeam/fem/beam.hpp"
-#include "steady_monitor.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 namespace tbeam::fem {

@@ -44,9 +44,7 @@ int SteadyMonitor::locate(double t, int& sample) const {
   const int k = static_cast<int>(it - starts.begin()) - 1;
   const long j = std::lround((t - starts[static_cast<std::size_t>(k)]) / s_.sample_dt);
   const double tj = static_cast<double>(j) * s_.sample_dt;
-  if (j >= 2L * samples_ ||
-      std::abs(t - starts[static_cast<std::size_t>(k)] - tj) > eps)
-    return -1;
+  if (j >= 2L * samples_ || std::abs(t - starts[static_cast<std::size_t>(k)] - tj) > eps) return -1;
   sample = static_cast<int>(j);
   return k;
 }

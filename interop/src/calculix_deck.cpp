@@ -22,6 +22,8 @@ using fem::BeamLayout;
 using fem::Domain;
 using fem::FemOptions;
 using fem::FemSetup;
+using fem::Start;
+using fem::StopRule;
 
 namespace {
 
@@ -253,6 +255,18 @@ void write_header(std::ostream& out, const Model& md, const MovingLoad& L, const
 
 FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) {
   o.domain = Domain::fixed;  // the deck is one mesh the load crosses
+  // ccx runs the deck from rest under the ramp to its planned end: it cannot
+  // start from tbeam's moving-frame state nor stop on tbeam's evidence.
+  if (o.start == Start::moving_frame)
+    throw InputError(keys::kFemStart,
+                     "\"moving_frame\": a CalculiX deck starts from rest under the ramp; "
+                     "allowed for an export: \"rest\" or \"auto\"");
+  if (o.stop == StopRule::evidence)
+    throw InputError(keys::kFemStop,
+                     "\"evidence\": a CalculiX deck runs its planned travel; allowed for an "
+                     "export: \"planned\" or \"auto\"");
+  o.start = Start::rest;
+  o.stop = StopRule::planned;
   // The deck's beam is two-node B31 elements on tbeam's node line.
   if (o.element_order > 1)
     throw InputError(keys::kFemElementOrder,
@@ -318,6 +332,11 @@ CalculixDeckInfo deck_info(const Model& case_model, const MovingLoad& case_load,
                                  "than {:g}: coarsen fem.dt or fem.h, or shorten the "
                                  "travel",
                                  rows, kMaxCalculixAmplitudeRows));
+  if (s.start != Start::rest || !(b.ramp > 0))  // the deck's load is ramped from rest
+    throw InputError(keys::kFemStart,
+                     "the plan starts from tbeam's moving-frame state under the full load; a "
+                     "CalculiX deck starts from rest under the ramp (plan it with "
+                     "calculix_options: fem.start = \"rest\")");
   return info;
 }
 

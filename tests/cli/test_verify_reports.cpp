@@ -159,3 +159,28 @@ TEST(VerifyReports, AFifoAsInputIsNeverWaitedOn) {
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("is a FIFO, not a regular file"), std::string::npos) << r.err;
 }
+
+// Where tbeam's run stopped, and on what evidence, is in the table and the
+// JSON (docs/fem.md, "Stop on evidence"); the stop's default bound is a
+// hundredth of the smallest tolerance gated.
+TEST(VerifyReports, WhereTheRunStoppedIsSaidInTableAndJson) {
+  const auto d = scratch_dir();
+  const std::string constant = "cases/uic60_constant_load.toml";
+  auto r = verify_with_reports(constant, d);
+  ASSERT_EQ(r.run.code, 0) << r.run.err;
+  EXPECT_NE(r.run.out.find("stop: on evidence after"), std::string::npos) << r.run.out;
+  const auto& st = r.json["fem"]["stop"];
+  EXPECT_EQ(st["rule"], "evidence");
+  EXPECT_TRUE(st["on_evidence"].get<bool>());
+  EXPECT_LT(st["travel"].get<double>(), st["planned_travel"].get<double>());
+  EXPECT_EQ(st["steady_tol"].get<double>(), 1e-4);
+  EXPECT_LE(st["bound"]["Phi"].get<double>(), 1e-4);
+  EXPECT_FALSE(st["judged"].empty());
+  EXPECT_EQ(r.json["fem"]["transient_floor"], st["bound"]["Phi"]);
+  r = verify_with_reports(constant + " --set compare.tol_Psi=1e-3", d);
+  EXPECT_EQ(r.json["fem"]["stop"]["steady_tol"].get<double>(), 1e-5) << r.run.err;
+  r = verify_with_reports(constant + " --set fem.stop=planned", d);
+  EXPECT_NE(r.run.out.find("stop: at the planned end"), std::string::npos) << r.run.out;
+  EXPECT_FALSE(r.json["fem"]["stop"]["on_evidence"].get<bool>());
+  EXPECT_EQ(r.json["fem"]["stop"]["travel"], r.json["fem"]["stop"]["planned_travel"]);
+}

@@ -38,7 +38,7 @@ inline double omega_r() {
 }
 
 inline double phi_error(const fem::FemResult& r, const Model& m, const MovingLoad& L,
-                 analytic::Formulation f) {
+                        analytic::Formulation f) {
   const analytic::MovingLoadSolution s(m, L, f);
   double num = 0, den = 0;
   for (const auto& p : r.points) {
@@ -48,7 +48,6 @@ inline double phi_error(const fem::FemResult& r, const Model& m, const MovingLoa
   }
   return num / den;
 }
-
 
 /// The integrator by its case-file name, through the declared table.
 inline fem::FemOptions window5(const std::string& integrator) {

@@ -17,12 +17,9 @@ using namespace tbeam::test_fem;
 
 namespace {
 
-
-
 using test::expect_input_error;
 
 }  // namespace
-
 
 struct MovingCase {
   const char* integrator;

@@ -179,8 +179,8 @@ TEST(MovingFrameStart, StartsNearTheSteadyStateAndStopsSooner) {
   EXPECT_EQ(fast.setup.layout.ramp, 0.0);
   EXPECT_LT(fast.steady.window_start, 0.5 * rest.steady.window_start);
   ::testing::Test::RecordProperty("first_bound", sci(fast.steady.judged.front()[1]));
-  ::testing::Test::RecordProperty(
-      "travel_share", sci(fast.steady.window_start / fast.setup.t_sample));
+  ::testing::Test::RecordProperty("travel_share",
+                                  sci(fast.steady.window_start / fast.setup.t_sample));
   // Both within their bounds of the same steady state.
   for (int k = 0; k < 2; ++k) {
     const auto i = static_cast<std::size_t>(k);

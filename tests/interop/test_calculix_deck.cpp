@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "input_errors.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/physical_input.hpp"
 #include "tbeam/interop/calculix_deck.hpp"
@@ -274,6 +275,27 @@ TEST(CalculixDeck, RefusesWhatItCannotModelNamingTheKey) {
   FemOptions damped;
   damped.rho_inf = 0.3;
   refused(md, L, damped, "fem.rho_inf");
+  refused(md, L, {}, "fem.start");  // planned without calculix_options: the moving-frame start
+}
+
+// ccx runs the deck from rest under the ramp to its planned end: the export's
+// options say so, and refuse the start and stop it cannot honour.
+TEST(CalculixDeck, StartsFromRestUnderTheRampAndRunsThePlannedTravel) {
+  const Deck d = make_deck(0.0);
+  EXPECT_EQ(d.setup.start, Start::rest);
+  EXPECT_EQ(d.setup.stop, StopRule::planned);
+  EXPECT_GT(d.setup.layout.ramp, 0.0);
+  EXPECT_TRUE(d.setup.checks.starts.empty());
+  const Model md = uic60_rail(Moduli::unrounded, 1.6e7, 0.3);
+  MovingLoad L;
+  L.F0 = -1e4;
+  L.v = 200;
+  FemOptions o;
+  o.start = Start::moving_frame;
+  test::expect_input_error([&] { calculix_options(md, L, o); }, "fem.start");
+  o = {};
+  o.stop = StopRule::evidence;
+  test::expect_input_error([&] { calculix_options(md, L, o); }, "fem.stop");
 }
 
 }  // namespace

@@ -285,15 +285,16 @@ std::string stop_line(const nlohmann::json& fem) {
                                          number(b["Psi"]), number(b["M"]), number(b["V"]));
   const double planned = st["planned_travel"].get<double>();
   if (st["on_evidence"].get<bool>())
-    return fmt::format("  stop: on evidence after {:.4g} m of the planned {:.4g} m (the transient "
-                       "left is below {}; fem.steady_tol {:g})\n",
-                       st["travel"].get<double>(), planned, bounds,
-                       st["steady_tol"].get<double>());
+    return fmt::format(
+        "  stop: on evidence after {:.4g} m of the planned {:.4g} m (the transient "
+        "left is below {}; fem.steady_tol {:g})\n",
+        st["travel"].get<double>(), planned, bounds, st["steady_tol"].get<double>());
   if (st["rule"] == "planned")
     return fmt::format("  stop: at the planned end, {:.4g} m of travel\n", planned);
-  return fmt::format("  stop: at the planned end, {:.4g} m of travel: none of {} checks passed "
-                     "(the last bounds {}; fem.steady_tol {:g})\n",
-                     planned, st["checks"].get<int>(), bounds, st["steady_tol"].get<double>());
+  return fmt::format(
+      "  stop: at the planned end, {:.4g} m of travel: none of {} checks passed "
+      "(the last bounds {}; fem.steady_tol {:g})\n",
+      planned, st["checks"].get<int>(), bounds, st["steady_tol"].get<double>());
 }
 
 }  // namespace

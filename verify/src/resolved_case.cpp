@@ -173,18 +173,19 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                {"predicted_seconds", r.setup.work.predicted_seconds}};
   const fem::SteadyStop& st = r.steady;
   const double v = r.setup.travel_speed;
-  j["stop"] = {{"rule", to_string(r.setup.stop)},
-               {"on_evidence", st.on_evidence},
-               {"window_start", st.window_start},
-               {"travel", v * st.window_start},
-               {"planned_travel", v * r.setup.t_sample},
-               {"checks", st.checks},
-               {"checks_planned", r.setup.checks.starts.size()},
-               {"steady_tol", r.setup.checks.tol},
-               {"bound",
-                {{"Phi", st.bound[0]}, {"Psi", st.bound[1]}, {"M", st.bound[2]}, {"V", st.bound[3]}}},
-               {"bound_time", st.bound_time},
-               {"judged", st.judged}};
+  j["stop"] = {
+      {"rule", to_string(r.setup.stop)},
+      {"on_evidence", st.on_evidence},
+      {"window_start", st.window_start},
+      {"travel", v * st.window_start},
+      {"planned_travel", v * r.setup.t_sample},
+      {"checks", st.checks},
+      {"checks_planned", r.setup.checks.starts.size()},
+      {"steady_tol", r.setup.checks.tol},
+      {"bound",
+       {{"Phi", st.bound[0]}, {"Psi", st.bound[1]}, {"M", st.bound[2]}, {"V", st.bound[3]}}},
+      {"bound_time", st.bound_time},
+      {"judged", st.judged}};
   j["notes"] = r.setup.notes;
   j["warnings"] = r.setup.warnings;
   return j;

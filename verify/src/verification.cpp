@@ -360,8 +360,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
     }
     r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
                           rc.formulation);
-    r.fem["transient_floor"] =
-        transient_floor(rc.c.model, res, compare::reference_series(r.v));
+    r.fem["transient_floor"] = transient_floor(rc.c.model, res, compare::reference_series(r.v));
   } else {
     judge_external(rc, o, x1, fe_results, r);
   }

@@ -153,7 +153,7 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   s.stop = take(stop_rule(o, md, samples), log);
   s.start = take(start_rule(o, s.stop), log);
   if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
-  if (s.stop == StopRule::evidence)  // the checks from the ramp's end
+  if (s.stop == StopRule::evidence)                  // the checks from the ramp's end
     s.checks = take(steady_checks(o, md, L, c, samples, grid, b.ramp), log);
   if (s.checks.starts.empty()) s.stop = StopRule::planned;
   check_size_and_work(o, elements, length, b, s.t_end, s.dt);

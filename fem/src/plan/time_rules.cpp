@@ -133,19 +133,18 @@ Decided<StopRule> stop_rule(const FemOptions& o, const Model& md, const Sampling
   if (o.stop == StopRule::planned) return {StopRule::planned, {}};
   if (o.stop == StopRule::automatic && (!std::isnan(o.travel) || histories)) {
     Decided<StopRule> d{StopRule::planned, {}};
-    d.log.note(keys::kFemStop,
-               fmt::format("fem.stop = \"planned\" (auto): {} given", histories ? "histories"
-                                                                                 : "fem.travel"));
+    d.log.note(keys::kFemStop, fmt::format("fem.stop = \"planned\" (auto): {} given",
+                                           histories ? "histories" : "fem.travel"));
     return d;
   }
   Decided<StopRule> d{StopRule::evidence, {}};
   if (!(md.cd > 0) || !(s.sample_dt > 0)) {
     d.value = StopRule::planned;
-    d.log.note(keys::kFemStop,
-               !(md.cd > 0) ? "fem.stop = \"planned\": an undamped transient gives no decay "
-                              "to judge it by"
-                            : "fem.stop = \"planned\": a load at rest with omega = 0 has no "
-                              "windows to compare");
+    d.log.note(keys::kFemStop, !(md.cd > 0)
+                                   ? "fem.stop = \"planned\": an undamped transient gives no decay "
+                                     "to judge it by"
+                                   : "fem.stop = \"planned\": a load at rest with omega = 0 has no "
+                                     "windows to compare");
   }
   return d;
 }
@@ -167,6 +166,35 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop) {
   return d;
 }
 
+namespace {
+
+/// Check starts from `first` to `last`, `spacing` apart, on whole steps of dt.
+std::vector<double> check_starts(double first, double last, double spacing, double dt) {
+  std::vector<double> starts;
+  for (double t = first; t <= last * (1 + 1e-12); t += spacing)
+    starts.push_back(std::ceil(t / dt - 1e-9) * dt);
+  while (!starts.empty() && starts.back() > last + 1e-9 * dt) starts.pop_back();
+  return starts;
+}
+
+/// The checks' times for a lag of `lag` [s]: kMinCheckSpacing windows apart,
+/// or two where that leaves no check to judge (a short travel, whose checks
+/// cost little); the spacing chosen. `k.starts` empty: none to judge.
+double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt) {
+  double spacing = 0.0;
+  for (double windows : {kMinCheckSpacing, 2.0}) {
+    spacing =
+        std::max({lag / kChecksPerLag, windows * k.window, (last - first) / kMaxSteadyChecks});
+    k.starts = check_starts(first, last, spacing, dt);
+    k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
+    if (static_cast<int>(k.starts.size()) > k.lag) return spacing;
+  }
+  k.starts.clear();
+  return spacing;
+}
+
+}  // namespace
+
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
                                     double ramp) {
@@ -175,33 +203,27 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
   k.tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
   k.window = s.samples * s.sample_dt;
   k.decay_rate = md.cd / (2 * md.m) * md.m / (md.m + md.J * c.pmax * c.pmax);
+  k.point_spacing = 2 * M_PI / (kSteadyCheckPointsPerWave * c.pmax);
   const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
   // From rest the wake behind the load forms as the load passes: the checks
   // wait until the window's rear edge is over ground it has crossed. A
-  // moving-frame start has the wake in it (ramp 0).
-  // (One step in at the earliest: an output is after the run's start.)
+  // moving-frame start has the wake in it (ramp 0); one step in at the
+  // earliest (an output is after the run's start).
   const double first = ramp == 0.0 ? g.dt : std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
   const double last = g.t_sample - 2 * k.window;  // a check and its final window before the plan's
-  k.point_spacing = 2 * M_PI / (kSteadyCheckPointsPerWave * c.pmax);
-  double spacing = std::max(lag / kChecksPerLag, kMinCheckSpacing * k.window);
-  spacing = std::max(spacing, (last - first) / kMaxSteadyChecks);
-  for (double t = first; t <= last * (1 + 1e-12); t += spacing)
-    k.starts.push_back(std::ceil(t / g.dt - 1e-9) * g.dt);
-  while (!k.starts.empty() && k.starts.back() > last + 1e-9 * g.dt) k.starts.pop_back();
-  k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
-  if (static_cast<int>(k.starts.size()) <= k.lag) {
-    k.starts.clear();
+  const double spacing = schedule_checks(k, first, last, lag, g.dt);
+  if (k.starts.empty()) {
     d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
     return d;
   }
   d.log.note(keys::kFemStop,
              fmt::format("fem.stop = \"evidence\"{}: {} checks of the window every {:.4g} s "
                          "from {:.4g} s, each against the one {:.4g} s before (the transient "
-                         "falls by >= {:g} at {:.4g} 1/s); stop when what is left is below "
+                         "falls by >= {:.3g} at {:.4g} 1/s); stop when what is left is below "
                          "fem.steady_tol = {:g}",
                          o.stop == StopRule::automatic ? " (auto)" : "", k.starts.size(), spacing,
-                         k.starts.front(), k.lag * spacing, std::exp(k.decay_rate * k.lag * spacing), k.decay_rate,
-                         k.tol));
+                         k.starts.front(), k.lag * spacing,
+                         std::exp(k.decay_rate * k.lag * spacing), k.decay_rate, k.tol));
   return d;
 }
 
