@@ -182,12 +182,14 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   if (!f.history.empty()) write_histories(o, r, f.history);
   if (!f.export_history.empty()) write_exported_history(rc, r, f.export_history);
   t.write(a.csv);
-  const double v = r.setup.travel_speed;
-  const std::string stop =
-      r.steady.on_evidence
-          ? fmt::format("stopped on evidence after {:.4g} m of the planned {:.4g} m",
-                        v * r.steady.window_start, v * r.setup.t_sample)
-          : fmt::format("the planned {:.4g} m of travel", v * r.setup.t_sample);
+  const double v = r.setup.travel_speed;  // metres of travel; seconds for a load at rest
+  const auto span = [v](double time) {
+    return v > 0 ? fmt::format("{:.4g} m", v * time) : fmt::format("{:.4g} s", time);
+  };
+  const std::string stop = r.steady.on_evidence
+                               ? fmt::format("stopped on evidence after {} of the planned {}",
+                                             span(r.steady.window_start), span(r.setup.t_sample))
+                               : fmt::format("the planned {} of travel", span(r.setup.t_sample));
   std::cerr << fmt::format("tbeam fem: {} DOFs, {} {} steps, {:.2f} s; {}\n", r.stats.dofs,
                            r.stats.steps, to_string(r.stats.integrator), r.stats.wall_seconds,
                            stop);

@@ -71,6 +71,15 @@ FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, 
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   res.points = observe.steady_state();
   res.steady = observe.stop();
+  // The fit is of one whole window, the one reported: never of fewer samples, or of two.
+  const std::size_t planned_samples =
+      s.sample_dt > 0 ? static_cast<std::size_t>(o.periods) * s.samples_per_period : 1;
+  if (observe.final_samples() != planned_samples)
+    throw NumericalError(fmt::format(
+        "the FE steady state was fitted from {} samples, not the window's {} (stop {}, window "
+        "from {} s): the run's outputs did not fall as planned",
+        observe.final_samples(), planned_samples,
+        res.steady.on_evidence ? "on evidence" : "at the planned end", res.steady.window_start));
   check_result(res, L);
   return res;
 }

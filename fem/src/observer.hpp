@@ -30,6 +30,8 @@ class Observer {
   bool done() const { return done_; }
   /// How the run ended.
   SteadyStop stop() const { return monitor_.result(); }
+  /// The samples the final fit holds.
+  std::size_t final_samples() const { return fit_.samples(); }
 
  private:
   /// Φ, Ψ, M, V at x from the nodal vector.

@@ -3,50 +3,45 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace tbeam::fem {
 
 namespace {
-
-/// The window points at least `exclude` from the load, each the first at
-/// least `spacing` beyond the one before (the window's own spacing if finer).
-std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
-                                        double spacing) {
-  std::vector<std::size_t> out;
-  for (std::size_t j = 0; j < x1.size(); ++j) {
-    if (std::abs(x1[j]) < exclude) continue;
-    if (out.empty() || x1[j] - x1[out.back()] >= spacing * (1 - 1e-9) ||
-        (x1[j] > 0 && x1[out.back()] < 0))  // the front side starts afresh
-      out.push_back(j);
-  }
-  return out;
-}
-
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 SteadyMonitor::SteadyMonitor(const FemSetup& s, const std::vector<double>& x1, double omega)
     : s_(s),
-      points_(checked_points(x1, kSteadyCheckExclude * s.layout.h, s.checks.point_spacing)),
+      points_(s.checks.points),
       omega_(omega),
       samples_(s.sample_dt > 0 ? static_cast<int>(std::lround(s.checks.window / s.sample_dt)) : 1),
       fit_(points_.size(), omega),
-      fitted_(s.checks.starts.size()) {
+      fitted_(s.checks.starts.size()),
+      changes_(s.checks.starts.size(), {kNaN, kNaN, kNaN, kNaN}) {
   stop_.bound.fill(std::numeric_limits<double>::quiet_NaN());
   stop_.window_start = s.t_sample;
+  for (std::size_t j : points_)
+    if (j >= x1.size()) throw std::logic_error("SteadyMonitor: a checked point outside the window");
   if (points_.empty()) checks_off_ = true;
+}
+
+bool SteadyMonitor::locate_in(int k, double t, int& sample) const {
+  const double t0 = s_.checks.starts[static_cast<std::size_t>(k)];
+  const double eps = 1e-6 * s_.sample_dt;
+  const long j = std::lround((t - t0) / s_.sample_dt);
+  if (j < 0 || j >= 2L * samples_ || std::abs(t - t0 - static_cast<double>(j) * s_.sample_dt) > eps)
+    return false;
+  sample = static_cast<int>(j);
+  return true;
 }
 
 int SteadyMonitor::locate(double t, int& sample) const {
   const auto& starts = s_.checks.starts;
-  const double eps = 1e-6 * s_.sample_dt;
-  auto it = std::upper_bound(starts.begin(), starts.end(), t + eps);
+  auto it = std::upper_bound(starts.begin(), starts.end(), t + 1e-6 * s_.sample_dt);
   if (it == starts.begin()) return -1;
   const int k = static_cast<int>(it - starts.begin()) - 1;
-  const long j = std::lround((t - starts[static_cast<std::size_t>(k)]) / s_.sample_dt);
-  const double tj = static_cast<double>(j) * s_.sample_dt;
-  if (j >= 2L * samples_ || std::abs(t - starts[static_cast<std::size_t>(k)] - tj) > eps) return -1;
-  sample = static_cast<int>(j);
-  return k;
+  return locate_in(k, t, sample) ? k : -1;
 }
 
 SteadyMonitor::Role SteadyMonitor::role(double t) {
@@ -56,6 +51,7 @@ SteadyMonitor::Role SteadyMonitor::role(double t) {
   }
   if (checks_off_) return Role::none;
   int j = 0;
+  if (final_ >= 0 && locate_in(final_, t, j) && j >= samples_) return Role::final;
   const int k = locate(t, j);
   if (k < 0) return Role::none;
   if (j < samples_) {
@@ -82,24 +78,49 @@ void SteadyMonitor::end_check_sample(double t) {
   judge(k);
 }
 
+namespace {
+
+/// max |a − b| over max(|a|, |b|) of quantity q over the checked points: NaN if
+/// any value is not finite, +inf if they differ where both scales are 0.
+double relative_change(const std::vector<std::array<std::complex<double>, 4>>& a,
+                       const std::vector<std::array<std::complex<double>, 4>>& b, int q) {
+  double scale = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const auto x = a[i][static_cast<std::size_t>(q)], y = b[i][static_cast<std::size_t>(q)];
+    if (!std::isfinite(x.real()) || !std::isfinite(x.imag()) || !std::isfinite(y.real()) ||
+        !std::isfinite(y.imag()))
+      return std::numeric_limits<double>::quiet_NaN();
+    scale = std::max({scale, std::abs(x), std::abs(y)});
+    diff = std::max(diff, std::abs(x - y));
+  }
+  if (scale > 0) return diff / scale;
+  return diff > 0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+}  // namespace
+
 void SteadyMonitor::judge(int k) {
   const int m = k - s_.checks.lag;
   if (m < 0) return;
   const auto& a = fitted_[static_cast<std::size_t>(k)];
   const auto& b = fitted_[static_cast<std::size_t>(m)];
-  if (b.empty()) return;
+  if (b.empty() || a.size() != b.size()) return;  // (every check is fitted; never judged without)
   const auto& starts = s_.checks.starts;
   const double rho = std::exp(-s_.checks.decay_rate * (starts[static_cast<std::size_t>(k)] -
                                                        starts[static_cast<std::size_t>(m)]));
-  bool steady = true;
+  // The previous judgement a lag earlier shows the decay the checks see.
+  const auto& before = changes_[static_cast<std::size_t>(m)];
+  const bool seen = !std::isnan(before[0]);
+  bool steady = seen;  // the assumed decay checked once before any stop
+  auto& change = changes_[static_cast<std::size_t>(k)];
   for (int q = 0; q < 4; ++q) {
-    double scale = 0.0, diff = 0.0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      scale = std::max(scale, std::abs(a[i][q]));
-      diff = std::max(diff, std::abs(a[i][q] - b[i][q]));
-    }
-    const double bound = scale > 0 ? diff / scale * rho / (1.0 - rho) : 0.0;
-    stop_.bound[static_cast<std::size_t>(q)] = bound;
+    const auto i = static_cast<std::size_t>(q);
+    change[i] = relative_change(a, b, q);
+    double r = rho;
+    if (seen && before[i] > 0)
+      r = std::max(rho, std::min(change[i] / before[i], kMaxObservedLagDecay));
+    const double bound = change[i] * r / (1.0 - r);
+    stop_.bound[i] = bound;
     const double tol = s_.checks.tol * (q < 2 ? 1.0 : kForceSteadyFactor);
     if (!(bound <= tol)) steady = false;  // NaN is never steady
   }

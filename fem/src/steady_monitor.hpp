@@ -8,6 +8,9 @@
 // slowest decay), so D = |Q_k − Q_m| ≥ |e_m| − |e_k| ≥ |e_k| (1/ρ − 1), whatever
 // the transient's phase: |e_k| ≤ D ρ/(1 − ρ). Anything that does not decay (a
 // crossing ripple aliased into the fit) enters D and only raises the bound.
+// The decay assumed is checked against the one the checks show: ρ is at least
+// D_k / D_{k−lag} (up to kMaxObservedLagDecay), so a check is only passed once
+// a check a lag before it was judged too.
 #pragma once
 
 #include <array>
@@ -22,8 +25,7 @@ namespace tbeam::fem {
 
 class SteadyMonitor {
  public:
-  /// `x1`: the window points; the checks use those SteadyChecks::point_spacing
-  /// apart, none within kSteadyCheckExclude × h of the load.
+  /// `x1`: the window points; the checks use SteadyChecks::points of them.
   SteadyMonitor(const FemSetup& s, const std::vector<double>& x1, double omega);
 
   enum class Role { none, check, final };
@@ -44,6 +46,8 @@ class SteadyMonitor {
   /// The index of the check whose window or final window holds t (-1: none),
   /// and the sample's index in the pair.
   int locate(double t, int& sample) const;
+  /// Whether t is a sample of check k's window or final window, and which.
+  bool locate_in(int k, double t, int& sample) const;
   void judge(int check);
 
   const FemSetup& s_;
@@ -57,6 +61,8 @@ class SteadyMonitor {
   PeriodFit<4> fit_;
   /// Each check's fitted window at the checked points.
   std::vector<std::vector<std::array<std::complex<double>, 4>>> fitted_;
+  /// Each judged check's change D against its partner (Φ, Ψ, M, V); NaN: not judged.
+  std::vector<std::array<double, 4>> changes_;
   SteadyStop stop_;
 };
 

@@ -83,8 +83,9 @@ void expect_the_bound_holds(const Model& m, const MovingLoad& L, fem::FemOptions
 }  // namespace
 
 // The subcritical point the travel rule over-serves: ξ = 0.02, v = 300 m/s,
-// ω = 0, from the automatic (moving-frame) start (measured: both integrators
-// stop at 0.10 of the planned travel; Φ left 3e-6 against the bound 6.5e-6).
+// ω = 0, from the automatic (moving-frame) start (measured: the integrators
+// stop at 0.15–0.21 of the planned travel; IDA's Φ left 2.6e-6 against the
+// bound 4.9e-6).
 TEST(SteadyStop, SubcriticalRunStopsEarlyAndTheBoundHolds) {
   MovingLoad L = load(0.0);
   L.v = 300;
@@ -158,8 +159,8 @@ TEST(MovingFrameStart, FiniteDifferenceWeightsAreExactForQuartics) {
 // From the FE model's own moving-frame steady state the run starts close to
 // where it ends: the first check's change is small and the run stops far
 // sooner than from rest, with the same answer. Measured at ξ = 0.02,
-// v = 300 m/s, ω = 0 (two-node element): first bound 1.6e-5 of Φ, stop at
-// 0.10 of the planned travel; from rest 0.44. The bar on the first bound,
+// v = 300 m/s, ω = 0 (two-node element): first bound 3.3e-5 of Φ, stop at
+// 0.15 of the planned travel. The bar on the first bound,
 // kGoodStart, is the stop's own default tolerance: a start this good needs
 // no decay at all.
 TEST(MovingFrameStart, StartsNearTheSteadyStateAndStopsSooner) {

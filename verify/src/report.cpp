@@ -283,16 +283,23 @@ std::string stop_line(const nlohmann::json& fem) {
   const auto& b = st["bound"];
   const std::string bounds = fmt::format("Phi {}, Psi {}, M {}, V {}", number(b["Phi"]),
                                          number(b["Psi"]), number(b["M"]), number(b["V"]));
-  const double planned = st["planned_travel"].get<double>();
+  // In metres of travel; in seconds for a load at rest.
+  const bool still = !(st["planned_travel"].get<double>() > 0);
+  const auto span = [&](const char* travel, double time) {
+    return still ? fmt::format("{:.4g} s", time)
+                 : fmt::format("{:.4g} m", st[travel].get<double>());
+  };
+  const std::string planned = span("planned_travel", fem["time"]["t_sample"].get<double>());
   if (st["on_evidence"].get<bool>())
     return fmt::format(
-        "  stop: on evidence after {:.4g} m of the planned {:.4g} m (the transient "
-        "left is below {}; fem.steady_tol {:g})\n",
-        st["travel"].get<double>(), planned, bounds, st["steady_tol"].get<double>());
+        "  stop: on evidence after {} of the planned {} (the transient left is "
+        "below {}; fem.steady_tol {:g})\n",
+        span("travel", st["window_start"].get<double>()), planned, bounds,
+        st["steady_tol"].get<double>());
   if (st["rule"] == "planned")
-    return fmt::format("  stop: at the planned end, {:.4g} m of travel\n", planned);
+    return fmt::format("  stop: at the planned end, {} of travel\n", planned);
   return fmt::format(
-      "  stop: at the planned end, {:.4g} m of travel: none of {} checks passed "
+      "  stop: at the planned end, {} of travel: none of {} checks passed "
       "(the last bounds {}; fem.steady_tol {:g})\n",
       planned, st["checks"].get<int>(), bounds, st["steady_tol"].get<double>());
 }

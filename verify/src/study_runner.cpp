@@ -93,7 +93,12 @@ fem::FemOptions study_run_options(fem::FemOptions o, StudyParameter param, doubl
   if (const auto integrator = study_integrator(param)) o.integrator = *integrator;
   // The study's finest error must stay above the start-up transient: the
   // planned travel (docs/fem.md, "Stop on evidence").
-  if (o.stop == fem::StopRule::automatic) o.stop = fem::StopRule::planned;
+  if (o.stop == fem::StopRule::evidence)
+    throw InputError(keys::kFemStop,
+                     "\"evidence\": a convergence study of tbeam's own runs runs the planned "
+                     "travel (its finest error must stay above the transient); allowed in a "
+                     "study: \"planned\" or \"auto\"");
+  o.stop = fem::StopRule::planned;
   return o;
 }
 

@@ -320,9 +320,10 @@ constexpr double kSteadyShareOfTolerance = 0.01;
 
 /// fem.steady_tol's default under the gate `g`, within the key's range.
 double steady_tol_for(const compare::GateOptions& g) {
-  double tol = 1.0;
+  double tol = INFINITY;
   for (std::size_t k = 0; k < g.tol.size(); ++k)
     if (g.judged[k]) tol = std::min(tol, g.tol[k]);
+  if (!std::isfinite(tol)) return fem::kDefaultSteadyTol;
   return std::clamp(kSteadyShareOfTolerance * tol, 1e-8, 0.1);
 }
 

@@ -54,6 +54,31 @@ void validate_input_error(const Model& md, const MovingLoad& L) {
   }
 }
 
+/// When the run ends and how it starts (the start follows the stop, the
+/// checks follow the start's ramp): a stop on evidence with no check to
+/// judge is the planned end, and the start is then resolved for it.
+void resolve_stop_and_start(const FemOptions& o, const Model& md, const MovingLoad& L,
+                            const Scales& c, const Sampling& samples, const TimeGrid& grid,
+                            FemSetup& s, PlanLog& log) {
+  BeamLayout& b = s.layout;
+  s.stop = take(stop_rule(o, md, samples), log);
+  if (s.stop == StopRule::evidence) {
+    auto start = start_rule(o, s.stop);
+    auto checks = steady_checks(o, md, L, c, samples, grid,
+                                start.value == Start::moving_frame ? 0.0 : b.ramp, b.h);
+    if (!checks.value.starts.empty()) {
+      s.start = take(std::move(start), log);
+      if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
+      s.checks = take(std::move(checks), log);
+      return;
+    }
+    log.append(checks.log);  // why there is none
+    s.stop = StopRule::planned;
+  }
+  s.start = take(start_rule(o, s.stop), log);
+  if (s.start == Start::moving_frame) b.ramp = 0.0;
+}
+
 }  // namespace
 
 void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o) {
@@ -150,12 +175,7 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   b.coarse_length = graded.length;
   b.length = elements * h;
   // When the run ends: on evidence of its checks, or at the planned end (the bound).
-  s.stop = take(stop_rule(o, md, samples), log);
-  s.start = take(start_rule(o, s.stop), log);
-  if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
-  if (s.stop == StopRule::evidence)                  // the checks from the ramp's end
-    s.checks = take(steady_checks(o, md, L, c, samples, grid, b.ramp), log);
-  if (s.checks.starts.empty()) s.stop = StopRule::planned;
+  resolve_stop_and_start(o, md, L, c, samples, grid, s, log);
   check_size_and_work(o, elements, length, b, s.t_end, s.dt);
   s.work = planned_work(s, o.integrator);
   log.append(long_run_warning(s.work, o.integrator, order));

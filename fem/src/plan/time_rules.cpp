@@ -168,26 +168,38 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop) {
 
 namespace {
 
-/// Check starts from `first` to `last`, `spacing` apart, on whole steps of dt.
-std::vector<double> check_starts(double first, double last, double spacing, double dt) {
+/// Check starts from `first` to `last`, a whole number of steps apart and
+/// no less than `spacing`: windows never overlap, whatever the rounding.
+std::vector<double> check_starts(double first, double last, double spacing, double dt,
+                                 std::size_t most) {
+  const double steps = std::ceil(spacing / dt - 1e-9);
+  const double start = std::ceil(first / dt - 1e-9);
   std::vector<double> starts;
-  for (double t = first; t <= last * (1 + 1e-12); t += spacing)
-    starts.push_back(std::ceil(t / dt - 1e-9) * dt);
-  while (!starts.empty() && starts.back() > last + 1e-9 * dt) starts.pop_back();
+  for (double k = 0; starts.size() < most; ++k) {
+    const double t = (start + k * steps) * dt;
+    if (t > last + 1e-9 * dt) break;
+    starts.push_back(t);
+  }
   return starts;
 }
 
 /// The checks' times for a lag of `lag` [s]: kMinCheckSpacing windows apart,
-/// or two where that leaves no check to judge (a short travel, whose checks
-/// cost little); the spacing chosen. `k.starts` empty: none to judge.
-double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt) {
+/// or two (and a step) where that leaves no check to judge (a short travel,
+/// whose checks cost little); the spacing chosen. `k.starts` empty: none to
+/// judge.
+double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
+                       int samples) {
+  const auto most = static_cast<std::size_t>(
+      std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
   double spacing = 0.0;
   for (double windows : {kMinCheckSpacing, 2.0}) {
-    spacing =
-        std::max({lag / kChecksPerLag, windows * k.window, (last - first) / kMaxSteadyChecks});
-    k.starts = check_starts(first, last, spacing, dt);
+    spacing = std::max({lag / kChecksPerLag, windows * k.window + dt,
+                        (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
+    k.starts = check_starts(first, last, spacing, dt, most);
+    spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
     k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
-    if (static_cast<int>(k.starts.size()) > k.lag) return spacing;
+    // a stop needs a check judged a lag after another was judged (steady_monitor.hpp)
+    if (static_cast<int>(k.starts.size()) > 2 * k.lag) return spacing;
   }
   k.starts.clear();
   return spacing;
@@ -195,15 +207,34 @@ double schedule_checks(SteadyChecks& k, double first, double last, double lag, d
 
 }  // namespace
 
+std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
+                                        double spacing) {
+  std::vector<std::size_t> out;
+  for (std::size_t j = 0; j < x1.size(); ++j) {
+    if (std::abs(x1[j]) < exclude) continue;
+    if (out.empty() || x1[j] - x1[out.back()] >= spacing * (1 - 1e-9) ||
+        (x1[j] > 0 && x1[out.back()] < 0))  // the front side starts afresh
+      out.push_back(j);
+  }
+  return out;
+}
+
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp) {
+                                    double ramp, double h) {
   Decided<SteadyChecks> d;
   SteadyChecks& k = d.value;
   k.tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
   k.window = s.samples * s.sample_dt;
   k.decay_rate = md.cd / (2 * md.m) * md.m / (md.m + md.J * c.pmax * c.pmax);
   k.point_spacing = 2 * M_PI / (kSteadyCheckPointsPerWave * c.pmax);
+  k.points = checked_points(window_points(o), kSteadyCheckExclude * h, k.point_spacing);
+  if (k.points.empty()) {
+    d.log.note(keys::kFemStop,
+               "fem.stop = \"planned\": no window point is far enough from the "
+               "load to check");
+    return d;
+  }
   const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
   // From rest the wake behind the load forms as the load passes: the checks
   // wait until the window's rear edge is over ground it has crossed. A
@@ -211,7 +242,7 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
   // earliest (an output is after the run's start).
   const double first = ramp == 0.0 ? g.dt : std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
   const double last = g.t_sample - 2 * k.window;  // a check and its final window before the plan's
-  const double spacing = schedule_checks(k, first, last, lag, g.dt);
+  const double spacing = schedule_checks(k, first, last, lag, g.dt, s.samples);
   if (k.starts.empty()) {
     d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
     return d;

@@ -71,12 +71,20 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop);
 
 /// The checks of the stop on evidence, from the ramp's end (and the rear
 /// window edge's entry) to the planned final window, kChecksPerLag per lag
-/// ln(1/kSteadyLagDecay)/σ and at least kMinCheckSpacing windows apart; σ = c_d/(2m)
+/// ln(1/kSteadyLagDecay)/σ and at least kMinCheckSpacing windows apart (a
+/// whole number of steps; at most kMaxSteadyChecks, kMaxCheckOutputs samples),
+/// on the checked_points; σ = c_d/(2m)
 /// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
-/// dashpot acts on (noted). Empty when fewer than lag + 1 checks fit.
+/// dashpot acts on (noted). Empty when fewer than 2 lag + 1 checks fit (a stop
+/// needs two judgements a lag apart).
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp);
+                                    double ramp, double h);
+
+/// The window points `x1` at least `exclude` from the load, each the first
+/// at least `spacing` beyond the one before on its side of the load.
+std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
+                                        double spacing);
 
 /// The run's output times: the samples, and the whole run on the travel's step
 /// grid when histories are asked for.

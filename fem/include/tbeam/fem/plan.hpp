@@ -63,8 +63,15 @@ inline constexpr double kSteadyCheckExclude = 3.0;
 /// Checks are at least this many fitted windows apart: the checks' own fits
 /// cost at most 1/kMinCheckSpacing of the sampling's share of the run.
 inline constexpr double kMinCheckSpacing = 4.0;
-/// At most this many checks in a run (their spacing grows to fit).
+/// At most this many checks in a run, and at most kMaxCheckOutputs samples
+/// of their windows (their spacing grows to fit).
 inline constexpr int kMaxSteadyChecks = 1000;
+inline constexpr double kMaxCheckOutputs = 2e6;
+/// The decay the bound assumes, ρ per lag, is checked against the one the
+/// checks show: check k's change over check k − lag's; the larger is used,
+/// up to this (a transient decaying at 0.15 σ, the share of the dashpot's
+/// action on the shortest wave a fine mesh carries, docs/fem.md).
+inline constexpr double kMaxObservedLagDecay = 0.9;
 
 /// A run predicted longer than this [s] is announced with a warning.
 inline constexpr double kLongRunSeconds = 120.0;
@@ -132,7 +139,8 @@ struct SteadyChecks {
   double decay_rate = 0.0;     ///< σ: the transient's envelope falls at least as e^{−σ t} [1/s]
   double window = 0.0;         ///< one fitted window, samples × sample_dt [s]
   double point_spacing = 0.0;  ///< the checked points at least this far apart [m]
-  double tol = kDefaultSteadyTol;  ///< fem.steady_tol, resolved
+  std::vector<std::size_t> points;  ///< the checked window points (indices into the window)
+  double tol = kDefaultSteadyTol;   ///< fem.steady_tol, resolved
 };
 
 /// The resolved run: every automatic choice made, with the reason for each.

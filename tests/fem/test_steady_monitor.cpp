@@ -1,0 +1,117 @@
+// The stop on evidence's judgement (fem/src/steady_monitor.hpp) on windows
+// whose transient is known: a constant Q∞ = 1 plus e(t) = a e^{−σ' t} at
+// every checked point. The bound the monitor states must be at least what
+// is left, |e| at the check that passes, whatever σ' is against the σ it
+// assumes; a value that is not finite, or a quantity that vanishes in one
+// check only, is never steady.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "steady_monitor.hpp"
+
+using namespace tbeam;
+using namespace tbeam::fem;
+
+namespace {
+
+constexpr int kSamples = 4;        // per window (ω = 0: the window's mean)
+constexpr double kSampleDt = 0.01;  // [s]
+constexpr double kSigma = std::log(2.0);  // assumed: e halves per second, one check apart
+
+FemSetup setup() {
+  FemSetup s;
+  s.sample_dt = kSampleDt;
+  s.dt = kSampleDt;
+  s.samples_per_period = kSamples;
+  s.t_sample = 100.0;
+  s.layout.h = 0.1;
+  s.checks.window = kSamples * kSampleDt;
+  for (int k = 0; k < 60; ++k) s.checks.starts.push_back(1.0 + k);
+  s.checks.lag = 1;
+  s.checks.decay_rate = kSigma;
+  s.checks.tol = 1e-3;
+  s.checks.points = {0, 1};
+  return s;
+}
+
+struct Outcome {
+  SteadyStop stop;
+  double left = 0.0;  ///< |e| at the passing check's window
+};
+
+/// Feeds checks 0, 1, … of `value(t)` until the monitor is done or the checks end.
+template <class Value>
+Outcome feed(const FemSetup& s, Value value) {
+  const std::vector<double> x1 = {-1.0, 1.0};
+  SteadyMonitor m(s, x1, 0.0);
+  Outcome out;
+  for (double t0 : s.checks.starts) {
+    for (int j = 0; j < 2 * kSamples; ++j) {
+      const double t = t0 + j * kSampleDt;
+      const auto role = m.role(t);
+      if (role == SteadyMonitor::Role::check) {
+        for (std::size_t i = 0; i < 2; ++i) {
+          const double q[4] = {value(t), value(t), value(t), value(t)};
+          m.add_check(t, i, q);
+        }
+        m.end_check_sample(t);
+      } else if (role == SteadyMonitor::Role::final && m.end_final_sample()) {
+        out.stop = m.result();
+        return out;
+      }
+    }
+  }
+  out.stop = m.result();
+  return out;
+}
+
+double transient(double a, double rate, double t) {
+  return a * std::exp(-rate * t);
+}
+
+}  // namespace
+
+/// The mean of e over the window of samples from t0 (what its fit holds).
+double window_mean(double a, double rate, double t0) {
+  double sum = 0.0;
+  for (int j = 0; j < kSamples; ++j) sum += transient(a, rate, t0 + j * kSampleDt);
+  return sum / kSamples;
+}
+
+// Rounding of the bound's arithmetic against what is left (a pure exponential
+// makes them equal when the observed decay sets ρ).
+constexpr double kRound = 1e-9;
+
+TEST(SteadyMonitor, TheBoundHoldsForTheAssumedDecayAndForASlowerOne) {
+  for (double share : {1.0, 0.5, 0.2}) {  // σ' = share × σ
+    SCOPED_TRACE(share);
+    const double rate = share * kSigma;
+    const Outcome o = feed(setup(), [&](double t) { return 1.0 + transient(0.5, rate, t); });
+    ASSERT_TRUE(o.stop.on_evidence);
+    ASSERT_GE(o.stop.checks, 2);  // judged once before the check that passed
+    // In absolute terms: the bound is relative to the larger of the two
+    // windows' |Q|, the earlier one's 1 + e_m.
+    const double tk = o.stop.bound_time, tm = tk - 1.0;
+    const double left = window_mean(0.5, rate, tk);
+    const double scale = 1.0 + window_mean(0.5, rate, tm);
+    EXPECT_GE(o.stop.bound[0] * scale * (1 + kRound), left);
+    EXPECT_LE(o.stop.bound[0], 1e-3);
+  }
+}
+
+TEST(SteadyMonitor, AValueThatIsNotFiniteIsNeverSteady) {
+  const Outcome o = feed(setup(), [](double) { return std::numeric_limits<double>::quiet_NaN(); });
+  EXPECT_FALSE(o.stop.on_evidence);
+  EXPECT_GT(o.stop.checks, 0);
+  EXPECT_TRUE(std::isnan(o.stop.bound[0]));
+}
+
+TEST(SteadyMonitor, AQuantityThatVanishesInOneCheckIsNotSteadyThere) {
+  // 1 in check 0's window, 0 from check 1 on: check 1 changed by all of it
+  const Outcome z = feed(setup(), [](double t) { return t < 1.5 ? 1.0 : 0.0; });
+  ASSERT_FALSE(z.stop.judged.empty());
+  EXPECT_EQ(z.stop.judged.front()[0], 2.0);  // check 1 (t = 2 s), the first judged
+  EXPECT_GE(z.stop.judged.front()[1], 1.0);
+}
