@@ -16,8 +16,8 @@ using namespace tbeam::fem;
 
 namespace {
 
-constexpr int kSamples = 4;        // per window (ω = 0: the window's mean)
-constexpr double kSampleDt = 0.01;  // [s]
+constexpr int kSamples = 4;               // per window (ω = 0: the window's mean)
+constexpr double kSampleDt = 0.01;        // [s]
 constexpr double kSigma = std::log(2.0);  // assumed: e halves per second, one check apart
 
 FemSetup setup() {
