@@ -72,6 +72,8 @@ void SteadyMonitor::end_check_sample(double t) {
   int j = 0;
   const int k = locate(t, j);
   if (k < 0 || j != samples_ - 1 || final_ != -1) return;
+  // A window with a sample missing is not fitted: no judgement rests on it.
+  if (k != current_ || fit_.samples() != static_cast<std::size_t>(samples_)) return;
   auto& f = fitted_[static_cast<std::size_t>(k)];
   f.resize(points_.size());
   for (std::size_t i = 0; i < points_.size(); ++i) f[i] = fit_.result(i);

@@ -16,9 +16,9 @@ using namespace tbeam::fem;
 
 namespace {
 
-constexpr int kSamples = 4;               // per window (ω = 0: the window's mean)
-constexpr double kSampleDt = 0.01;        // [s]
-constexpr double kSigma = std::log(2.0);  // assumed: e halves per second, one check apart
+constexpr int kSamples = 4;           // per window (ω = 0: the window's mean)
+constexpr double kSampleDt = 0.01;    // [s]
+const double kSigma = std::log(2.0);  // assumed: e halves per second, one check apart
 
 FemSetup setup() {
   FemSetup s;
@@ -41,15 +41,17 @@ struct Outcome {
   double left = 0.0;  ///< |e| at the passing check's window
 };
 
-/// Feeds checks 0, 1, … of `value(t)` until the monitor is done or the checks end.
-template <class Value>
-Outcome feed(const FemSetup& s, Value value) {
+/// Feeds checks 0, 1, … of `value(t)` until the monitor is done or the checks
+/// end, leaving out the samples `skip(t)` names.
+template <class Value, class Skip>
+Outcome feed(const FemSetup& s, Value value, Skip skip) {
   const std::vector<double> x1 = {-1.0, 1.0};
   SteadyMonitor m(s, x1, 0.0);
   Outcome out;
   for (double t0 : s.checks.starts) {
     for (int j = 0; j < 2 * kSamples; ++j) {
       const double t = t0 + j * kSampleDt;
+      if (skip(t)) continue;
       const auto role = m.role(t);
       if (role == SteadyMonitor::Role::check) {
         for (std::size_t i = 0; i < 2; ++i) {
@@ -65,6 +67,11 @@ Outcome feed(const FemSetup& s, Value value) {
   }
   out.stop = m.result();
   return out;
+}
+
+template <class Value>
+Outcome feed(const FemSetup& s, Value value) {
+  return feed(s, value, [](double) { return false; });
 }
 
 double transient(double a, double rate, double t) {
@@ -114,4 +121,18 @@ TEST(SteadyMonitor, AQuantityThatVanishesInOneCheckIsNotSteadyThere) {
   ASSERT_FALSE(z.stop.judged.empty());
   EXPECT_EQ(z.stop.judged.front()[0], 2.0);  // check 1 (t = 2 s), the first judged
   EXPECT_GE(z.stop.judged.front()[1], 1.0);
+}
+
+TEST(SteadyMonitor, AWindowWithASampleMissingIsNotJudged) {
+  // check 1 (t = 2 s) loses its third sample: neither it nor check 2, whose
+  // partner it is, is judged; the checks after are
+  const double missing = 2.0 + 2 * kSampleDt;
+  const Outcome o = feed(
+      setup(), [](double t) { return 1.0 + transient(0.5, kSigma, t); },
+      [&](double t) { return std::abs(t - missing) < 1e-9; });
+  for (const auto& row : o.stop.judged) {
+    EXPECT_NE(row[0], 2.0);
+    EXPECT_NE(row[0], 3.0);
+  }
+  EXPECT_TRUE(o.stop.on_evidence);
 }
