@@ -71,6 +71,8 @@ FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, 
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   res.points = observe.steady_state();
   res.steady = observe.stop();
+  res.predicted =
+      predicted_cost(s, o, res.steady.window_start, static_cast<double>(res.stats.steps));
   // The fit is of one whole window, the one reported: never of fewer samples, or of two.
   const std::size_t planned_samples =
       s.sample_dt > 0 ? static_cast<std::size_t>(o.periods) * s.samples_per_period : 1;

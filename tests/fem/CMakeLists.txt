@@ -8,6 +8,6 @@ target_include_directories(test_fem_nvector PRIVATE ${PROJECT_SOURCE_DIR}/fem/sr
 # The planner: its rules one at a time (fem/src/plan/, private headers) and
 # its stated properties on random valid cases.
 tbeam_add_test(test_fem_plan unit SOURCES test_plan_rules.cpp test_plan_properties.cpp
-  test_steady_monitor.cpp
+  test_steady_monitor.cpp test_cost.cpp
   LIBS tbeam_fem)
 target_include_directories(test_fem_plan PRIVATE ${PROJECT_SOURCE_DIR}/fem/src)

@@ -171,6 +171,13 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   j["plan"] = {{"dofs", r.setup.work.dofs},
                {"steps", r.setup.work.steps},
                {"predicted_seconds", r.setup.work.predicted_seconds}};
+  // The cost model over the work this run did, against its measured time
+  // (docs/fem.md, "The cost model").
+  const fem::CostTerms& c = r.predicted;
+  j["cost"] = {
+      {"predicted_seconds", c.total()},
+      {"measured_over_predicted", s.wall_seconds / c.total()},
+      {"terms", {{"steps", c.steps}, {"fit", c.fit}, {"checks", c.checks}, {"start", c.start}}}};
   const fem::SteadyStop& st = r.steady;
   const double v = r.setup.travel_speed;
   j["stop"] = {

@@ -32,7 +32,9 @@ struct Row {
   std::map<std::string, std::string> values;  ///< case key → value text
   std::array<double, kQuantities> gated = {kNaN, kNaN, kNaN, kNaN}, tol = {kNaN, kNaN, kNaN, kNaN};
   double exit_code = kNaN, worst_ratio = kNaN, dofs = kNaN, steps = kNaN, planned_dofs = kNaN,
-         planned_steps = kNaN, predicted = kNaN, wall = kNaN, fe_wall = kNaN;
+         planned_steps = kNaN, predicted = kNaN, wall = kNaN, fe_wall = kNaN,
+         run_predicted = kNaN;  ///< the cost model over the work the run did
+  std::string stop;             ///< "evidence" or "planned": where tbeam's run ended
 };
 
 double number(const nlohmann::json& j, const char* key) {
@@ -82,6 +84,10 @@ Row read_row(const std::string& dir, const nlohmann::json& m, const nlohmann::js
   r.steps = number(stats, "steps");
   r.fe_wall = number(stats, "wall_seconds");
   if (stats.is_object()) r.integrator = stats.value("integrator", "");
+  if (stats.is_object() && stats.contains("cost"))
+    r.run_predicted = number(stats["cost"], "predicted_seconds");
+  if (stats.is_object() && stats.contains("stop") && stats["stop"].is_object())
+    r.stop = stats["stop"].value("on_evidence", false) ? "evidence" : "planned";
   read_errors(out, r);
   return r;
 }
@@ -115,7 +121,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& keys,
     for (const auto& k : keys) o << ',' << k;
     for (const auto* q : kQuantityNames) o << ',' << q;
     o << ",worst_ratio,dofs,steps,planned_dofs,planned_steps,predicted_seconds,fe_seconds,"
-         "wall_seconds,integrator,message\n";
+         "wall_seconds,integrator,message,run_predicted_seconds,stop\n";
     for (const auto& r : rows) {
       o << r.index << ',' << to_string(r.status) << ',' << num(r.exit_code);
       for (const auto& k : keys) o << ',' << csv_cell(r.values.count(k) ? r.values.at(k) : "");
@@ -123,7 +129,7 @@ void write_csv(const std::string& path, const std::vector<std::string>& keys,
       o << ',' << num(r.worst_ratio) << ',' << num(r.dofs) << ',' << num(r.steps) << ','
         << num(r.planned_dofs) << ',' << num(r.planned_steps) << ',' << num(r.predicted) << ','
         << num(r.fe_wall) << ',' << num(r.wall) << ',' << csv_cell(r.integrator) << ','
-        << csv_cell(r.message) << '\n';
+        << csv_cell(r.message) << ',' << num(r.run_predicted) << ',' << r.stop << '\n';
     }
   });
 }
@@ -146,7 +152,9 @@ nlohmann::json to_json(const nlohmann::json& m, const std::vector<std::string>& 
                         {"fe_seconds", opt(r.fe_wall)},
                         {"wall_seconds", opt(r.wall)},
                         {"integrator", r.integrator},
-                        {"message", r.message}};
+                        {"message", r.message},
+                        {"run_predicted_seconds", opt(r.run_predicted)},
+                        {"stop", r.stop}};
     for (int k = 0; k < kQuantities; ++k)
       p["quantities"][kQuantityNames[k]] = {{"gated", opt(r.gated[k])}, {"tol", opt(r.tol[k])}};
     j["points"].push_back(p);
@@ -167,15 +175,36 @@ int good_points(const std::vector<Row>& rows) {
       std::count_if(rows.begin(), rows.end(), [](const Row& r) { return good(r.status); }));
 }
 
-/// The median of measured FE time over predicted, over the points that ran.
-double median_cost_ratio(const std::vector<Row>& rows) {
+/// Measured FE time over a prediction, over the points that ran: median, min, max.
+struct CostRatios {
+  double median = kNaN, min = kNaN, max = kNaN;
+};
+CostRatios cost_ratios(const std::vector<Row>& rows, double Row::*predicted) {
   std::vector<double> q;
   for (const auto& r : rows)
-    if (std::isfinite(r.fe_wall / r.predicted) && r.predicted > 0)
-      q.push_back(r.fe_wall / r.predicted);
-  if (q.empty()) return kNaN;
-  std::nth_element(q.begin(), q.begin() + static_cast<long>(q.size() / 2), q.end());
-  return q[q.size() / 2];
+    if (std::isfinite(r.fe_wall / (r.*predicted)) && r.*predicted > 0)
+      q.push_back(r.fe_wall / (r.*predicted));
+  if (q.empty()) return {};
+  std::sort(q.begin(), q.end());
+  return {q[q.size() / 2], q.front(), q.back()};
+}
+
+/// "; FE time measured / predicted …": against the cost model over the work
+/// each run did, and against the plan's (the planned end, the bound).
+std::string cost_summary(const std::vector<Row>& rows) {
+  const CostRatios run = cost_ratios(rows, &Row::run_predicted),
+                   bound = cost_ratios(rows, &Row::predicted);
+  std::string out;
+  if (!std::isnan(run.median))
+    out += fmt::format(
+        "; FE time measured / predicted for the work run: median {:.2f} ({:.2f}–{:.2f})",
+        run.median, run.min, run.max);
+  if (!std::isnan(bound.median))
+    out += fmt::format(
+        "; measured / the plan's prediction to the planned end: median {:.2f} "
+        "({:.2f}–{:.2f})",
+        bound.median, bound.min, bound.max);
+  return out;
 }
 
 std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
@@ -186,9 +215,7 @@ std::string summary(const nlohmann::json& m, const std::vector<Row>& rows) {
     if (std::isfinite(r.wall)) wall += r.wall;
   std::string counts;
   for (const auto& [s, c] : n) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", c, s);
-  const double ratio = median_cost_ratio(rows);
-  const std::string cost =
-      std::isnan(ratio) ? "" : fmt::format("; FE time measured / predicted: median {:.2f}", ratio);
+  const std::string cost = cost_summary(rows);
   return fmt::format(
       "sweep of {} ({}): {} points — {}; {} fraction {}/{} = {:.1f} %; {:.0f} s of point wall "
       "time{}\n",

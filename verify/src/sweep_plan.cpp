@@ -183,10 +183,9 @@ std::string sweep_plan_table(const nlohmann::json& m) {
   }
   out += fmt::format(
       "{} points, {} to run; predicted {:.0f} s of FE time in all ({:.2f} h on one "
-      "core), from the measured wall time per planned DOF-step (IDA {:g} ns, "
-      "Newmark {:g} ns)\n",
-      m["points"].size(), runnable, total, total / 3600, fem::kSecondsPerPlannedDofStepIda * 1e9,
-      fem::kSecondsPerPlannedDofStepNewmark * 1e9);
+      "core) to each run's planned end, from the cost model of docs/fem.md (a run "
+      "that stops on evidence takes less)\n",
+      m["points"].size(), runnable, total, total / 3600);
   return out;
 }
 

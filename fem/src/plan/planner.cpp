@@ -8,6 +8,7 @@
 #include "limits.hpp"
 #include "mesh.hpp"
 #include "scales.hpp"
+#include "tbeam/fem/cost.hpp"
 #include "tbeam/fem/plan.hpp"
 #include "time_rules.hpp"
 
@@ -29,15 +30,17 @@ Decided<Integrator> chosen_integrator(const FemOptions& o) {
 }
 
 /// The warning of a run predicted longer than kLongRunSeconds.
-PlanLog long_run_warning(const PlannedWork& work, Integrator integrator, int order) {
+PlanLog long_run_warning(const FemSetup& s) {
   PlanLog log;
+  const PlannedWork& work = s.work;
   if (work.predicted_seconds > kLongRunSeconds)
     log.warn(
         keys::kFemWorkLimit,
-        fmt::format("a long run: predicted ~{:.0f} s of FE time ({:.0f} DOFs × ~{:.3g} steps "
-                    "at the measured {:g} ns per planned DOF-step, {})",
-                    work.predicted_seconds, work.dofs, work.steps,
-                    seconds_per_planned_dof_step(integrator, order) * 1e9, to_string(integrator)));
+        fmt::format(
+            "a long run: predicted ~{:.0f} s of FE time to the planned end ({:.0f} "
+            "DOFs × ~{:.3g} steps, {}; the cost model of docs/fem.md){}",
+            work.predicted_seconds, work.dofs, work.steps, to_string(s.integrator),
+            s.stop == StopRule::evidence ? ", the bound of a run that stops on evidence" : ""));
   return log;
 }
 
@@ -177,20 +180,19 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   // When the run ends: on evidence of its checks, or at the planned end (the bound).
   resolve_stop_and_start(o, md, L, c, samples, grid, s, log);
   check_size_and_work(o, elements, length, b, s.t_end, s.dt);
-  s.work = planned_work(s, o.integrator);
-  log.append(long_run_warning(s.work, o.integrator, order));
+  s.work = planned_work(s, o);
+  log.append(long_run_warning(s));
   s.notes = log.texts(PlanEntryKind::note);
   s.warnings = log.texts(PlanEntryKind::warning);
   s.log = std::move(log);
   return s;
 }
 
-PlannedWork planned_work(const FemSetup& s, Integrator integrator) {
+PlannedWork planned_work(const FemSetup& s, const FemOptions& o) {
   PlannedWork w;
   w.dofs = 2.0 * static_cast<double>(layout_nodes(s.layout));
   w.steps = s.dt > 0 ? s.t_end / s.dt : 0.0;
-  w.predicted_seconds =
-      w.dofs * w.steps * seconds_per_planned_dof_step(integrator, s.layout.element_order);
+  w.predicted_seconds = planned_cost(s, o).total();
   return w;
 }
 

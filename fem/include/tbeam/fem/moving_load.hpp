@@ -19,6 +19,7 @@
 
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/beam.hpp"
+#include "tbeam/fem/cost.hpp"
 #include "tbeam/fem/options.hpp"
 #include "tbeam/fem/plan.hpp"
 #include "tbeam/fem/progress.hpp"
@@ -67,6 +68,9 @@ struct FemResult {
   std::vector<SteadyPoint> points;
   FemStats stats;
   SteadyStop steady;
+  /// The cost model (tbeam/fem/cost.hpp) over the work this run did: its
+  /// steps to the final window's end, its checks, its fit and its start.
+  CostTerms predicted;
   History history;
 };
 

@@ -105,20 +105,6 @@ inline constexpr double kHigherOrderSpeedExponent = 0.25;
 /// max|p| v dt (docs/fem.md, "Measured basis of the planner's constants").
 inline constexpr double kPhasePerStep = 0.015;
 
-/// Predicted wall time per planned DOF-step [s] (DOFs × t_end/dt), two-node
-/// element (docs/fem.md, "Measured basis of the planner's constants").
-inline constexpr double kSecondsPerPlannedDofStepNewmark = 17e-9;
-inline constexpr double kSecondsPerPlannedDofStepIda = 35e-9;
-/// Order 2's cost per DOF-step over order 1's; order 3 is scaled from it by its
-/// nonzeros per row, 10 against 8 (docs/fem.md, "Measured basis of the
-/// planner's constants").
-inline constexpr double kOrder2CostFactor = 1.5;
-inline constexpr double seconds_per_planned_dof_step(Integrator integrator, int order = 1) {
-  const double base = integrator == Integrator::newmark ? kSecondsPerPlannedDofStepNewmark
-                                                        : kSecondsPerPlannedDofStepIda;
-  return order == 1 ? base : base * kOrder2CostFactor * (order == 2 ? 1.0 : 10.0 / 8.0);
-}
-
 /// The moving-frame window x1 = x1_min, x1_min + dx1, … ≤ x1_max (checked).
 std::vector<double> window_points(const FemOptions& o);
 
@@ -167,7 +153,8 @@ struct FemSetup {
 /// naming the key that makes the run impossible or too large.
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
 
-PlannedWork planned_work(const FemSetup& setup, Integrator integrator);
+/// The plan's size and its predicted FE time to the planned end (tbeam/fem/cost.hpp).
+PlannedWork planned_work(const FemSetup& setup, const FemOptions& options);
 
 /// fem.defect_input must change the run: an input that is not 0, a factor
 /// other than 1; fem.defect_factor needs fem.defect_input (InputError naming
