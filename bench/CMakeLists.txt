@@ -1,4 +1,4 @@
 add_executable(bench_analytic bench_analytic.cpp)
 target_link_libraries(bench_analytic PRIVATE tbeam_analytic benchmark::benchmark tbeam_options tbeam_test_support)
-add_executable(bench_fem bench_fem.cpp)
+add_executable(bench_fem bench_fem.cpp fem_cost.cpp)
 target_link_libraries(bench_fem PRIVATE tbeam_compare tbeam_fem tbeam_analytic tbeam_options tbeam_test_support)

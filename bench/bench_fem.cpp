@@ -7,6 +7,9 @@
 //   defaults: worst gated error over tolerance against the 0.5 margin, FE time
 //   against its target (120 s at v <= 0.75 c_shear, xi >= 0.01; 600 s at
 //   xi = 0.005; 1 s for the paper's case), side by side (about 17 minutes)
+//   build/bench/bench_fem cost   the cost model (tbeam/fem/cost.hpp) against the
+//   measured FE time on its calibration set, and its constants refitted
+//   (about a minute; bench/fem_cost.hpp)
 //   build/bench/bench_fem orders   the two-node and the three-node element
 //   above the speed anchor, each with its automatic mesh and step, side by
 //   side (about 8 minutes)
@@ -16,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "fem_cost.hpp"
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/compare/verify.hpp"
@@ -167,8 +171,9 @@ int main(int argc, char** argv) {
   const std::string part = argc > 1 ? argv[1] : "all";
   if (part == "hard") return run_hard_points();
   if (part == "orders") return run_orders();
+  if (part == "cost") return bench::run_cost_calibration();
   if (part != "all" && part != "steps" && part != "accuracy") {
-    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy|hard|orders]\n");
+    std::fprintf(stderr, "usage: bench_fem [all|steps|accuracy|hard|orders|cost]\n");
     return 2;
   }
   const Model m = rail();
