@@ -5,7 +5,7 @@
 //   build/bench/bench_fem [all|steps|accuracy]   (about nine minutes for all)
 //   build/bench/bench_fem hard   the FE hard points of docs/fem.md with the
 //   defaults: worst gated error over tolerance against the 0.5 margin, FE time
-//   against its target (120 s at v <= 0.75 c_shear, xi >= 0.01; 600 s at
+//   against its target (120 s at v <= 0.75 c_shear, xi >= 0.01; 300 s at
 //   xi = 0.005; 1 s for the paper's case), side by side (about 17 minutes)
 //   build/bench/bench_fem cost   the cost model (tbeam/fem/cost.hpp) against the
 //   measured FE time on its calibration set, and its constants refitted
@@ -51,6 +51,7 @@ struct HardPoint {
 /// the plan is refused or the gate cannot judge.
 struct PointRun {
   double worst = 0, seconds = 0;
+  double model = 0, bound = 0;  ///< the cost model over the work run; the plan's (planned end)
   int dofs = 0, order = 0;
   std::string why;
 };
@@ -79,6 +80,8 @@ bool run_point(const HardPoint& p, const fem::FemOptions& o, PointRun& out) {
   out.worst = 0.0;  // the gated norm over its tolerance, the worst quantity
   for (int k = 0; k < 4; ++k) out.worst = std::max(out.worst, v.gate.value[k] / gate.tol[k]);
   out.seconds = r.stats.wall_seconds;
+  out.model = r.predicted.total();
+  out.bound = r.setup.work.predicted_seconds;
   out.dofs = r.stats.dofs;
   out.order = r.setup.layout.element_order;
   return true;
@@ -103,15 +106,16 @@ int run_hard_points() {
       {"xi 0.02, v 548, omega 0", 548, 0, 0.02, -1e4, 0, 1.6e7},
       {"xi 0.005, omega_r", 200, 1, 0.005, -1e4, 0, 1.6e7},
       {"xi 0.005, v 570, omega 0", 570, 0, 0.005, -1e4, 0, 1.6e7},
+      {"xi 0.01, v 800, omega 0", 800, 0, 0.01, -1e4, 0, 1.6e7},
       {"v 1050, omega 0", 1050, 0, 0.1, -1e4, 0, 1.6e7},
       {"v 1050, omega_r", 1050, 1, 0.1, -1e4, 0, 1.6e7},
   };
-  std::printf("%-26s %9s %7s %9s %9s %7s %5s  %s\n", "point", "worst/tol", "/0.5", "FE [s]",
-              "target", "ratio", "order", "DOFs");
+  std::printf("%-26s %9s %7s %9s %9s %7s %5s %7s %9s %9s\n", "point", "worst/tol", "/0.5",
+              "FE [s]", "target", "ratio", "order", "DOFs", "FE/model", "FE/bound");
   for (const HardPoint& p : points) {
     const double c_shear = uic60_rail(Moduli::printed, p.ks, p.xi).shear_wave_speed();
     const double target = p.v == 200 && p.omega_ratio == 1 && p.xi == 0.1 ? 1.0
-                          : p.xi < 0.01                                   ? 600.0
+                          : p.xi < 0.01                                   ? 300.0
                           : p.v <= 0.75 * c_shear                         ? 120.0
                                                                           : 0.0;
     PointRun r;
@@ -119,12 +123,16 @@ int run_hard_points() {
       std::printf("%-26s %s\n", p.name, r.why.c_str());
       continue;
     }
-    std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s %5d  %d\n", p.name, r.worst, r.worst / 0.5,
-                r.seconds, target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",
+    std::printf("%-26s %9.3f %7.2f %9.1f %9s %7s %5d %7d %9.2f %9.2f\n", p.name, r.worst,
+                r.worst / 0.5, r.seconds,
+                target > 0 ? std::to_string(static_cast<int>(target)).c_str() : "-",
                 target > 0 ? std::to_string(r.seconds / target).substr(0, 5).c_str() : "-", r.order,
-                r.dofs);
+                r.dofs, r.seconds / r.model, r.seconds / r.bound);
   }
-  std::printf("(targets: worst/tol <= 0.5 and FE time <= target: ratios <= 1)\n");
+  std::printf(
+      "(targets: worst/tol <= 0.5 and FE time <= target: ratios <= 1; FE/model: the cost model\n"
+      " over the work run, target 0.67-1.5; FE/bound: the share of the plan's prediction to\n"
+      " the planned end a stop on evidence took)\n");
   return 0;
 }
 

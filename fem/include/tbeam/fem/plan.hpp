@@ -37,7 +37,7 @@ inline constexpr double kDecayLevel = 1e-4;
 /// Relative level to which the steady field has decayed at a buffer's end:
 /// what the layer reflects comes back through the buffer again (docs/fem.md,
 /// "Buffers and layers", gives the error measured against the level).
-inline constexpr double kBufferLevel = 1e-3;
+inline constexpr double kBufferLevel = 1e-4;
 
 /// The stop on evidence (docs/fem.md, "Stop on evidence"): the window fitted
 /// at check k is compared with the latest one at least a lag earlier, over
