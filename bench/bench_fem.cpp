@@ -110,8 +110,8 @@ int run_hard_points() {
       {"v 1050, omega 0", 1050, 0, 0.1, -1e4, 0, 1.6e7},
       {"v 1050, omega_r", 1050, 1, 0.1, -1e4, 0, 1.6e7},
   };
-  std::printf("%-26s %9s %7s %9s %9s %7s %5s %7s %9s %9s\n", "point", "worst/tol", "/0.5",
-              "FE [s]", "target", "ratio", "order", "DOFs", "FE/model", "FE/bound");
+  std::printf("%-26s %9s %7s %9s %9s %7s %5s %7s %9s %9s\n", "point", "worst/tol", "/0.5", "FE [s]",
+              "target", "ratio", "order", "DOFs", "FE/model", "FE/bound");
   for (const HardPoint& p : points) {
     const double c_shear = uic60_rail(Moduli::printed, p.ks, p.xi).shear_wave_speed();
     const double target = p.v == 200 && p.omega_ratio == 1 && p.xi == 0.1 ? 1.0

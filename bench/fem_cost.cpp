@@ -64,8 +64,8 @@ int run_cost_calibration() {
                           {"v 600, omega 0, kappa 1", 600, 0, 0.1, 1.0},
                           {"v 300, omega 0, xi 0.05", 300, 0, 0.05, 0},
                           {"v 100, 2 omega_r", 100, 2, 0.1, 0}};
-  std::printf("%-24s %5s %6s %7s %10s %10s %7s\n", "point", "order", "filter", "periods",
-              "FE [s]", "model [s]", "ratio");
+  std::printf("%-24s %5s %6s %7s %10s %10s %7s\n", "point", "order", "filter", "periods", "FE [s]",
+              "model [s]", "ratio");
   std::vector<Sample> all;
   for (const Point& p : points)
     for (int order = 1; order <= 3; ++order)
@@ -94,8 +94,8 @@ int run_cost_calibration() {
   }
   const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
   std::printf("\n%-36s %12s %12s\n", "constant [ns]", "compiled", "refit");
-  std::printf("%-36s %12.3g %12.3g\n", "kNewmarkSecondsPerDofStep", fem::kNewmarkSecondsPerDofStep * 1e9,
-              c(0) * 1e9);
+  std::printf("%-36s %12.3g %12.3g\n", "kNewmarkSecondsPerDofStep",
+              fem::kNewmarkSecondsPerDofStep * 1e9, c(0) * 1e9);
   std::printf("%-36s %12.3g %12.3g\n", "kNewmarkSecondsPerNonzeroStep",
               fem::kNewmarkSecondsPerNonzeroStep * 1e9, c(1) * 1e9);
   for (int p = 0; p < 3; ++p)

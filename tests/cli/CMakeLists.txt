@@ -1,6 +1,7 @@
 tbeam_add_test(test_cli unit SOURCES test_cli.cpp LIBS tbeam_core)
 add_dependencies(test_cli tbeam)
-tbeam_add_test(test_gate_integrity unit SOURCES test_gate_integrity.cpp LIBS tbeam_core)
+tbeam_add_test(test_gate_integrity unit SOURCES test_gate_integrity.cpp test_gate_integrity_io.cpp
+  test_gate_integrity_input.cpp LIBS tbeam_core)
 add_dependencies(test_gate_integrity tbeam)
 tbeam_add_test(test_sweep unit SOURCES test_sweep.cpp LIBS tbeam_core)
 add_dependencies(test_sweep tbeam)

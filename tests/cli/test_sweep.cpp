@@ -57,10 +57,18 @@ TEST(Sweep, RunsResumesAndRefusesAnotherSweepInItsDirectory) {
   const std::vector<std::string> head(rows[0].begin(), rows[0].begin() + 9);
   EXPECT_EQ(head, (std::vector<std::string>{"index", "status", "exit_code", "load.v",
                                             "foundation.xi", "Phi", "Psi", "M", "V"}));
+  // The columns added after `message`, in order (a contract: added to, never renamed).
+  const std::vector<std::string> tail(rows[0].end() - 4, rows[0].end());
+  EXPECT_EQ(tail,
+            (std::vector<std::string>{"integrator", "message", "run_predicted_seconds", "stop"}));
+  const std::size_t message = rows[0].size() - 3;
   for (std::size_t i = 1; i < rows.size(); ++i) {
     EXPECT_EQ(rows[i][1], "pass") << i;
-    // csv() drops an empty last cell: a passing point has no message (not its plan line)
-    EXPECT_EQ(rows[i].size(), rows[0].size() - 1) << rows[i].back();
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << i;
+    // a passing point has no message (not its plan line)
+    EXPECT_EQ(rows[i][message], "") << rows[i][message];
+    EXPECT_GT(std::stod(rows[i][message + 1]), 0.0) << "the model over the work run";
+    EXPECT_TRUE(rows[i].back() == "evidence" || rows[i].back() == "planned") << rows[i].back();
   }
   EXPECT_EQ(rows[3][3], "200");
   EXPECT_EQ(rows[3][4], "0.1");  // the last axis varies fastest

@@ -177,10 +177,27 @@ TEST(VerifyReports, WhereTheRunStoppedIsSaidInTableAndJson) {
   EXPECT_LE(st["bound"]["Phi"].get<double>(), 1e-4);
   EXPECT_FALSE(st["judged"].empty());
   EXPECT_EQ(r.json["fem"]["transient_floor"], st["bound"]["Phi"]);
+  // The cost model over the work this run did, beside its bound and its time.
+  const auto& cost = r.json["fem"]["cost"];
+  const auto& t = cost["terms"];
+  const double run = cost["predicted_seconds"].get<double>();
+  EXPECT_NEAR(run,
+              t["steps"].get<double>() + t["fit"].get<double>() + t["checks"].get<double>() +
+                  t["start"].get<double>(),
+              1e-12 * run);
+  EXPECT_GT(t["checks"].get<double>(), 0.0);
+  EXPECT_GT(t["start"].get<double>(), 0.0);  // the moving-frame start
+  EXPECT_LT(run, r.json["fem"]["plan"]["predicted_seconds"].get<double>()) << "stopped early";
+  EXPECT_DOUBLE_EQ(cost["measured_over_predicted"].get<double>(),
+                   r.json["fem"]["wall_seconds"].get<double>() / run);
   r = verify_with_reports(constant + " --set compare.tol_Psi=1e-3", d);
   EXPECT_EQ(r.json["fem"]["stop"]["steady_tol"].get<double>(), 1e-5) << r.run.err;
   r = verify_with_reports(constant + " --set fem.stop=planned", d);
   EXPECT_NE(r.run.out.find("stop: at the planned end"), std::string::npos) << r.run.out;
   EXPECT_FALSE(r.json["fem"]["stop"]["on_evidence"].get<bool>());
   EXPECT_EQ(r.json["fem"]["stop"]["travel"], r.json["fem"]["stop"]["planned_travel"]);
+  // to the planned end the run's work is the plan's
+  EXPECT_NEAR(r.json["fem"]["cost"]["predicted_seconds"].get<double>(),
+              r.json["fem"]["plan"]["predicted_seconds"].get<double>(),
+              1e-9 * r.json["fem"]["plan"]["predicted_seconds"].get<double>());
 }

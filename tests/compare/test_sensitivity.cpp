@@ -53,7 +53,9 @@ TEST(Sensitivity, TheResponseIsLinearInTheLoad) {
   ASSERT_GE(s.smallest_margin, 0);
   const auto& least = s.inputs[static_cast<std::size_t>(s.smallest_margin)];
   for (const auto& i : s.inputs)
-    if (i.detectable) EXPECT_LE(least.margin, i.margin) << i.input.name;
+    if (i.detectable) {
+      EXPECT_LE(least.margin, i.margin) << i.input.name;
+    }
 }
 
 TEST(Sensitivity, DensityIsInvisibleAtOmegaZeroAndSeenAtOmega300) {

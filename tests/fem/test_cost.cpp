@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "plan_cases.hpp"
+#include "small_beam.hpp"
 #include "tbeam/fem/cost.hpp"
 #include "tbeam/fem/plan.hpp"
 
@@ -93,11 +94,38 @@ TEST(CostModel, TheFitCountsTheFiltersTapsAndTheSamples) {
               kSumRoundoff * planned_cost(s2, twice).fit);
 }
 
-TEST(CostModel, HigherOrdersPayForTheirNonzerosAndTheirShapeFunctions) {
-  EXPECT_EQ(nonzeros_per_dof(1),
-            6.0);  // a node couples with itself and two neighbours, 2 DOFs each
-  EXPECT_EQ(nonzeros_per_dof(2), 8.0);  // vertex rows 10, mid rows 6
-  EXPECT_EQ(nonzeros_per_dof(3), 10.0);
-  EXPECT_LT(kFieldSeconds[0], kFieldSeconds[1]);
-  EXPECT_LT(kFieldSeconds[1], kFieldSeconds[2]);
+TEST(CostModel, TheNonzerosPerDofAreTheAssembledMatrixs) {
+  // E elements of order p: E blocks of (2p + 2)², the E − 1 shared nodes' 2×2
+  // blocks counted once; per DOF 2p + 4 as E grows.
+  const int E = 400;
+  for (int p = 1; p <= 3; ++p) {
+    const auto beam = test::finite_beam(test::rail_beam(1.6e7), 40.0, E, p);
+    const double nnz = static_cast<double>(beam.K().nonZeros()), dofs = beam.dofs();
+    EXPECT_EQ(nnz, E * (2.0 * p + 2) * (2.0 * p + 2) - 4.0 * (E - 1)) << "order " << p;
+    EXPECT_NEAR(nnz / dofs, nonzeros_per_dof(p), nonzeros_per_dof(p) * 2.0 / E) << "order " << p;
+  }
+}
+
+TEST(CostModel, IdaPaysPerDofAndStepAndOrdersPayTheirFieldEvaluations) {
+  FemOptions o;
+  o.stop = StopRule::planned;
+  o.integrator = Integrator::ida;
+  const Model m = test::plan_rail();
+  const MovingLoad L = test::plan_load(200, 0);
+  const FemSetup s = plan(m, L, o);
+  EXPECT_DOUBLE_EQ(predicted_cost(s, o, s.t_sample, 1000.0).steps,
+                   1000.0 * s.work.dofs * kIdaSecondsPerDofStep);
+  for (int p = 2; p <= 3; ++p) {
+    FemOptions op = o;
+    op.integrator = Integrator::newmark;
+    op.element_order = p;
+    const FemSetup sp = plan(m, L, op);
+    EXPECT_DOUBLE_EQ(
+        predicted_cost(sp, op, sp.t_sample, 1000.0).steps,
+        1000.0 * sp.work.dofs *
+            (kNewmarkSecondsPerDofStep + (2.0 * p + 4) * kNewmarkSecondsPerNonzeroStep));
+    // whole field evaluations, each at the order's cost
+    const double evals = planned_cost(sp, op).fit / kFieldSeconds[p - 1];
+    EXPECT_NEAR(evals, std::round(evals), 1e-6 * evals) << "order " << p;
+  }
 }
