@@ -176,7 +176,8 @@ nlohmann::json fem_json(const fem::FemResult& r) {
   const fem::CostTerms& c = r.predicted;
   j["cost"] = {
       {"predicted_seconds", c.total()},
-      {"measured_over_predicted", s.wall_seconds / c.total()},
+      {"measured_over_predicted",  // null when nothing was predicted (never NaN or inf)
+       c.total() > 0 ? nlohmann::json(s.wall_seconds / c.total()) : nlohmann::json(nullptr)},
       {"terms", {{"steps", c.steps}, {"fit", c.fit}, {"checks", c.checks}, {"start", c.start}}}};
   const fem::SteadyStop& st = r.steady;
   const double v = r.setup.travel_speed;

@@ -6,8 +6,13 @@
 //     + c_start n                                         (the moving-frame start)
 // with n DOFs, nnz the matrix nonzeros (2p + 4 per DOF for order p), S the
 // samples of a fitted window, P_f / P_u the window points the wave filter does
-// / does not average, P_c the checked points. Every constant is measured by
-// `bench_fem cost` on this machine's class (docs/benchmarks.md).
+// / does not average, P_c the checked points. Newmark's and the field's
+// constants are refitted by `bench_fem cost` (docs/benchmarks.md); IDA's and
+// the start's are measured as docs/fem.md, "Measured basis of the planner's
+// constants", states. Not counted: history outputs (fem.history_x/x1,
+// --export-history: a copy of the state and field evaluations at every
+// output) and the cubic Hermite interpolation of outputs inside a given
+// fem.dt coarser than the sample spacing; a run with either may take longer.
 #pragma once
 
 #include "tbeam/fem/options.hpp"
