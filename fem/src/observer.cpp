@@ -56,7 +56,7 @@ void Observer::final_sample(double t) {
 void Observer::window_quantities(std::size_t j, double xl, double* q) const {
   // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
   const double x = xl + x1_[j] + (x1_[j] == 0.0 ? 1e-9 * s_.layout.h : 0.0);
-  if (filter_.sigma > 0 && std::abs(x1_[j]) >= filter_.u.back() * filter_.sigma) {
+  if (filter_.applies_at(x1_[j])) {
     for (std::size_t i = 0; i < filter_.u.size(); ++i) {  // the kernel stays off the load
       double qi[4];
       quantities(x + filter_.sigma * filter_.u[i], qi);

@@ -184,7 +184,7 @@ TEST(VerifyReports, WhereTheRunStoppedIsSaidInTableAndJson) {
   EXPECT_NEAR(run,
               t["steps"].get<double>() + t["fit"].get<double>() + t["checks"].get<double>() +
                   t["start"].get<double>(),
-              1e-12 * run);
+              1e-12 * run);  // a four-term sum's round-off
   EXPECT_GT(t["checks"].get<double>(), 0.0);
   EXPECT_GT(t["start"].get<double>(), 0.0);  // the moving-frame start
   EXPECT_LT(run, r.json["fem"]["plan"]["predicted_seconds"].get<double>()) << "stopped early";
@@ -196,8 +196,8 @@ TEST(VerifyReports, WhereTheRunStoppedIsSaidInTableAndJson) {
   EXPECT_NE(r.run.out.find("stop: at the planned end"), std::string::npos) << r.run.out;
   EXPECT_FALSE(r.json["fem"]["stop"]["on_evidence"].get<bool>());
   EXPECT_EQ(r.json["fem"]["stop"]["travel"], r.json["fem"]["stop"]["planned_travel"]);
-  // to the planned end the run's work is the plan's
-  EXPECT_NEAR(r.json["fem"]["cost"]["predicted_seconds"].get<double>(),
-              r.json["fem"]["plan"]["predicted_seconds"].get<double>(),
-              1e-9 * r.json["fem"]["plan"]["predicted_seconds"].get<double>());
+  // To the planned end the run's work is the plan's: Newmark takes the planned
+  // ceil(t_last/dt) steps, so the same terms, and the JSON is round-trip exact.
+  EXPECT_DOUBLE_EQ(r.json["fem"]["cost"]["predicted_seconds"].get<double>(),
+                   r.json["fem"]["plan"]["predicted_seconds"].get<double>());
 }

@@ -16,7 +16,7 @@ using namespace tbeam::fem;
 
 namespace {
 
-/// Round-off of sums of a few thousand products.
+/// Relative round-off of sums of a few thousand products.
 constexpr double kSumRoundoff = 1e-12;
 
 /// A low-damping run above the critical speed of no concern: ξ = 0.02, 300 m/s, ω = 0.
@@ -80,7 +80,8 @@ TEST(CostModel, TheFitCountsTheFiltersTapsAndTheSamples) {
   FemOptions off = o;
   off.wave_filter = 0.0;
   const FemSetup s0 = plan(m, L, off);
-  EXPECT_NEAR(planned_cost(s0, off).fit, samples * points * kFieldSeconds[0], kSumRoundoff);
+  EXPECT_NEAR(planned_cost(s0, off).fit, samples * points * kFieldSeconds[0],
+              kSumRoundoff * planned_cost(s0, off).fit);
   // Filtered: every point beyond the kernel's reach evaluates 17 taps.
   const double fit = planned_cost(s, o).fit / (samples * kFieldSeconds[0]);
   EXPECT_GT(fit, 0.9 * 17.0 * points);

@@ -15,10 +15,8 @@ namespace {
 double fit_evaluations_per_sample(const FemSetup& s, const FemOptions& o) {
   const auto x1 = window_points(o);
   const WaveFilter f = wave_filter(o.wave_filter * s.layout.h);
-  if (!(f.sigma > 0)) return static_cast<double>(x1.size());
-  const double reach = f.u.back() * f.sigma;
   double n = 0.0;
-  for (const double x : x1) n += std::abs(x) >= reach ? static_cast<double>(f.u.size()) : 1.0;
+  for (const double x : x1) n += f.applies_at(x) ? static_cast<double>(f.u.size()) : 1.0;
   return n;
 }
 

@@ -3,6 +3,7 @@
 // and the wave filter").
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 namespace tbeam::fem {
@@ -14,6 +15,9 @@ namespace tbeam::fem {
 struct WaveFilter {
   std::vector<double> u, w;  ///< stencil offsets (in σ) and weights
   double sigma = 0.0;        ///< [m]; 0: off
+  /// The filter averages the window point x1 [m]: it is on and its kernel
+  /// stays clear of the load (|x1| ≥ its reach, 4σ).
+  bool applies_at(double x1) const { return sigma > 0 && std::abs(x1) >= u.back() * sigma; }
 };
 WaveFilter wave_filter(double sigma);
 
