@@ -32,11 +32,12 @@ void Observer::operator()(double t, const double* u) {
 void Observer::check_sample(double t) {
   const double xl = beam_.load_position(t);
   const auto& points = monitor_.points();
-  // Unfiltered (fem.wave_filter): what is steady cancels between two checks,
-  // filtered or not, and the filter's taps would multiply the checks' cost.
+  // The quantities the final fit takes (fem.wave_filter's averages where it
+  // applies): a check judges the window as it will be fitted, so the mesh's
+  // short-wave noise, which the filter removes, is no floor of the checks.
   for (std::size_t i = 0; i < points.size(); ++i) {
     double q[4] = {0, 0, 0, 0};
-    quantities(xl + x1_[points[i]], q);
+    window_quantities(points[i], xl, q);
     monitor_.add_check(t, i, q);
   }
   monitor_.end_check_sample(t);

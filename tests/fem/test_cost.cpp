@@ -43,9 +43,17 @@ TEST(CostModel, ThePlansPredictionIsItsRunToThePlannedEnd) {
               kSumRoundoff * c.steps);
   EXPECT_EQ(s.start, Start::moving_frame);
   EXPECT_DOUBLE_EQ(c.start, dofs * kStartSecondsPerDof);
+  // The checks take the fit's quantities: the filter's 17 taps (offsets −4σ … 4σ
+  // by σ/2) at a checked point beyond its reach 4σ, one evaluation nearer.
+  const auto x1 = window_points(o);
+  const double sigma = o.wave_filter * s.layout.h;
+  double evaluations = 0.0;
+  for (const std::size_t j : s.checks.points) evaluations += std::abs(x1[j]) >= 4 * sigma ? 17 : 1;
+  ASSERT_GT(sigma, 0.0);
+  EXPECT_GT(evaluations, static_cast<double>(s.checks.points.size()));  // some are filtered
   EXPECT_NEAR(c.checks,
               static_cast<double>(s.checks.starts.size()) * o.periods * s.samples_per_period *
-                  static_cast<double>(s.checks.points.size()) * kFieldSeconds[0],
+                  evaluations * kFieldSeconds[0],
               kSumRoundoff * c.checks);
 }
 

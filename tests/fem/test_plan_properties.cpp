@@ -59,8 +59,16 @@ std::string fmt_counts(std::initializer_list<int> counts) {
 
 namespace {
 
+/// Element crossings per fitted window of plan `s` (fem.periods × v T / h).
+double crossings_per_window(const PlanCase& c, const fem::FemSetup& s) {
+  if (!(c.load.omega > 0)) return 0.0;
+  return c.options.periods * 2 * M_PI / c.load.omega * c.load.v / s.layout.h;
+}
+
 /// Node spacings per shortest wave of plan `s`: at least fem.elements_per_wave,
-/// at least the count the speed calls for, and not more unless at the 0.1 m cap.
+/// at least the count the speed calls for, and not more unless at the 0.1 m cap
+/// or made finer (by at most kMaxCrossingRefinement) to whole element crossings
+/// per fitted window.
 void expect_the_documented_count(const PlanCase& c, const fem::FemSetup& s) {
   const int order = s.layout.element_order;
   const double shortest = 2 * M_PI / test::largest_wave_number(c.model, c.load);
@@ -69,11 +77,14 @@ void expect_the_documented_count(const PlanCase& c, const fem::FemSetup& s) {
                      : order == 1                             ? 60.0
                                                               : 36.0;
   EXPECT_GE(per_wave, epw * (1 - kRound)) << "v = " << c.load.v;
-  // ... and the count the speed calls for, not more unless at the 0.1 m cap
+  // ... and the count the speed calls for, not more unless capped or made finer
   const double wanted = documented_count(c, order);
   EXPECT_GE(per_wave, wanted * (1 - kRound)) << "v = " << c.load.v;
-  if (s.layout.h / order < 0.1 * (1 - kRound)) {
-    EXPECT_LE(per_wave, wanted * (1 + kRound)) << "v = " << c.load.v;
+  const double most = std::max(wanted, shortest / 0.1);  // the 0.1 m cap's count
+  if (per_wave > most * (1 + kRound)) {
+    const double n = crossings_per_window(c, s);
+    EXPECT_NEAR(n, std::round(n), 1e-9 * n) << "made finer, but not to whole crossings";
+    EXPECT_LE(per_wave, most * fem::kMaxCrossingRefinement * (1 + kRound)) << "v = " << c.load.v;
   }
 }
 
@@ -89,6 +100,23 @@ TEST(PlanProperties, TheMeshKeepsTheElementsPerShortestWave) {
     two_node.options.element_order = 1;
     expect_the_documented_count(two_node, fem::plan(c.model, c.load, two_node.options));
   }
+}
+
+TEST(PlanProperties, FittedWindowsHoldWholeElementCrossingsUnlessThatCostsTooMuch) {
+  int whole = 0, harmonic = 0;
+  for (const auto& [c, s] : plans()) {
+    const double n = crossings_per_window(c, s);
+    if (!(n > 0) || !std::isnan(c.options.h)) continue;
+    ++harmonic;
+    if (std::abs(n - std::round(n)) <= 1e-9 * n) {
+      ++whole;
+      continue;
+    }
+    // not whole: one more crossing would make h finer than the rule allows
+    EXPECT_TRUE(n < 1 || std::ceil(n) / n > fem::kMaxCrossingRefinement) << "crossings " << n;
+  }
+  EXPECT_GT(harmonic, kCases / 2);
+  EXPECT_GT(whole, harmonic / 2) << "few windows hold whole crossings: " << whole;
 }
 
 TEST(PlanProperties, TheStepKeepsThePhaseErrorPerStep) {

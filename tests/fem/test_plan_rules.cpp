@@ -156,16 +156,34 @@ TEST(PlanRules, TheElementSizeRefusesAMeshThatCannotHoldTheShortestWave) {
   c.pmax = 2 * M_PI / 1.0;  // the shortest wave 1 m
   fem::FemOptions o;
   o.h = 0.3;  // 3.3 elements per wave
-  expect_input_error([&] { element_size(o, c, 1); }, "fem.h");
+  expect_input_error([&] { element_size(o, c, 1, 0.0); }, "fem.h");
   o.h = 0.2;  // 5: allowed, warned
-  const auto coarse = element_size(o, c, 1);
+  const auto coarse = element_size(o, c, 1, 0.0);
   EXPECT_EQ(coarse.value, 0.2);
   EXPECT_NE(coarse.log.find(fem::PlanEntryKind::warning, "fem.h"), nullptr);
-  EXPECT_TRUE(element_size(o, c, 2).log.entries().empty());  // 10 node spacings of order 2
+  EXPECT_TRUE(element_size(o, c, 2, 0.0).log.entries().empty());  // 10 node spacings of order 2
   fem::FemOptions automatic;
-  const auto h = element_size(automatic, c, 1);
+  const auto h = element_size(automatic, c, 1, 0.0);
   EXPECT_NEAR(1.0 / h.value, 60.0, 1e-9);  // 60 per wave, noted
   EXPECT_NE(h.log.find(fem::PlanEntryKind::note, "fem.h"), nullptr);
+}
+
+TEST(PlanRules, TheAutomaticElementSizeHoldsWholeCrossingsPerFittedWindow) {
+  Scales c;
+  c.pmax = 2 * M_PI / 1.0;  // the automatic h: 1/60 m
+  fem::FemOptions automatic;
+  const double h0 = element_size(automatic, c, 1, 0.0).value;
+  // 23.7 crossings per window: made finer to 24 (by 1.3 %), and noted
+  const auto h = element_size(automatic, c, 1, 23.7 * h0);
+  EXPECT_NEAR(23.7 * h0 / h.value, 24.0, 1e-12);
+  EXPECT_LT(h.value, h0);
+  EXPECT_EQ(h.log.entries().size(), 2u);  // the size's note and the rounding's
+  // 1.1 crossings: 2 would be 1.8 × finer, past kMaxCrossingRefinement: unchanged
+  EXPECT_EQ(element_size(automatic, c, 1, 1.1 * h0).value, h0);
+  EXPECT_EQ(element_size(automatic, c, 1, 0.5 * h0).value, h0);  // less than one crossing
+  fem::FemOptions given;
+  given.h = 0.05;  // a given h is the user's: never changed
+  EXPECT_EQ(element_size(given, c, 1, 23.7 * 0.05).value, 0.05);
 }
 
 TEST(PlanRules, AMovingBeamShiftsOneElementUnderNewmarkAndManyUnderIda) {

@@ -10,13 +10,20 @@
 namespace tbeam::fem {
 namespace {
 
-/// Field evaluations per sample of the final fit: the window points the wave
-/// filter averages count its taps, the others one (Observer::window_quantities).
-double fit_evaluations_per_sample(const FemSetup& s, const FemOptions& o) {
+/// Field evaluations per sample of the window points `which` (all when
+/// empty): the points the wave filter averages count its taps, the others one
+/// (Observer::window_quantities, which the final fit and the checks use).
+double evaluations_per_sample(const FemSetup& s, const FemOptions& o,
+                              const std::vector<std::size_t>& which) {
   const auto x1 = window_points(o);
   const WaveFilter f = wave_filter(o.wave_filter * s.layout.h);
+  const auto taps = [&](double x) {
+    return f.applies_at(x) ? static_cast<double>(f.u.size()) : 1.0;
+  };
   double n = 0.0;
-  for (const double x : x1) n += f.applies_at(x) ? static_cast<double>(f.u.size()) : 1.0;
+  if (which.empty())
+    for (const double x : x1) n += taps(x);
+  for (const std::size_t j : which) n += taps(x1[j]);
   return n;
 }
 
@@ -43,13 +50,14 @@ CostTerms predicted_cost(const FemSetup& s, const FemOptions& o, double window_s
   const double steps = taken >= 0 ? taken : s.dt > 0 ? std::ceil(t_last / s.dt - 1e-9) : 0.0;
   const double field = kFieldSeconds[std::clamp(s.layout.element_order, 1, 3) - 1];
   c.steps = steps * seconds_per_step(s, dofs);
-  c.fit = samples * fit_evaluations_per_sample(s, o) * field;
+  c.fit = samples * evaluations_per_sample(s, o, {}) * field;
   const auto& k = s.checks;
   const double fitted =
       static_cast<double>(std::count_if(k.starts.begin(), k.starts.end(), [&](double t0) {
         return t0 < window_start - 1e-9 * s.dt;
       }));
-  c.checks = fitted * samples * static_cast<double>(k.points.size()) * field;
+  c.checks =
+      k.points.empty() ? 0.0 : fitted * samples * evaluations_per_sample(s, o, k.points) * field;
   c.start = s.start == Start::moving_frame ? dofs * kStartSecondsPerDof : 0.0;
   return c;
 }

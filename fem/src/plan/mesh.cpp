@@ -67,9 +67,25 @@ Decided<double> automatic_element_size(const FemOptions& o, const Scales& c, int
 
 }  // namespace
 
-Decided<double> element_size(const FemOptions& o, const Scales& c, int order) {
-  Decided<double> d =
-      std::isnan(o.h) ? automatic_element_size(o, c, order) : Decided<double>{o.h, {}};
+Decided<double> whole_crossings(double h, double window_travel) {
+  const double crossings = window_travel / h;
+  const double whole = std::ceil(crossings - 1e-9);
+  if (!(crossings >= 1.0) || whole / crossings > kMaxCrossingRefinement || whole == crossings)
+    return {h, {}};
+  Decided<double> d{window_travel / whole, {}};
+  d.log.note(keys::kFemH, fmt::format("fem.h = {:.6g} m: made finer by {:.4g} for {:g} whole "
+                                      "element crossings per fitted window",
+                                      d.value, h / d.value, whole));
+  return d;
+}
+
+Decided<double> element_size(const FemOptions& o, const Scales& c, int order,
+                             double window_travel) {
+  Decided<double> d{o.h, {}};
+  if (std::isnan(o.h)) {
+    d = automatic_element_size(o, c, order);
+    d.value = take(whole_crossings(d.value, window_travel), d.log);
+  }
   const double h = d.value;
   if (!(h <= 0.5 * (o.x1_max - o.x1_min)))
     throw InputError(keys::kFemH, fmt::format("{} m is too coarse for the x1 window [{}, {}] m", h,

@@ -25,10 +25,16 @@ double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order)
 /// fem.element_order, or automatic: 2 above β = kSpeedAnchor, 1 below (noted).
 Decided<int> element_order(const FemOptions& o, const Scales& c);
 
-/// fem.h, or the automatic h of `order` (noted); refused coarser than half the
-/// window or than 4 node spacings per shortest wave, warned below 10 elements
-/// per shortest wave for order 1.
-Decided<double> element_size(const FemOptions& o, const Scales& c, int order);
+/// fem.h, or the automatic h of `order` (noted), made finer to a whole number
+/// of element crossings per fitted window (whole_crossings); refused coarser
+/// than half the window or than 4 node spacings per shortest wave, warned
+/// below 10 elements per shortest wave for order 1. `window_travel` is what
+/// the load travels over the fitted window, fem.periods × v T [m] (0: none).
+Decided<double> element_size(const FemOptions& o, const Scales& c, int order, double window_travel);
+
+/// h made finer to window_travel / n, n = ⌈window_travel / h⌉, where that is
+/// at most kMaxCrossingRefinement finer (noted); h unchanged otherwise.
+Decided<double> whole_crossings(double h, double window_travel);
 
 /// fem.domain: the moving beam's shift in elements (whole multiples of the
 /// coarse factor `coarse`), 0 for a fixed beam, with the note that says which.

@@ -125,7 +125,7 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
   // The mesh and the lengths around the window.
   const int order = take(element_order(o, c), log);
-  const double h = take(element_size(o, c, order), log);
+  const double h = take(element_size(o, c, order, o.periods * T * L.v), log);
   const double hn = h / order;  // the node spacing: what the load crosses
   const double front = take(buffer_length(c.decay_front, o.x1_max, "front"), log);
   const double rear = take(buffer_length(c.decay_rear, -o.x1_min, "rear"), log);

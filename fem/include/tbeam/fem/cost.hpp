@@ -2,11 +2,11 @@
 // (docs/fem.md, "The cost model"):
 //   T = steps × (c_dof n + c_nz nnz)                      (the integrator)
 //     + S × (P_f × taps + P_u) × c_field(order)           (the final fit)
-//     + checks × S × P_c × c_field(order)                 (the stop's checks)
+//     + checks × S × (P_cf × taps + P_cu) × c_field(order) (the stop's checks)
 //     + c_start n                                         (the moving-frame start)
 // with n DOFs, nnz the matrix nonzeros (2p + 4 per DOF for order p), S the
 // samples of a fitted window, P_f / P_u the window points the wave filter does
-// / does not average, P_c the checked points. Newmark's and the field's
+// / does not average, P_cf / P_cu the same of the checked points. Newmark's and the field's
 // constants are refitted by `bench_fem cost` (docs/benchmarks.md); IDA's and
 // the start's are measured as docs/fem.md, "Measured basis of the planner's
 // constants", states. Not counted: history outputs (fem.history_x/x1,

@@ -98,6 +98,12 @@ inline constexpr double kElementsPerWave = 60.0;
 /// Orders ≥ 2: automatic node spacings per shortest wave (docs/fem.md,
 /// "Measured basis of the planner's constants").
 inline constexpr double kNodeSpacingsPerWave = 36.0;
+/// The automatic h is made finer, by at most this factor, so that a fitted
+/// window of fem.periods load periods holds a whole number of element
+/// crossings: every window then averages the same share of the crossing
+/// ripple, and two windows' difference (the stop on evidence's checks) holds
+/// none of it (docs/fem.md, "Element order and size").
+inline constexpr double kMaxCrossingRefinement = 1.25;
 /// Orders ≥ 2: the power of the speed factor their node spacings per wave take
 /// (docs/fem.md, "Measured basis of the planner's constants").
 inline constexpr double kHigherOrderSpeedExponent = 0.25;
