@@ -7,6 +7,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries also link into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -63,6 +65,9 @@ if(TBEAM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(cli)
+if(NOT TBEAM_SANITIZE AND NOT TBEAM_FUZZ)  # an instrumented module would need the runtime preloaded
+  add_subdirectory(python)
+endif()
 include(cmake/install.cmake)
 if(TBEAM_SANITIZE)
   # cmake/warnings.cmake: these compile at -O0 in the sanitizer build

@@ -32,6 +32,9 @@ add_subdirectory(compare)
 add_subdirectory(verify)
 add_subdirectory(cli)
 add_subdirectory(package)
+if(TBEAM_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 
 # Every bundled case is a cross-validation: `tbeam verify CASE` must exit 0.
 # Cases tagged "long" (case.tags) also carry the label `long` and stay out of

@@ -59,13 +59,13 @@ std::vector<std::string> blank_fields(const std::string& line) {
   return f;
 }
 
-void fill_history(Rows& rows, const std::string& path, ExternalHistory& h) {
+void fill_history(Rows& rows, const std::string& path, ExternalHistory& h, const std::string& key) {
   for (auto& [t, r] : rows) {
     std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
     for (std::size_t i = 1; i < r.size(); ++i)
       if (r[i][0] == r[i - 1][0])
-        throw InputError("--fe-results", fmt::format("{}: node x = {} m appears twice at t = {} s",
-                                                     path, r[i][0], t));
+        throw InputError(
+            key, fmt::format("{}: node x = {} m appears twice at t = {} s", path, r[i][0], t));
     h.times.push_back(t);
     std::vector<double> x, w, th, m, v;
     for (const auto& e : r)

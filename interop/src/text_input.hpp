@@ -40,7 +40,8 @@ std::vector<std::string> blank_fields(const std::string& line);
 using Rows = std::map<double, std::vector<std::array<double, 5>>>;
 
 /// The history's per-time vectors from `rows`, each time's nodes sorted by x;
-/// a node given twice at one time is an InputError naming `path`.
-void fill_history(Rows& rows, const std::string& path, ExternalHistory& h);
+/// a node given twice at one time is an InputError of `key` naming `path`.
+void fill_history(Rows& rows, const std::string& path, ExternalHistory& h,
+                  const std::string& key = "--fe-results");
 
 }  // namespace tbeam::interop::detail

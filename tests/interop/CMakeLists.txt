@@ -1,2 +1,2 @@
 tbeam_add_test(test_interop unit SOURCES test_fe_history.cpp test_calculix_readers.cpp test_calculix_numbers.cpp test_calculix_increment.cpp
-               test_calculix_deck.cpp test_calculix_run_info.cpp LIBS tbeam_interop)
+               test_calculix_deck.cpp test_calculix_run_info.cpp test_history_arrays.cpp LIBS tbeam_interop)

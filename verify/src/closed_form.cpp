@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <cmath>
 
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
@@ -57,8 +58,9 @@ std::vector<analytic::ResponsePoint> response(const ResolvedCase& rc, const std:
 }
 
 StiffnessTable stiffness_table(const ResolvedCase& rc, const std::vector<double>& vs,
-                               StiffnessPart part, const SkippedRow& on_skipped) {
-  check_speeds(rc.c.model, vs, "--v");
+                               StiffnessPart part, const SkippedRow& on_skipped,
+                               const char* field) {
+  check_speeds(rc.c.model, vs, field);
   StiffnessTable out{CsvTable({"v", "K11_re", "K11_im", "K12_re", "K12_im", "K21_re", "K21_im",
                                "K22_re", "K22_im", "det_re", "det_im"})};
   for (double v : vs) {
@@ -103,6 +105,26 @@ CsvTable resonance_table(const ResolvedCase& rc, const std::string& v_range, dou
   for (double v : vs)
     for (const auto& p : curves.resonant_frequencies(v, omega_max)) t.add_row({v, p.omega});
   return t;
+}
+
+std::vector<double> critical_velocities(const ResolvedCase& rc, double omega, const char* field) {
+  if (!(omega >= 0.0 && std::isfinite(omega)))
+    throw InputError(field, fmt::format("{} rad/s is outside the allowed range [0, inf)", omega));
+  std::vector<double> v;
+  for (const auto& p : analytic::critical_velocities(rc.c.model, omega)) v.push_back(p.v);
+  return v;
+}
+
+std::vector<double> resonant_frequencies(const ResolvedCase& rc, double v, double omega_max,
+                                         const char* field_v, const char* field_omega_max) {
+  if (!(omega_max >= 0.0))
+    throw InputError(field_omega_max,
+                     fmt::format("{} rad/s is outside the allowed range [0, inf]", omega_max));
+  check_speeds(rc.c.model, {v}, field_v);
+  std::vector<double> w;
+  for (const auto& p : analytic::resonant_frequencies(rc.c.model, v, omega_max))
+    w.push_back(p.omega);
+  return w;
 }
 
 }  // namespace tbeam::verify

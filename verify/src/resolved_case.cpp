@@ -60,6 +60,11 @@ ResolvedCase resolve_layers(const std::string& path, const std::vector<OverrideL
   return resolve_case(load_case_layers(path, module_keys(), layers));
 }
 
+ResolvedCase resolve_text_layers(const std::string& toml, const std::vector<OverrideLayer>& layers,
+                                 const std::string& origin) {
+  return resolve_case(parse_case_layers(toml, module_keys(), layers, origin));
+}
+
 ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
                           const std::string& origin) {
   return resolve_case(parse_case(toml, module_keys(), sets, origin));

@@ -211,12 +211,16 @@ nlohmann::json external_json(const compare::ExternalHistory& h, const std::strin
   return j;
 }
 
-/// Another code's history, reduced the same way as ours and judged.
+/// Another code's history (the file `fe_results`, or `in_memory` named by
+/// it), reduced the same way as ours and judged.
 void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std::vector<double>& x1,
-                    const std::string& fe_results, VerifyRun& r) {
+                    const std::string& fe_results,
+                    const std::optional<interop::ExternalHistory>& in_memory, VerifyRun& r) {
   const auto ext = external_options(rc.c);
   nlohmann::json about = nlohmann::json::object();
-  auto h = compare::from_time(read_fe_results(rc, fe_results, about), ext.t_min);
+  if (in_memory) about["format"] = "arrays";
+  auto h = compare::from_time(in_memory ? *in_memory : read_fe_results(rc, fe_results, about),
+                              ext.t_min);
   if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
   const int periods = ext.periods > 0 ? ext.periods : o.periods;
   check_periods_held(h, rc.load, periods);
@@ -263,7 +267,8 @@ VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& reque
     return run_verify(rc, request);
   } catch (const NumericalError& e) {
     const bool cannot = dynamic_cast<const CannotJudge*>(&e) != nullptr;
-    const std::string& file = request.fe_results;
+    const std::string file =
+        request.fe_history && request.fe_results.empty() ? "arrays" : request.fe_results;
     VerifyRun r = not_judged(
         rc,
         file.empty() ? fmt::format("numerical error: {}", e.what())
@@ -330,19 +335,21 @@ double steady_tol_for(const compare::GateOptions& g) {
 }  // namespace
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
-  const std::string& fe_results = request.fe_results;
+  const std::string fe_results =
+      request.fe_history && request.fe_results.empty() ? "arrays" : request.fe_results;
+  const bool external = request.fe_history.has_value() || !fe_results.empty();
   VerifyRun r;
   r.gate = gate_options(rc.c);
-  r.non_default = changed_settings(rc, !fe_results.empty());
+  r.non_default = changed_settings(rc, external);
   fem::FemOptions o = request.options ? *request.options : fem_options(rc.c);
-  if (!fe_results.empty()) refuse_defects_for_results(o);
+  if (external) refuse_defects_for_results(o);
   if (std::isnan(o.steady_tol)) o.steady_tol = steady_tol_for(r.gate);
   const auto x1 = fem::window_points(o);
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
   const auto reason = compare::reference_cannot_judge_reason(
       compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
   if (!reason.empty()) return not_judged(rc, reason, "not run: nothing to judge");
-  if (fe_results.empty()) {
+  if (!external) {
     const fem::FemSetup planned = fem::plan(rc.c.model, rc.load, o);  // announced, then run
     if (request.on_plan) request.on_plan(planned);
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o, planned, request.progress);
@@ -363,7 +370,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
                           rc.formulation);
     r.fem["transient_floor"] = transient_floor(rc.c.model, res, compare::reference_series(r.v));
   } else {
-    judge_external(rc, o, x1, fe_results, r);
+    judge_external(rc, o, x1, fe_results, request.fe_history, r);
   }
   if (!(r.v.gate.verdict == compare::Verdict::cannot_judge && r.v.gate.whole_run)) {
     std::array<bool, compare::kQuantities> gated{};

@@ -58,7 +58,8 @@ struct StiffnessTable {
 /// and reported to `on_skipped` ("row v = … skipped: why"); NumericalError
 /// when every row was.
 StiffnessTable stiffness_table(const ResolvedCase& rc, const std::vector<double>& v,
-                               StiffnessPart part, const SkippedRow& on_skipped);
+                               StiffnessPart part, const SkippedRow& on_skipped,
+                               const char* field = "--v");
 
 /// omega,vcr: every critical velocity of the undamped system at each ω ≥ 0
 /// of `omega_range` (FROM:TO:STEP, core/range.hpp; InputError("--omega")).
@@ -70,5 +71,15 @@ CsvTable critical_table(const ResolvedCase& rc, const std::string& omega_range);
 /// system at each speed of `v_range` (InputError("--omega-max"),
 /// InputError("--v"); bounded as critical_table's).
 CsvTable resonance_table(const ResolvedCase& rc, const std::string& v_range, double omega_max);
+
+/// Every critical velocity of the undamped system at ω ≥ 0, ascending
+/// (InputError(field) for a negative or non-finite ω): critical_table's row.
+std::vector<double> critical_velocities(const ResolvedCase& rc, double omega, const char* field);
+
+/// Every resonant frequency in [0, omega_max] of the undamped system at speed
+/// v, ascending (InputError(field_v) outside [0, the limit speed),
+/// InputError(field_omega_max) below 0): resonance_table's row.
+std::vector<double> resonant_frequencies(const ResolvedCase& rc, double v, double omega_max,
+                                         const char* field_v, const char* field_omega_max);
 
 }  // namespace tbeam::verify

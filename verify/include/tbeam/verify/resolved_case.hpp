@@ -30,6 +30,10 @@ std::vector<OptionInfo> module_keys();
 ResolvedCase resolve(const std::string& path, const std::vector<std::string>& sets);
 /// The same with the overrides in layers (casefile OverrideLayer).
 ResolvedCase resolve_layers(const std::string& path, const std::vector<OverrideLayer>& layers);
+/// The same from TOML text with the overrides in layers (the Python module's
+/// dict of keys: an empty text and one layer).
+ResolvedCase resolve_text_layers(const std::string& toml, const std::vector<OverrideLayer>& layers,
+                                 const std::string& origin);
 /// The same from TOML text (`origin` names it in messages).
 ResolvedCase resolve_text(const std::string& toml, const std::vector<std::string>& sets,
                           const std::string& origin);

@@ -14,6 +14,7 @@
 
 #include "tbeam/compare/sensitivity.hpp"
 #include "tbeam/compare/verify.hpp"
+#include "tbeam/interop/fe_history.hpp"
 #include "tbeam/verify/exit_code.hpp"
 #include "tbeam/verify/resolved_case.hpp"
 
@@ -21,6 +22,9 @@ namespace tbeam::verify {
 
 struct VerifyRequest {
   std::string fe_results;  ///< another code's history file; empty: run tbeam's FE model
+  /// Another code's history in memory (interop/history_arrays.hpp), judged as
+  /// a file of it would be; `fe_results` then names it in the reports.
+  std::optional<interop::ExternalHistory> fe_history;
   std::optional<fem::FemOptions> options;  ///< replaces the case's [fem] section (studies)
   fem::ProgressSink* progress = nullptr;   ///< the FE run reports here (nullptr: not at all)
   /// Called with the FE plan before the run starts: its size, predicted time

@@ -1,0 +1,61 @@
+// python/src/case.cpp — tbeam.Case: a case read and resolved by the library
+// exactly as the CLI reads it (verify/resolved_case.hpp): every key declared
+// once, the same validation, the same messages.
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "case_object.hpp"
+#include "tbeam/core/formulation.hpp"
+#include "tbeam/verify/case_keys.hpp"
+
+namespace tbeam::python {
+namespace {
+
+/// The overrides' origin in messages ("unknown key in set; …").
+constexpr const char* kSetOrigin = "set";
+constexpr const char* kDictOrigin = "the dict";
+
+Case load(const std::string& path, const std::vector<std::string>& assignments) {
+  return Case{verify::resolve_layers(path, {{kSetOrigin, assignments}})};
+}
+
+Case from_assignments(const std::vector<std::string>& assignments) {
+  return Case{verify::resolve_text_layers("", {{kDictOrigin, assignments}}, "<dict>")};
+}
+
+std::string repr(const Case& c) {
+  const auto& rc = c.rc;
+  return "<tbeam.Case '" + rc.c.name + "' v=" + std::to_string(rc.load.v) +
+         " m/s omega=" + std::to_string(rc.load.omega) + " rad/s>";
+}
+
+}  // namespace
+
+void bind_case(py::module_& m) {
+  py::class_<Case>(m, "Case", "A case, resolved (load.omega_ratio → omega) and validated")
+      .def_property_readonly("name", [](const Case& c) { return c.rc.c.name; })
+      .def_property_readonly("description", [](const Case& c) { return c.rc.c.description; })
+      .def_property_readonly("source", [](const Case& c) { return c.rc.c.source; })
+      .def_property_readonly(
+          "v", [](const Case& c) { return c.rc.load.v; }, "load speed [m/s]")
+      .def_property_readonly(
+          "omega", [](const Case& c) { return c.rc.load.omega; },
+          "load frequency [rad/s], omega_ratio resolved")
+      .def_property_readonly(
+          "omega_r", [](const Case& c) { return c.rc.omega_r; },
+          "lowest undamped resonant frequency at v [rad/s] (NaN: none)")
+      .def_property_readonly("formulation",
+                             [](const Case& c) { return std::string(to_string(c.rc.formulation)); })
+      .def_property_readonly(
+          "resolved", [](const Case& c) { return c.rc.c.resolved; },
+          "every key as used, 'section.key = value'")
+      .def("__repr__", &repr);
+  m.def("_load_case", &load, py::arg("path"), py::arg("assignments"));
+  m.def("_case_from_assignments", &from_assignments, py::arg("assignments"));
+  m.def("_keys_markdown", [] { return verify::case_keys_markdown(); });
+}
+
+}  // namespace tbeam::python
