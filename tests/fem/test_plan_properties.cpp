@@ -119,6 +119,25 @@ TEST(PlanProperties, FittedWindowsHoldWholeElementCrossingsUnlessThatCostsTooMuc
   EXPECT_GT(whole, harmonic / 2) << "few windows hold whole crossings: " << whole;
 }
 
+TEST(PlanProperties, ChecksStartOnTheSamplesGrid) {
+  // every check window's samples at the same phases of the sample grid, so
+  // of a node crossing the sampling is synchronous with
+  int checked = 0, finer = 0;
+  for (const auto& [c, s] : plans()) {
+    if (s.checks.starts.empty() || !(s.sample_dt >= s.dt)) continue;
+    const double unit = std::round(s.sample_dt / s.dt);
+    finer += unit > 1;
+    for (const double t0 : s.checks.starts) {
+      const double steps = t0 / s.dt;
+      EXPECT_NEAR(std::remainder(steps, unit), 0.0, 1e-6 * steps) << "v = " << c.load.v;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+  EXPECT_GT(finer, 0) << "no plan with several steps per sample: the grid is not tested";
+  RecordProperty("plans_with_steps_finer_than_samples", std::to_string(finer));
+}
+
 TEST(PlanProperties, TheStepKeepsThePhaseErrorPerStep) {
   for (const auto& [c, s] : plans()) {
     const double hn = s.layout.h / s.layout.element_order, v = c.load.v, w = c.load.omega;

@@ -168,12 +168,15 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop) {
 
 namespace {
 
-/// Check starts from `first` to `last`, a whole number of steps apart and
-/// no less than `spacing`: windows never overlap, whatever the rounding.
-std::vector<double> check_starts(double first, double last, double spacing, double dt,
+/// Check starts from `first` to `last`, on the grid of `unit` steps (a sample
+/// spacing) and no less than `spacing` apart: windows never overlap, whatever
+/// the rounding, and every window's samples stand at the same phases of the
+/// samples' grid (so of the node crossing, which a sampling synchronous with
+/// it and a window of whole crossings leave out of every window alike).
+std::vector<double> check_starts(double first, double last, double spacing, double dt, double unit,
                                  std::size_t most) {
-  const double steps = std::ceil(spacing / dt - 1e-9);
-  const double start = std::ceil(first / dt - 1e-9);
+  const double steps = unit * std::ceil(spacing / (unit * dt) - 1e-9);
+  const double start = unit * std::ceil(first / (unit * dt) - 1e-9);
   std::vector<double> starts;
   for (double k = 0; starts.size() < most; ++k) {
     const double t = (start + k * steps) * dt;
@@ -188,14 +191,14 @@ std::vector<double> check_starts(double first, double last, double spacing, doub
 /// whose checks cost little); the spacing chosen. `k.starts` empty: none to
 /// judge.
 double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
-                       int samples) {
+                       double unit, int samples) {
   const auto most = static_cast<std::size_t>(
       std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
   double spacing = 0.0;
   for (double windows : {kMinCheckSpacing, 2.0}) {
     spacing = std::max({lag / kChecksPerLag, windows * k.window + dt,
                         (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
-    k.starts = check_starts(first, last, spacing, dt, most);
+    k.starts = check_starts(first, last, spacing, dt, unit, most);
     spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
     k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
     // a stop needs a check judged a lag after another was judged (steady_monitor.hpp)
@@ -242,7 +245,9 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
   // earliest (an output is after the run's start).
   const double first = ramp == 0.0 ? g.dt : std::max(ramp, L.v > 0 ? -o.x1_min / L.v : 0.0);
   const double last = g.t_sample - 2 * k.window;  // a check and its final window before the plan's
-  const double spacing = schedule_checks(k, first, last, lag, g.dt, s.samples);
+  // the samples' spacing in steps (1 when the samples are interpolated between steps)
+  const double unit = std::max(1.0, std::round(s.sample_dt / g.dt));
+  const double spacing = schedule_checks(k, first, last, lag, g.dt, unit, s.samples);
   if (k.starts.empty()) {
     d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
     return d;
