@@ -35,10 +35,31 @@ __all__ = [
 ]
 
 
+def _real(value, key, ndmin=0):
+    """``value`` as a float array (InputError naming ``key`` for complex,
+    text or other non-numbers: never a silent cast)."""
+    try:
+        a = _np.asarray(value)
+    except Exception as e:  # ragged nesting and the like
+        raise InputError(f"{key}: {e}", key) from None
+    if a.dtype.kind not in "biuf":
+        raise InputError(f"{key}: an array of {a.dtype} values: give real numbers", key)
+    a = a.astype(float)
+    return _np.atleast_1d(a) if ndmin else a
+
+
+def _number(value, key):
+    """``value`` as one float (InputError naming ``key`` otherwise)."""
+    a = _real(value, key)
+    if a.ndim != 0:
+        raise InputError(f"{key}: an array of shape {a.shape}: give one number", key)
+    return float(a)
+
+
 def load_case(path, set=None):
     """The case file ``path`` with the keys of ``set`` overriding its values
     (``{"load.v": 300.0}`` or ``{"load": {"v": 300.0}}``), as ``--set`` does."""
-    return _tbeam._load_case(str(path), _assignments(set))
+    return _tbeam._load_case(_os.fsdecode(path), _assignments(set))
 
 
 def case_from_dict(keys):
@@ -54,7 +75,7 @@ def response(case, x1, method="closed"):
     ``M`` [N m], ``V`` [N]; at x1 = 0 the front-side value, as ``tbeam
     response``. ``method``: "closed" (eq 26) or "wavenumber" (the independent
     integral of eqs 5-6)."""
-    return _tbeam._response(case, _np.atleast_1d(_np.asarray(x1, dtype=float)), method)
+    return _tbeam._response(case, _real(x1, "x1", ndmin=1), method)
 
 
 def stiffness(case, v, part="total"):
@@ -62,8 +83,7 @@ def stiffness(case, v, part="total"):
     ``v`` (the speeds computed), ``K`` (complex, shape (n, 2, 2)) and ``det``.
     ``part``: "total" (eq 23), "plus" (eq 21), "minus" (eq 22). A speed where
     K is singular is left out with a warning, as the CLI leaves out its row."""
-    speeds, K, det, skipped = _tbeam._stiffness(
-        case, _np.atleast_1d(_np.asarray(v, dtype=float)), part)
+    speeds, K, det, skipped = _tbeam._stiffness(case, _real(v, "v", ndmin=1), part)
     for why in skipped:
         _warnings.warn(why, RuntimeWarning, stacklevel=2)
     return {"v": speeds, "K": K, "det": det}
@@ -72,13 +92,13 @@ def stiffness(case, v, part="total"):
 def critical_velocities(case, omega):
     """Every critical velocity [m/s] of the undamped track at load frequency
     ``omega`` >= 0 [rad/s], ascending (eq 28; ``tbeam critical``)."""
-    return _tbeam._critical_velocities(case, float(omega))
+    return _tbeam._critical_velocities(case, _number(omega, "omega"))
 
 
 def resonant_frequencies(case, v, omega_max=float("inf")):
     """Every resonant frequency [rad/s] in [0, omega_max] of the undamped
     track at speed ``v`` [m/s], ascending (``tbeam resonance``)."""
-    return _tbeam._resonant_frequencies(case, float(v), float(omega_max))
+    return _tbeam._resonant_frequencies(case, _number(v, "v"), _number(omega_max, "omega_max"))
 
 
 def fem(case, progress=None):
@@ -115,11 +135,15 @@ class History:
     dt: float = float("nan")
 
     def rows(self):
-        """The same history with every column as rows (1-D, equal length)."""
-        t = _np.asarray(self.t, dtype=float)
-        x = _np.asarray(self.x, dtype=float)
-        w = _np.asarray(self.w, dtype=float)
-        fields = {"theta": self.theta, "M": self.M, "V": self.V}
+        """The same history with every column as rows (1-D, equal length),
+        every value a real number (InputError naming history.<column>)."""
+        t = _real(self.t, "history.t")
+        x = _real(self.x, "history.x")
+        w = _real(self.w, "history.w")
+        fields = {k: None if f is None else _real(f, f"history.{k}")
+                  for k, f in (("theta", self.theta), ("M", self.M), ("V", self.V))}
+        scalars = {"x_start": _number(self.x_start, "history.x_start"),
+                   "h": _number(self.h, "history.h"), "dt": _number(self.dt, "history.dt")}
         if w.ndim == 2:
             if t.ndim != 1 or x.ndim != 1 or w.shape != (t.size, x.size):
                 raise InputError(
@@ -128,14 +152,13 @@ class History:
             grid = {}
             for k, f in fields.items():
                 if f is not None:
-                    f = _np.asarray(f, dtype=float)
                     if f.shape != w.shape:
                         raise InputError(f"history.{k}: shape {f.shape}, w has {w.shape}",
                                          f"history.{k}")
                     grid[k] = f.ravel()
             return History(t=_np.repeat(t, x.size), x=_np.tile(x, t.size), w=w.ravel(),
-                           x_start=self.x_start, h=self.h, dt=self.dt, **grid)
-        return self
+                           **scalars, **grid)
+        return History(t=t, x=x, w=w, **scalars, **fields)
 
 
 def verify(case, history=None, progress=None, strict=False):
@@ -155,6 +178,10 @@ def verify(case, history=None, progress=None, strict=False):
     if isinstance(history, History):
         return _tbeam._verify(case, "", history.rows(), progress, strict)
     if isinstance(history, (str, bytes)) or hasattr(history, "__fspath__"):
-        return _tbeam._verify(case, _os.fsdecode(history), None, progress, strict)
+        path = _os.fsdecode(history)
+        if not path:  # never tbeam's own run in place of the results asked for
+            raise InputError("history: an empty path: give the results file, or None for "
+                             "tbeam's own FE run", "history")
+        return _tbeam._verify(case, path, None, progress, strict)
     raise InputError(f"history: a {type(history).__name__}: give None, a path or a "
                      "tbeam.History", "history")

@@ -129,7 +129,8 @@ TEST(PlanProperties, ChecksStartOnTheSamplesGrid) {
     finer += unit > 1;
     for (const double t0 : s.checks.starts) {
       const double steps = t0 / s.dt;
-      EXPECT_NEAR(std::remainder(steps, unit), 0.0, 1e-6 * steps) << "v = " << c.load.v;
+      // t0 is (whole steps) × dt: its quotient is whole to the round-off of one product
+      EXPECT_NEAR(std::remainder(steps, unit), 0.0, 1e-12 * steps) << "v = " << c.load.v;
       ++checked;
     }
   }

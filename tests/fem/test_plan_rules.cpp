@@ -181,6 +181,9 @@ TEST(PlanRules, TheAutomaticElementSizeHoldsWholeCrossingsPerFittedWindow) {
   // 1.1 crossings: 2 would be 1.8 × finer, past kMaxCrossingRefinement: unchanged
   EXPECT_EQ(element_size(automatic, c, 1, 1.1 * h0).value, h0);
   EXPECT_EQ(element_size(automatic, c, 1, 0.5 * h0).value, h0);  // less than one crossing
+  // whole to round-off, either side: unchanged, never made coarser
+  EXPECT_EQ(element_size(automatic, c, 1, (24 + 1e-12) * h0).value, h0);
+  EXPECT_EQ(element_size(automatic, c, 1, (24 - 1e-12) * h0).value, h0);
   fem::FemOptions given;
   given.h = 0.05;  // a given h is the user's: never changed
   EXPECT_EQ(element_size(given, c, 1, 23.7 * 0.05).value, 0.05);

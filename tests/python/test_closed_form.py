@@ -40,6 +40,9 @@ def test_the_response_takes_any_1d_array(paper):
     with pytest.raises(tbeam.InputError) as e:
         tbeam.response(paper, [0.0], method="exact")
     assert e.value.key == "method"
+    with pytest.raises(tbeam.InputError) as e:  # never the real part in silence
+        tbeam.response(paper, [0.5 + 1e-3j])
+    assert e.value.key == "x1"
 
 
 @pytest.mark.parametrize("part", ["total", "plus", "minus"])

@@ -84,6 +84,28 @@ def test_bad_arrays_raise_input_error_naming_the_column(ci_harmonic, change, key
     assert e.value.key == key
 
 
+@pytest.mark.parametrize("change, key", [
+    (dict(w=[1j]), "history.w"),
+    (dict(t=["a"]), "history.t"),
+    (dict(x_start=None), "history.x_start"),
+    (dict(dt=None), "history.dt"),
+    (dict(x_start=[0.0, 1.0]), "history.x_start"),
+])
+def test_arrays_that_are_not_real_numbers_are_refused(ci_harmonic, change, key):
+    h = dict(t=[0.0], x=[1.0], w=[0.0], x_start=0.0)
+    h.update(change)
+    with pytest.raises(tbeam.InputError) as e:
+        tbeam.verify(ci_harmonic, history=tbeam.History(**h))
+    assert e.value.key == key
+
+
+def test_an_empty_path_is_refused_not_replaced_by_tbeams_own_run(ci_harmonic):
+    for path in ("", b""):
+        with pytest.raises(tbeam.InputError) as e:
+            tbeam.verify(ci_harmonic, history=path)
+        assert e.value.key == "history"
+
+
 def test_a_node_twice_at_one_time_is_refused(ci_harmonic):
     h = tbeam.History(t=[0.0, 0.0], x=[1.0, 1.0], w=[0.0, 0.0], x_start=0.0)
     with pytest.raises(tbeam.InputError) as e:
@@ -129,12 +151,13 @@ def test_tbeams_own_run_passes_and_releases_the_gil(ci_harmonic):
             ticks.append(time.perf_counter())
             time.sleep(0.001)
 
-    seen = []
     thread = threading.Thread(target=count)
     thread.start()
     try:
         start = time.perf_counter()
-        r = tbeam.verify(ci_harmonic, progress=lambda t, t_end: seen.append((t, t_end)))
+        # no progress callable: no Python code runs during the run, so a held
+        # GIL would leave the other thread no tick at all
+        r = tbeam.verify(ci_harmonic)
         end = time.perf_counter()
     finally:
         stop.set()
@@ -143,7 +166,13 @@ def test_tbeams_own_run_passes_and_releases_the_gil(ci_harmonic):
     # the other thread ran while the FE model did (it could not, holding the GIL)
     during = [s for s in ticks if start < s < end]
     assert len(during) >= 10, f"{len(during)} ticks in {end - start:.2f} s"
-    assert seen and all(a[0] <= b[0] for a, b in zip(seen, seen[1:]))
+
+
+def test_progress_reports_the_model_time(ci_harmonic):
+    seen = []
+    tbeam.fem(ci_harmonic, progress=lambda t, t_end: seen.append((t, t_end)))
+    assert len(seen) > 10
+    assert all(a[0] <= b[0] for a, b in zip(seen, seen[1:]))
     assert seen[-1][0] == seen[-1][1]
 
 

@@ -69,9 +69,11 @@ Decided<double> automatic_element_size(const FemOptions& o, const Scales& c, int
 
 Decided<double> whole_crossings(double h, double window_travel) {
   const double crossings = window_travel / h;
-  const double whole = std::ceil(crossings - 1e-9);
-  if (!(crossings >= 1.0) || whole / crossings > kMaxCrossingRefinement || whole == crossings)
+  // whole already, to round-off: unchanged (never coarser)
+  if (!(crossings >= 1.0) || std::abs(crossings - std::round(crossings)) <= 1e-9 * crossings)
     return {h, {}};
+  const double whole = std::ceil(crossings);
+  if (whole / crossings > kMaxCrossingRefinement) return {h, {}};
   Decided<double> d{window_travel / whole, {}};
   d.log.note(keys::kFemH, fmt::format("fem.h = {:.6g} m: made finer by {:.4g} for {:g} whole "
                                       "element crossings per fitted window",

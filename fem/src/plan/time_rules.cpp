@@ -171,8 +171,8 @@ namespace {
 /// Check starts from `first` to `last`, on the grid of `unit` steps (a sample
 /// spacing) and no less than `spacing` apart: windows never overlap, whatever
 /// the rounding, and every window's samples stand at the same phases of the
-/// samples' grid (so of the node crossing, which a sampling synchronous with
-/// it and a window of whole crossings leave out of every window alike).
+/// samples' grid; where the sampling is synchronous with the node crossing
+/// (16 per crossing, a window of whole crossings) also of the crossing.
 std::vector<double> check_starts(double first, double last, double spacing, double dt, double unit,
                                  std::size_t most) {
   const double steps = unit * std::ceil(spacing / (unit * dt) - 1e-9);
