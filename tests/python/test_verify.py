@@ -75,23 +75,14 @@ def test_a_history_on_a_grid_is_its_rows(ci_harmonic):
     (dict(x_start=float("inf")), "history.x_start"),
     (dict(theta=[0.0, 1.0]), "history.theta"),
     (dict(dt=-1.0), "history.dt"),
-])
-def test_bad_arrays_raise_input_error_naming_the_column(ci_harmonic, change, key):
-    h = dict(t=[0.0], x=[1.0], w=[0.0], x_start=0.0)
-    h.update(change)
-    with pytest.raises(tbeam.InputError) as e:
-        tbeam.verify(ci_harmonic, history=tbeam.History(**h))
-    assert e.value.key == key
-
-
-@pytest.mark.parametrize("change, key", [
+    # not real numbers: refused, never cast (a complex w to its real part)
     (dict(w=[1j]), "history.w"),
     (dict(t=["a"]), "history.t"),
     (dict(x_start=None), "history.x_start"),
     (dict(dt=None), "history.dt"),
     (dict(x_start=[0.0, 1.0]), "history.x_start"),
 ])
-def test_arrays_that_are_not_real_numbers_are_refused(ci_harmonic, change, key):
+def test_bad_arrays_raise_input_error_naming_the_column(ci_harmonic, change, key):
     h = dict(t=[0.0], x=[1.0], w=[0.0], x_start=0.0)
     h.update(change)
     with pytest.raises(tbeam.InputError) as e:

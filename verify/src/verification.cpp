@@ -262,13 +262,20 @@ VerifyRun not_judged(const ResolvedCase& rc, std::string reason, std::string sou
 
 }  // namespace
 
+/// What the reports call the results judged: the file, "arrays" for a
+/// history in memory that names none, empty for tbeam's own run.
+namespace {
+std::string results_name(const VerifyRequest& request) {
+  return request.fe_history && request.fe_results.empty() ? "arrays" : request.fe_results;
+}
+}  // namespace
+
 VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& request) {
   try {
     return run_verify(rc, request);
   } catch (const NumericalError& e) {
     const bool cannot = dynamic_cast<const CannotJudge*>(&e) != nullptr;
-    const std::string file =
-        request.fe_history && request.fe_results.empty() ? "arrays" : request.fe_results;
+    const std::string file = results_name(request);
     VerifyRun r = not_judged(
         rc,
         file.empty() ? fmt::format("numerical error: {}", e.what())
@@ -335,8 +342,7 @@ double steady_tol_for(const compare::GateOptions& g) {
 }  // namespace
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
-  const std::string fe_results =
-      request.fe_history && request.fe_results.empty() ? "arrays" : request.fe_results;
+  const std::string fe_results = results_name(request);
   const bool external = request.fe_history.has_value() || !fe_results.empty();
   VerifyRun r;
   r.gate = gate_options(rc.c);
