@@ -5,7 +5,7 @@ pkgs=(build-essential cmake pkg-config
       libeigen3-dev libsundials-dev libsuitesparse-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev libtoml11-dev nlohmann-json3-dev libfmt-dev
-      python3 python3-dev python3-numpy python3-matplotlib python3-pytest pybind11-dev python3-pybind11
+      python3 python3-dev python3-numpy python3-matplotlib python3-pytest pybind11-dev python3-pybind11 python3-dolfinx
       clang libfuzzer-14-dev clang-format git
       parallel slurm-wlm munge calculix-ccx)
 missing=()

@@ -34,6 +34,7 @@ add_subdirectory(cli)
 add_subdirectory(package)
 if(TBEAM_PYTHON_MODULE)
   add_subdirectory(python)
+  add_subdirectory(examples)
 endif()
 
 # Every bundled case is a cross-validation: `tbeam verify CASE` must exit 0.

@@ -4,11 +4,13 @@
 #include <pybind11/stl.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
 #include "case_object.hpp"
 #include "tbeam/core/formulation.hpp"
+#include "tbeam/core/model.hpp"
 #include "tbeam/verify/case_keys.hpp"
 
 namespace tbeam::python {
@@ -24,6 +26,45 @@ Case load(const std::string& path, const std::vector<std::string>& assignments) 
 
 Case from_assignments(const std::vector<std::string>& assignments) {
   return Case{verify::resolve_text_layers("", {{kDictOrigin, assignments}}, "<dict>")};
+}
+
+/// The beam and foundation as used (tbeam::Model's fields, SI).
+py::dict model(const Case& c) {
+  const Model& d = c.rc.c.model;
+  py::dict out;
+  for (const auto& [key, value] : {std::pair{"E", d.E},
+                                   {"G", d.G},
+                                   {"A", d.A},
+                                   {"I", d.I},
+                                   {"kappa", d.kappa},
+                                   {"m", d.m},
+                                   {"J", d.J},
+                                   {"N", d.N},
+                                   {"ks", d.ks},
+                                   {"cd", d.cd}})
+    out[key] = value;
+  return out;
+}
+
+/// The load as used, omega_ratio resolved.
+py::dict load_of(const Case& c) {
+  const MovingLoad& l = c.rc.load;
+  py::dict out;
+  out["F0"] = l.F0;
+  out["M0"] = l.M0;
+  out["v"] = l.v;
+  out["omega"] = l.omega;
+  return out;
+}
+
+/// The load periods the gate fits on another code's history, as verify resolves them.
+int periods(const Case& c) {
+  return verify::external_periods(verify::external_options(c.rc.c), verify::fem_options(c.rc.c));
+}
+
+py::tuple window(const Case& c) {
+  const fem::FemOptions o = verify::fem_options(c.rc.c);
+  return py::make_tuple(o.x1_min, o.x1_max);
 }
 
 std::string repr(const Case& c) {
@@ -52,6 +93,14 @@ void bind_case(py::module_& m) {
       .def_property_readonly(
           "resolved", [](const Case& c) { return c.rc.c.resolved; },
           "every key as used, 'section.key = value'")
+      .def_property_readonly("model", &model,
+                             "the beam and foundation as used: E, G, A, I, kappa, m, J, N, ks, cd "
+                             "(SI; cd from foundation.xi)")
+      .def_property_readonly("load", &load_of, "the load as used: F0, M0, v, omega")
+      .def_property_readonly("window", &window,
+                             "the moving-frame window (fem.x1_min, fem.x1_max) [m] the gate judges")
+      .def_property_readonly("periods", &periods,
+                             "the load periods the gate fits on a history (compare.periods)")
       .def("__repr__", &repr);
   m.def("_load_case", &load, py::arg("path"), py::arg("assignments"));
   m.def("_case_from_assignments", &from_assignments, py::arg("assignments"));

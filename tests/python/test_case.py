@@ -40,6 +40,31 @@ def test_a_case_from_a_dict_is_the_file_with_the_same_keys(paper):
     assert r1[0] == r2[0]
 
 
+def test_the_model_and_load_are_the_case_files_values():
+    import math
+    import tomllib
+    with open(case_path("ci_harmonic"), "rb") as f:
+        given = tomllib.load(f)  # read here independently of tbeam's reader
+    c = tbeam.load_case(case_path("ci_harmonic"))
+    for key in ("E", "G", "A", "I", "kappa", "m", "J", "N"):
+        assert c.model[key] == given["beam"][key], key
+    assert c.model["ks"] == given["foundation"]["ks"]
+    # c_d from xi = c_d / (2 sqrt(m k_s)) (docs/case-files.md), to round-off
+    cd = 2 * given["foundation"]["xi"] * math.sqrt(given["beam"]["m"] * given["foundation"]["ks"])
+    assert c.model["cd"] == pytest.approx(cd, rel=4e-16)
+    assert c.load == {k: float(given["load"][k]) for k in ("F0", "M0", "v", "omega")}
+    assert c.window == (given["fem"]["x1_min"], given["fem"]["x1_max"])
+
+
+def test_the_window_and_periods_are_the_gates():
+    paper = tbeam.load_case(case_path("uic60_paper"))
+    assert paper.window == (-20.0, 20.0)  # fem.x1_min, fem.x1_max defaults (case-files.md)
+    assert paper.periods == 2  # compare.periods defaults to fem.periods, 2
+    assert tbeam.load_case(case_path("uic60_paper"), set={"fem.periods": 3}).periods == 3
+    assert tbeam.load_case(case_path("uic60_paper"),
+                           set={"fem.periods": 3, "compare.periods": 5}).periods == 5
+
+
 @pytest.mark.parametrize("keys, key", [
     ({"load.v": -1.0}, "load.v"),
     ({"load.vv": 1.0}, "load.vv"),

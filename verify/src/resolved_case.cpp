@@ -114,6 +114,10 @@ compare::ExternalOptions external_options(const Case& c) {
   return e;
 }
 
+int external_periods(const compare::ExternalOptions& ext, const fem::FemOptions& o) {
+  return ext.periods > 0 ? ext.periods : o.periods;
+}
+
 std::string case_text(const Case& c, const std::vector<std::pair<std::string, std::string>>& set,
                       const std::string& comment) {
   std::map<std::string, std::vector<std::string>> sections;

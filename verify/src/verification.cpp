@@ -222,7 +222,7 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
   auto h = compare::from_time(in_memory ? *in_memory : read_fe_results(rc, fe_results, about),
                               ext.t_min);
   if (!std::isnan(ext.x_start)) h.x_start = ext.x_start;
-  const int periods = ext.periods > 0 ? ext.periods : o.periods;
+  const int periods = external_periods(ext, o);
   check_periods_held(h, rc.load, periods);
   const double spacing = node_spacing(h, o.dx1);
   compare::SteadyEvidence evidence;

@@ -44,6 +44,9 @@ fem::FemOptions fem_options(const Case& c);
 compare::GateOptions gate_options(const Case& c);
 /// The case's [compare] keys for reading another code's results (range-checked).
 compare::ExternalOptions external_options(const Case& c);
+/// The load periods fitted on another code's history: compare.periods, or
+/// fem.periods when it is not given.
+int external_periods(const compare::ExternalOptions& ext, const fem::FemOptions& o);
 /// The case as a case file: its resolved keys (derived values left out), with
 /// `set` (key, TOML value text) replacing or adding keys, under `comment`.
 /// Strings are TOML-escaped (casefile), so the text reads back as this case.
