@@ -36,6 +36,7 @@ set(TBEAM_PYTHON_SOURCES tbeam/__init__.py tbeam/errors.py tbeam/_values.py)
 foreach(f ${TBEAM_PYTHON_SOURCES})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
+configure_file(tbeam/_build.py.in ${TBEAM_PYTHON_BUILD_DIR}/_build.py @ONLY)
 
 # The interpreter's own layout under the install prefix (posix_prefix:
 # lib/python3.X/site-packages), so PYTHONPATH=<prefix>/<dir> imports it.
@@ -47,4 +48,5 @@ string(REGEX REPLACE "^\\./" "" TBEAM_PYTHON_SITE "${TBEAM_PYTHON_SITE}")
 set(TBEAM_PYTHON_INSTALL_DIR ${TBEAM_PYTHON_SITE} CACHE STRING
     "Where `cmake --install` puts the package tbeam, relative to the prefix")
 install(TARGETS tbeam_python LIBRARY DESTINATION ${TBEAM_PYTHON_INSTALL_DIR}/tbeam)
-install(FILES ${TBEAM_PYTHON_SOURCES} DESTINATION ${TBEAM_PYTHON_INSTALL_DIR}/tbeam)
+install(FILES ${TBEAM_PYTHON_SOURCES} ${TBEAM_PYTHON_BUILD_DIR}/_build.py
+        DESTINATION ${TBEAM_PYTHON_INSTALL_DIR}/tbeam)

@@ -21,7 +21,15 @@ import warnings as _warnings
 from dataclasses import dataclass as _dataclass
 from typing import Any
 
-import numpy as _np
+from ._build import INTERPRETER as _INTERPRETER
+
+try:
+    import numpy as _np
+except ImportError:  # another interpreter than the one tbeam was built for
+    import sys as _sys
+    raise ImportError(f"tbeam needs NumPy, which {_sys.executable} does not have; tbeam was "
+                      f"built for {_INTERPRETER} (Debian's, with python3-numpy): run that "
+                      "one (docs/python.md)") from None
 
 from . import _tbeam
 from ._tbeam import Case, FemResult, VerifyResult

@@ -2,7 +2,7 @@
 # tree: install_and_consume.sh says what it checks.
 add_test(NAME package_install_and_consume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.sh ${PROJECT_BINARY_DIR}
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} "$<$<BOOL:${TBEAM_PYTHON_MODULE}>:${TBEAM_PYTHON_MODULE_INTERPRETER}>")
 set_tests_properties(package_install_and_consume PROPERTIES LABELS package TIMEOUT 600)
 
 # The build tree's own tbeam finds the plot scripts beside itself, with no

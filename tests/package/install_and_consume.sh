@@ -9,9 +9,13 @@
 # 3. from another directory, the installed `tbeam verify` of the paper case with
 #    a report: exit 0, report.md and its PNG written (the plot scripts found
 #    beside bin/, not in the source tree);
-# 4. neither the source nor the build directory's path is in the installed binary.
+# 4. neither the source nor the build directory's path is in the installed binary;
+# 5. with PYTHON given (the module was built), the installed package imported
+#    from PREFIX/<the interpreter's site-packages> by that interpreter, from
+#    another directory: its Φ(0) is the installed `tbeam response`'s, to the bit.
+#   install_and_consume.sh BUILD_DIR SOURCE_DIR [PYTHON]
 set -euo pipefail
-build=$(realpath "$1"); src=$(realpath "$2")
+build=$(realpath "$1"); src=$(realpath "$2"); python=${3:-}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 fail() { echo "install_and_consume: $*" >&2; exit 1; }
@@ -37,4 +41,15 @@ ls report/*.png >/dev/null 2>&1 || { cat verify.log; fail "no PNG in the report:
 for dir in "$src" "$build"; do
   ! grep -q -a -F "$dir/" "$prefix/bin/tbeam" || fail "the installed tbeam holds the path $dir"
 done
+if [ -n "$python" ]; then
+  site=$(ls -d "$prefix"/lib/python3*/site-packages 2>/dev/null | head -1)
+  [ -f "$site/tbeam/__init__.py" ] || fail "the Python package is not installed under $prefix/lib/python3*/site-packages"
+  py=$(PYTHONPATH=$site "$python" -c "
+import sys, tbeam
+assert tbeam.__file__.startswith(sys.argv[2]), tbeam.__file__
+p = tbeam.response(tbeam.load_case(sys.argv[1]), [0.0])['Phi'][0]
+print(f'{p.real!r},{p.imag!r}')" "$case" "$site") || fail "the installed Python package did not import or run"
+  [ "$py" = "$phi" ] || fail "Phi(0): installed Python package $py, tbeam response $phi"
+  phi="$phi (and the installed Python package's)"
+fi
 echo "install_and_consume: installed, found by find_package, Phi(0) = $phi as tbeam response, gate $verdict, verify from $PWD passed with its plots"
