@@ -38,6 +38,26 @@ void check_result(const FemResult& r, const MovingLoad& L) {
   }
 }
 
+/// A run whose planned end was brought within fem.work_limit and that did
+/// not stop on evidence by then: its steady state is not known to be one.
+void check_steady_within_work_limit(const FemResult& r, const FemOptions& o) {
+  const FemSetup& s = r.setup;
+  if (!s.work_capped || r.steady.on_evidence) return;
+  const auto& b = r.steady.bound;
+  const double v = s.travel_speed;
+  throw CannotJudge(fmt::format(
+      "fem.work_limit: the FE run was not steady on evidence by its end, brought within "
+      "fem.work_limit = {:g} ({:.4g} m of travel to sampling, the travel rule's {:.4g} m): {} "
+      "(fem.steady_tol {:g}); raise fem.work_limit to run further",
+      o.work_limit, v * s.t_sample, v * s.rule_t_sample,
+      r.steady.checks > 0
+          ? fmt::format("the last of {} checks bounds the transient left at Phi {:.2g}, Psi "
+                        "{:.2g}, M {:.2g}, V {:.2g}",
+                        r.steady.checks, b[0], b[1], b[2], b[3])
+          : std::string("no check was judged"),
+      s.checks.tol));
+}
+
 }  // namespace
 
 FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, const FemOptions& o,
@@ -83,6 +103,7 @@ FemResult run_moving_load(const Model& case_model, const MovingLoad& case_load, 
         observe.final_samples(), planned_samples,
         res.steady.on_evidence ? "on evidence" : "at the planned end", res.steady.window_start));
   check_result(res, L);
+  check_steady_within_work_limit(res, o);
   return res;
 }
 

@@ -134,6 +134,81 @@ TEST(SteadyStop, AutoRunsThePlannedTravelWhereItCannotApply) {
   EXPECT_LT(damped.checks.starts.back() + 2 * damped.checks.window, damped.t_sample * (1 + 1e-12));
 }
 
+namespace {
+
+/// The planned work of a plan, DOFs × steps (the quantity fem.work_limit bounds).
+double planned_work(const fem::FemSetup& s) {
+  return s.work.dofs * s.work.steps;
+}
+
+}  // namespace
+
+// A stop on evidence whose travel rule plans past fem.work_limit has its
+// planned end brought within the limit (docs/fem.md, "Stop on evidence"); a
+// planned-end run is refused as before, and so is a limit that leaves the
+// stop no check to judge.
+TEST(SteadyStop, APlanPastTheWorkLimitIsBroughtWithinIt) {
+  MovingLoad L = load(0.0);
+  L.v = 300;
+  fem::FemOptions o = window5("newmark");
+  const auto full = fem::plan(rail(0.02), L, o);
+  ASSERT_EQ(full.stop, fem::StopRule::evidence);
+  EXPECT_FALSE(full.work_capped);
+  o.work_limit = 0.5 * planned_work(full);
+  const auto capped = fem::plan(rail(0.02), L, o);
+  EXPECT_TRUE(capped.work_capped);
+  EXPECT_EQ(capped.stop, fem::StopRule::evidence);
+  EXPECT_LE(planned_work(capped), o.work_limit);
+  EXPECT_GT(planned_work(capped), 0.8 * o.work_limit);  // kWorkCapMargin: near the limit, not far
+  EXPECT_EQ(capped.rule_t_sample, full.t_sample);
+  EXPECT_LT(capped.t_sample, full.t_sample);
+  EXPECT_FALSE(capped.checks.starts.empty());
+  fem::FemOptions planned = o;
+  planned.stop = fem::StopRule::planned;  // the travel rule is the run: refused
+  test::expect_input_error([&] { fem::plan(rail(0.02), L, planned); }, "fem.work_limit");
+  o.work_limit = 0.02 * planned_work(full);  // too short for two lags of checks
+  try {
+    fem::plan(rail(0.02), L, o);
+    ADD_FAILURE() << "a limit with no check to judge was planned";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "fem.work_limit");
+    EXPECT_NE(std::string(e.what()).find("too few checks"), std::string::npos) << e.what();
+  }
+}
+
+// Brought within the limit, a run that is steady in time stops on evidence as
+// uncapped (from the moving-frame start, 0.15-0.21 of the travel: inside half
+// of it), within its bound of the uncapped run; one that is not (from rest,
+// its transient ~e^{-3} of its size at a third of the travel) cannot be
+// judged, and says why, never a result handed on.
+TEST(SteadyStop, ACappedRunStopsOnEvidenceOrCannotBeJudged) {
+  MovingLoad L = load(0.0);
+  L.v = 300;
+  fem::FemOptions o = window5("newmark");
+  const auto uncapped = fem::run_moving_load(rail(0.02), L, o);
+  ASSERT_TRUE(uncapped.steady.on_evidence);
+  o.work_limit = 0.5 * planned_work(uncapped.setup);
+  const auto capped = fem::run_moving_load(rail(0.02), L, o);
+  ASSERT_TRUE(capped.setup.work_capped);
+  EXPECT_TRUE(capped.steady.on_evidence);
+  for (int k = 0; k < 2; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    EXPECT_LE(away_difference(capped, uncapped, k),
+              (capped.steady.bound[i] + uncapped.steady.bound[i]) * (1 + kPlannedRunsShare))
+        << k;
+  }
+  o = window5("newmark");
+  o.start = fem::Start::rest;
+  const auto from_rest = fem::plan(rail(0.02), L, o);
+  o.work_limit = 0.35 * planned_work(from_rest);
+  try {
+    fem::run_moving_load(rail(0.02), L, o);
+    ADD_FAILURE() << "a run not steady by its capped end gave a result";
+  } catch (const CannotJudge& e) {
+    EXPECT_NE(std::string(e.what()).find("fem.work_limit"), std::string::npos) << e.what();
+  }
+}
+
 // Fornberg's weights differentiate polynomials up to the stencil's degree
 // exactly (to round-off, 1e-9 on these spacings), on any spacing: the
 // moving-frame start's D and D² on a graded beam's junction.

@@ -289,7 +289,10 @@ std::string stop_line(const nlohmann::json& fem) {
     return still ? fmt::format("{:.4g} s", time)
                  : fmt::format("{:.4g} m", st[travel].get<double>());
   };
-  const std::string planned = span("planned_travel", fem["time"]["t_sample"].get<double>());
+  std::string planned = span("planned_travel", fem["time"]["t_sample"].get<double>());
+  if (st.value("work_capped", false))
+    planned += ", brought within fem.work_limit from the travel rule's " +
+               span("rule_travel", st["rule_t_sample"].get<double>());
   if (st["on_evidence"].get<bool>())
     return fmt::format(
         "  stop: on evidence after {} of the planned {} (the transient left is "

@@ -122,7 +122,8 @@ void check_ramp_and_export(const FemOptions& o, double hn, int samples, double t
 }
 
 void check_size_and_work(const FemOptions& o, double elements, double length,
-                         const BeamLayout& layout, double t_end, double dt) {
+                         const BeamLayout& layout, double t_end, double dt,
+                         const std::string& not_capped) {
   const double h = layout.h;
   if (!(elements * layout.element_order <= kMaxElements)) {  // node spacings: the memory
     const char* key = !std::isnan(o.h)        ? keys::kFemH
@@ -145,9 +146,10 @@ void check_size_and_work(const FemOptions& o, double elements, double length,
         keys::kFemWorkLimit,
         fmt::format("the run would take {:.3g} DOF-steps ({:.0f} DOFs × {:.3g} steps of {:.4g} s), "
                     "more than fem.work_limit = {:g} (~{:.0f} min at the measured 15-50 ns per "
-                    "DOF-step): raise fem.work_limit to run it, or coarsen fem.h / shorten the "
+                    "DOF-step){}: raise fem.work_limit to run it, or coarsen fem.h / shorten the "
                     "travel",
-                    work, dofs, t_end / dt, dt, o.work_limit, o.work_limit * 30e-9 / 60.0));
+                    work, dofs, t_end / dt, dt, o.work_limit, o.work_limit * 30e-9 / 60.0,
+                    not_capped.empty() ? "" : "; " + not_capped));
 }
 
 }  // namespace planning

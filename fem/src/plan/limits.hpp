@@ -3,6 +3,8 @@
 // options' own checks (fem::check, options.hpp) are in limits.cpp too.
 #pragma once
 
+#include <string>
+
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/beam.hpp"
 #include "tbeam/fem/options.hpp"
@@ -21,8 +23,10 @@ void check_time_step(const FemOptions& o, const Model& md, double v, double dt, 
 void check_ramp_and_export(const FemOptions& o, double hn, int samples, double t_sample);
 
 /// The beam's `elements` (`length` m of the layout's h) within kMaxElements
-/// node spacings, and DOFs × t_end/dt within fem.work_limit.
+/// node spacings, and DOFs × t_end/dt within fem.work_limit (`not_capped`:
+/// why a stop on evidence could not be planned within it, for the message).
 void check_size_and_work(const FemOptions& o, double elements, double length,
-                         const BeamLayout& layout, double t_end, double dt);
+                         const BeamLayout& layout, double t_end, double dt,
+                         const std::string& not_capped = "");
 
 }  // namespace tbeam::fem::planning

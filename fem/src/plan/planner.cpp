@@ -103,6 +103,148 @@ void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o
                      "\"none\")");
 }
 
+namespace {
+
+/// Capping the planned end at fem.work_limit: at most this many re-plans,
+/// each aiming this share of the limit (the DOFs move a little with the
+/// travel, a moving domain's shift by whole elements).
+constexpr int kWorkCapIterations = 6;
+constexpr double kWorkCapMargin = 0.97;
+
+/// What the plan fixes before the travel: the element, its size, the
+/// lengths around the window and the absorbing layers.
+struct Frame {
+  int order = 1;
+  double h = 0.0, hn = 0.0, front = 0.0, rear = 0.0, La = 0.0, a_max = 0.0;
+};
+
+/// A run planned for one travel: the setup, the beam's element count and
+/// length (for the size check), and what the planner said.
+struct Sized {
+  FemSetup s;
+  double elements = 0.0, length = 0.0;
+  PlanLog log;
+  std::string cap_refused;  ///< why the planned end could not be brought within fem.work_limit
+};
+
+Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, PlanLog& log) {
+  Frame f;
+  f.order = take(element_order(o, c), log);
+  f.h = take(element_size(o, c, f.order, o.periods * T * v), log);
+  f.hn = f.h / f.order;  // the node spacing: what the load crosses
+  f.front = take(buffer_length(c.decay_front, o.x1_max, "front"), log);
+  f.rear = take(buffer_length(c.decay_rear, -o.x1_min, "rear"), log);
+  f.La = take(absorb_length(o, c), log);
+  return f;
+}
+
+/// The run for a travel of `t_travel` [s]: its time grid, the beam (fixed or
+/// moving, graded), when it stops and how it starts. `log` is what was said
+/// before; the result's log adds this travel's entries.
+Sized plan_travel(const FemOptions& o, const Model& md, const MovingLoad& L, const Scales& c,
+                  double T, const Frame& f, double t_travel, PlanLog log) {
+  const Sampling samples = take(sampling(o, L, f.hn, T), log);
+  const double dt = take(time_step(o, md, L, c, f.order, f.hn, T), log);
+  check_time_step(o, md, L.v, dt, t_travel, samples.window_time, T);
+  const TimeGrid grid = take(time_grid(o, dt, t_travel, samples), log);
+  check_ramp_and_export(o, f.hn, samples.samples, grid.t_sample);
+  // The beam: fixed or moving (a moving one shifts by whole coarse elements), graded, its length.
+  const double h = f.h;
+  const double x_start = f.La + f.rear;
+  const Grading zone = graded_zone(o, c, h, x_start);
+  const int shift =
+      take(domain_shift(o, L, h, L.v * grid.t_end, zone.length > 0 ? zone.factor : 1), log);
+  const bool moving = shift > 0;
+  const Grading graded = take(grading(o, zone, moving, h, x_start), log);
+  const double La_front = take(front_absorb_length(o, md, L, c, f.La, moving), log);
+  // A moving beam carries the load across one shift length (plus one element:
+  // Newmark shifts at the first step past the crossing, up to v dt late).
+  const double run = moving ? (shift + 1) * h : L.v * grid.t_end;
+  Sized out;
+  out.length = beam_length(o, f.La, La_front, f.rear, f.front, run);
+  out.elements = std::ceil(out.length / h - 1e-9);
+
+  FemSetup& s = out.s;
+  s.integrator = o.integrator;
+  s.deflection_scale = deflection_scale(md, L);
+  s.samples_per_period = samples.samples_per_period;
+  s.sample_dt = samples.sample_dt;
+  s.dt = grid.dt;
+  s.t_sample = grid.t_sample;
+  s.t_end = grid.t_end;
+  s.travel_speed = L.v;
+  BeamLayout& b = s.layout;
+  b.h = h;
+  b.element_order = f.order;
+  b.absorb_length = f.La;
+  if (La_front < f.La) b.absorb_length_front = La_front;
+  b.absorb_strength = f.a_max;
+  b.ramp = ramp_time(o, t_travel);
+  b.linear_load_split = o.defect == Defect::linear_load_split;
+  b.load_snap = o.defect == Defect::load_at_rear_node      ? LoadSnap::rear_node
+                : o.defect == Defect::load_at_nearest_node ? LoadSnap::nearest_node
+                                                           : LoadSnap::none;
+  b.x_start = x_start;
+  b.shift_elements = shift;
+  b.coarse_factor = graded.factor;
+  b.coarse_length = graded.length;
+  b.length = out.elements * h;
+  // When the run ends: on evidence of its checks, or at the planned end (the bound).
+  resolve_stop_and_start(o, md, L, c, samples, grid, s, log);
+  out.log = std::move(log);
+  return out;
+}
+
+double work_of(const Sized& r) {
+  return 2.0 * static_cast<double>(layout_nodes(r.s.layout)) * (r.s.t_end / r.s.dt);
+}
+
+/// A run that stops on evidence, planned past fem.work_limit by the travel
+/// rule, has its planned end brought within the limit: the travel rule's
+/// bound assumes a transient from rest, the stop on evidence ends when the
+/// run is steady, and a run not steady by the capped end cannot be judged
+/// (run_moving_load says so). Travel given (fem.travel), or no travel that
+/// keeps a check within the limit: `full` as planned, refused by the size check.
+Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoad& L,
+                           const Scales& c, double T, const Frame& f, double t_travel,
+                           const PlanLog& before, Sized full) {
+  if (full.s.stop != StopRule::evidence || !std::isnan(o.travel) || work_of(full) <= o.work_limit)
+    return full;
+  double t = t_travel, work = work_of(full);
+  for (int i = 0; i < kWorkCapIterations; ++i) {
+    // Steps grow with the travel, DOFs little with it: scale and check again.
+    t *= kWorkCapMargin * o.work_limit / work;
+    Sized next;
+    try {
+      next = plan_travel(o, md, L, c, T, f, t, before);
+    } catch (const InputError&) {
+      full.cap_refused = "a planned end within it is too short a travel to plan";
+      return full;
+    }
+    if (next.s.stop != StopRule::evidence) {
+      full.cap_refused = fmt::format(
+          "a planned end within it ({:.4g} s) leaves the stop on evidence too few checks to "
+          "judge (a stop needs more than two lags of ln 2/sigma = {:.4g} s)",
+          next.s.t_sample, std::log(1.0 / kSteadyLagDecay) / full.s.checks.decay_rate);
+      return full;
+    }
+    if (work_of(next) <= o.work_limit) {
+      next.s.work_capped = true;
+      next.s.rule_t_sample = full.s.t_sample;
+      next.log.note(keys::kFemWorkLimit,
+                    fmt::format("the planned end brought within fem.work_limit = {:g}: {:.4g} s "
+                                "of the travel rule's {:.4g} s; a run not steady on evidence by "
+                                "then cannot be judged",
+                                o.work_limit, next.s.t_sample, full.s.t_sample));
+      return next;
+    }
+    work = work_of(next);  // the next scaling from this one's work
+  }
+  return full;
+}
+
+}  // namespace
+
 FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
   validate(case_model, case_load);
   check(options);
@@ -121,70 +263,19 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
                      "\"load_one_step_late\" delays Newmark's load by one "
                      "step: it needs fem.integrator = \"newmark\"");
   const Scales c = wave_scales(md, L);
-  const double deflection = deflection_scale(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
-  // The mesh and the lengths around the window.
-  const int order = take(element_order(o, c), log);
-  const double h = take(element_size(o, c, order, o.periods * T * L.v), log);
-  const double hn = h / order;  // the node spacing: what the load crosses
-  const double front = take(buffer_length(c.decay_front, o.x1_max, "front"), log);
-  const double rear = take(buffer_length(c.decay_rear, -o.x1_min, "rear"), log);
-  const double La = take(absorb_length(o, c), log);
-  const double a_max = take(absorb_strength(o, md, La), log);
-  // The time grid.
+  Frame f = plan_frame(o, c, T, L.v, log);
+  f.a_max = take(absorb_strength(o, md, f.La), log);
   const double t_travel = take(travel_time(o, md, L), log);
-  const Sampling samples = take(sampling(o, L, hn, T), log);
-  const double dt = take(time_step(o, md, L, c, order, hn, T), log);
-  check_time_step(o, md, L.v, dt, t_travel, samples.window_time, T);
-  const TimeGrid grid = take(time_grid(o, dt, t_travel, samples), log);
-  check_ramp_and_export(o, hn, samples.samples, grid.t_sample);
-  // The beam: fixed or moving (a moving one shifts by whole coarse elements), graded, its length.
-  const double x_start = La + rear;
-  const Grading zone = graded_zone(o, c, h, x_start);
-  const int shift =
-      take(domain_shift(o, L, h, L.v * grid.t_end, zone.length > 0 ? zone.factor : 1), log);
-  const bool moving = shift > 0;
-  const Grading graded = take(grading(o, zone, moving, h, x_start), log);
-  const double La_front = take(front_absorb_length(o, md, L, c, La, moving), log);
-  // A moving beam carries the load across one shift length (plus one element:
-  // Newmark shifts at the first step past the crossing, up to v dt late).
-  const double run = moving ? (shift + 1) * h : L.v * grid.t_end;
-  const double length = beam_length(o, La, La_front, rear, front, run);
-  const double elements = std::ceil(length / h - 1e-9);
-
-  FemSetup s;
-  s.integrator = o.integrator;
-  s.deflection_scale = deflection;
-  s.samples_per_period = samples.samples_per_period;
-  s.sample_dt = samples.sample_dt;
-  s.dt = grid.dt;
-  s.t_sample = grid.t_sample;
-  s.t_end = grid.t_end;
-  s.travel_speed = L.v;
-  BeamLayout& b = s.layout;
-  b.h = h;
-  b.element_order = order;
-  b.absorb_length = La;
-  if (La_front < La) b.absorb_length_front = La_front;
-  b.absorb_strength = a_max;
-  b.ramp = ramp_time(o, t_travel);
-  b.linear_load_split = o.defect == Defect::linear_load_split;
-  b.load_snap = o.defect == Defect::load_at_rear_node      ? LoadSnap::rear_node
-                : o.defect == Defect::load_at_nearest_node ? LoadSnap::nearest_node
-                                                           : LoadSnap::none;
-  b.x_start = x_start;
-  b.shift_elements = shift;
-  b.coarse_factor = graded.factor;
-  b.coarse_length = graded.length;
-  b.length = elements * h;
-  // When the run ends: on evidence of its checks, or at the planned end (the bound).
-  resolve_stop_and_start(o, md, L, c, samples, grid, s, log);
-  check_size_and_work(o, elements, length, b, s.t_end, s.dt);
+  Sized run = capped_to_work_limit(o, md, L, c, T, f, t_travel, log,
+                                   plan_travel(o, md, L, c, T, f, t_travel, log));
+  FemSetup s = std::move(run.s);
+  check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);
-  log.append(long_run_warning(s));
-  s.notes = log.texts(PlanEntryKind::note);
-  s.warnings = log.texts(PlanEntryKind::warning);
-  s.log = std::move(log);
+  run.log.append(long_run_warning(s));
+  s.notes = run.log.texts(PlanEntryKind::note);
+  s.warnings = run.log.texts(PlanEntryKind::warning);
+  s.log = std::move(run.log);
   return s;
 }
 

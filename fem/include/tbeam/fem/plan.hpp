@@ -11,6 +11,7 @@
 #pragma once
 
 #include <complex>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -153,6 +154,12 @@ struct FemSetup {
   Start start = Start::rest;                ///< the one that applies (never automatic)
   SteadyChecks checks;                      ///< StopRule::evidence: the checks
   double travel_speed = 0.0;                ///< the run's load speed v [m/s]: travel = v t
+  /// The planned end was brought within fem.work_limit (a stop on evidence
+  /// whose travel rule asked for more): a run not steady on evidence by then
+  /// cannot be judged (docs/fem.md, "Stop on evidence").
+  bool work_capped = false;
+  /// With work_capped, where the travel rule would have started sampling [s].
+  double rule_t_sample = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The plan of the run of `options` on `model` under `load`. Throws InputError
