@@ -167,7 +167,7 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   const ResolvedCase rc = resolve(a.case_path, a.sets);
   check_fem_outputs(a, f);
   const fem::FemOptions o = options_from_flags(rc, f);
-  const fem::FemSetup s = blaming_x1(f, [&] { return fem::plan(rc.c.model, rc.load, o); });
+  const fem::FemSetup s = blaming_x1(f, [&] { return verify::plan_fem(rc, o); });
   check_history_points(rc, o, s);
   announce_plan(s);  // before the run, not after it
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o, s,

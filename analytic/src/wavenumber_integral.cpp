@@ -131,6 +131,14 @@ class Integrand {
 
   double lambda() const { return lambda_; }
 
+  /// The train's load spectrum Σ s_i e^{iφ_i} e^{−iκ o_i}: the transform of
+  /// its loads relative to the reference load's (core/train.hpp).
+  static cplx spectrum(const std::vector<TrainLoad>& loads, double kappa) {
+    cplx s = 0.0;
+    for (const auto& l : loads) s += l.scale * std::polar(1.0, l.phase - kappa * l.offset);
+    return s;
+  }
+
   /// Remainders r_q(κ) = R_q(κ) − Σ c_n uⁿ.
   std::array<cplx, kQ> remainder(double kappa) const {
     const cplx I(0.0, 1.0);
@@ -175,6 +183,12 @@ class Integrand {
 WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoad& load,
                                              const std::vector<double>& x1,
                                              const WavenumberIntegralOptions& opt) {
+  return wavenumber_integral(model, load, LoadTrain{}, x1, opt);
+}
+
+WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoad& load,
+                                             const LoadTrain& train, const std::vector<double>& x1,
+                                             const WavenumberIntegralOptions& opt) {
   validate(model, load);
   if (!(model.cd > 0.0))
     throw InputError(keys::kFoundationCd,
@@ -185,15 +199,29 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
   const Integrand F(model, load, opt.series_terms);
   const double lambda = F.lambda();
   const std::size_t nx = x1.size();
+  // A train: the spectrum multiplies the remainder, and the closed-form tail
+  // is each load's, shifted to it and weighted (single load: neither).
+  const std::vector<TrainLoad> loads = train.members();
+  const bool single = train.single();
+  double weight = 0.0;  // Σ |s_i| ≥ |spectrum|
+  for (const auto& l : loads) weight += std::abs(l.scale);
+  const auto tail = [&](int q, double x) {
+    if (single) return F.model_inverse(q, x);
+    cplx s = 0.0;
+    for (const auto& l : loads)
+      s += l.scale * std::polar(1.0, l.phase) * F.model_inverse(q, x - l.offset);
+    return s;
+  };
   double xmax = 0.0;
-  for (double x : x1) xmax = std::max(xmax, std::abs(x));
+  for (double x : x1)
+    for (const auto& l : loads) xmax = std::max(xmax, std::abs(x - l.offset));
 
   WavenumberIntegralResult res;
   // Per-quantity scale: max |model part| + (1/2π)∫|r| (a crude trapezoid in
   // κ = λ sinh t): together an upper bound of max_x |q(x)|.
   std::array<double, kQ> sc{};
   for (std::size_t j = 0; j < nx; ++j)
-    for (int q = 0; q < kQ; ++q) sc[q] = std::max(sc[q], std::abs(F.model_inverse(q, x1[j])));
+    for (int q = 0; q < kQ; ++q) sc[q] = std::max(sc[q], std::abs(tail(q, x1[j])));
   {
     constexpr int n = 4000;
     constexpr double tmax = 12.0;
@@ -202,7 +230,7 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
       const double t = -tmax + i * dt;
       const double kappa = lambda * std::sinh(t);
       const auto r = F.remainder(kappa);
-      const double jac = lambda * std::cosh(t) * dt / (2.0 * M_PI);
+      const double jac = weight * lambda * std::cosh(t) * dt / (2.0 * M_PI);
       for (int q = 0; q < kQ; ++q) sc[q] += std::abs(r[static_cast<std::size_t>(q)]) * jac;
     }
     res.evaluations += n + 1;
@@ -217,8 +245,8 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
     const auto rp = F.remainder(K), rm = F.remainder(-K);
     double worst = 0.0;
     for (int q = 0; q < kQ; ++q)
-      worst = std::max(
-          worst, (std::abs(rp[q]) + std::abs(rm[q])) * K / opt.series_terms / (2.0 * M_PI) / sc[q]);
+      worst = std::max(worst, weight * (std::abs(rp[q]) + std::abs(rm[q])) * K / opt.series_terms /
+                                  (2.0 * M_PI) / sc[q]);
     if (worst < 0.1 * opt.rel_tol) break;
   }
   res.cutoff = K;
@@ -299,7 +327,11 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
       const double kappa = c + h * xk;
       const double wk = kWgk[idx] * h;
       const double wg = (idx % 2 == 1) ? kWg[idx / 2] * h : 0.0;
-      const auto r = F.remainder(kappa);
+      auto r = F.remainder(kappa);
+      if (!single) {
+        const cplx S = Integrand::spectrum(loads, kappa);
+        for (auto& rq : r) rq *= S;
+      }
       phases(kappa, ex);
       for (int q = 0; q < kQ; ++q) {
         const cplx rq = r[static_cast<std::size_t>(q)];
@@ -336,8 +368,7 @@ WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoa
     ResponsePoint& p = res.points[j];
     p.x1 = x1[j];
     cplx* out[kQ] = {&p.Phi, &p.Psi, &p.M, &p.V};
-    for (int q = 0; q < kQ; ++q)
-      *out[q] = total[q * nx + j] / (2.0 * M_PI) + F.model_inverse(q, x1[j]);
+    for (int q = 0; q < kQ; ++q) *out[q] = total[q * nx + j] / (2.0 * M_PI) + tail(q, x1[j]);
   }
   return res;
 }

@@ -24,6 +24,11 @@ namespace {
 constexpr auto kNumber = OptionKind::number;
 constexpr auto kText = OptionKind::text;
 constexpr auto kChoice = OptionKind::choice;
+constexpr auto kList = OptionKind::number_list;
+
+/// load.phase_rule's values.
+constexpr const char* kPhaseRuleGiven = "given";
+constexpr const char* kPhaseRuleIrregularity = "irregularity";
 
 /// The keys this module reads itself (the model, the load, the case's
 /// names): key, kind, unit, help, allowed, default (empty: required), choices,
@@ -97,6 +102,20 @@ const std::vector<OptionInfo>& own_keys() {
       info(keys::kLoadOmegaRatio, kNumber, "",
            "omega / omega_r(v), omega_r the lowest undamped resonance at v",
            range(keys::kLoadOmegaRatio), "", {}, keys::kLoadOmega),
+      info(keys::kLoadOffsets, kList, "m",
+           "moving-frame positions of a train's loads, + ahead of x1 = 0 (theory.md, load trains)",
+           fmt::format("1 to {} values, each in [-{:g}, {:g}], no two within {:g} m",
+                       kMaxTrainLoads, kMaxTrainOffset, kMaxTrainOffset, kMinLoadSeparation),
+           "[0]: one load"),
+      info(keys::kLoadScales, kList, "", "amplitude factor of each load on F0 and M0",
+           "one finite value per load", "all 1"),
+      info(keys::kLoadPhases, kList, "rad",
+           "phase of each load: load i is s_i F0 e^{i(omega t + phi_i)}",
+           "one finite value per load", "all 0"),
+      info(keys::kLoadPhaseRule, kChoice, "",
+           "\"given\": load.phases; \"irregularity\": phi_i = omega o_i / v, wheels over one "
+           "periodic rail irregularity (a trailing wheel lags)",
+           "\"given\", \"irregularity\"", "\"given\"", {kPhaseRuleGiven, kPhaseRuleIrregularity}),
       formulation_key(),
   };
   return declared;
@@ -350,6 +369,32 @@ class Reader {
     used(key, toml_quote(s));
     return s;
   }
+  /// A list of numbers (a TOML array), each finite; nullopt when not given.
+  std::optional<std::vector<double>> numbers(const std::string& key) {
+    auto it = flat_.find(key);
+    if (it == flat_.end()) return std::nullopt;
+    const auto& v = it->second.value;
+    if (!v.is_array())
+      throw InputError(key, fmt::format("must be a list of numbers, e.g. [0, -2.5] (from {}); got "
+                                        "{}",
+                                        it->second.origin, a_or_an(toml::stringize(v.type()))));
+    std::vector<double> out;
+    std::string echo;
+    for (const auto& e : v.as_array()) {
+      if (!e.is_floating() && !e.is_integer())
+        throw InputError(key, fmt::format("element {} is {}: every element must be a number "
+                                          "(from {})",
+                                          out.size() + 1, a_or_an(toml::stringize(e.type())),
+                                          it->second.origin));
+      const double x = e.is_floating() ? e.as_floating() : static_cast<double>(e.as_integer());
+      if (!std::isfinite(x))
+        throw InputError(key, fmt::format("element {} is {}: must be finite", out.size() + 1, x));
+      out.push_back(x);
+      echo += (echo.empty() ? "" : ", ") + format_exact(x);
+    }
+    used(key, "[" + echo + "]");
+    return out;
+  }
   double required(const std::string& key) {
     auto x = number(key);
     if (!x) throw InputError(key, fmt::format("required key is missing ({})", help(key)));
@@ -385,6 +430,31 @@ void require_range(const char* key, double x) {
   if (!r.contains(x))
     throw InputError(
         key, fmt::format("{} is out of range; allowed range {}", format_exact(x), r.text()));
+}
+
+/// load.offsets, load.scales, load.phases and load.phase_rule (core/train.hpp).
+void read_train(Reader& r, Case& c) {
+  const auto offsets = r.numbers(keys::kLoadOffsets);
+  const auto scales = r.numbers(keys::kLoadScales);
+  const auto phases = r.numbers(keys::kLoadPhases);
+  const std::string rule = r.text(keys::kLoadPhaseRule).value_or(kPhaseRuleGiven);
+  if (rule != kPhaseRuleGiven && rule != kPhaseRuleIrregularity)
+    throw InputError(keys::kLoadPhaseRule, fmt::format("\"{}\" is not one of \"{}\", \"{}\"", rule,
+                                                       kPhaseRuleGiven, kPhaseRuleIrregularity));
+  c.irregularity_phases = rule == kPhaseRuleIrregularity;
+  if (c.irregularity_phases && phases)
+    throw InputError(keys::kLoadPhases,
+                     "is given with load.phase_rule = \"irregularity\", which sets the phases: "
+                     "give one of the two");
+  if (c.irregularity_phases && !(c.load.v > 0))
+    throw InputError(keys::kLoadPhaseRule,
+                     "\"irregularity\" sets phi_i = omega o_i / v: it needs load.v > 0");
+  if (!offsets && (scales || phases))
+    throw InputError(scales ? keys::kLoadScales : keys::kLoadPhases,
+                     "is given without load.offsets: give the loads' offsets (e.g. [0, -2.5])");
+  if (offsets)
+    c.train = make_train(*offsets, scales.value_or(std::vector<double>{}),
+                         phases.value_or(std::vector<double>{}));
 }
 
 Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
@@ -450,6 +520,7 @@ Case build(const Flat& flat, const Schema& schema, const std::string& origin) {
     validate(m, probe);
     L.omega = std::numeric_limits<double>::quiet_NaN();
   }
+  read_train(r, c);
   if (const auto f = r.text(keys::kAnalyticFormulation)) c.formulation = parse_formulation(*f);
   // The modules' keys: typed here, range-checked by the module that owns them.
   for (std::size_t i = schema.own_count(); i < schema.keys().size(); ++i) {

@@ -30,7 +30,7 @@ FemRun run(const Case& c, const py::object& progress) {
   fem::FemResult r;
   {
     py::gil_scoped_release release;
-    const fem::FemSetup planned = fem::plan(c.rc.c.model, c.rc.load, o);
+    const fem::FemSetup planned = verify::plan_fem(c.rc, o);
     r = fem::run_moving_load(c.rc.c.model, c.rc.load, o, planned, &sink);
   }
   FemRun out;

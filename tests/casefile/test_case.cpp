@@ -176,3 +176,40 @@ TEST(CaseFile, AnEmptyTopLevelKeyIsNamed) {
     EXPECT_EQ(e.field(), "\"\"");
   }
 }
+
+// The train keys (core/train.hpp): lists in the file and in --set, each
+// echoed exactly; bad lists and combinations name their key.
+TEST(Case, TrainKeysReadAsListsAndEcho) {
+  const std::string text = std::string(kMinimal) + "offsets = [0, -2.5]\nscales = [1, 0.5]\n";
+  const auto c = parse(text);
+  ASSERT_EQ(c.train.loads.size(), 2u);
+  EXPECT_EQ(c.train.loads[1].offset, -2.5);
+  EXPECT_EQ(c.train.loads[1].scale, 0.5);
+  EXPECT_EQ(c.train.loads[1].phase, 0.0);
+  bool echoed = false;
+  for (const auto& line : c.resolved) echoed |= line == "load.offsets = [0, -2.5]";
+  EXPECT_TRUE(echoed);
+  const auto s = parse(kMinimal, {"load.offsets=[0, -17.5]", "load.phases=[0, 0.25]"});
+  ASSERT_EQ(s.train.loads.size(), 2u);
+  EXPECT_EQ(s.train.loads[1].phase, 0.25);
+  EXPECT_TRUE(parse(kMinimal, {"load.offsets=[0]"}).train.single());
+  EXPECT_TRUE(parse(kMinimal).train.single());
+  const auto irr = parse(kMinimal, {"load.offsets=[0, -2.5]", "load.phase_rule=\"irregularity\""});
+  EXPECT_TRUE(irr.irregularity_phases);
+}
+
+TEST(Case, BadTrainKeysAreNamed) {
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=2.5"}), "load.offsets");  // not a list
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, \"a\"]"}), "load.offsets");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, 0]"}), "load.offsets");  // coincident
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.scales=[1]"}), "load.scales");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.scales=[2]"}), "load.scales");  // no offsets
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.phases=[0, 1]",
+                                      "load.phase_rule=\"irregularity\""}),
+            "load.phases");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.phase_rule=\"wavy\""}),
+            "load.phase_rule");
+  EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.phase_rule=\"irregularity\"",
+                                      "load.v=0"}),
+            "load.phase_rule");
+}

@@ -91,3 +91,25 @@ def test_a_singular_stiffness_is_a_numerical_error_with_its_speed():
         tbeam.stiffness(c, [vcr])
     assert isinstance(e.value, RuntimeError)
     assert not isinstance(e.value, tbeam.CannotJudge)
+
+
+@pytest.mark.parametrize("method", ["closed", "wavenumber"])
+def test_a_trains_response_is_the_clis_to_the_bit(method):
+    train = {"load.offsets": [0.0, -2.5, -17.5, -20.0], "load.phases": [0.0, 0.5, 1.0, 1.5]}
+    case = tbeam.load_case(case_path("uic60_paper"), set=train)
+    cols = cli_csv("response", case_path("uic60_paper"), "--x1", "-25:5:0.5", "--method", method,
+                   "--set", "load.offsets=[0, -2.5, -17.5, -20]",
+                   "--set", "load.phases=[0, 0.5, 1, 1.5]")
+    r = tbeam.response(case, cols["x1"], method=method)
+    for q in ("Phi", "Psi", "M", "V"):
+        assert np.array_equal(r[q], complex_column(cols, q)), q
+    single = tbeam.response(tbeam.load_case(case_path("uic60_paper")), cols["x1"])
+    assert max(abs(r["Phi"] - single["Phi"])) > 0.1 * max(abs(single["Phi"]))
+
+
+def test_a_train_is_refused_where_it_is_not_modelled():
+    case = tbeam.load_case(case_path("uic60_paper"), set={"load.offsets": [0.0, -2.5]})
+    for call in (lambda: tbeam.verify(case), lambda: tbeam.fem(case)):
+        with pytest.raises(tbeam.InputError) as e:
+            call()
+        assert e.value.key == "load.offsets"

@@ -23,6 +23,13 @@ one sweep grid or one `--points` row — are refused, naming both; a later
 layer's key replaces an earlier layer's alternative (`--set load.omega=0` on a
 case that gives `omega_ratio`). A default that names a rule is chosen from the
 case by the FE planner ([fem.md](fem.md)).
+
+A list key (`load.offsets`, `load.scales`, `load.phases`: a train of loads,
+[theory.md](theory.md), "Load trains") takes a TOML array of numbers, in the
+file `offsets = [0, -2.5]` and on the command line `--set 'load.offsets=[0,
+-2.5]'`; it is echoed as given. A train is taken by the closed form
+(`response`); the FE model, the gate, the studies, the export and `summary`
+refuse it, naming `load.offsets`, until they model it.
 )";
 
 const char* kFooter = R"(
@@ -31,7 +38,7 @@ J = 0.241) and `cases/uic60_exact.toml` (ν = 0.3, J = m I/A: the unrounded data
 that reproduce the paper's digits). Unknown keys, wrong types and out-of-range
 values are refused with the key named (exit 2). The text must be UTF-8, at
 most 1 MiB, lines at most 4096 characters, arrays and inline tables nested at
-most 32 deep (no key takes one); integers beyond 64 bits and floats beyond
+most 32 deep (a list key takes one level); integers beyond 64 bits and floats beyond
 double range are refused, not clamped; inputs whose products overflow double
 range name the most extreme input. A `--set` value is one line.
 )";
@@ -53,6 +60,8 @@ std::string kind_name(OptionKind k) {
       return "choice";
     case OptionKind::text:
       return "text";
+    case OptionKind::number_list:
+      return "list of numbers";
   }
   return "?";
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tbeam/analytic/critical.hpp"
+#include "tbeam/analytic/train_response.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/range.hpp"
@@ -53,8 +54,8 @@ CsvTable response_table(const std::vector<analytic::ResponsePoint>& points) {
 std::vector<analytic::ResponsePoint> response(const ResolvedCase& rc, const std::vector<double>& x1,
                                               ResponseMethod method) {
   if (method == ResponseMethod::wavenumber)
-    return analytic::wavenumber_integral(rc.c.model, rc.load, x1).points;
-  return analytic::MovingLoadSolution(rc.c.model, rc.load, rc.formulation).sample(x1);
+    return analytic::wavenumber_integral(rc.c.model, rc.load, rc.train, x1).points;
+  return analytic::TrainSolution(rc.c.model, rc.load, rc.train, rc.formulation).sample(x1);
 }
 
 StiffnessTable stiffness_table(const ResolvedCase& rc, const std::vector<double>& vs,

@@ -74,7 +74,7 @@ std::vector<std::string> calculix_export_files(const std::string& dir, const std
 
 fem::FemSetup plan_calculix(const ResolvedCase& rc, const fem::FemOptions& options) {
   const fem::FemOptions o = interop::calculix_options(rc.c.model, rc.load, options);
-  const fem::FemSetup s = fem::plan(rc.c.model, rc.load, o);
+  const fem::FemSetup s = plan_fem(rc, o);
   interop::check_calculix_deck(rc.c.model, rc.load, s, o);
   return s;
 }

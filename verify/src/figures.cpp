@@ -132,6 +132,7 @@ std::string render_figures(const ResolvedCase& rc, const std::string& dir) {
 }  // namespace
 
 std::vector<PaperFigure> paper_figures(const ResolvedCase& rc) {
+  require_single_load(rc, "the paper's figures");
   if (!std::isfinite(rc.omega_r))
     throw InputError(keys::kLoadV,
                      fmt::format("Figs 9-12 need a resonant frequency at v = {} m/s", rc.load.v));

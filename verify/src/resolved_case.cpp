@@ -9,6 +9,7 @@
 #include "tbeam/analytic/critical.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/core/model_keys.hpp"
+#include "tbeam/core/output.hpp"
 
 namespace tbeam::verify {
 namespace {
@@ -34,6 +35,16 @@ ResolvedCase resolve_case(Case c) {
                                                           rc.c.omega_ratio, rc.omega_r));
   }
   validate(rc.c.model, rc.load);
+  rc.train = rc.c.train;
+  if (rc.c.irregularity_phases) {
+    std::string phases;
+    for (auto& l : rc.train.loads) {
+      l.phase = irregularity_phase(l.offset, rc.load.omega, rc.load.v);
+      phases += (phases.empty() ? "" : ", ") + format_exact(l.phase);
+    }
+    if (!rc.train.single())
+      rc.c.resolved.push_back(fmt::format("# load.phases = omega o_i / v = [{}]", phases));
+  }
   // Every module's keys are range-checked now, whichever the command uses:
   // bad input is refused before any work.
   // a deliberate input error that would change nothing, refused here for every command
@@ -44,6 +55,19 @@ ResolvedCase resolve_case(Case c) {
 }
 
 }  // namespace
+
+void require_single_load(const ResolvedCase& rc, const char* what) {
+  if (rc.train.single()) return;
+  throw InputError(keys::kLoadOffsets,
+                   fmt::format("a train of {} loads: {} takes one load at x1 = 0 (scale 1, "
+                               "phase 0) here; `tbeam response` takes trains",
+                               rc.train.loads.size(), what));
+}
+
+fem::FemSetup plan_fem(const ResolvedCase& rc, const fem::FemOptions& options) {
+  require_single_load(rc, "tbeam's FE model");
+  return fem::plan(rc.c.model, rc.load, options);
+}
 
 std::vector<OptionInfo> module_keys() {
   std::vector<OptionInfo> keys = fem::options_table().info();

@@ -107,7 +107,7 @@ void check_effective_steps(const ResolvedCase& rc, const StudyValues& s) {
   const fem::FemOptions base = fem_options(rc.c);
   std::vector<std::pair<double, double>> used;  // (effective, requested)
   for (double v : s.values) {
-    const double dt = fem::plan(rc.c.model, rc.load, study_run_options(base, s.param, v)).dt;
+    const double dt = plan_fem(rc, study_run_options(base, s.param, v)).dt;
     for (const auto& [eff, req] : used)
       if (eff == dt)
         throw InputError("--dt", fmt::format("{} s and {} s both run with the step {} s (a whole "
@@ -121,6 +121,7 @@ void check_effective_steps(const ResolvedCase& rc, const StudyValues& s) {
 
 std::vector<StudyRow> run_study(const ResolvedCase& rc, const StudyValues& s, int jobs,
                                 const StudyWarnings& on_warnings) {
+  require_single_load(rc, "a convergence study");
   const fem::FemOptions base = fem_options(rc.c);
   std::vector<StudyRow> rows(s.values.size());
   const std::size_t per_batch = static_cast<std::size_t>(std::max(1, jobs));

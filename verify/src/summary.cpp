@@ -84,6 +84,7 @@ Supports supported_formulation(const std::array<double, kQuantities>& corrected,
 }
 
 Summary summarize(const ResolvedCase& rc, const std::vector<double>& x1) {
+  require_single_load(rc, "summary");
   const Model& m = rc.c.model;
   const MovingLoad& L = rc.load;
   Summary s;

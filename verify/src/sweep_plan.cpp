@@ -70,7 +70,7 @@ nlohmann::json plan_point(const SweepRequest& r, int index, const KeyValues& set
                           fmt::format("tbeam sweep point {} of {}: {}", index, r.case_path,
                                       what.empty() ? "the base" : what));
     if (r.fe_results_pattern.empty()) {
-      const auto setup = fem::plan(rc.c.model, rc.load, fem_options(rc.c));
+      const auto setup = plan_fem(rc, fem_options(rc.c));
       const auto& w = setup.work;  // with the integrator that will run (auto resolved)
       p["planned"] = {{"dofs", w.dofs},
                       {"steps", w.steps},

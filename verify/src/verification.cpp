@@ -342,6 +342,7 @@ double steady_tol_for(const compare::GateOptions& g) {
 }  // namespace
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
+  require_single_load(rc, "the gate");
   const std::string fe_results = results_name(request);
   const bool external = request.fe_history.has_value() || !fe_results.empty();
   VerifyRun r;
@@ -356,7 +357,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
       compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
   if (!reason.empty()) return not_judged(rc, reason, "not run: nothing to judge");
   if (!external) {
-    const fem::FemSetup planned = fem::plan(rc.c.model, rc.load, o);  // announced, then run
+    const fem::FemSetup planned = plan_fem(rc, o);  // announced, then run
     if (request.on_plan) request.on_plan(planned);
     const auto res = fem::run_moving_load(rc.c.model, rc.load, o, planned, request.progress);
     if (!request.on_plan) r.warnings = res.setup.warnings;

@@ -21,6 +21,7 @@
 
 #include "tbeam/analytic/response.hpp"
 #include "tbeam/core/error.hpp"
+#include "tbeam/core/train.hpp"
 
 namespace tbeam::analytic {
 
@@ -56,6 +57,15 @@ struct WavenumberIntegralResult {
 /// and NumericalError when the quadrature does not converge.
 WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoad& load,
                                              const std::vector<double>& x1,
+                                             const WavenumberIntegralOptions& options = {});
+
+/// The response of a train (core/train.hpp) by the same integral with the
+/// train's load spectrum Σ s_i e^{iφ_i} e^{−iκ o_i} in the integrand, its
+/// subtracted tails shifted to each load: one integral of the whole train,
+/// not a sum of single-load integrals. The tolerance is relative to the
+/// train's response scale. A single train is the single load's integral.
+WavenumberIntegralResult wavenumber_integral(const Model& model, const MovingLoad& load,
+                                             const LoadTrain& train, const std::vector<double>& x1,
                                              const WavenumberIntegralOptions& options = {});
 
 }  // namespace tbeam::analytic

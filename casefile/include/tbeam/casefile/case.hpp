@@ -27,6 +27,7 @@
 #include "tbeam/core/formulation.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/options.hpp"
+#include "tbeam/core/train.hpp"
 
 namespace tbeam {
 
@@ -37,6 +38,11 @@ struct Case {
   std::string source;  ///< file the case was read from
   Model model;
   MovingLoad load;  ///< load.omega is NaN when omega_ratio was given instead
+  /// The loads of a train (load.offsets, load.scales, load.phases); with
+  /// `irregularity_phases` the phases are the driver's to set once ω is
+  /// known (core/train.hpp).
+  LoadTrain train;
+  bool irregularity_phases = false;  ///< load.phase_rule = "irregularity"
   /// ω / ω_r(v), ω_r the lowest resonant frequency of the undamped system at
   /// speed v; NaN when load.omega was given. The driver resolves it.
   double omega_ratio = std::numeric_limits<double>::quiet_NaN();

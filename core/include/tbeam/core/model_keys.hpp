@@ -34,6 +34,10 @@ inline constexpr const char* kLoadM0 = "load.M0";
 inline constexpr const char* kLoadV = "load.v";
 inline constexpr const char* kLoadOmega = "load.omega";
 inline constexpr const char* kLoadOmegaRatio = "load.omega_ratio";
+inline constexpr const char* kLoadOffsets = "load.offsets";
+inline constexpr const char* kLoadScales = "load.scales";
+inline constexpr const char* kLoadPhases = "load.phases";
+inline constexpr const char* kLoadPhaseRule = "load.phase_rule";
 inline constexpr const char* kAnalyticFormulation = "analytic.formulation";
 
 /// A key whose value must lie in a fixed interval (beam.N, load.F0 and

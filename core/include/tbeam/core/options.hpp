@@ -39,7 +39,8 @@ using OptionValue = std::variant<double, std::string>;
 /// Full key ("fem.h") → value.
 using OptionValues = std::map<std::string, OptionValue>;
 
-enum class OptionKind { number, integer, choice, text };
+/// number_list: a TOML array of numbers (the case's own train keys).
+enum class OptionKind { number, integer, choice, text, number_list };
 
 /// What a case key is: for the parser (its kind), errors and the reference.
 struct OptionInfo {

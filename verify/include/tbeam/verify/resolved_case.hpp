@@ -18,9 +18,21 @@ namespace tbeam::verify {
 struct ResolvedCase {
   Case c;
   MovingLoad load;
+  /// The loads (core/train.hpp), load.phase_rule's phases resolved with ω.
+  LoadTrain train;
   analytic::Formulation formulation;
   double omega_r = 0.0;  ///< lowest undamped resonant frequency at load.v (NaN if none)
 };
+
+/// Refuses a train (load.offsets with more than one load, or one off x1 = 0,
+/// scaled or phased) for `what`, which models the single load only
+/// (InputError naming load.offsets).
+void require_single_load(const ResolvedCase& rc, const char* what);
+
+/// tbeam's FE plan of the case with `options` (fem::plan), for the single
+/// load only: every command that runs or exports tbeam's FE model plans it
+/// here, so a train is refused before any work (require_single_load).
+fem::FemSetup plan_fem(const ResolvedCase& rc, const fem::FemOptions& options);
 
 /// The declared keys of the modules' sections ([fem], [compare]), in the
 /// order they are echoed; with casefile's own keys these are all case keys.
