@@ -108,6 +108,27 @@ void say_peaks(Text& say, const Summary& s) {
       s.printed_k_factor);
 }
 
+/// A train's loads and its amplification: each quantity's peak under the
+/// train over the single reference load's, on the same window.
+void say_train(Text& say, const Summary& s) {
+  if (s.train.single()) return;
+  say("Train of {} loads (docs/theory.md, load trains): offset [m], scale, phase [rad]\n",
+      s.train.loads.size());
+  for (const auto& l : s.train.loads)
+    say("  {:>10.4f} {:>8.4f} {:>9.4f}{}\n", l.offset, l.scale, l.phase,
+        l.offset < s.x1.front() || l.offset > s.x1.back() ? "   (outside the window: see --x1)"
+                                                          : "");
+  say("  {:<10} {:>14} {:>10} {:>14} {:>10} {:>14}\n", "corrected", "train peak", "at x1 [m]",
+      "single load", "at x1 [m]", "amplification");
+  const char* q[4] = {"|Phi| [m]", "|Psi| [-]", "|M| [N m]", "|V| [N]"};
+  const auto &pt = s.peaks_corrected, &p1 = s.peaks_single;
+  for (int i = 0; i < 4; ++i)
+    say("  {:<10} {:>14.6e} {:>10.3f} {:>14.6e} {:>10.3f} {:>14}\n", q[i], pt[i].value, pt[i].x1,
+        p1[i].value, p1[i].x1,
+        p1[i].value > 0 ? fmt::format("{:.6f}", pt[i].value / p1[i].value) : "-");
+  say("\n");
+}
+
 const char* supports_text(verify::Supports s) {
   switch (s) {
     case verify::Supports::undecided:
@@ -155,6 +176,7 @@ std::vector<std::string> write_summary_files(const ResolvedCase& rc, const Summa
     files.push_back(out_dir + "/" + name);
     verify::response_table(*pts).write(files.back());
   }
+  if (!rc.train.single()) return files;  // the paper's figures are of its single load
   const auto figs = write_figures(rc, out_dir, true);
   files.insert(files.end(), figs.begin(), figs.end());
   return files;
@@ -176,11 +198,13 @@ ExitCode cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::s
   say_characteristic(say, s.undamped, rc.load);
   say_roots_and_stiffness(say, s);
   say_peaks(say, s);
+  say_train(say, s);
   say_independent_check(say, s.check);
   if (!out_dir.empty()) {
     const auto files = write_summary_files(rc, s, out_dir);
-    say("\nWrote {} files to {}/ (response CSVs, the paper's Figs 5-12 as CSV and PNG)\n",
-        files.size(), out_dir);
+    say("\nWrote {} files to {}/ ({})\n", files.size(), out_dir,
+        rc.train.single() ? "response CSVs, the paper's Figs 5-12 as CSV and PNG"
+                          : "the train's response CSVs; the paper's figures are of one load");
   }
   std::cout << say.out;
   return ExitCode::ok;

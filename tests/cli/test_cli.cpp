@@ -315,3 +315,33 @@ TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
   EXPECT_EQ(r.err.find("skipped"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
+
+// A train (docs/theory.md, "Load trains"): the closed form's commands take
+// it, with the train amplification in the summary; every command that would
+// need the FE model or the gate refuses it naming load.offsets (exit 2),
+// writing nothing.
+TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
+  const std::string train = " --set 'load.offsets=[1.25, -1.25]'";
+  const auto r = run("response cases/uic60_paper.toml --x1 -2:2:0.5" + train);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto s = run("summary cases/uic60_paper.toml --x1 -10:10:0.05" + train);
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_NE(s.out.find("Train of 2 loads"), std::string::npos);
+  EXPECT_NE(s.out.find("amplification"), std::string::npos);
+  EXPECT_NE(s.out.find("supports the corrected formulation"), std::string::npos);
+  const fs::path dir = fs::temp_directory_path() / "tbeam_cli_train_refused";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const std::string& cmd :
+       std::vector<std::string>{"verify cases/uic60_paper.toml --json " + (dir / "v.json").string(),
+                                "fem cases/uic60_paper.toml --csv " + (dir / "f.csv").string(),
+                                "export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
+                                "converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
+    SCOPED_TRACE(cmd);
+    const auto e = run(cmd + train);
+    EXPECT_EQ(e.code, 2);
+    EXPECT_NE(e.err.find("load.offsets"), std::string::npos) << e.err;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}

@@ -28,7 +28,7 @@ A list key (`load.offsets`, `load.scales`, `load.phases`: a train of loads,
 [theory.md](theory.md), "Load trains") takes a TOML array of numbers, in the
 file `offsets = [0, -2.5]` and on the command line `--set 'load.offsets=[0,
 -2.5]'`; it is echoed as given. A train is taken by the closed form
-(`response`); the FE model, the gate, the studies, the export and `summary`
+(`response`, `summary`); the FE model, the gate, the studies and the export
 refuse it, naming `load.offsets`, until they model it.
 )";
 

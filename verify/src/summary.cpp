@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "tbeam/analytic/train_response.hpp"
 #include "tbeam/analytic/wavenumber_integral.hpp"
 #include "tbeam/compare/verify.hpp"
 #include "tbeam/core/error.hpp"
@@ -40,7 +41,7 @@ IndependentCheck independent_check(const Model& m, const MovingLoad& L, const Su
   if (!(m.cd > 0.0)) return c;  // the integral needs damping > 0
   analytic::WavenumberIntegralResult wi;
   try {
-    wi = analytic::wavenumber_integral(m, L, s.x1);
+    wi = analytic::wavenumber_integral(m, L, s.train, s.x1);
   } catch (const NumericalError& e) {  // NotChecked (budget) or a quadrature that failed
     c.outcome = IndependentCheck::Outcome::not_checked;
     c.reason = e.what();
@@ -84,21 +85,22 @@ Supports supported_formulation(const std::array<double, kQuantities>& corrected,
 }
 
 Summary summarize(const ResolvedCase& rc, const std::vector<double>& x1) {
-  require_single_load(rc, "summary");
   const Model& m = rc.c.model;
   const MovingLoad& L = rc.load;
   Summary s;
+  s.train = rc.train;
   s.undamped = characteristic(m, L);
-  const analytic::MovingLoadSolution corr(m, L, analytic::Formulation::corrected);
-  const analytic::MovingLoadSolution pap(m, L, analytic::Formulation::paper);
-  s.waves = corr.wave_numbers();
-  s.K_corrected = corr.stiffness();
-  s.K_paper = pap.stiffness();
+  const analytic::TrainSolution corr(m, L, rc.train, analytic::Formulation::corrected);
+  const analytic::TrainSolution pap(m, L, rc.train, analytic::Formulation::paper);
+  s.waves = corr.single().wave_numbers();
+  s.K_corrected = corr.single().stiffness();
+  s.K_paper = pap.single().stiffness();
   s.x1 = x1;
   s.corrected = corr.sample(x1);
   s.paper = pap.sample(x1);
   s.peaks_corrected = peaks(s.corrected);
   s.peaks_paper = peaks(s.paper);
+  s.peaks_single = rc.train.single() ? s.peaks_corrected : peaks(corr.single().sample(x1));
   s.printed_k_factor = 1.0 - m.m * L.v * L.v / (m.kAG() - m.N);
   s.check = independent_check(m, L, s);
   return s;

@@ -278,9 +278,10 @@ VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& reque
     const std::string file = results_name(request);
     VerifyRun r = not_judged(
         rc,
-        file.empty() ? fmt::format("numerical error: {}", e.what())
+        file.empty() ? fmt::format("{}{}", cannot ? "" : "numerical error: ", e.what())
                      : fmt::format("{}{}: {}", cannot ? "" : "numerical error: ", file, e.what()),
-        file.empty() ? "tbeam fem: ended in numerical trouble (no result)"
+        file.empty() ? (cannot ? "tbeam fem: not shown steady within its bound (no result)"
+                               : "tbeam fem: ended in numerical trouble (no result)")
                      : fmt::format("external results {} (not judged)", file));
     r.error_kind = cannot ? "cannot_judge" : "numerical_error";
     r.non_default = changed_settings(rc, !file.empty());

@@ -76,6 +76,12 @@ struct Summary {
   /// response (docs/theory.md, load jump conditions).
   double printed_k_factor = 1.0;
   IndependentCheck check;
+  /// A train (docs/theory.md, "Load trains"): its loads, and the single
+  /// reference load's peaks on the same window (corrected), so that the
+  /// train amplification is peaks_corrected / peaks_single. Empty train:
+  /// peaks_single is peaks_corrected.
+  LoadTrain train;
+  Peaks peaks_single;
 };
 
 /// The summary of `rc` on the window `x1` (NumericalError when K is singular).
