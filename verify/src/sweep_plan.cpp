@@ -59,7 +59,7 @@ nlohmann::json plan_point(const SweepRequest& r, int index, const KeyValues& set
   std::string what;
   for (const auto& [k, v] : set) {
     p["set"].push_back({k, v});
-    point.assignments.push_back(k + "=" + v);
+    point.assignments.push_back(k + "=" + detail::override_value(k, v));
     what += (what.empty() ? "" : ", ") + k + " = " + v;
   }
   if (!r.fe_results_pattern.empty())

@@ -47,7 +47,8 @@ void require_point_value(const std::string& v, const std::string& field) {
                                           static_cast<unsigned>(c)));
   if (v.find_first_of("[]{}") != std::string::npos)
     throw InputError(field, fmt::format("'{}' is not a value: a list is KEY=V1,V2,… of single "
-                                        "values, without brackets",
+                                        "values, without brackets (a list key's value is its "
+                                        "numbers separated by ';', e.g. 0;-2.5)",
                                         v));
 }
 
@@ -61,7 +62,8 @@ Axis parse_grid(const std::string& text) {
   Axis a{trim(text.substr(0, eq)), {}};
   require_case_key(a.key, "--grid");
   const std::string list = text.substr(eq + 1), field = "--grid " + a.key;
-  if (list.find(':') != std::string::npos && list.find(',') == std::string::npos) {
+  if (list.find(':') != std::string::npos && list.find(',') == std::string::npos &&
+      list.find(';') == std::string::npos) {
     for (double x : parse_range(list, field, static_cast<double>(kMaxSweepPoints)))
       a.values.push_back(format_exact(x));
   } else {
@@ -111,6 +113,18 @@ std::string points_text(const std::string& path) {
 }
 
 }  // namespace
+
+std::string override_value(const std::string& key, const std::string& value) {
+  const auto keys = all_case_keys();
+  const auto k =
+      std::find_if(keys.begin(), keys.end(), [&](const auto& i) { return i.key == key; });
+  if (k == keys.end() || k->kind != OptionKind::number_list) return value;
+  std::string out;
+  std::stringstream ss(value);
+  for (std::string item; std::getline(ss, item, ';');)
+    out += (out.empty() ? "" : ", ") + trim(item);
+  return "[" + out + "]";
+}
 
 /// The key that `key` is exclusive with ("load.omega" ↔ "load.omega_ratio"), or "".
 std::string alternative_of(const std::string& key) {

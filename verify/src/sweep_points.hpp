@@ -24,6 +24,11 @@ Axis parse_grid(const std::string& text);
 /// cell keeps the base value); InputError naming --points and file:line.
 std::vector<KeyValues> read_points(const std::string& path);
 
+/// A grid or points value as --set takes it: a list key's numbers are given
+/// separated by ';' ("0;-2.5", commas separate a grid's values and a CSV's
+/// cells) and become the TOML array "[0, -2.5]"; any other value is as given.
+std::string override_value(const std::string& key, const std::string& value);
+
 /// The key that `key` is exclusive with ("load.omega" ↔ "load.omega_ratio"), or "".
 std::string alternative_of(const std::string& key);
 
