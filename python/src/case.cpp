@@ -62,6 +62,19 @@ int periods(const Case& c) {
   return verify::external_periods(verify::external_options(c.rc.c), verify::fem_options(c.rc.c));
 }
 
+/// The loads of a train as used (phases resolved; empty: the single load).
+py::list train_of(const Case& c) {
+  py::list out;
+  for (const auto& l : c.rc.train.loads) {
+    py::dict d;
+    d["offset"] = l.offset;
+    d["scale"] = l.scale;
+    d["phase"] = l.phase;
+    out.append(d);
+  }
+  return out;
+}
+
 py::tuple window(const Case& c) {
   const fem::FemOptions o = verify::fem_options(c.rc.c);
   return py::make_tuple(o.x1_min, o.x1_max);
@@ -97,6 +110,9 @@ void bind_case(py::module_& m) {
                              "the beam and foundation as used: E, G, A, I, kappa, m, J, N, ks, cd "
                              "(SI; cd from foundation.xi)")
       .def_property_readonly("load", &load_of, "the load as used: F0, M0, v, omega")
+      .def_property_readonly("train", &train_of,
+                             "a train's loads as used: offset [m], scale, phase [rad] each "
+                             "(load.phase_rule resolved); empty: the single load")
       .def_property_readonly("window", &window,
                              "the moving-frame window (fem.x1_min, fem.x1_max) [m] the gate judges")
       .def_property_readonly("periods", &periods,

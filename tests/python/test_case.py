@@ -93,3 +93,13 @@ def test_a_missing_file_is_an_input_error_naming_it():
     with pytest.raises(tbeam.InputError) as e:
         tbeam.load_case("/nonexistent/case.toml")
     assert "/nonexistent/case.toml" in str(e.value)
+
+
+def test_a_trains_loads_are_the_case_files_with_the_irregularity_phases():
+    case = tbeam.load_case(case_path("uic60_paper"), set={
+        "load.offsets": [0.0, -2.5], "load.phase_rule": "irregularity"})
+    assert [l["offset"] for l in case.train] == [0.0, -2.5]
+    assert [l["scale"] for l in case.train] == [1.0, 1.0]
+    # phi_i = omega o_i / v (docs/theory.md, "Load trains"), omega_ratio resolved
+    assert case.train[1]["phase"] == case.omega * -2.5 / case.v
+    assert tbeam.load_case(case_path("uic60_paper")).train == []
