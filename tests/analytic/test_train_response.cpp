@@ -17,10 +17,7 @@ using namespace tbeam::analytic;
 
 namespace {
 
-// As for the single load (test_wavenumber_integral.cpp): the integral runs at
-// rel_tol 1e-11 of the train's response scale and the superposition is at
-// round-off of its terms, so 1e-8 holds with decades to spare.
-constexpr double kAgreement = 1e-8;
+constexpr double kAgreement = test::kIntegralAgreement;  // rail.hpp, as for one load
 
 struct TrainCase {
   const char* name;

@@ -12,11 +12,7 @@ using namespace tbeam::analytic;
 
 namespace {
 
-// The acceptance bar for damped cases (set when the check was specified). The
-// integral runs at rel_tol 1e-11 and the
-// closed form is at round-off, so 1e-8 holds with three decades to spare
-// (measured: ≤ 1e-11 on every case below).
-constexpr double kAgreement = 1e-8;
+constexpr double kAgreement = test::kIntegralAgreement;  // rail.hpp
 
 struct Case {
   const char* name;
