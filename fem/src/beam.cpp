@@ -46,6 +46,7 @@ FeBeam::FeBeam(const Model& model, const MovingLoad& load, const BeamLayout& lay
     : model_(model),
       load_(load),
       layout_(layout),
+      loads_(layout.train.empty() ? std::vector<TrainLoad>{TrainLoad{}} : layout.train),
       element_(model, layout.h, layout.element_order),
       coarse_(model, std::max(layout.coarse_factor, 1) * layout.h, layout.element_order) {
   const int r = layout.coarse_factor;  // (element_order: checked by the elements above)
@@ -167,22 +168,28 @@ double ramp_factor(const BeamLayout& layout, double t) {
 
 void FeBeam::load_vector(double t, Vector& f) const {
   f.setZero(dofs());
-  int first = 0;
-  ElementVector fe;
-  if (element_load(t, first, fe)) f.segment(first, fe.size()) = fe;
+  add_load(t, f.data());
 }
 
-bool FeBeam::element_load(double t, int& first_dof, ElementVector& fe) const {
+void FeBeam::add_load(double t, double* f, double sign) const {
   const double r = ramp(t);
-  if (r == 0.0) return false;
-  const double x = load_position(t) - origin();
-  if (!(x >= 0.0 && x <= node_x(nodes_ - 1)))
-    throw NumericalError(
-        fmt::format("the load left the beam at t = {} s (x = {} m, beam [{}, {}] m)", t,
-                    x + origin(), origin(), origin() + layout_.length));
-  load_shape(x, first_dof, fe);
-  fe *= std::cos(load_.omega * t) * r;
-  return true;
+  if (r == 0.0) return;
+  int first = 0;
+  ElementVector fe;
+  for (const TrainLoad& l : loads_) {
+    const double x = load_position(t) + l.offset - origin();
+    if (!(x >= 0.0 && x <= node_x(nodes_ - 1)))
+      throw NumericalError(
+          fmt::format("the load at offset {} m left the beam at t = {} s (x = {} m, beam [{}, "
+                      "{}] m)",
+                      l.offset, t, x + origin(), origin(), origin() + layout_.length));
+    load_shape(x, first, fe);
+    // s_i F0 cos(ωt + φ_i) r(t); the single load's factor is cos(ωt) r(t) exactly
+    const double factor = l.phase == 0.0 && l.scale == 1.0
+                              ? std::cos(load_.omega * t) * r
+                              : l.scale * std::cos(load_.omega * t + l.phase) * r;
+    for (int i = 0; i < fe.size(); ++i) f[first + i] += sign * (factor * fe(i));
+  }
 }
 
 void FeBeam::load_shape(double x, int& first_dof, ElementVector& fe) const {

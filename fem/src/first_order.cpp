@@ -61,10 +61,7 @@ void FirstOrderBeam::residual(double t, const double* y, const double* yp, doubl
     for (int k = colptr[j]; k < colptr[j + 1]; ++k)
       rw[row[k]] += kv[k] * uj + cv[k] * wj + mv[k] * wpj;
   }
-  int first = 0;
-  ElementVector fe;
-  if (beam_.element_load(t, first, fe))
-    for (int i = 0; i < fe.size(); ++i) rw[first + i] -= fe(i);
+  beam_.add_load(t, rw, -1.0);
 }
 
 void FirstOrderBeam::jacobian(double cj, double* values) const {

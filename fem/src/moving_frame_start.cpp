@@ -66,13 +66,17 @@ void derivative_operators(const FeBeam& beam, CSparse& D, CSparse& D2) {
   D2.setFromTriplets(t2.begin(), t2.end());
 }
 
-/// The load's complex amplitude on the DOFs at t = 0 (F0, M0 at x_L(0)).
-Vector load_amplitude(const FeBeam& beam) {
-  Vector f = Vector::Zero(beam.dofs());
+/// The loads' complex amplitude on the DOFs at t = 0: F0, M0 at x_L(0) + o_i,
+/// times s_i e^{iφ_i} (a train; the single load: 1).
+Eigen::VectorXcd load_amplitude(const FeBeam& beam) {
+  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(beam.dofs());
   int first = 0;
   ElementVector fe;
-  beam.load_shape(beam.load_position(0.0) - beam.origin(), first, fe);
-  f.segment(first, fe.size()) = fe;
+  for (const TrainLoad& l : beam.loads()) {
+    beam.load_shape(beam.load_position(0.0) + l.offset - beam.origin(), first, fe);
+    const cplx c = l.scale * std::polar(1.0, l.phase);
+    for (int i = 0; i < fe.size(); ++i) f(first + i) += c * fe(i);
+  }
   return f;
 }
 
@@ -91,7 +95,7 @@ InitialState moving_frame_start(const FeBeam& beam) {
   const CSparse time_derivative = iw * I - v * D;
   const CSparse second = (-w * w) * I - (2.0 * iw * v) * D + (v * v) * D2;
   CSparse A = K + C * time_derivative + M * second;
-  Eigen::VectorXcd F = load_amplitude(beam).cast<cplx>();
+  Eigen::VectorXcd F = load_amplitude(beam);
   if (beam.layout().shift_elements > 0) {  // the moving beam's held front node (FeBeam)
     A.prune([n](Eigen::Index r, Eigen::Index c, const cplx&) { return r < n - 2 || r == c; });
     for (int d = n - 2; d < n; ++d) {

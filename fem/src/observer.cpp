@@ -16,7 +16,9 @@ Observer::Observer(const Model& md, const MovingLoad& L, const FemOptions& o, co
       fit_(x1_.size(), L.omega),
       u_(beam.dofs()),
       filter_(wave_filter(o.wave_filter * s.layout.h)),
-      monitor_(s, x1_, L.omega) {}
+      monitor_(s, x1_, L.omega) {
+  for (const TrainLoad& l : beam.loads()) offsets_.push_back(l.offset);
+}
 
 void Observer::operator()(double t, const double* u) {
   if (done_) return;
@@ -55,9 +57,10 @@ void Observer::final_sample(double t) {
 }
 
 void Observer::window_quantities(std::size_t j, double xl, double* q) const {
-  // x1 = 0 is taken as the front-side limit 0⁺, as in the closed form.
-  const double x = xl + x1_[j] + (x1_[j] == 0.0 ? 1e-9 * s_.layout.h : 0.0);
-  if (filter_.applies_at(x1_[j])) {
+  // At a load (x1 = 0, or a train's o_i) the front-side limit 0⁺, as in the closed form.
+  const bool at_load = std::find(offsets_.begin(), offsets_.end(), x1_[j]) != offsets_.end();
+  const double x = xl + x1_[j] + (at_load ? 1e-9 * s_.layout.h : 0.0);
+  if (filter_.applies_at(x1_[j], offsets_)) {
     for (std::size_t i = 0; i < filter_.u.size(); ++i) {  // the kernel stays off the load
       double qi[4];
       quantities(x + filter_.sigma * filter_.u[i], qi);

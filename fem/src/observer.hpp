@@ -49,6 +49,7 @@ class Observer {
   const FeBeam& beam_;
   History& history_;
   const std::vector<double> x1_;
+  std::vector<double> offsets_;  ///< the loads' moving-frame positions (0 alone: one load)
   PeriodFit<4> fit_;
   Vector u_;
   WaveFilter filter_;

@@ -67,8 +67,11 @@ void resolve_stop_and_start(const FemOptions& o, const Model& md, const MovingLo
   s.stop = take(stop_rule(o, md, samples), log);
   if (s.stop == StopRule::evidence) {
     auto start = start_rule(o, s.stop);
+    std::vector<double> offsets;
+    for (const TrainLoad& l : b.train) offsets.push_back(l.offset);
+    if (offsets.empty()) offsets.push_back(0.0);
     auto checks = steady_checks(o, md, L, c, samples, grid,
-                                start.value == Start::moving_frame ? 0.0 : b.ramp, b.h);
+                                start.value == Start::moving_frame ? 0.0 : b.ramp, b.h, offsets);
     if (!checks.value.starts.empty()) {
       s.start = take(std::move(start), log);
       if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
@@ -127,13 +130,25 @@ struct Sized {
   std::string cap_refused;  ///< why the planned end could not be brought within fem.work_limit
 };
 
-Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, PlanLog& log) {
+/// The buffer behind (or ahead of) the window and a train's rearmost (or
+/// foremost) load `extent` m from x1 = 0: the window's, or the load's own
+/// decay buffer beyond that load, whichever reaches further.
+double train_buffer(double decay, double window_edge, double extent, const char* side,
+                    PlanLog& log) {
+  const double window = take(buffer_length(decay, window_edge, side), log);
+  if (!(extent > 0.0)) return window;
+  PlanLog quiet;  // the same rule said once
+  return std::max(window, extent + take(buffer_length(decay, 0.0, side), quiet));
+}
+
+Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, const LoadTrain& train,
+                 PlanLog& log) {
   Frame f;
   f.order = take(element_order(o, c), log);
   f.h = take(element_size(o, c, f.order, o.periods * T * v), log);
   f.hn = f.h / f.order;  // the node spacing: what the load crosses
-  f.front = take(buffer_length(c.decay_front, o.x1_max, "front"), log);
-  f.rear = take(buffer_length(c.decay_rear, -o.x1_min, "rear"), log);
+  f.front = train_buffer(c.decay_front, o.x1_max, train.max_offset(), "front", log);
+  f.rear = train_buffer(c.decay_rear, -o.x1_min, -train.min_offset(), "rear", log);
   f.La = take(absorb_length(o, c), log);
   return f;
 }
@@ -142,7 +157,7 @@ Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, PlanL
 /// moving, graded), when it stops and how it starts. `log` is what was said
 /// before; the result's log adds this travel's entries.
 Sized plan_travel(const FemOptions& o, const Model& md, const MovingLoad& L, const Scales& c,
-                  double T, const Frame& f, double t_travel, PlanLog log) {
+                  double T, const Frame& f, const LoadTrain& train, double t_travel, PlanLog log) {
   const Sampling samples = take(sampling(o, L, f.hn, T), log);
   const double dt = take(time_step(o, md, L, c, f.order, f.hn, T), log);
   check_time_step(o, md, L.v, dt, t_travel, samples.window_time, T);
@@ -151,11 +166,14 @@ Sized plan_travel(const FemOptions& o, const Model& md, const MovingLoad& L, con
   // The beam: fixed or moving (a moving one shifts by whole coarse elements), graded, its length.
   const double h = f.h;
   const double x_start = f.La + f.rear;
-  const Grading zone = graded_zone(o, c, h, x_start);
+  // The coarse zone lies behind every load, not only behind the window.
+  FemOptions behind = o;
+  behind.x1_min = std::min(o.x1_min, train.min_offset());
+  const Grading zone = graded_zone(behind, c, h, x_start);
   const int shift =
       take(domain_shift(o, L, h, L.v * grid.t_end, zone.length > 0 ? zone.factor : 1), log);
   const bool moving = shift > 0;
-  const Grading graded = take(grading(o, zone, moving, h, x_start), log);
+  const Grading graded = take(grading(behind, zone, moving, h, x_start), log);
   const double La_front = take(front_absorb_length(o, md, L, c, f.La, moving), log);
   // A moving beam carries the load across one shift length (plus one element:
   // Newmark shifts at the first step past the crossing, up to v dt late).
@@ -185,6 +203,7 @@ Sized plan_travel(const FemOptions& o, const Model& md, const MovingLoad& L, con
                 : o.defect == Defect::load_at_nearest_node ? LoadSnap::nearest_node
                                                            : LoadSnap::none;
   b.x_start = x_start;
+  b.train = train.loads;
   b.shift_elements = shift;
   b.coarse_factor = graded.factor;
   b.coarse_length = graded.length;
@@ -206,8 +225,8 @@ double work_of(const Sized& r) {
 /// (run_moving_load says so). Travel given (fem.travel), or no travel that
 /// keeps a check within the limit: `full` as planned, refused by the size check.
 Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoad& L,
-                           const Scales& c, double T, const Frame& f, double t_travel,
-                           const PlanLog& before, Sized full) {
+                           const Scales& c, double T, const Frame& f, const LoadTrain& train,
+                           double t_travel, const PlanLog& before, Sized full) {
   if (full.s.stop != StopRule::evidence || !std::isnan(o.travel) || work_of(full) <= o.work_limit)
     return full;
   double t = t_travel, work = work_of(full);
@@ -216,7 +235,7 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
     t *= kWorkCapMargin * o.work_limit / work;
     Sized next;
     try {
-      next = plan_travel(o, md, L, c, T, f, t, before);
+      next = plan_travel(o, md, L, c, T, f, train, t, before);
     } catch (const InputError&) {
       full.cap_refused = "a planned end within it is too short a travel to plan";
       return full;
@@ -246,6 +265,11 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
 }  // namespace
 
 FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
+  return plan(case_model, case_load, options, LoadTrain{});
+}
+
+FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options,
+              const LoadTrain& train) {
   validate(case_model, case_load);
   check(options);
   check_input_error(case_model, case_load, options);
@@ -264,11 +288,11 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
                      "step: it needs fem.integrator = \"newmark\"");
   const Scales c = wave_scales(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
-  Frame f = plan_frame(o, c, T, L.v, log);
+  Frame f = plan_frame(o, c, T, L.v, train, log);
   f.a_max = take(absorb_strength(o, md, f.La), log);
   const double t_travel = take(travel_time(o, md, L), log);
-  Sized run = capped_to_work_limit(o, md, L, c, T, f, t_travel, log,
-                                   plan_travel(o, md, L, c, T, f, t_travel, log));
+  Sized run = capped_to_work_limit(o, md, L, c, T, f, train, t_travel, log,
+                                   plan_travel(o, md, L, c, T, f, train, t_travel, log));
   FemSetup s = std::move(run.s);
   check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);

@@ -211,12 +211,18 @@ double schedule_checks(SteadyChecks& k, double first, double last, double lag, d
 }  // namespace
 
 std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
-                                        double spacing) {
+                                        double spacing, const std::vector<double>& offsets) {
+  // Which gap between loads x lies in (the count of loads behind it).
+  const auto gap = [&](double x) {
+    return std::count_if(offsets.begin(), offsets.end(), [&](double o) { return o < x; });
+  };
   std::vector<std::size_t> out;
   for (std::size_t j = 0; j < x1.size(); ++j) {
-    if (std::abs(x1[j]) < exclude) continue;
+    if (std::any_of(offsets.begin(), offsets.end(),
+                    [&](double o) { return std::abs(x1[j] - o) < exclude; }))
+      continue;
     if (out.empty() || x1[j] - x1[out.back()] >= spacing * (1 - 1e-9) ||
-        (x1[j] > 0 && x1[out.back()] < 0))  // the front side starts afresh
+        gap(x1[j]) != gap(x1[out.back()]))  // past a load the spacing starts afresh
       out.push_back(j);
   }
   return out;
@@ -224,14 +230,14 @@ std::vector<std::size_t> checked_points(const std::vector<double>& x1, double ex
 
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp, double h) {
+                                    double ramp, double h, const std::vector<double>& offsets) {
   Decided<SteadyChecks> d;
   SteadyChecks& k = d.value;
   k.tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
   k.window = s.samples * s.sample_dt;
   k.decay_rate = md.cd / (2 * md.m) * md.m / (md.m + md.J * c.pmax * c.pmax);
   k.point_spacing = 2 * M_PI / (kSteadyCheckPointsPerWave * c.pmax);
-  k.points = checked_points(window_points(o), kSteadyCheckExclude * h, k.point_spacing);
+  k.points = checked_points(window_points(o), kSteadyCheckExclude * h, k.point_spacing, offsets);
   if (k.points.empty()) {
     d.log.note(keys::kFemStop,
                "fem.stop = \"planned\": no window point is far enough from the "

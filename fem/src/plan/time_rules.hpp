@@ -77,14 +77,16 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop);
 /// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
 /// dashpot acts on (noted). Empty when fewer than 2 lag + 1 checks fit (a stop
 /// needs two judgements a lag apart).
+/// `offsets`: the loads' moving-frame positions (a train; {0} one load).
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp, double h);
+                                    double ramp, double h, const std::vector<double>& offsets);
 
-/// The window points `x1` at least `exclude` from the load, each the first
-/// at least `spacing` beyond the one before on its side of the load.
+/// The window points `x1` at least `exclude` from every load (at `offsets`),
+/// each the first at least `spacing` beyond the one before between the same
+/// two loads.
 std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
-                                        double spacing);
+                                        double spacing, const std::vector<double>& offsets = {0.0});
 
 /// The run's output times: the samples, and the whole run on the travel's step
 /// grid when histories are asked for.

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "tbeam/core/model.hpp"
+#include "tbeam/core/train.hpp"
 #include "tbeam/fem/element.hpp"
 
 namespace tbeam::fem {
@@ -40,7 +41,10 @@ struct BeamLayout {
   double absorb_length_front = 0.0;
   double absorb_strength = 0.0;  ///< a_max [1/s]
   double x_start = 0.0;          ///< load position at t = 0 [m]
-  double ramp = 0.0;             ///< ramp duration [s]; 0: none, the full load from t = 0
+  /// A train (core/train.hpp): the loads, each at x_L(t) + offset with
+  /// s_i F0 cos(ωt + φ_i) (and M0 alike); empty: the single load at x_L(t).
+  std::vector<TrainLoad> train;
+  double ramp = 0.0;  ///< ramp duration [s]; 0: none, the full load from t = 0
   /// Test only (FemOptions::defect): the point force split linearly onto the two
   /// deflection DOFs, a deliberately worse load model for the gate's own test.
   bool linear_load_split = false;
@@ -122,10 +126,11 @@ class FeBeam {
   double ramp(double t) const { return ramp_factor(layout_, t); }
   /// f(t) into `f` (resized to dofs() and zeroed first).
   void load_vector(double t, Vector& f) const;
-  /// The non-zero part of f(t): entries first_dof … first_dof + fe.size() − 1
-  /// are `fe`. Returns false (and leaves the outputs alone) while the ramp is
-  /// still zero.
-  bool element_load(double t, int& first_dof, ElementVector& fe) const;
+  /// f += sign × f(t) on a vector of dofs() values, touching only the
+  /// elements the loads are on (every load of a train).
+  void add_load(double t, double* f, double sign = 1.0) const;
+  /// The loads: the train's, or the single load (offset 0, scale 1, phase 0).
+  const std::vector<TrainLoad>& loads() const { return loads_; }
   /// The load's distribution at x (from the beam's first node) at unit time
   /// factor: F0 and M0 through the element's shape functions (or as
   /// layout().load_snap / linear_load_split say).
@@ -150,6 +155,7 @@ class FeBeam {
   Model model_;
   MovingLoad load_;
   BeamLayout layout_;
+  std::vector<TrainLoad> loads_;
   TimoshenkoElement element_, coarse_;
   void assemble();
   void clamp_last_node();

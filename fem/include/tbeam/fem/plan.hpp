@@ -165,6 +165,12 @@ struct FemSetup {
 /// The plan of the run of `options` on `model` under `load`. Throws InputError
 /// naming the key that makes the run impossible or too large.
 FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options);
+/// The same for a train of loads (core/train.hpp): every load on the beam
+/// through its element's shape functions, the buffers sized from the
+/// rearmost and foremost loads as well as the window, the checks clear of
+/// every load. A single train is plan(model, load, options).
+FemSetup plan(const Model& model, const MovingLoad& load, const FemOptions& options,
+              const LoadTrain& train);
 
 /// The plan's size and its predicted FE time to the planned end (tbeam/fem/cost.hpp).
 PlannedWork planned_work(const FemSetup& setup, const FemOptions& options);

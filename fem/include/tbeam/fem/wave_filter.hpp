@@ -18,6 +18,13 @@ struct WaveFilter {
   /// The filter averages the window point x1 [m]: it is on and its kernel
   /// stays clear of the load (|x1| ≥ its reach, 4σ).
   bool applies_at(double x1) const { return sigma > 0 && std::abs(x1) >= u.back() * sigma; }
+  /// The same with several loads at moving-frame `offsets` (a train): its
+  /// kernel stays clear of every one.
+  bool applies_at(double x1, const std::vector<double>& offsets) const {
+    for (double o : offsets)
+      if (!applies_at(x1 - o)) return false;
+    return sigma > 0;
+  }
 };
 WaveFilter wave_filter(double sigma);
 
