@@ -62,8 +62,10 @@ TEST(TrainFem, ABogieAtResonanceIsTheSuperposition) {
   const double e = away_phi_error(r, closed, t);
   EXPECT_LT(e, kPhiTolerance);
   const analytic::TrainSolution altered(m, L, bogie(0.8 + 0.5), analytic::Formulation::corrected);
-  EXPECT_GT(away_phi_error(r, altered, t), 4 * kPhiTolerance);
+  const double off = away_phi_error(r, altered, t);
+  EXPECT_GT(off, 4 * kPhiTolerance);
   ::testing::Test::RecordProperty("phi_error", sci(e));
+  ::testing::Test::RecordProperty("phi_error_phase_altered", sci(off));
 }
 
 // The buffers hold the whole train: loads behind the window lie on the
