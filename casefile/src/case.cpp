@@ -452,6 +452,10 @@ void read_train(Reader& r, Case& c) {
   if (!offsets && (scales || phases))
     throw InputError(scales ? keys::kLoadScales : keys::kLoadPhases,
                      "is given without load.offsets: give the loads' offsets (e.g. [0, -2.5])");
+  if (!offsets && c.irregularity_phases)
+    throw InputError(keys::kLoadPhaseRule,
+                     "\"irregularity\" is given without load.offsets: it sets a train's phases; "
+                     "give the loads' offsets (e.g. [0, -2.5])");
   if (offsets)
     c.train = make_train(*offsets, scales.value_or(std::vector<double>{}),
                          phases.value_or(std::vector<double>{}));

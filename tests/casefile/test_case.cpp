@@ -204,6 +204,7 @@ TEST(Case, BadTrainKeysAreNamed) {
   EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, 0]"}), "load.offsets");  // coincident
   EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.scales=[1]"}), "load.scales");
   EXPECT_EQ(field_of_error(kMinimal, {"load.scales=[2]"}), "load.scales");  // no offsets
+  EXPECT_EQ(field_of_error(kMinimal, {"load.phase_rule=\"irregularity\""}), "load.phase_rule");
   EXPECT_EQ(field_of_error(kMinimal, {"load.offsets=[0, -2.5]", "load.phases=[0, 1]",
                                       "load.phase_rule=\"irregularity\""}),
             "load.phases");
