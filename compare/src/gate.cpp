@@ -68,7 +68,7 @@ std::string run_cannot_judge_reason(const Series& test, const Series& reference,
   if (test.x1.empty()) return "the x1 window holds no point";
   if (gated.points == 0)
     return fmt::format(
-        "the gated window holds no point (every x1 lies within the excluded |x1| < {} m)",
+        "the gated window holds no point (every x1 lies within {} m of a load, excluded)",
         gated.exclude);
   return "";
 }
@@ -83,7 +83,8 @@ std::string quantity_cannot_judge_reason(int k, const Series& test, const Series
   for (std::size_t j = 0; j < reference.x1.size(); ++j) {
     const double a = std::abs(reference.q[k][j]);
     peak = std::max(peak, a);
-    if (!(std::abs(reference.x1[j]) < gated.exclude)) gated_peak = std::max(gated_peak, a);
+    if (!near_a_load(reference.x1[j], reference.loads, gated.exclude))
+      gated_peak = std::max(gated_peak, a);
   }
   if (peak > 0 && gated_peak < kMinGatedShare * peak)
     return fmt::format(

@@ -17,6 +17,12 @@ double nan_max(double a, double b) {
 
 }  // namespace
 
+bool near_a_load(double x1, const std::vector<double>& loads, double exclude) {
+  for (double o : loads)
+    if (std::abs(x1 - o) < exclude) return true;
+  return false;
+}
+
 WindowErrors errors(const Series& test, const Series& ref, double exclude) {
   if (test.x1.size() != ref.x1.size())
     throw InputError("x1", fmt::format("the two responses have {} and {} points", test.x1.size(),
@@ -29,7 +35,7 @@ WindowErrors errors(const Series& test, const Series& ref, double exclude) {
   w.exclude = exclude;
   std::vector<std::size_t> idx;
   for (std::size_t j = 0; j < ref.x1.size(); ++j)
-    if (!(std::abs(ref.x1[j]) < exclude)) idx.push_back(j);
+    if (!near_a_load(ref.x1[j], ref.loads, exclude)) idx.push_back(j);
   w.points = idx.size();
   for (int k = 0; k < kQuantities; ++k) {
     if (!test.present[k] || !ref.present[k]) continue;

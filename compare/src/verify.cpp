@@ -1,5 +1,6 @@
 #include "tbeam/compare/verify.hpp"
 
+#include "tbeam/analytic/train_response.hpp"
 #include "tbeam/compare/external.hpp"
 
 namespace tbeam::compare {
@@ -28,12 +29,26 @@ Series from_points(const std::vector<analytic::ResponsePoint>& points) {
 }
 
 Series from_fem(const fem::FemResult& r) {
-  return series_of(r.points);
+  Series s = series_of(r.points);
+  if (!r.setup.layout.train.empty()) {
+    s.loads.clear();
+    for (const TrainLoad& l : r.setup.layout.train) s.loads.push_back(l.offset);
+  }
+  return s;
 }
 
 Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
                    const std::vector<double>& x1) {
   return from_points(analytic::MovingLoadSolution(m, L, f).sample(x1));
+}
+
+Series closed_form(const Model& m, const MovingLoad& L, const LoadTrain& train,
+                   analytic::Formulation f, const std::vector<double>& x1) {
+  if (train.single()) return closed_form(m, L, f, x1);
+  Series s = from_points(analytic::TrainSolution(m, L, train, f).sample(x1));
+  s.loads.clear();
+  for (const TrainLoad& l : train.loads) s.loads.push_back(l.offset);
+  return s;
 }
 
 const Series& reference_series(const Verification& v) {

@@ -45,6 +45,25 @@ TEST(Metrics, ExcludedZoneAndGridCheck) {
   EXPECT_THROW(errors(shifted, ref, 0.0), tbeam::InputError);
 }
 
+// A train's reference (core/train.hpp): the zone is left out around each of
+// its loads, so an error at the second load is out of the away window and an
+// error between the loads is in it.
+TEST(Metrics, TheExcludedZoneIsAroundEveryLoad) {
+  std::vector<double> x = {-3, -2.5, -2, -1, 0, 1};
+  Series ref = series(x, 1.0, 0.0);
+  ref.loads = {0.0, -2.5};
+  Series at_load = ref, between = ref;
+  at_load.q[0][1] *= 2.0;  // at the second load, x1 = -2.5
+  between.q[0][3] *= 2.0;  // at x1 = -1, between the loads
+  EXPECT_EQ(errors(at_load, ref, 0.3).q[0].rel_max, 0.0);
+  EXPECT_EQ(errors(at_load, ref, 0.3).points, 4u);
+  // doubled values in the window: an error of that value over the largest (> 0.1 here)
+  EXPECT_GT(errors(between, ref, 0.3).q[0].rel_max, 0.1);
+  Series one = ref;
+  one.loads = {0.0};  // the single load's window keeps x1 = -2.5
+  EXPECT_GT(errors(at_load, one, 0.3).q[0].rel_max, 0.1);
+}
+
 TEST(Gate, PassFailNaNAndAbsentQuantities) {
   std::vector<double> x = {-1, 0, 1};
   const Series ref = series(x, 1.0, 0.0);

@@ -29,19 +29,27 @@ struct Series {
   std::vector<double> x1;
   std::array<std::vector<std::complex<double>>, kQuantities> q;
   std::array<bool, kQuantities> present = {true, true, true, true};
+  /// The loads' moving-frame positions (one load: x1 = 0; a train: its
+  /// offsets, core/train.hpp). A reference's loads are where the away window
+  /// leaves out its zone, around each.
+  std::vector<double> loads = {0.0};
 };
+
+/// x1 lies within `exclude` of one of `loads` (the away window leaves it out).
+bool near_a_load(double x1, const std::vector<double>& loads, double exclude);
 
 struct QuantityError {
   double rel_l2 = 0, rel_max = 0, re_max = 0, im_max = 0, amp_max = 0, phase_max_deg = 0;
 };
 
 struct WindowErrors {
-  double exclude = 0.0;  ///< half-width left out around x1 = 0 [m]
+  double exclude = 0.0;  ///< half-width left out around each load (x1 = 0: one load) [m]
   std::size_t points = 0;
   std::array<QuantityError, kQuantities> q;
 };
 
-/// Errors of `test` against `reference` (same x1 grid, checked).
+/// Errors of `test` against `reference` (same x1 grid, checked), leaving out
+/// the points within `exclude` of each of the reference's loads.
 WindowErrors errors(const Series& test, const Series& reference, double exclude);
 
 }  // namespace tbeam::compare

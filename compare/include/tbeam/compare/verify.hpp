@@ -10,6 +10,7 @@
 #include "tbeam/compare/gate.hpp"
 #include "tbeam/compare/metrics.hpp"
 #include "tbeam/core/model.hpp"
+#include "tbeam/core/train.hpp"
 #include "tbeam/fem/moving_load.hpp"
 
 namespace tbeam::compare {
@@ -31,6 +32,10 @@ Series from_points(const std::vector<analytic::ResponsePoint>& points);
 /// Closed form on `x1` for both formulations.
 Series closed_form(const Model& m, const MovingLoad& L, analytic::Formulation f,
                    const std::vector<double>& x1);
+/// The same for a train (its superposition, analytic/train_response.hpp),
+/// the series' loads at the train's offsets.
+Series closed_form(const Model& m, const MovingLoad& L, const LoadTrain& train,
+                   analytic::Formulation f, const std::vector<double>& x1);
 /// tbeam's own FE result as a Series.
 Series from_fem(const fem::FemResult& r);
 
