@@ -12,7 +12,7 @@ namespace tbeam::compare {
 namespace {
 
 /// The gated change of each quantity from `base` to the closed form with input i × f.
-std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
+std::array<double, kQuantities> change(const Model& md, const MovingLoad& L, const LoadTrain& train,
                                        analytic::Formulation form, const Series& base,
                                        std::size_t i, double f, double exclude,
                                        const GateOptions& g) {
@@ -22,7 +22,7 @@ std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
   MovingLoad l = L;
   scale_physical_input(m, l, i, f);
   try {
-    const Series s = closed_form(m, l, form, base.x1);
+    const Series s = closed_form(m, l, train, form, base.x1);
     const WindowErrors e = errors(s, base, g.window == Window::away ? exclude : 0.0);
     for (int k = 0; k < kQuantities; ++k)
       d[k] = g.norm == Norm::rel_max ? e.q[k].rel_max : e.q[k].rel_l2;
@@ -37,17 +37,24 @@ std::array<double, kQuantities> change(const Model& md, const MovingLoad& L,
 CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic::Formulation f,
                                  const std::vector<double>& x1, double exclude,
                                  const GateOptions& g, const std::array<bool, kQuantities>& gated) {
+  return case_sensitivity(md, L, LoadTrain{}, f, x1, exclude, g, gated);
+}
+
+CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, const LoadTrain& train,
+                                 analytic::Formulation f, const std::vector<double>& x1,
+                                 double exclude, const GateOptions& g,
+                                 const std::array<bool, kQuantities>& gated) {
   CaseSensitivity out;
   out.gated = gated;
-  const Series base = closed_form(md, L, f, x1);
+  const Series base = closed_form(md, L, train, f, x1);
   const auto& inputs = physical_inputs();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     InputSensitivity s;
     s.input = inputs[i];
     s.value = physical_input_value(md, L, i);
     s.zero = s.value == 0.0;
-    s.per_percent = change(md, L, f, base, i, kSensitivityFactor, exclude, g);
-    s.at_detect = change(md, L, f, base, i, kDetectFactor, exclude, g);
+    s.per_percent = change(md, L, train, f, base, i, kSensitivityFactor, exclude, g);
+    s.at_detect = change(md, L, train, f, base, i, kDetectFactor, exclude, g);
     s.margin = -std::numeric_limits<double>::infinity();
     for (int k = 0; k < kQuantities; ++k)
       if (gated[k] && !std::isnan(s.at_detect[k]))

@@ -58,13 +58,19 @@ const Series& reference_series(const Verification& v) {
 Verification verify(const Model& m, const MovingLoad& L, const Series& fe, double h,
                     const GateOptions& g, analytic::Formulation reference,
                     const SteadyEvidence* steady) {
+  return verify(m, L, LoadTrain{}, fe, h, g, reference, steady);
+}
+
+Verification verify(const Model& m, const MovingLoad& L, const LoadTrain& train, const Series& fe,
+                    double h, const GateOptions& g, analytic::Formulation reference,
+                    const SteadyEvidence* steady) {
   check(g);
   Verification v;
   v.reference = reference;
   v.h = h;
   v.fe = fe;
-  v.corrected = closed_form(m, L, analytic::Formulation::corrected, fe.x1);
-  v.paper = closed_form(m, L, analytic::Formulation::paper, fe.x1);
+  v.corrected = closed_form(m, L, train, analytic::Formulation::corrected, fe.x1);
+  v.paper = closed_form(m, L, train, analytic::Formulation::paper, fe.x1);
   const double exclude = g.exclude_elements * h;
   v.corrected_full = errors(fe, v.corrected, 0.0);
   v.corrected_away = errors(fe, v.corrected, exclude);

@@ -317,8 +317,10 @@ TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
 }
 
 // A train (docs/theory.md, "Load trains"): the closed form's commands take
-// it, with the train amplification in the summary; every command that would
-// need the FE model or the gate refuses it naming load.offsets (exit 2),
+// it, with the train amplification in the summary, and so does verify with
+// tbeam's FE model, which passes a phased, unequal bogie and fails the same
+// bogie run with its phases negated or its last load dropped; the export, the
+// studies and another code's results refuse it naming load.offsets (exit 2),
 // writing nothing.
 TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const std::string train = " --set 'load.offsets=[1.25, -1.25]'";
@@ -332,11 +334,10 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const fs::path dir = fs::temp_directory_path() / "tbeam_cli_train_refused";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const std::string& cmd :
-       std::vector<std::string>{"verify cases/uic60_paper.toml --json " + (dir / "v.json").string(),
-                                "fem cases/uic60_paper.toml --csv " + (dir / "f.csv").string(),
-                                "export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
-                                "converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
+  for (const std::string& cmd : std::vector<std::string>{
+           "export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
+           "converge cases/uic60_paper.toml --h 0.2,0.1,0.05",
+           "verify cases/uic60_paper.toml --fe-results " + (dir / "none.csv").string()}) {
     SCOPED_TRACE(cmd);
     const auto e = run(cmd + train);
     EXPECT_EQ(e.code, 2);
@@ -344,4 +345,15 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   }
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
+  const std::string bogie = train + " --set 'load.scales=[1, 0.8]' --set 'load.phases=[0, 0.8]'";
+  const auto pass = run("verify cases/uic60_paper.toml" + bogie);
+  EXPECT_EQ(pass.code, 0) << pass.out << pass.err;
+  EXPECT_NE(pass.out.find("away = beyond each of the 2 loads"), std::string::npos) << pass.out;
+  for (const char* defect : {"train_phase_sign", "train_load_dropped"}) {
+    const auto fail = run("verify cases/uic60_paper.toml" + bogie + " --set fem.defect=" + defect);
+    EXPECT_EQ(fail.code, 1) << defect << fail.out << fail.err;
+  }
+  const auto nothing = run("verify cases/uic60_paper.toml --set fem.defect=train_load_dropped");
+  EXPECT_EQ(nothing.code, 2);
+  EXPECT_NE(nothing.err.find("fem.defect"), std::string::npos) << nothing.err;
 }

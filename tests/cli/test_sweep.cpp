@@ -164,21 +164,21 @@ TEST(Sweep, DryRunPointsFilesAndBadInput) {
 }
 
 // A list key in a grid and in a points file: its numbers separated by ';'
-// become the point's TOML array, a train (refused by the FE model, naming
-// load.offsets, which shows the train was read: one load would run).
+// become the point's TOML array, a train (the point's case echoes it); a
+// bad list is refused naming the key.
 TEST(Sweep, ListKeysTakeSemicolonSeparatedNumbers) {
   const auto d = scratch_dir();
   const auto grid = run("sweep " + kFast + " --grid 'load.offsets=0,0;-2.5' --dry-run");
   EXPECT_EQ(grid.code, 0) << grid.err;
-  EXPECT_NE(grid.out.find("2 points, 1 to run"), std::string::npos) << grid.out;
-  EXPECT_NE(grid.out.find("refused: load.offsets: a train of 2 loads"), std::string::npos)
-      << grid.out;
-  std::ofstream(d / "train.csv") << "load.offsets,load.scales\n0;-2.5;-17.5,1;0.5;1\n";
-  const auto pts = run("sweep " + kFast + " --points " + (d / "train.csv").string() + " --dry-run");
-  EXPECT_EQ(pts.code, 0) << pts.err;
-  EXPECT_NE(pts.out.find("a train of 3 loads"), std::string::npos) << pts.out;
-  const auto bad = run("sweep " + kFast + " --grid 'load.offsets=0;x' --dry-run");
-  EXPECT_NE(bad.out.find("refused: load.offsets"), std::string::npos) << bad.out << bad.err;
+  EXPECT_NE(grid.out.find("2 points, 2 to run"), std::string::npos) << grid.out;
+  const auto emit =
+      run("sweep " + kFast + " --grid 'load.offsets=0,0;-2.5' --emit " + (d / "grid").string());
+  EXPECT_EQ(emit.code, 0) << emit.err;
+  EXPECT_NE(read(d / "grid" / "points" / "p00001.toml").find("offsets = [0, -2.5]"),
+            std::string::npos);
+  std::ofstream(d / "train.csv") << "load.offsets,load.scales\n0;-2.5;-17.5,1;0.5;x\n";
+  const auto bad = run("sweep " + kFast + " --points " + (d / "train.csv").string() + " --dry-run");
+  EXPECT_NE(bad.out.find("refused: load.scales"), std::string::npos) << bad.out << bad.err;
 }
 
 TEST(Sweep, FemOnlyFailingPointsAndStaleResults) {

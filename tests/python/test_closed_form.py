@@ -107,9 +107,10 @@ def test_a_trains_response_is_the_clis_to_the_bit(method):
     assert max(abs(r["Phi"] - single["Phi"])) > 0.1 * max(abs(single["Phi"]))
 
 
-def test_a_train_is_refused_where_it_is_not_modelled():
+def test_a_train_is_judged_with_tbeams_run_and_refused_for_another_codes():
     case = tbeam.load_case(case_path("uic60_paper"), set={"load.offsets": [0.0, -2.5]})
-    for call in (lambda: tbeam.verify(case), lambda: tbeam.fem(case)):
-        with pytest.raises(tbeam.InputError) as e:
-            call()
-        assert e.value.key == "load.offsets"
+    assert tbeam.verify(case).passed
+    history = tbeam.History(t=[0.0, 1.0], x=[0.0, 1.0], w=[0.0, 0.0], x_start=0.0)
+    with pytest.raises(tbeam.InputError) as e:
+        tbeam.verify(case, history=history)
+    assert e.value.key == "load.offsets"

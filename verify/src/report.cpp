@@ -121,10 +121,13 @@ nlohmann::json verify_json(const ResolvedCase& rc, const VerifyRun& r) {
   j["source"] = r.source;
   j["h"] = r.v.h;
   const auto changed = non_default_gate(r);
-  j["gate"] = {
-      {"norm", to_string(r.gate.norm)}, {"window", to_string(r.gate.window)},
-      {"exclude", r.v.away.exclude},    {"default_settings", changed.empty()},
-      {"non_default", changed},         {"quantities", compare::judged_quantities_text(r.gate)}};
+  j["gate"] = {{"norm", to_string(r.gate.norm)},
+               {"window", to_string(r.gate.window)},
+               {"exclude", r.v.away.exclude},
+               {"loads", compare::reference_series(r.v).loads},
+               {"default_settings", changed.empty()},
+               {"non_default", changed},
+               {"quantities", compare::judged_quantities_text(r.gate)}};
   nlohmann::json out = nlohmann::json::array();  // [] when every quantity is judged
   for (int k = 0; k < kQuantities; ++k)
     if (left_out(r, k)) out.push_back(kQuantityNames[k]);
@@ -327,10 +330,12 @@ std::string verify_table(const ResolvedCase& rc, const VerifyRun& r) {
   if (v.fe.x1.empty())
     say("  window: no point\n");
   else
-    say("  window x1 in [{}, {}] m, {} points; away = |x1| >= {:.4g} m ({} elements of h = {:.4g} "
+    say("  window x1 in [{}, {}] m, {} points; away = {} {:.4g} m ({} elements of h = {:.4g} "
         "m)\n",
-        v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(), v.away.exclude, r.gate.exclude_elements,
-        v.h);
+        v.fe.x1.front(), v.fe.x1.back(), v.fe.x1.size(),
+        rc.train.single() ? std::string("|x1| >=")
+                          : fmt::format("beyond each of the {} loads by >=", rc.train.loads.size()),
+        v.away.exclude, r.gate.exclude_elements, v.h);
   say("  gate: {} on the {} window\n", to_string(r.gate.norm), to_string(r.gate.window));
   for (const auto& c : non_default_gate(r)) say("  NOTE: non-default gate setting {}\n", c);
   say("\n");

@@ -65,8 +65,7 @@ void require_single_load(const ResolvedCase& rc, const char* what) {
 }
 
 fem::FemSetup plan_fem(const ResolvedCase& rc, const fem::FemOptions& options) {
-  require_single_load(rc, "tbeam's FE model");
-  return fem::plan(rc.c.model, rc.load, options);
+  return fem::plan(rc.c.model, rc.load, options, rc.train);
 }
 
 std::vector<OptionInfo> module_keys() {

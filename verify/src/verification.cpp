@@ -55,7 +55,7 @@ nlohmann::json kappa_fit(const ResolvedCase& rc, const compare::Verification& v,
     Model m = rc.c.model;
     m.kappa = std::exp(log_kappa);
     try {
-      const auto ref = compare::closed_form(m, rc.load, rc.formulation, v.fe.x1);
+      const auto ref = compare::closed_form(m, rc.load, rc.train, rc.formulation, v.fe.x1);
       const double e = compare::errors(v.fe, ref, v.away.exclude).q[0].rel_l2;
       return std::isfinite(e) ? e : 1e300;
     } catch (const NumericalError&) {  // a degenerate k' (a critical speed): not a fit
@@ -343,9 +343,9 @@ double steady_tol_for(const compare::GateOptions& g) {
 }  // namespace
 
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
-  require_single_load(rc, "the gate");
   const std::string fe_results = results_name(request);
   const bool external = request.fe_history.has_value() || !fe_results.empty();
+  if (external) require_single_load(rc, "the gate of another code's results");
   VerifyRun r;
   r.gate = gate_options(rc.c);
   r.non_default = changed_settings(rc, external);
@@ -355,7 +355,7 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const auto x1 = fem::window_points(o);
   // Nothing to judge (e.g. no load): say so before any FE run is spent on it.
   const auto reason = compare::reference_cannot_judge_reason(
-      compare::closed_form(rc.c.model, rc.load, rc.formulation, x1));
+      compare::closed_form(rc.c.model, rc.load, rc.train, rc.formulation, x1));
   if (!reason.empty()) return not_judged(rc, reason, "not run: nothing to judge");
   if (!external) {
     const fem::FemSetup planned = plan_fem(rc, o);  // announced, then run
@@ -374,8 +374,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
       r.source += "; " + w;
       r.warnings.push_back(std::move(w));
     }
-    r.v = compare::verify(rc.c.model, rc.load, compare::from_fem(res), res.setup.layout.h, r.gate,
-                          rc.formulation);
+    r.v = compare::verify(rc.c.model, rc.load, rc.train, compare::from_fem(res), res.setup.layout.h,
+                          r.gate, rc.formulation);
     r.fem["transient_floor"] = transient_floor(rc.c.model, res, compare::reference_series(r.v));
   } else {
     judge_external(rc, o, x1, fe_results, request.fe_history, r);
@@ -384,8 +384,8 @@ VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
     std::array<bool, compare::kQuantities> gated{};
     for (int k = 0; k < compare::kQuantities; ++k)
       gated[k] = r.v.fe.present[k] && r.gate.judged[static_cast<std::size_t>(k)];
-    r.sensitivity = compare::case_sensitivity(rc.c.model, rc.load, rc.formulation, r.v.fe.x1,
-                                              r.v.away.exclude, r.gate, gated);
+    r.sensitivity = compare::case_sensitivity(rc.c.model, rc.load, rc.train, rc.formulation,
+                                              r.v.fe.x1, r.v.away.exclude, r.gate, gated);
   }
   return r;
 }

@@ -108,6 +108,30 @@ void check_input_error(const Model& md, const MovingLoad& L, const FemOptions& o
 
 namespace {
 
+/// The train the FE runs: the case's, or (fem.defect, test only) with every
+/// phase negated or its last load dropped; InputError naming fem.defect when
+/// the defect would change nothing.
+LoadTrain with_train_defect(Defect defect, const LoadTrain& train) {
+  if (defect != Defect::train_phase_sign && defect != Defect::train_load_dropped) return train;
+  LoadTrain t = train;
+  if (defect == Defect::train_load_dropped) {
+    if (t.loads.size() < 2)
+      throw InputError(keys::kFemDefect,
+                       "\"train_load_dropped\" needs a train of two loads or more (load.offsets)");
+    t.loads.pop_back();
+    return t;
+  }
+  bool changed = false;
+  for (auto& l : t.loads) {
+    changed = changed || l.phase != 0.0;
+    l.phase = -l.phase;
+  }
+  if (!changed)
+    throw InputError(keys::kFemDefect,
+                     "\"train_phase_sign\" needs a train with a phase that is not 0 (load.phases)");
+  return t;
+}
+
 /// Capping the planned end at fem.work_limit: at most this many re-plans,
 /// each aiming this share of the limit (the DOFs move a little with the
 /// travel, a moving domain's shift by whole elements).
@@ -288,11 +312,12 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
                      "step: it needs fem.integrator = \"newmark\"");
   const Scales c = wave_scales(md, L);
   const double T = L.omega > 0 ? 2 * M_PI / L.omega : 0.0;
-  Frame f = plan_frame(o, c, T, L.v, train, log);
+  const LoadTrain fe_train = with_train_defect(o.defect, train);
+  Frame f = plan_frame(o, c, T, L.v, fe_train, log);
   f.a_max = take(absorb_strength(o, md, f.La), log);
   const double t_travel = take(travel_time(o, md, L), log);
-  Sized run = capped_to_work_limit(o, md, L, c, T, f, train, t_travel, log,
-                                   plan_travel(o, md, L, c, T, f, train, t_travel, log));
+  Sized run = capped_to_work_limit(o, md, L, c, T, f, fe_train, t_travel, log,
+                                   plan_travel(o, md, L, c, T, f, fe_train, t_travel, log));
   FemSetup s = std::move(run.s);
   check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);

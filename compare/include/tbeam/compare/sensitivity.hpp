@@ -20,6 +20,7 @@
 #include "tbeam/compare/options.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/core/physical_input.hpp"
+#include "tbeam/core/train.hpp"
 
 namespace tbeam::compare {
 
@@ -61,5 +62,10 @@ struct CaseSensitivity {
 CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, analytic::Formulation f,
                                  const std::vector<double>& x1, double exclude,
                                  const GateOptions& g, const std::array<bool, kQuantities>& gated);
+/// The same for a train (core/train.hpp): every closed form its superposition.
+CaseSensitivity case_sensitivity(const Model& md, const MovingLoad& L, const LoadTrain& train,
+                                 analytic::Formulation f, const std::vector<double>& x1,
+                                 double exclude, const GateOptions& g,
+                                 const std::array<bool, kQuantities>& gated);
 
 }  // namespace tbeam::compare

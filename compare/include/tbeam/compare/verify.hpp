@@ -49,5 +49,10 @@ Verification verify(const Model& m, const MovingLoad& L, const Series& fe, doubl
                     const GateOptions& g,
                     analytic::Formulation reference = analytic::Formulation::corrected,
                     const SteadyEvidence* steady = nullptr);
+/// The same for a train (core/train.hpp): the closed forms are its
+/// superposition, the away window leaves out the zone around each load.
+Verification verify(const Model& m, const MovingLoad& L, const LoadTrain& train, const Series& fe,
+                    double h, const GateOptions& g, analytic::Formulation reference,
+                    const SteadyEvidence* steady = nullptr);
 
 }  // namespace tbeam::compare

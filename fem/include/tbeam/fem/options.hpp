@@ -107,8 +107,10 @@ inline constexpr Choice<Start> kStarts[] = {
 /// an order: an O(dt) delay; Newmark only); `foundation_damping_sign`
 /// flips c_d in the FE model; `foundation_stiffness` makes k_s
 /// kDefectStiffnessFactor times too stiff (a plausible input slip: Φ moves by
-/// ~3/4 of it). All exist to show that the gates catch real errors; the
-/// CalculiX deck honours all but linear_load_split.
+/// ~3/4 of it); `train_phase_sign` runs a train with every phase φ_i
+/// negated, `train_load_dropped` without its last load (core/train.hpp; both
+/// need a train they change). All exist to show that the gates catch real
+/// errors; the CalculiX deck honours all but linear_load_split and the train's.
 enum class Defect {
   none,
   linear_load_split,
@@ -116,7 +118,9 @@ enum class Defect {
   load_at_nearest_node,
   load_one_step_late,
   foundation_damping_sign,
-  foundation_stiffness
+  foundation_stiffness,
+  train_phase_sign,
+  train_load_dropped
 };
 inline constexpr Choice<Defect> kDefects[] = {
     {"none", Defect::none},
@@ -125,7 +129,9 @@ inline constexpr Choice<Defect> kDefects[] = {
     {"load_at_nearest_node", Defect::load_at_nearest_node},
     {"load_one_step_late", Defect::load_one_step_late},
     {"foundation_damping_sign", Defect::foundation_damping_sign},
-    {"foundation_stiffness", Defect::foundation_stiffness}};
+    {"foundation_stiffness", Defect::foundation_stiffness},
+    {"train_phase_sign", Defect::train_phase_sign},
+    {"train_load_dropped", Defect::train_load_dropped}};
 /// Defect::foundation_stiffness: k_s × 1.03.
 inline constexpr double kDefectStiffnessFactor = kInputErrorFactor;
 

@@ -29,9 +29,9 @@ struct ResolvedCase {
 /// (InputError naming load.offsets).
 void require_single_load(const ResolvedCase& rc, const char* what);
 
-/// tbeam's FE plan of the case with `options` (fem::plan), for the single
-/// load only: every command that runs or exports tbeam's FE model plans it
-/// here, so a train is refused before any work (require_single_load).
+/// tbeam's FE plan of the case with `options` (fem::plan), its train
+/// included: every command that runs or exports tbeam's FE model plans it
+/// here, so none of them drops the train (the export refuses one).
 fem::FemSetup plan_fem(const ResolvedCase& rc, const fem::FemOptions& options);
 
 /// The declared keys of the modules' sections ([fem], [compare]), in the
