@@ -353,6 +353,12 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
     const auto fail = run("verify cases/uic60_paper.toml" + bogie + " --set fem.defect=" + defect);
     EXPECT_EQ(fail.code, 1) << defect << fail.out << fail.err;
   }
+  // the bundled trains, each with its FE input alone altered
+  for (const char* c : {"uic60_bogie.toml --set fem.defect=train_phase_sign",
+                        "uic60_car_soft.toml --set fem.defect=train_load_dropped"}) {
+    const auto fail = run(std::string("verify cases/") + c);
+    EXPECT_EQ(fail.code, 1) << c << fail.out << fail.err;
+  }
   const auto nothing = run("verify cases/uic60_paper.toml --set fem.defect=train_load_dropped");
   EXPECT_EQ(nothing.code, 2);
   EXPECT_NE(nothing.err.find("fem.defect"), std::string::npos) << nothing.err;
