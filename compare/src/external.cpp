@@ -62,7 +62,8 @@ template <class InWindow, class Sample>
 SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
                                const std::vector<double>& x1, const PeriodFit<4>& fit,
                                const Series& s, const std::array<double, kQuantities>& scale,
-                               const InWindow& in_window, const Sample& sample, double exclude) {
+                               const InWindow& in_window, const Sample& sample, double exclude,
+                               const std::vector<double>& loads) {
   SteadyEvidence e;
   std::vector<std::array<double, 4>> offsets(x1.size());  // one 3 × 3 solve per point
   for (std::size_t j = 0; j < x1.size(); ++j) {
@@ -75,7 +76,7 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
     if (!in_window(t)) continue;
     const std::complex<double> phase = std::polar(1.0, L.omega * t);
     for (std::size_t j = 0; j < x1.size(); ++j) {
-      if (std::abs(x1[j]) < exclude) continue;
+      if (near_a_load(x1[j], loads, exclude)) continue;
       double q[4];
       sample(k, j, q);
       const auto& a = offsets[j];
@@ -96,14 +97,15 @@ SteadyEvidence steady_evidence(const ExternalHistory& h, const MovingLoad& L,
 /// when a half holds fewer than kMinHalfSamples samples.
 std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const PeriodFit<4>& second,
                                            const std::array<double, kQuantities>& scale,
-                                           const std::vector<double>& x1, double exclude) {
+                                           const std::vector<double>& x1, double exclude,
+                                           const std::vector<double>& loads) {
   std::array<double, kQuantities> drift = {0, 0, 0, 0};
   if (first.samples() < kMinHalfSamples || second.samples() < kMinHalfSamples) {
     drift.fill(std::numeric_limits<double>::quiet_NaN());  // not measured: never a pass
     return drift;
   }
   for (std::size_t j = 0; j < x1.size(); ++j) {
-    if (std::abs(x1[j]) < exclude) continue;
+    if (near_a_load(x1[j], loads, exclude)) continue;
     const auto a = first.result(j), b = second.result(j);
     for (int k = 0; k < kQuantities; ++k) drift[k] = std::max(drift[k], std::abs(a[k] - b[k]));
   }
@@ -115,7 +117,7 @@ std::array<double, kQuantities> half_drift(const PeriodFit<4>& first, const Peri
 
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
                             const std::vector<double>& x1, int periods, SteadyEvidence* evidence,
-                            double exclude) {
+                            double exclude, const std::vector<double>& loads) {
   const double t_last = h.times.back();
   const double t_first = L.omega > 0 ? t_last - periods * 2 * M_PI / L.omega : h.times.front();
   const double t_half = 0.5 * (t_first + t_last);
@@ -155,10 +157,11 @@ Series extract_steady_state(const ExternalHistory& h, const MovingLoad& L,
     for (int c = 0; c < kQuantities; ++c) s.q[c][j] = r[c];
   }
   s.present = {true, h.has_theta, h.has_M, h.has_V};
+  s.loads = loads;
   if (evidence) {
     const auto scale = amplitudes(s);
-    *evidence = steady_evidence(h, L, x1, fit, s, scale, in_window, sample, exclude);
-    evidence->drift = half_drift(first, second, scale, x1, exclude);
+    *evidence = steady_evidence(h, L, x1, fit, s, scale, in_window, sample, exclude, loads);
+    evidence->drift = half_drift(first, second, scale, x1, exclude, loads);
     const auto in = std::find_if(h.times.begin(), h.times.end(), in_window);
     if (in != h.times.end()) evidence->window_start = *in;
   }

@@ -319,9 +319,9 @@ TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
 // A train (docs/theory.md, "Load trains"): the closed form's commands take
 // it, with the train amplification in the summary, and so does verify with
 // tbeam's FE model, which passes a phased, unequal bogie and fails the same
-// bogie run with its phases negated or its last load dropped; the export, the
-// studies and another code's results refuse it naming load.offsets (exit 2),
-// writing nothing.
+// bogie run with its phases negated or its last load dropped, and verify of a
+// history file of such runs; the export and the studies refuse it naming
+// load.offsets (exit 2), writing nothing.
 TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const std::string train = " --set 'load.offsets=[1.25, -1.25]'";
   const auto r = run("response cases/uic60_paper.toml --x1 -2:2:0.5" + train);
@@ -334,10 +334,9 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const fs::path dir = fs::temp_directory_path() / "tbeam_cli_train_refused";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const std::string& cmd : std::vector<std::string>{
-           "export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
-           "converge cases/uic60_paper.toml --h 0.2,0.1,0.05",
-           "verify cases/uic60_paper.toml --fe-results " + (dir / "none.csv").string()}) {
+  for (const std::string& cmd :
+       std::vector<std::string>{"export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
+                                "converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
     SCOPED_TRACE(cmd);
     const auto e = run(cmd + train);
     EXPECT_EQ(e.code, 2);
@@ -359,6 +358,18 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
     const auto fail = run(std::string("verify cases/") + c);
     EXPECT_EQ(fail.code, 1) << c << fail.out << fail.err;
   }
+  // another code's results of a train: tbeam's own exported histories
+  fs::create_directories(dir);
+  for (const auto& [defect, code] : {std::pair{"none", 0}, std::pair{"train_load_dropped", 1}}) {
+    const std::string h = (dir / (std::string(defect) + ".csv")).string();
+    const auto fem =
+        run("fem cases/uic60_bogie.toml --set fem.integrator=newmark --set fem.defect=" +
+            std::string(defect) + " --export-history " + h + " --csv /dev/null");
+    ASSERT_EQ(fem.code, 0) << fem.err;
+    const auto judged = run("verify cases/uic60_bogie.toml --fe-results " + h);
+    EXPECT_EQ(judged.code, code) << defect << judged.out << judged.err;
+  }
+  fs::remove_all(dir);
   const auto nothing = run("verify cases/uic60_paper.toml --set fem.defect=train_load_dropped");
   EXPECT_EQ(nothing.code, 2);
   EXPECT_NE(nothing.err.find("fem.defect"), std::string::npos) << nothing.err;

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import tbeam
-from conftest import case_path, cli_csv
+from conftest import case_path, cli, cli_csv, read_history
 
 
 def complex_column(cols, name):
@@ -107,10 +107,16 @@ def test_a_trains_response_is_the_clis_to_the_bit(method):
     assert max(abs(r["Phi"] - single["Phi"])) > 0.1 * max(abs(single["Phi"]))
 
 
-def test_a_train_is_judged_with_tbeams_run_and_refused_for_another_codes():
-    case = tbeam.load_case(case_path("uic60_paper"), set={"load.offsets": [0.0, -2.5]})
+def test_a_train_is_judged_with_tbeams_run_and_on_another_codes_arrays(tmp_path):
+    case = tbeam.load_case(case_path("uic60_bogie"))
     assert tbeam.verify(case).passed
-    history = tbeam.History(t=[0.0, 1.0], x=[0.0, 1.0], w=[0.0, 0.0], x_start=0.0)
-    with pytest.raises(tbeam.InputError) as e:
-        tbeam.verify(case, history=history)
-    assert e.value.key == "load.offsets"
+    history = tmp_path / "bogie.csv"
+    cli("fem", case_path("uic60_bogie"), "--set", "fem.integrator=newmark",
+        "--export-history", str(history), "--csv", "/dev/null")
+    x_start, cols = read_history(str(history))
+    arrays = tbeam.History(t=cols["t"], x=cols["x"], w=cols["w"], theta=cols["theta"],
+                           x_start=x_start)
+    assert tbeam.verify(case, history=arrays).passed
+    perturbed = tbeam.History(t=cols["t"], x=cols["x"], w=np.array(cols["w"]) * 1.03,
+                              theta=cols["theta"], x_start=x_start)
+    assert tbeam.verify(case, history=perturbed).verdict == "fail"

@@ -28,9 +28,9 @@ A list key (`load.offsets`, `load.scales`, `load.phases`: a train of loads,
 [theory.md](theory.md), "Load trains") takes a TOML array of numbers, in the
 file `offsets = [0, -2.5]` and on the command line `--set 'load.offsets=[0,
 -2.5]'`; it is echoed as given. A train is taken by the closed form
-(`response`, `summary`), tbeam's FE model and the gate on it (`fem`,
-`verify`, sweeps); the studies, the CalculiX export and another code's
-results (`--fe-results`) refuse it, naming `load.offsets`, until they model it.
+(`response`, `summary`), tbeam's FE model and the gate (`fem`, `verify`
+with tbeam's run or another code's results, sweeps); the studies and the
+CalculiX export refuse it, naming `load.offsets`, until they model it.
 )";
 
 const char* kFooter = R"(

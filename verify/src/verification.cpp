@@ -226,12 +226,15 @@ void judge_external(const ResolvedCase& rc, const fem::FemOptions& o, const std:
   check_periods_held(h, rc.load, periods);
   const double spacing = node_spacing(h, o.dx1);
   compare::SteadyEvidence evidence;
+  std::vector<double> loads;
+  for (const TrainLoad& l : rc.train.members()) loads.push_back(l.offset);
   const auto s = compare::extract_steady_state(h, rc.load, x1, periods, &evidence,
-                                               r.gate.exclude_elements * spacing);
+                                               r.gate.exclude_elements * spacing, loads);
   r.fem = external_json(h, fe_results, spacing, about, evidence, s.present);
   r.source = fmt::format("external results {} ({} times, {} nodes)", fe_results, h.times.size(),
                          h.x.back().size());
-  r.v = compare::verify(rc.c.model, rc.load, s, spacing, r.gate, rc.formulation, &evidence);
+  r.v =
+      compare::verify(rc.c.model, rc.load, rc.train, s, spacing, r.gate, rc.formulation, &evidence);
   for (auto& hint : sign_hints(r.v, r.gate)) r.warnings.push_back(std::move(hint));
   if (r.v.gate.verdict != compare::Verdict::cannot_judge)
     r.fem["model_form"] = kappa_fit(rc, r.v, r.gate.tol[0]);
@@ -345,7 +348,7 @@ double steady_tol_for(const compare::GateOptions& g) {
 VerifyRun run_verify(const ResolvedCase& rc, const VerifyRequest& request) {
   const std::string fe_results = results_name(request);
   const bool external = request.fe_history.has_value() || !fe_results.empty();
-  if (external) require_single_load(rc, "the gate of another code's results");
+
   VerifyRun r;
   r.gate = gate_options(rc.c);
   r.non_default = changed_settings(rc, external);

@@ -62,10 +62,12 @@ inline constexpr unsigned kMinHalfSamples = 4;
 
 /// Moving-frame Φ (and Ψ, M, V where the file has them) on `x1`; the others
 /// are marked absent.
-/// The evidence leaves out |x1| < `exclude` (the gate's away window), where the
+/// The evidence leaves out the points within `exclude` of each of `loads`
+/// (the gate's away window; one load: |x1| < exclude), where the
 /// node-crossing ripple of any C⁰ element concentrates.
 Series extract_steady_state(const ExternalHistory& h, const MovingLoad& load,
                             const std::vector<double>& x1, int periods,
-                            SteadyEvidence* evidence = nullptr, double exclude = 0.0);
+                            SteadyEvidence* evidence = nullptr, double exclude = 0.0,
+                            const std::vector<double>& loads = {0.0});
 
 }  // namespace tbeam::compare
