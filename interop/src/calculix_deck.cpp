@@ -147,33 +147,65 @@ double snapped_share(const BeamLayout& b, double d) {
 /// Per loaded node: its hat function at x_L(t) × cos ωt × r(t) at every
 /// increment, zero just outside (ccx interpolates linearly and holds the ends);
 /// under a snapping fem.defect 1 while the load is at the node (snapped_share).
-/// Returns the loaded nodes (0-based).
+/// A train (core/train.hpp): the sum over its loads of each one's hat function
+/// at x_L(t) + o_i × s_i cos(ωt + φ_i) r(t), written where any load is on
+/// the node's two elements, zero between. Returns the loaded nodes (0-based).
 std::vector<int> write_amplitudes(std::ostream& out, const MovingLoad& L, const FemSetup& s, int n,
                                   long steps, fem::Defect defect) {
   const BeamLayout& b = s.layout;
+  const std::vector<TrainLoad> loads =
+      b.train.empty() ? std::vector<TrainLoad>{TrainLoad{}} : b.train;
   // fem.defect = "load_one_step_late": each increment the load of the one before.
   const long lag = defect == fem::Defect::load_one_step_late ? 1 : 0;
   std::vector<int> loaded;
   for (int i = 0; i < n; ++i) {
     const double xi = i * b.h;
-    const double k_first =
-        std::ceil((xi - b.h - b.x_start) / (L.v * s.dt) + 1e-9) + static_cast<double>(lag);
-    const double k_last =
-        std::floor((xi + b.h - b.x_start) / (L.v * s.dt) - 1e-9) + static_cast<double>(lag);
-    const long k0 = std::max(0L, static_cast<long>(k_first));
-    const long k1 = std::min(steps, static_cast<long>(k_last));
-    if (k1 < k0) continue;
+    // the increments at which each load is on the node's elements, merged
+    std::vector<std::pair<long, long>> spans;
+    for (const TrainLoad& l : loads) {
+      const double x0 = b.x_start + l.offset;
+      const double k_first =
+          std::ceil((xi - b.h - x0) / (L.v * s.dt) + 1e-9) + static_cast<double>(lag);
+      const double k_last =
+          std::floor((xi + b.h - x0) / (L.v * s.dt) - 1e-9) + static_cast<double>(lag);
+      const long k0 = std::max(0L, static_cast<long>(k_first));
+      const long k1 = std::min(steps, static_cast<long>(k_last));
+      if (k1 >= k0) spans.emplace_back(k0, k1);
+    }
+    if (spans.empty()) continue;
+    std::sort(spans.begin(), spans.end());
+    std::vector<std::pair<long, long>> merged;
+    for (const auto& sp : spans)  // within two increments: one span (no repeated time)
+      if (!merged.empty() && sp.first <= merged.back().second + 2)
+        merged.back().second = std::max(merged.back().second, sp.second);
+      else
+        merged.push_back(sp);
     loaded.push_back(i);
     fmt::print(out, "*AMPLITUDE, NAME=A{}, TIME=TOTAL TIME\n", i + 1);
-    if (k0 > 0) fmt::print(out, "{}, 0.\n", num(static_cast<double>(k0 - 1) * s.dt));
-    for (long k = k0; k <= k1; ++k) {
-      const double t = static_cast<double>(k) * s.dt;
-      const double tl = static_cast<double>(k - lag) * s.dt;  // the load's time
-      const double d = b.x_start + L.v * tl - xi;             // the load's distance past the node
-      const double hat = snapped_share(b, d);
-      fmt::print(out, "{}, {}\n", num(t), num(hat * std::cos(L.omega * tl) * ramp_factor(b, tl)));
+    for (const auto& [k0, k1] : merged) {
+      if (k0 > 0) fmt::print(out, "{}, 0.\n", num(static_cast<double>(k0 - 1) * s.dt));
+      for (long k = k0; k <= k1; ++k) {
+        const double t = static_cast<double>(k) * s.dt;
+        const double tl = static_cast<double>(k - lag) * s.dt;  // the load's time
+        double a = 0.0;
+        bool first = true;  // the single load's value exactly as it always was (no 0 + x)
+        for (const TrainLoad& l : loads) {
+          const double d =
+              b.x_start + l.offset + L.v * tl - xi;  // the load's distance past the node
+          const double hat = snapped_share(b, d);
+          if (hat == 0.0 && !(first && loads.size() == 1)) continue;
+          // the single load's factor as before; a train's s_i cos(ωt + φ_i)
+          const double q =
+              l.scale == 1.0 && l.phase == 0.0
+                  ? hat * std::cos(L.omega * tl) * ramp_factor(b, tl)
+                  : hat * l.scale * std::cos(L.omega * tl + l.phase) * ramp_factor(b, tl);
+          a = first ? q : a + q;
+          first = false;
+        }
+        fmt::print(out, "{}, {}\n", num(t), num(a));
+      }
+      fmt::print(out, "{}, 0.\n", num(static_cast<double>(k1 + 1) * s.dt));
     }
-    fmt::print(out, "{}, 0.\n", num(static_cast<double>(k1 + 1) * s.dt));
   }
   return loaded;
 }
@@ -275,7 +307,12 @@ FemOptions calculix_options(const Model& md, const MovingLoad& L, FemOptions o) 
                                  o.element_order));
   o.element_order = 1;
   if (o.samples_per_period != 0) return o;
-  const FemSetup first = fem::plan(md, L, o);
+  // The element size (not the train's, which the single-load probe cannot hold).
+  FemOptions probe = o;
+  if (probe.defect == fem::Defect::train_phase_sign ||
+      probe.defect == fem::Defect::train_load_dropped)
+    probe.defect = fem::Defect::none;
+  const FemSetup first = fem::plan(md, L, probe);
   const double h = first.layout.h;
   if (L.omega > 0) {
     const double T = 2 * M_PI / L.omega;

@@ -25,6 +25,12 @@ add_test(NAME calculix_external COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculi
          $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(calculix_external PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77
                                                   PROCESSORS 2)
+# A train in CalculiX: a bogie's deck passes, with an axle dropped it fails
+# (~25 s); label `external`, in the default run; skipped (77) without ccx.
+add_test(NAME calculix_train COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calculix_train.sh
+         $<TARGET_FILE:tbeam> WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(calculix_train PROPERTIES LABELS external TIMEOUT 600 SKIP_RETURN_CODE 77
+                                              PROCESSORS 2)
 # ccx's B31: a k' = 1 Timoshenko beam, and the section-force signs the export
 # uses (a static cantilever, ~1 s); label `external`, skipped (77) without ccx.
 add_test(NAME calculix_b31 COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calculix_b31.py)

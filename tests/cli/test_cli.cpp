@@ -320,8 +320,9 @@ TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
 // it, with the train amplification in the summary, and so does verify with
 // tbeam's FE model, which passes a phased, unequal bogie and fails the same
 // bogie run with its phases negated or its last load dropped, and verify of a
-// history file of such runs; the export and the studies refuse it naming
-// load.offsets (exit 2), writing nothing.
+// history file of such runs (the CalculiX deck's own test is
+// calculix_train.sh); the convergence studies refuse it naming load.offsets
+// (exit 2), writing nothing.
 TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const std::string train = " --set 'load.offsets=[1.25, -1.25]'";
   const auto r = run("response cases/uic60_paper.toml --x1 -2:2:0.5" + train);
@@ -335,8 +336,7 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const std::string& cmd :
-       std::vector<std::string>{"export calculix cases/uic60_paper.toml " + (dir / "deck").string(),
-                                "converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
+       std::vector<std::string>{"converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
     SCOPED_TRACE(cmd);
     const auto e = run(cmd + train);
     EXPECT_EQ(e.code, 2);

@@ -74,7 +74,6 @@ std::vector<std::string> calculix_export_files(const std::string& dir, const std
 
 fem::FemSetup plan_calculix(const ResolvedCase& rc, const fem::FemOptions& options) {
   const fem::FemOptions o = interop::calculix_options(rc.c.model, rc.load, options);
-  require_single_load(rc, "the CalculiX export");
   const fem::FemSetup s = plan_fem(rc, o);
   interop::check_calculix_deck(rc.c.model, rc.load, s, o);
   return s;
