@@ -120,3 +120,22 @@ def test_a_train_is_judged_with_tbeams_run_and_on_another_codes_arrays(tmp_path)
     perturbed = tbeam.History(t=cols["t"], x=cols["x"], w=np.array(cols["w"]) * 1.03,
                               theta=cols["theta"], x_start=x_start)
     assert tbeam.verify(case, history=perturbed).verdict == "fail"
+
+
+def test_the_train_figure_is_drawn_from_two_responses(tmp_path):
+    import subprocess, sys
+    from conftest import SOURCE
+    train, one = tmp_path / "train.csv", tmp_path / "one.csv"
+    cli("response", case_path("uic60_bogie"), "--x1", "-10:5:0.1", "--csv", str(train))
+    cli("response", case_path("uic60_bogie"), "--x1", "-10:5:0.1", "--set", "load.offsets=[0]",
+        "--csv", str(one))
+    script = str(SOURCE / "plots" / "train_response.py")
+    p = subprocess.run([sys.executable, script, str(train), str(one), str(tmp_path), "f.png",
+                        "--loads", "0,-2.5"], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert (tmp_path / "f.png").stat().st_size > 0
+    other = tmp_path / "other.csv"
+    cli("response", case_path("uic60_bogie"), "--x1", "-9:5:0.1", "--csv", str(other))
+    p = subprocess.run([sys.executable, script, str(train), str(other), str(tmp_path), "g.png"],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode != 0 and "same x1" in p.stderr
