@@ -321,8 +321,8 @@ TEST(Cli, FiguresWriteEveryCsvOfFigs5To12) {
 // tbeam's FE model, which passes a phased, unequal bogie and fails the same
 // bogie run with its phases negated or its last load dropped, and verify of a
 // history file of such runs (the CalculiX deck's own test is
-// calculix_train.sh); the convergence studies refuse it naming load.offsets
-// (exit 2), writing nothing.
+// calculix_train.sh), and a convergence study; the paper's figures (of one
+// load) refuse it naming load.offsets (exit 2), writing nothing.
 TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const std::string train = " --set 'load.offsets=[1.25, -1.25]'";
   const auto r = run("response cases/uic60_paper.toml --x1 -2:2:0.5" + train);
@@ -335,15 +335,13 @@ TEST(Cli, TrainsAreTakenByTheClosedFormAndRefusedElsewhere) {
   const fs::path dir = fs::temp_directory_path() / "tbeam_cli_train_refused";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  for (const std::string& cmd :
-       std::vector<std::string>{"converge cases/uic60_paper.toml --h 0.2,0.1,0.05"}) {
-    SCOPED_TRACE(cmd);
-    const auto e = run(cmd + train);
-    EXPECT_EQ(e.code, 2);
-    EXPECT_NE(e.err.find("load.offsets"), std::string::npos) << e.err;
-  }
+  const auto figures = run("figures cases/uic60_paper.toml --out " + dir.string() + train);
+  EXPECT_EQ(figures.code, 2);
+  EXPECT_NE(figures.err.find("load.offsets"), std::string::npos) << figures.err;
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
+  const auto study = run("converge cases/uic60_bogie.toml --h 0.3,0.15,0.075");
+  EXPECT_EQ(study.code, 0) << study.out << study.err;
   const std::string bogie = train + " --set 'load.scales=[1, 0.8]' --set 'load.phases=[0, 0.8]'";
   const auto pass = run("verify cases/uic60_paper.toml" + bogie);
   EXPECT_EQ(pass.code, 0) << pass.out << pass.err;

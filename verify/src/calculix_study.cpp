@@ -62,7 +62,6 @@ std::vector<std::string> calculix_study_files(const std::string& dir_given, cons
 CalculixStudyExport export_calculix_study(const ResolvedCase& rc, const std::string& dir_given,
                                           const std::string& name, bool section_forces,
                                           const StudyValues& values) {
-  require_single_load(rc, "the CalculiX export");
   const std::string dir = without_trailing_slash(dir_given);
   if (values.param == StudyParameter::rtol)
     throw InputError("--rtol", "a deck family is in --h or --dt (ccx runs fixed increments)");

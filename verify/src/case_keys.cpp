@@ -29,8 +29,8 @@ A list key (`load.offsets`, `load.scales`, `load.phases`: a train of loads,
 file `offsets = [0, -2.5]` and on the command line `--set 'load.offsets=[0,
 -2.5]'`; it is echoed as given. A train is taken by the closed form
 (`response`, `summary`), tbeam's FE model and the gate (`fem`, `verify`
-with tbeam's run or another code's results, sweeps) and the CalculiX export;
-the convergence studies refuse it, naming `load.offsets`.
+with tbeam's run or another code's results, sweeps, convergence studies) and
+the CalculiX export; the paper's figures, of one load, refuse it.
 )";
 
 const char* kFooter = R"(

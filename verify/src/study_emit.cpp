@@ -127,7 +127,6 @@ std::vector<std::string> emitted_study_files(std::size_t runs) {
 }
 
 EmittedStudy emit_study(const ResolvedCase& rc, const StudyValues& s, const std::string& emit_dir) {
-  require_single_load(rc, "a convergence study");
   // jobs.txt is one command a line: a line break in the path would split one
   // (and run its second half as a command of its own).
   if (emit_dir.find_first_of("\n\r") != std::string::npos)

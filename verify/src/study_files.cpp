@@ -114,7 +114,6 @@ std::vector<std::string> study_file_inputs(const StudyFiles& s) {
 }
 
 std::vector<StudyRow> judge_study_files(const ResolvedCase& rc, const StudyFiles& s) {
-  require_single_load(rc, "a convergence study");
   std::vector<StudyRow> rows;
   std::vector<double> values;
   for (std::size_t i = 0; i < s.files.size(); ++i) {

@@ -121,7 +121,6 @@ void check_effective_steps(const ResolvedCase& rc, const StudyValues& s) {
 
 std::vector<StudyRow> run_study(const ResolvedCase& rc, const StudyValues& s, int jobs,
                                 const StudyWarnings& on_warnings) {
-  require_single_load(rc, "a convergence study");
   const fem::FemOptions base = fem_options(rc.c);
   std::vector<StudyRow> rows(s.values.size());
   const std::size_t per_batch = static_cast<std::size_t>(std::max(1, jobs));
