@@ -122,6 +122,8 @@ class Plan:
         self.v, self.omega = load["v"], load["omega"]
         if self.v <= 0:
             raise ValueError("load.v: this code runs a load moving rightward, v > 0")
+        if case.train:
+            raise ValueError("load.offsets: this code runs one load, not a train")
         x1_min, x1_max = case.window
         omega0 = math.sqrt(d["ks"] / d["m"])  # spring-mass frequency [rad/s]
         decay_rate = d["cd"] / (2 * d["m"])  # = xi omega_0 [1/s]

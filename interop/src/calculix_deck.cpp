@@ -406,9 +406,10 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& case_model,
 }
 
 CalculixRunInfo calculix_run_info(const FemSetup& s, const Model& md, const MovingLoad& L,
-                                  const CalculixDeckInfo& deck, bool section_forces) {
+                                  const CalculixDeckInfo& deck, bool section_forces,
+                                  const LoadTrain& train) {
   CalculixRunInfo info;
-  info.case_values = case_fingerprint(md, L);
+  info.case_values = case_fingerprint(md, L, train);  // the case's train, not a defect's
   info.x_start = s.layout.x_start;
   info.dt = s.dt;
   info.h = s.layout.h;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <vector>
 
 #include "calculix_text.hpp"
@@ -44,9 +45,10 @@ std::vector<std::string> field_names() {
 std::map<std::string, double> case_values(const nlohmann::json& c, const std::string& path) {
   if (!c.is_object()) throw bad(path, fmt::format("\"{}\" must be an object", kCaseValues));
   const auto known = case_fingerprint(Model{}, MovingLoad{});
+  static const std::regex train_key(R"(load\.(offsets|scales|phases)\[[0-9]{1,2}\])");
   std::map<std::string, double> out;
   for (const auto& item : c.items()) {
-    if (!known.count(item.key()))
+    if (!known.count(item.key()) && !std::regex_match(item.key(), train_key))
       throw bad(path, fmt::format("\"{}\": unknown key \"{}\"", kCaseValues, item.key()));
     if (!item.value().is_number() || !std::isfinite(item.value().get<double>()))
       throw bad(path,
@@ -115,9 +117,24 @@ std::map<std::string, double> case_fingerprint(const Model& md, const MovingLoad
           {keys::kLoadV, L.v},          {keys::kLoadOmega, L.omega}};
 }
 
+std::map<std::string, double> case_fingerprint(const Model& md, const MovingLoad& L,
+                                               const LoadTrain& train) {
+  auto out = case_fingerprint(md, L);
+  for (std::size_t i = 0; i < train.loads.size(); ++i) {
+    out[fmt::format("load.offsets[{}]", i)] = train.loads[i].offset;
+    out[fmt::format("load.scales[{}]", i)] = train.loads[i].scale;
+    out[fmt::format("load.phases[{}]", i)] = train.loads[i].phase;
+  }
+  return out;
+}
+
 std::string fingerprint_difference(const std::map<std::string, double>& recorded,
                                    const std::map<std::string, double>& judged) {
   if (recorded.empty()) return {};  // run information written without it (by hand)
+  // a train recorded and not judged (or a longer one): another case's results
+  for (const auto& [key, value] : recorded)
+    if (!judged.count(key))
+      return fmt::format("{} = {} there, not in the case judged (another train)", key, value);
   for (const auto& [key, value] : judged) {
     const auto it = recorded.find(key);
     if (it == recorded.end()) return fmt::format("{} is not recorded", key);

@@ -4,7 +4,8 @@
 # the sum over the axles), ccx, `tbeam verify` of the bogie case: exit 0; the
 # same deck with its last axle left out (fem.defect = "train_load_dropped")
 # judged against the bogie: exit 1; the bogie's deck judged against the single
-# load: exit 1. ~20 s of ccx each, side by side. Skipped (77) without ccx.
+# load: refused as another case's results (its run information records the
+# train), exit 2. ~20 s of ccx each, side by side. Skipped (77) without ccx.
 set -euo pipefail
 tbeam="$1"
 src="$(cd "$(dirname "$0")" && pwd)"
@@ -33,5 +34,6 @@ verify "$work/bogie" 0 "${train[@]}"
 grep -q "away = beyond each of the 2 loads" "$work/bogie/verify.log" ||
   { echo "FAIL: the away window is not around both loads"; exit 1; }
 verify "$work/dropped" 1 "${train[@]}"
-verify "$work/bogie" 1  # the bogie's results against one load
-echo "calculix_train: the bogie's deck passes, with an axle dropped it fails, against one load it fails"
+verify "$work/bogie" 2  # the bogie's results against one load: another case's, refused
+grep -q "another train" "$work/bogie/verify.log" || { cat "$work/bogie/verify.log"; echo "FAIL: not refused as another train"; exit 1; }
+echo "calculix_train: the bogie's deck passes, with an axle dropped it fails, against one load it is refused"

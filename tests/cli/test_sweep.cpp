@@ -181,6 +181,22 @@ TEST(Sweep, ListKeysTakeSemicolonSeparatedNumbers) {
   EXPECT_NE(bad.out.find("refused: load.scales"), std::string::npos) << bad.out << bad.err;
 }
 
+// A point whose FE run ends with no result (here not shown steady by its end
+// within fem.work_limit: 0.35 of the 8.0e7 DOF-steps the travel rule plans
+// from rest, fem.md "Stop on evidence") is collected as cannot judge with its
+// reason, never as not run or a pass.
+TEST(Sweep, APointWithNoFeResultIsCannotJudge) {
+  const auto d = scratch_dir();
+  const auto r =
+      run("sweep cases/uic60_paper.toml --set load.v=300 --set load.omega=0 --set "
+          "foundation.xi=0.02 --set fem.start=rest --set fem.x1_min=-5 --set fem.x1_max=5 --set "
+          "fem.work_limit=2.8e7 --grid load.F0=-1e4 --out " +
+          (d / "cj").string());
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  EXPECT_NE(r.out.find("1 cannot_judge"), std::string::npos) << r.out;
+  EXPECT_NE(read(d / "cj" / "results.csv").find("not steady on evidence"), std::string::npos);
+}
+
 TEST(Sweep, FemOnlyFailingPointsAndStaleResults) {
   const auto d = scratch_dir();
   const auto fem =

@@ -98,7 +98,7 @@ CalculixExport export_calculix(const ResolvedCase& rc, const std::string& dir,
     e.deck = interop::write_calculix_deck(out, md, rc.load, s, o,
                                           fmt::format("tbeam case {}", rc.c.name), section_forces);
   });
-  const auto info = interop::calculix_run_info(s, md, rc.load, e.deck, section_forces);
+  const auto info = interop::calculix_run_info(s, md, rc.load, e.deck, section_forces, rc.train);
   write_output(e.run_info_path,
                [&](std::ostream& out) { interop::write_calculix_run_info(out, info); });
   return e;

@@ -399,10 +399,12 @@ std::vector<std::string> write_report(const ResolvedCase& rc, const VerifyRun& r
   md << "Result: **" << result_line(r) << "**. FE source: " << r.source << ".\n\n";
   md << "Reference: the " << formulation_word(r.v.reference) << " closed form; the last column is "
      << "the FE error against the other formulation.\n\n";
-  md << fmt::format(
-      "Gate: `{}` on the `{}` window (away: |x1| ≥ {:.4g} m = {} × h, h = {:.4g} m).\n\n",
-      to_string(r.gate.norm), to_string(r.gate.window), r.v.away.exclude, r.gate.exclude_elements,
-      r.v.h);
+  md << fmt::format("Gate: `{}` on the `{}` window (away: {} {:.4g} m = {} × h, h = {:.4g} m).\n\n",
+                    to_string(r.gate.norm), to_string(r.gate.window),
+                    rc.train.single()
+                        ? std::string("|x1| ≥")
+                        : fmt::format("beyond each of the {} loads by ≥", rc.train.loads.size()),
+                    r.v.away.exclude, r.gate.exclude_elements, r.v.h);
   md << "| quantity | rel_max (away) | rel_l2 (away) | rel_max (full) | phase (away) [deg] | tol | "
         "result | vs other formulation, rel_max (away) |\n";
   md << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";

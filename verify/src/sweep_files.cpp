@@ -200,11 +200,12 @@ std::string result_shape_problem(const json& out) {
     for (const auto& [q, e] : out["quantities"].items())
       if (!e.is_object()) return wrong("result.quantities." + q, "is not an object");
   }
-  if (out.contains("fem") && !out["fem"].is_object())
-    return wrong("result.fem", "is not an object");
+  // null: a run that ended with no FE result (numerical trouble, or not shown steady)
+  if (out.contains("fem") && !out["fem"].is_object() && !out["fem"].is_null())
+    return wrong("result.fem", "is not an object or null");
   if (out.contains("integrator") && !out["integrator"].is_string())
     return wrong("result.integrator", "must be a string");
-  if (out.contains("fem") && out["fem"].contains("integrator") &&
+  if (out.contains("fem") && out["fem"].is_object() && out["fem"].contains("integrator") &&
       !out["fem"]["integrator"].is_string())
     return wrong("result.fem.integrator", "must be a string");
   return "";

@@ -131,7 +131,7 @@ interop::ExternalHistory read_fe_results(const ResolvedCase& rc, const std::stri
   check_same(info.v, rc.load.v, "v", info_path);
   check_same(info.omega, rc.load.omega, "omega", info_path);
   const std::string differs = interop::fingerprint_difference(
-      info.case_values, interop::case_fingerprint(rc.c.model, rc.load));
+      info.case_values, interop::case_fingerprint(rc.c.model, rc.load, rc.train));
   if (!differs.empty())
     throw InputError("--fe-results",
                      fmt::format("{} records the case the deck was exported from: {}: the "

@@ -208,7 +208,10 @@ Sized plan_travel(const FemOptions& o, const Model& md, const MovingLoad& L, con
 
   FemSetup& s = out.s;
   s.integrator = o.integrator;
-  s.deflection_scale = deflection_scale(md, L);
+  // a train's scale: its loads' together, Σ|s_i| the single load's (linear)
+  double weight = train.single() ? 1.0 : 0.0;
+  for (const TrainLoad& l : train.loads) weight += std::abs(l.scale);
+  s.deflection_scale = train.single() ? deflection_scale(md, L) : weight * deflection_scale(md, L);
   s.samples_per_period = samples.samples_per_period;
   s.sample_dt = samples.sample_dt;
   s.dt = grid.dt;

@@ -85,6 +85,6 @@ CalculixDeckInfo write_calculix_deck(std::ostream& out, const Model& model, cons
 /// and with `section_forces` which components are M and V.
 CalculixRunInfo calculix_run_info(const fem::FemSetup& s, const Model& model,
                                   const MovingLoad& load, const CalculixDeckInfo& deck,
-                                  bool section_forces);
+                                  bool section_forces, const LoadTrain& train = {});
 
 }  // namespace tbeam::interop

@@ -32,6 +32,7 @@
 #include <string>
 
 #include "tbeam/core/model.hpp"
+#include "tbeam/core/train.hpp"
 
 namespace tbeam::interop {
 
@@ -69,6 +70,10 @@ inline constexpr std::array<CalculixRunInfoNumber, 8> kCalculixRunInfoNumbers = 
 /// The physical values that identify a case, by case key: beam.E, G, A, I,
 /// kappa, m, J, N, foundation.ks, cd, load.F0, M0, v, omega.
 std::map<std::string, double> case_fingerprint(const Model& model, const MovingLoad& load);
+/// The same with a train's loads (core/train.hpp): "load.offsets[i]",
+/// "load.scales[i]", "load.phases[i]" for each (none for the single load).
+std::map<std::string, double> case_fingerprint(const Model& model, const MovingLoad& load,
+                                               const LoadTrain& train);
 
 /// The relative difference above which a recorded physical value is another
 /// case's. The run information is written round-trip exact and the case read
