@@ -69,6 +69,7 @@ ExitCode cmd_summary(const CaseArgs& a, const std::string& out_dir, const std::s
 struct FemArgs {
   std::string x1;  ///< --x1; empty = the case's fem.x1_* keys
   std::string json, history, history_x, history_x1, export_history;
+  bool dry_run = false;  ///< --dry-run: print the plan (every choice and its reason), run nothing
 };
 int cmd_fem(const CaseArgs& a, const FemArgs& f);
 /// Before an FE run, on stderr: its warnings and one line with its size and

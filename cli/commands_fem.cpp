@@ -139,6 +139,22 @@ void write_exported_history(const ResolvedCase& rc, const fem::FemResult& r,
   });
 }
 
+/// `tbeam fem --dry-run`: the plan on stdout, readable, every note in order.
+void print_plan(const fem::FemSetup& s) {
+  const fem::BeamLayout& l = s.layout;
+  std::cout << fmt::format(
+      "beam: {:.6g} m, h = {:.6g} m, order {}, layers {:.6g} m (front {:.6g} m), coarse zone "
+      "{:.6g} m (factor {})\n",
+      l.length, l.h, l.element_order, l.absorb_length, fem::front_layer_length(l), l.coarse_length,
+      l.coarse_factor);
+  std::cout << fmt::format(
+      "time: dt = {:.6g} s, sampling from {:.6g} s to {:.6g} s every {:.6g} s; {:.0f} DOFs x "
+      "{:.6g} steps, predicted {:.3g} s to the planned end{}\n",
+      s.dt, s.t_sample, s.t_end, s.sample_dt, s.work.dofs, s.work.steps, s.work.predicted_seconds,
+      s.work_capped ? " (brought within fem.work_limit)" : "");
+  for (const auto& n : s.notes) std::cout << "  " << n << '\n';
+}
+
 }  // namespace
 
 void announce_plan(const fem::FemSetup& s) {
@@ -170,6 +186,10 @@ int cmd_fem(const CaseArgs& a, const FemArgs& f) {
   const fem::FemSetup s = blaming_x1(f, [&] { return verify::plan_fem(rc, o); });
   check_history_points(rc, o, s);
   announce_plan(s);  // before the run, not after it
+  if (f.dry_run) {
+    print_plan(s);
+    return 0;
+  }
   const fem::FemResult r = fem::run_moving_load(rc.c.model, rc.load, o, s,
                                                 progress_wanted() ? &terminal_progress() : nullptr);
   CsvTable t({"x1", "Phi_re", "Phi_im", "Psi_re", "Psi_im", "M_re", "M_im", "V_re", "V_im"});

@@ -136,6 +136,9 @@ void add_fem_commands(CLI::App& app, Args& g, Commands& cmds) {
   femc->add_option("--export-history", g.fem.export_history,
                    "write nodal (t, x, w, theta) over the sampling window in the format `verify "
                    "--fe-results` reads");
+  femc->add_flag("--dry-run", g.fem.dry_run,
+                 "print the plan (layout, every automatic choice and its reason, predicted FE "
+                 "time) and run nothing");
   cmds.emplace_back(femc, [&g] { return status(cmd_fem(g.c, g.fem)); });
 
   auto* verify = app.add_subcommand(

@@ -18,7 +18,9 @@ SteadyMonitor::SteadyMonitor(const FemSetup& s, const std::vector<double>& x1, d
       samples_(s.sample_dt > 0 ? static_cast<int>(std::lround(s.checks.window / s.sample_dt)) : 1),
       fit_(points_.size(), omega),
       fitted_(s.checks.starts.size()),
-      changes_(s.checks.starts.size(), {kNaN, kNaN, kNaN, kNaN}) {
+      changes_(s.checks.starts.size(),
+               std::vector<std::array<double, 4>>(
+                   static_cast<std::size_t>(std::max(s.checks.lag, 1)), {kNaN, kNaN, kNaN, kNaN})) {
   stop_.bound.fill(std::numeric_limits<double>::quiet_NaN());
   stop_.window_start = s.t_sample;
   for (std::size_t j : points_)
@@ -99,32 +101,62 @@ double relative_change(const std::vector<std::array<std::complex<double>, 4>>& a
   return diff > 0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
+/// The largest ratio of a change over the change one lag before that the
+/// bound takes over a lag of `dt`: kMaxObservedLagDecay per lag
+/// ln(1/kSteadyLagDecay)/σ, i.e. the decay rate that stands for, over dt.
+double observed_decay_cap(double sigma, double dt) {
+  return std::pow(kMaxObservedLagDecay, sigma * dt / std::log(1.0 / kSteadyLagDecay));
+}
+
 }  // namespace
 
 void SteadyMonitor::judge(int k) {
-  const int m = k - s_.checks.lag;
-  if (m < 0) return;
-  const auto& a = fitted_[static_cast<std::size_t>(k)];
-  const auto& b = fitted_[static_cast<std::size_t>(m)];
-  if (b.empty() || a.size() != b.size()) return;  // (every check is fitted; never judged without)
   const auto& starts = s_.checks.starts;
-  const double rho = std::exp(-s_.checks.decay_rate * (starts[static_cast<std::size_t>(k)] -
-                                                       starts[static_cast<std::size_t>(m)]));
-  // The previous judgement a lag earlier shows the decay the checks see.
-  const auto& before = changes_[static_cast<std::size_t>(m)];
-  const bool seen = !std::isnan(before[0]);
-  bool steady = seen;  // the assumed decay checked once before any stop
-  auto& change = changes_[static_cast<std::size_t>(k)];
-  for (int q = 0; q < 4; ++q) {
-    const auto i = static_cast<std::size_t>(q);
-    change[i] = relative_change(a, b, q);
-    double r = rho;
-    if (seen && before[i] > 0)
-      r = std::max(rho, std::min(change[i] / before[i], kMaxObservedLagDecay));
-    const double bound = change[i] * r / (1.0 - r);
-    stop_.bound[i] = bound;
-    const double tol = s_.checks.tol * (q < 2 ? 1.0 : kForceSteadyFactor);
-    if (!(bound <= tol)) steady = false;  // NaN is never steady
+  const auto& a = fitted_[static_cast<std::size_t>(k)];
+  auto& changes = changes_[static_cast<std::size_t>(k)];
+  const double inf = std::numeric_limits<double>::infinity();
+  std::array<double, 4> best{inf, inf, inf, inf};    // the smallest bound of a seen decay
+  std::array<double, 4> any{inf, inf, inf, inf};     // the smallest of any
+  std::array<double, 4> spread{0.0, 0.0, 0.0, 0.0};  // the largest change D of any lag
+  std::array<bool, 4> finite{true, true, true, true};
+  bool judged = false;
+  // Every lag of 1 … SteadyChecks::lag checks gives a bound on a decaying
+  // transient; each holds, so the smallest does. What does not decay (a
+  // flicker from window to window, hidden at a lag that is its period) is in
+  // some lag's change D: the bound is at least the largest D.
+  for (int lag = 1; lag <= s_.checks.lag; ++lag) {
+    const int m = k - lag;
+    if (m < 0) break;
+    const auto& b = fitted_[static_cast<std::size_t>(m)];
+    if (b.empty() || a.size() != b.size()) continue;  // a check not fitted is never a partner
+    judged = true;
+    const double span = starts[static_cast<std::size_t>(k)] - starts[static_cast<std::size_t>(m)];
+    const double rho = std::exp(-s_.checks.decay_rate * span);
+    const double cap = observed_decay_cap(s_.checks.decay_rate, span);
+    // The judgement of m at the same lag shows the decay the checks see.
+    const auto& before = changes_[static_cast<std::size_t>(m)][static_cast<std::size_t>(lag - 1)];
+    const bool seen = !std::isnan(before[0]);
+    auto& change = changes[static_cast<std::size_t>(lag - 1)];
+    for (std::size_t i = 0; i < 4; ++i) {
+      change[i] = relative_change(a, b, static_cast<int>(i));
+      double r = rho;
+      if (seen && before[i] > 0) r = std::max(rho, std::min(change[i] / before[i], cap));
+      const double bound = change[i] * r / (1.0 - r);
+      if (std::isnan(bound)) finite[i] = false;  // a value not finite: never steady
+      spread[i] = std::max(spread[i], change[i]);
+      any[i] = std::min(any[i], bound);
+      if (seen) best[i] = std::min(best[i], bound);
+    }
+  }
+  if (!judged) return;
+  bool steady = true;
+  for (std::size_t i = 0; i < 4; ++i) {
+    // stated: the smallest bound of a decay seen, else the smallest of any
+    const double bound = std::max(best[i] < inf ? best[i] : any[i], spread[i]);
+    stop_.bound[i] = finite[i] ? bound : kNaN;
+    const double tol = s_.checks.tol * (i < 2 ? 1.0 : kForceSteadyFactor);
+    // no decay seen yet, or a value not finite: not steady
+    if (!finite[i] || !(best[i] < inf) || !(bound <= tol)) steady = false;
   }
   stop_.judged.push_back({starts[static_cast<std::size_t>(k)], stop_.bound[0], stop_.bound[1],
                           stop_.bound[2], stop_.bound[3]});

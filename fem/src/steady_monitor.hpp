@@ -61,8 +61,9 @@ class SteadyMonitor {
   PeriodFit<4> fit_;
   /// Each check's fitted window at the checked points.
   std::vector<std::vector<std::array<std::complex<double>, 4>>> fitted_;
-  /// Each judged check's change D against its partner (Φ, Ψ, M, V); NaN: not judged.
-  std::vector<std::array<double, 4>> changes_;
+  /// Each judged check's change D against its partner lag checks earlier, for
+  /// lag = 1 … SteadyChecks::lag (Φ, Ψ, M, V); NaN: not judged at that lag.
+  std::vector<std::vector<std::array<double, 4>>> changes_;
   SteadyStop stop_;
 };
 

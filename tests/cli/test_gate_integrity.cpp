@@ -130,7 +130,8 @@ TEST(GateIntegrity, HugeOrTinyLoadsAndFarFieldWindows) {
   const auto far = run("verify " + kConstant + " --set compare.exclude_elements=249");
   EXPECT_EQ(far.code, 3) << far.out;
   EXPECT_NE(far.err.find("far field"), std::string::npos) << far.err;
-  expect_bad_input("verify " + kConstant + " --set fem.work_limit=1e6", "fem.work_limit");
+  // (a planned end within 1e5 DOF-steps holds too few checks to judge)
+  expect_bad_input("verify " + kConstant + " --set fem.work_limit=1e5", "fem.work_limit");
   expect_bad_input("verify " + kConstant + " --set foundation.xi=1e-10", "foundation.xi");
   expect_bad_input("verify " + kConstant + " --set foundation.ks=1e-320", "foundation.ks");
   // a study of runs that cannot be judged is not a study of zeros

@@ -105,8 +105,11 @@ TEST(Sweep, GnuParallelRunsTheEmittedJobsToTheSameTable) {
 TEST(Sweep, TimedOutAndRefusedPointsAreRecordedAndTheSweepGoesOn) {
   const auto d = scratch_dir() / "s";
   // v = 2000 m/s is above the shear-wave speed: refused when planned, never run;
-  // a 0.01 s limit stops every verify run.
-  const auto r = run("sweep " + kFast + " --grid load.v=100,2000,200 --point-timeout 0.01 --out " +
+  // a 0.01 s limit stops every verify run (each runs its planned travel, ~0.2 s:
+  // a run that stops on evidence can end before the first poll of its clock).
+  const auto r = run("sweep " + kFast +
+                     " --set fem.stop=planned --grid load.v=100,2000,200 --point-timeout 0.01 "
+                     "--out " +
                      d.string());
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const auto rows = csv(read(d / "results.csv"));

@@ -136,3 +136,73 @@ TEST(SteadyMonitor, AWindowWithASampleMissingIsNotJudged) {
   }
   EXPECT_TRUE(o.stop.on_evidence);
 }
+
+namespace {
+
+/// Checks a quarter of a lag apart, each judged against the 1 … 4 before it.
+FemSetup quarter_lag_setup() {
+  FemSetup s = setup();
+  s.checks.starts.clear();
+  for (int k = 0; k < 240; ++k) s.checks.starts.push_back(1.0 + 0.25 * k);
+  s.checks.lag = 4;
+  return s;
+}
+
+}  // namespace
+
+TEST(SteadyMonitor, EveryLagsBoundHolds) {
+  // The smallest of the lags' bounds is the check's: it must still be at
+  // least what is left, for the assumed decay, a slower one and one at the
+  // slowest the observed-decay cap allows (0.9 per lag ln 2/σ: 0.152 σ).
+  for (double share : {1.0, 0.5, 0.2, std::log(1 / kMaxObservedLagDecay) / std::log(2.0)}) {
+    SCOPED_TRACE(share);
+    const double rate = share * kSigma;
+    const Outcome o =
+        feed(quarter_lag_setup(), [&](double t) { return 1.0 + transient(0.5, rate, t); });
+    ASSERT_TRUE(o.stop.on_evidence);
+    const double tk = o.stop.bound_time;
+    const double left = window_mean(0.5, rate, tk);
+    // relative to the larger |Q| of a pair, at most the earliest partner's
+    const double scale = 1.0 + window_mean(0.5, rate, tk - 1.0);
+    EXPECT_GE(o.stop.bound[0] * scale * (1 + kRound), left);
+    EXPECT_LE(o.stop.bound[0], 1e-3);
+  }
+}
+
+TEST(SteadyMonitor, ChecksAShortLagApartStopNoLaterThanALagApart) {
+  // A transient already a tenth of the tolerance at the first check (a
+  // start close to the steady state) judged on checks a lag apart and a
+  // quarter of one apart: a stop needs three checks, which the finer ones
+  // hold four times sooner.
+  const auto value = [](double t) { return 1.0 + transient(1e-4 * std::exp(kSigma), kSigma, t); };
+  const Outcome coarse = feed(setup(), value);
+  const Outcome fine = feed(quarter_lag_setup(), value);
+  ASSERT_TRUE(coarse.stop.on_evidence);
+  ASSERT_TRUE(fine.stop.on_evidence);
+  EXPECT_DOUBLE_EQ(coarse.stop.bound_time, 3.0);
+  EXPECT_DOUBLE_EQ(fine.stop.bound_time, 1.5);
+  EXPECT_GE(fine.stop.bound[0] * (1 + kRound), window_mean(1e-4 * std::exp(kSigma), kSigma, 1.5));
+}
+
+TEST(SteadyMonitor, AFlickerThatDoesNotDecayIsInTheBound) {
+  // A fit that flickers by ±δ from check to check (a ripple aliased into
+  // it) never decays, and every second check is the same: at a lag of two
+  // checks it is invisible. The bound still holds the largest change of any
+  // lag, 2δ: a flicker of a fifth of the tolerance stops with a bound of
+  // 2δ; one of the tolerance is never called steady.
+  for (double delta : {2e-4, 1e-3}) {
+    SCOPED_TRACE(delta);
+    const Outcome o = feed(quarter_lag_setup(), [&](double t) {
+      const long k = std::lround(std::floor((t - 1.0) / 0.25 + 1e-9));  // the check holding t
+      return 1.0 + (k % 2 == 0 ? delta : -delta);
+    });
+    ASSERT_FALSE(o.stop.judged.empty());
+    if (delta < 1e-3) {
+      ASSERT_TRUE(o.stop.on_evidence);
+      EXPECT_GE(o.stop.bound[0] * (1 + delta) * (1 + kRound), 2 * delta);
+    } else {
+      EXPECT_FALSE(o.stop.on_evidence);
+      EXPECT_GT(o.stop.bound[0], 1e-3);
+    }
+  }
+}

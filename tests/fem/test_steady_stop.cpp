@@ -235,9 +235,10 @@ TEST(MovingFrameStart, FiniteDifferenceWeightsAreExactForQuartics) {
 // where it ends: the first check's change is small and the run stops far
 // sooner than from rest, with the same answer. Measured at ξ = 0.02,
 // v = 300 m/s, ω = 0 (two-node element): first bound 3.3e-5 of Φ, stop at
-// 0.15 of the planned travel. The bar on the first bound,
-// kGoodStart, is the stop's own default tolerance: a start this good needs
-// no decay at all.
+// 0.15 of the planned travel. The first check is judged against the one
+// before it, a decay not yet seen: its bound is D ρ/(1 − ρ), ρ = e^{−σ Δt}
+// over their spacing Δt. The bar on its change D, kGoodStart, is the stop's
+// own default tolerance: a start this good needs no decay at all.
 TEST(MovingFrameStart, StartsNearTheSteadyStateAndStopsSooner) {
   constexpr double kGoodStart = fem::kDefaultSteadyTol;
   MovingLoad L = load(0.0);
@@ -251,10 +252,14 @@ TEST(MovingFrameStart, StartsNearTheSteadyStateAndStopsSooner) {
   ASSERT_TRUE(fast.steady.on_evidence);
   ASSERT_TRUE(rest.steady.on_evidence);
   ASSERT_FALSE(fast.steady.judged.empty());
-  EXPECT_LT(fast.steady.judged.front()[1], kGoodStart);
+  const auto& starts = fast.setup.checks.starts;
+  ASSERT_GE(starts.size(), 2u);
+  const double rho = std::exp(-fast.setup.checks.decay_rate * (starts[1] - starts[0]));
+  const double first_change = fast.steady.judged.front()[1] * (1 - rho) / rho;
+  EXPECT_LT(first_change, kGoodStart);
   EXPECT_EQ(fast.setup.layout.ramp, 0.0);
   EXPECT_LT(fast.steady.window_start, 0.5 * rest.steady.window_start);
-  ::testing::Test::RecordProperty("first_bound", sci(fast.steady.judged.front()[1]));
+  ::testing::Test::RecordProperty("first_change", sci(first_change));
   ::testing::Test::RecordProperty("travel_share",
                                   sci(fast.steady.window_start / fast.setup.t_sample));
   // Both within their bounds of the same steady state.

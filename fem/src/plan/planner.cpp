@@ -270,8 +270,9 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
     if (next.s.stop != StopRule::evidence) {
       full.cap_refused = fmt::format(
           "a planned end within it ({:.4g} s) leaves the stop on evidence too few checks to "
-          "judge (a stop needs more than two lags of ln 2/sigma = {:.4g} s)",
-          next.s.t_sample, std::log(1.0 / kSteadyLagDecay) / full.s.checks.decay_rate);
+          "judge (a stop needs three checks, each at least two fitted windows of {:.4g} s "
+          "apart)",
+          next.s.t_sample, full.s.checks.window);
       return full;
     }
     if (work_of(next) <= o.work_limit) {

@@ -186,25 +186,21 @@ std::vector<double> check_starts(double first, double last, double spacing, doub
   return starts;
 }
 
-/// The checks' times for a lag of `lag` [s]: kMinCheckSpacing windows apart,
-/// or two (and a step) where that leaves no check to judge (a short travel,
-/// whose checks cost little); the spacing chosen. `k.starts` empty: none to
-/// judge.
+/// The checks' times for a lag of `lag` [s]: kChecksPerLag per lag, at least
+/// kMinCheckSpacing windows (and a step) apart; the spacing chosen.
+/// `k.starts` empty: too few to judge (a stop needs a check judged against one
+/// that was judged itself: three checks; steady_monitor.hpp).
 double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
                        double unit, int samples) {
   const auto most = static_cast<std::size_t>(
       std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
-  double spacing = 0.0;
-  for (double windows : {kMinCheckSpacing, 2.0}) {
-    spacing = std::max({lag / kChecksPerLag, windows * k.window + dt,
-                        (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
-    k.starts = check_starts(first, last, spacing, dt, unit, most);
-    spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
-    k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
-    // a stop needs a check judged a lag after another was judged (steady_monitor.hpp)
-    if (static_cast<int>(k.starts.size()) > 2 * k.lag) return spacing;
-  }
-  k.starts.clear();
+  double spacing = std::max({lag / kChecksPerLag, kMinCheckSpacing * k.window + dt,
+                             (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
+  k.starts = check_starts(first, last, spacing, dt, unit, most);
+  spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
+  // the longest lag judged, in checks: the transient falls by kSteadyLagDecay over it
+  k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
+  if (k.starts.size() < 3) k.starts.clear();
   return spacing;
 }
 
@@ -258,14 +254,15 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
     d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
     return d;
   }
-  d.log.note(keys::kFemStop,
-             fmt::format("fem.stop = \"evidence\"{}: {} checks of the window every {:.4g} s "
-                         "from {:.4g} s, each against the one {:.4g} s before (the transient "
-                         "falls by >= {:.3g} at {:.4g} 1/s); stop when what is left is below "
-                         "fem.steady_tol = {:g}",
-                         o.stop == StopRule::automatic ? " (auto)" : "", k.starts.size(), spacing,
-                         k.starts.front(), k.lag * spacing,
-                         std::exp(k.decay_rate * k.lag * spacing), k.decay_rate, k.tol));
+  d.log.note(
+      keys::kFemStop,
+      fmt::format("fem.stop = \"evidence\"{}: {} checks of the window every {:.4g} s "
+                  "from {:.4g} s, each against the {} before it (up to {:.4g} s, over "
+                  "which the transient falls by >= {:.3g} at {:.4g} 1/s); stop when what "
+                  "is left is below fem.steady_tol = {:g}",
+                  o.stop == StopRule::automatic ? " (auto)" : "", k.starts.size(), spacing,
+                  k.starts.front(), k.lag == 1 ? std::string("one") : fmt::format("{}", k.lag),
+                  k.lag * spacing, std::exp(k.decay_rate * k.lag * spacing), k.decay_rate, k.tol));
   return d;
 }
 

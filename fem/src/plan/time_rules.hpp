@@ -75,8 +75,8 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop);
 /// whole number of steps; at most kMaxSteadyChecks, kMaxCheckOutputs samples),
 /// on the checked_points; σ = c_d/(2m)
 /// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
-/// dashpot acts on (noted). Empty when fewer than 2 lag + 1 checks fit (a stop
-/// needs two judgements a lag apart).
+/// dashpot acts on (noted). Empty when fewer than 3 checks fit (a stop needs
+/// a check judged against one that was judged itself).
 /// `offsets`: the loads' moving-frame positions (a train; {0} one load).
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,

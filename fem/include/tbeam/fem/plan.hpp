@@ -41,13 +41,14 @@ inline constexpr double kDecayLevel = 1e-4;
 inline constexpr double kBufferLevel = 1e-4;
 
 /// The stop on evidence (docs/fem.md, "Stop on evidence"): the window fitted
-/// at check k is compared with the latest one at least a lag earlier, over
-/// which the transient's envelope falls by kSteadyLagDecay or more (checks
-/// kChecksPerLag per lag, unless two fitted windows are longer); the
-/// difference D then bounds what is left by D ρ/(1 − ρ), ρ = e^{−σ Δt} (σ the
-/// transient's slowest decay rate, Δt between the two).
+/// at check k is compared with each check 1 … SteadyChecks::lag checks
+/// earlier; the difference D from one Δt earlier bounds what is left by
+/// D ρ/(1 − ρ), ρ = e^{−σ Δt} (σ the transient's slowest decay rate), and
+/// the smallest of those bounds is the check's. The longest lag is the one
+/// over which the transient's envelope falls by kSteadyLagDecay; checks are
+/// kChecksPerLag per that lag, unless two fitted windows are longer.
 inline constexpr double kSteadyLagDecay = 0.5;
-inline constexpr int kChecksPerLag = 4;
+inline constexpr int kChecksPerLag = 8;
 /// fem.steady_tol's default: below the FE's own discretisation error at its
 /// defaults (~1e-4 of max|Φ|, docs/fem.md), a hundredth of the gate's
 /// default tolerance.
@@ -61,17 +62,18 @@ inline constexpr double kForceSteadyFactor = 10.0;
 /// ripple is).
 inline constexpr double kSteadyCheckPointsPerWave = 8.0;
 inline constexpr double kSteadyCheckExclude = 3.0;
-/// Checks are at least this many fitted windows apart: the checks' own fits
-/// cost at most 1/kMinCheckSpacing of the sampling's share of the run.
-inline constexpr double kMinCheckSpacing = 4.0;
+/// Checks are at least this many fitted windows apart (and a step): a check's
+/// window and the final window after it never overlap the next check's.
+inline constexpr double kMinCheckSpacing = 2.0;
 /// At most this many checks in a run, and at most kMaxCheckOutputs samples
 /// of their windows (their spacing grows to fit).
 inline constexpr int kMaxSteadyChecks = 1000;
 inline constexpr double kMaxCheckOutputs = 2e6;
-/// The decay the bound assumes, ρ per lag, is checked against the one the
-/// checks show: check k's change over check k − lag's; the larger is used,
-/// up to this (a transient decaying at 0.15 σ, the share of the dashpot's
-/// action on the shortest wave a fine mesh carries, docs/fem.md).
+/// The decay the bound assumes, ρ over a lag, is checked against the one the
+/// checks show: check k's change over check k − lag's at the same lag; the
+/// larger is used, up to this per lag ln(1/kSteadyLagDecay)/σ, the same rate
+/// over other lags (a transient decaying at 0.15 σ, the share of the
+/// dashpot's action on the shortest wave a fine mesh carries, docs/fem.md).
 inline constexpr double kMaxObservedLagDecay = 0.9;
 
 /// A run predicted longer than this [s] is announced with a warning.
@@ -128,10 +130,10 @@ struct PlannedWork {
 /// window is the final one. Empty: the run stops at its planned end.
 struct SteadyChecks {
   std::vector<double> starts;  ///< check windows' starts t_k [s], whole steps, ascending
-  int lag = kChecksPerLag;     ///< check k is judged against check k − lag (≥ 1)
-  double decay_rate = 0.0;     ///< σ: the transient's envelope falls at least as e^{−σ t} [1/s]
-  double window = 0.0;         ///< one fitted window, samples × sample_dt [s]
-  double point_spacing = 0.0;  ///< the checked points at least this far apart [m]
+  int lag = kChecksPerLag;  ///< check k is judged against checks k − 1 … k − lag (lag ≥ 1)
+  double decay_rate = 0.0;  ///< σ: the transient's envelope falls at least as e^{−σ t} [1/s]
+  double window = 0.0;      ///< one fitted window, samples × sample_dt [s]
+  double point_spacing = 0.0;       ///< the checked points at least this far apart [m]
   std::vector<std::size_t> points;  ///< the checked window points (indices into the window)
   double tol = kDefaultSteadyTol;   ///< fem.steady_tol, resolved
 };
