@@ -40,22 +40,36 @@ std::vector<std::vector<double>> fornberg_weights(double z, const std::vector<do
 
 namespace {
 
-/// Five points: D is fourth order, D² third (fourth on a uniform spacing).
-constexpr int kStencil = 5;
+/// Points of D's stencil: five for the two-node element (D fourth order,
+/// D² third, fourth on a uniform spacing), seven for the Lagrange elements,
+/// whose stencil is on every p-th node (a spacing of one element, p node
+/// spacings; D sixth order).
+int stencil_points(int order) {
+  return order == 1 ? 5 : 7;
+}
 
-/// D and D² on the beam's DOFs: each node's w and θ from the five nearest
-/// nodes (shifted inwards at the ends).
+/// D and D² on the beam's DOFs. On a mesh of elements of p node spacings,
+/// translating by one element maps the semi-discrete beam onto itself, so in
+/// the steady state each class of node (its place r = 0 … p − 1 in its
+/// element) follows a field of its own, U_r(x − vt), which are not one field
+/// (a Lagrange element's vertex and interior nodes respond unlike): each
+/// node's w and θ are differentiated over the nearest nodes of its own class
+/// (every p-th node; shifted inwards at the ends). For p = 1 that is every node.
 void derivative_operators(const FeBeam& beam, CSparse& D, CSparse& D2) {
-  const int nodes = beam.nodes(), n = beam.dofs();
+  const int nodes = beam.nodes(), n = beam.dofs(), p = beam.order();
+  const int points = stencil_points(p);
   std::vector<Eigen::Triplet<cplx>> t1, t2;
   for (int i = 0; i < nodes; ++i) {
-    const int first = std::clamp(i - kStencil / 2, 0, std::max(0, nodes - kStencil));
+    const int r = i % p, in_class = (nodes - 1 - r) / p + 1, m = (i - r) / p;
+    const int first = std::clamp(m - points / 2, 0, std::max(0, in_class - points));
+    std::vector<int> at;
+    for (int j = first; j < std::min(first + points, in_class); ++j) at.push_back(r + p * j);
     std::vector<double> x;
-    for (int j = first; j < std::min(first + kStencil, nodes); ++j) x.push_back(beam.node_x(j));
+    for (int j : at) x.push_back(beam.node_x(j));
     const auto w = fornberg_weights(beam.node_x(i), x, 2);
     for (std::size_t j = 0; j < x.size(); ++j)
       for (int d = 0; d < 2; ++d) {
-        const int row = 2 * i + d, col = 2 * (first + static_cast<int>(j)) + d;
+        const int row = 2 * i + d, col = 2 * at[j] + d;
         t1.emplace_back(row, col, w[1][j]);
         t2.emplace_back(row, col, w[2][j]);
       }
