@@ -117,13 +117,15 @@ void SteadyMonitor::judge(int k) {
   const double inf = std::numeric_limits<double>::infinity();
   std::array<double, 4> best{inf, inf, inf, inf};    // the smallest bound of a seen decay
   std::array<double, 4> any{inf, inf, inf, inf};     // the smallest of any
-  std::array<double, 4> spread{0.0, 0.0, 0.0, 0.0};  // the largest change D of any lag
+  std::array<double, 4> spread{0.0, 0.0, 0.0, 0.0};  // the larger change D of lags 1 and 2
   std::array<bool, 4> finite{true, true, true, true};
   bool judged = false;
   // Every lag of 1 … SteadyChecks::lag checks gives a bound on a decaying
   // transient; each holds, so the smallest does. What does not decay (a
   // flicker from window to window, hidden at a lag that is its period) is in
-  // some lag's change D: the bound is at least the largest D.
+  // the change from the check before, or the one before that: the bound is
+  // at least the larger of those two changes (the longer lags' changes hold
+  // the start's own, which their bounds already weigh).
   for (int lag = 1; lag <= s_.checks.lag; ++lag) {
     const int m = k - lag;
     if (m < 0) break;
@@ -143,7 +145,7 @@ void SteadyMonitor::judge(int k) {
       if (seen && before[i] > 0) r = std::max(rho, std::min(change[i] / before[i], cap));
       const double bound = change[i] * r / (1.0 - r);
       if (std::isnan(bound)) finite[i] = false;  // a value not finite: never steady
-      spread[i] = std::max(spread[i], change[i]);
+      if (lag <= 2) spread[i] = std::max(spread[i], change[i]);
       any[i] = std::min(any[i], bound);
       if (seen) best[i] = std::min(best[i], bound);
     }

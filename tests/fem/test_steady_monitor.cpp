@@ -187,8 +187,8 @@ TEST(SteadyMonitor, ChecksAShortLagApartStopNoLaterThanALagApart) {
 TEST(SteadyMonitor, AFlickerThatDoesNotDecayIsInTheBound) {
   // A fit that flickers by ±δ from check to check (a ripple aliased into
   // it) never decays, and every second check is the same: at a lag of two
-  // checks it is invisible. The bound still holds the largest change of any
-  // lag, 2δ: a flicker of a fifth of the tolerance stops with a bound of
+  // checks it is invisible. The bound still holds the change from the check
+  // before, 2δ: a flicker of a fifth of the tolerance stops with a bound of
   // 2δ; one of the tolerance is never called steady.
   for (double delta : {2e-4, 1e-3}) {
     SCOPED_TRACE(delta);
@@ -205,4 +205,17 @@ TEST(SteadyMonitor, AFlickerThatDoesNotDecayIsInTheBound) {
       EXPECT_GT(o.stop.bound[0], 1e-3);
     }
   }
+}
+
+TEST(SteadyMonitor, AStartErrorInTheFirstCheckDoesNotHoldTheBoundUp) {
+  // Check 0 is off by 5 × the tolerance (what a start leaves in its first
+  // window), every later check the same: the lags that reach back to check
+  // 0 bound that change by their ρ, the shorter ones show nothing left, and
+  // the run stops at the third check after it (judged against the second,
+  // which was judged against the first) instead of waiting until every lag
+  // has passed check 0.
+  const Outcome o = feed(quarter_lag_setup(), [](double t) { return t < 1.1 ? 1.005 : 1.0; });
+  ASSERT_TRUE(o.stop.on_evidence);
+  EXPECT_DOUBLE_EQ(o.stop.bound_time, 1.75);
+  EXPECT_LE(o.stop.bound[0], 1e-3);
 }
