@@ -5,9 +5,11 @@
 // planner's own scales; the rules are docs/fem.md, "The planner's rules".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "plan/time_rules.hpp"
 #include "plan_cases.hpp"
 #include "tbeam/core/error.hpp"
 #include "tbeam/fem/plan.hpp"
@@ -137,6 +139,36 @@ TEST(PlanProperties, ChecksStartOnTheSamplesGrid) {
   EXPECT_GT(checked, 0);
   EXPECT_GT(finer, 0) << "no plan with several steps per sample: the grid is not tested";
   RecordProperty("plans_with_steps_finer_than_samples", std::to_string(finer));
+}
+
+TEST(PlanProperties, OutputsAscendAndHoldEveryChecksWindowAndFinalWindow) {
+  // Checks are a window and a sample apart at least, so a check's final
+  // window is the next check's window a sample earlier: the outputs hold
+  // both, each time once, strictly ascending (the integrators observe in order).
+  int overlapping = 0;
+  for (const auto& [c, s] : plans()) {
+    if (s.checks.starts.empty() || !(s.sample_dt > 0)) continue;
+    fem::FemOptions o = c.options;
+    const auto outputs = fem::planning::output_times(o, s);
+    for (std::size_t i = 1; i < outputs.size(); ++i) {
+      ASSERT_LT(outputs[i - 1], outputs[i]) << "v = " << c.load.v << ", output " << i;
+    }
+    const double window = s.checks.window, eps = 1e-6 * std::min(s.dt, s.sample_dt);
+    const long samples = std::lround(window / s.sample_dt);
+    for (std::size_t k = 0; k < s.checks.starts.size(); ++k) {
+      const double t0 = s.checks.starts[k];
+      if (k > 0) EXPECT_GE(t0 - s.checks.starts[k - 1], window + s.sample_dt - eps);
+      if (k > 0 && t0 - s.checks.starts[k - 1] < 2 * window) ++overlapping;
+      for (long j = 0; j < 2 * samples; ++j) {
+        const double t = t0 + static_cast<double>(j) * s.sample_dt;
+        const auto it = std::lower_bound(outputs.begin(), outputs.end(), t - eps);
+        ASSERT_TRUE(it != outputs.end() && std::abs(*it - t) <= eps)
+            << "check " << k << " sample " << j << " missing, v = " << c.load.v;
+      }
+    }
+  }
+  EXPECT_GT(overlapping, 0) << "no check's final window overlaps the next check: untested";
+  RecordProperty("overlapping_check_pairs", std::to_string(overlapping));
 }
 
 TEST(PlanProperties, TheStepKeepsThePhaseErrorPerStep) {

@@ -187,14 +187,14 @@ std::vector<double> check_starts(double first, double last, double spacing, doub
 }
 
 /// The checks' times for a lag of `lag` [s]: kChecksPerLag per lag, at least
-/// kMinCheckSpacing windows (and a step) apart; the spacing chosen.
+/// kMinCheckSpacing windows and a sample apart; the spacing chosen.
 /// `k.starts` empty: too few to judge (a stop needs a check judged against one
 /// that was judged itself: three checks; steady_monitor.hpp).
 double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
                        double unit, int samples) {
   const auto most = static_cast<std::size_t>(
       std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
-  double spacing = std::max({lag / kChecksPerLag, kMinCheckSpacing * k.window + dt,
+  double spacing = std::max({lag / kChecksPerLag, kMinCheckSpacing * k.window + unit * dt,
                              (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
   k.starts = check_starts(first, last, spacing, dt, unit, most);
   spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
@@ -285,6 +285,13 @@ std::vector<double> output_times(const FemOptions& o, const FemSetup& s) {
     outputs.push_back(s.sample_dt > 0 ? s.t_sample + k * s.sample_dt : s.t_sample);
     if (s.sample_dt == 0) break;
   }
+  // A check's final window is the next check's window a sample later: the
+  // times they share (on the same sample grid) are one output, ascending.
+  std::sort(outputs.begin(), outputs.end());
+  const double same = 1e-6 * std::min(s.dt, s.sample_dt > 0 ? s.sample_dt : s.dt);
+  outputs.erase(std::unique(outputs.begin(), outputs.end(),
+                            [same](double a, double b) { return b - a < same; }),
+                outputs.end());
   return outputs;
 }
 

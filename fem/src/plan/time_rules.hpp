@@ -88,8 +88,10 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
 std::vector<std::size_t> checked_points(const std::vector<double>& x1, double exclude,
                                         double spacing, const std::vector<double>& offsets = {0.0});
 
-/// The run's output times: the samples, and the whole run on the travel's step
-/// grid when histories are asked for.
+/// The run's output times, strictly ascending: the samples (each check's
+/// window and the final window after it, which the next check's window
+/// overlaps, and the planned final window), and the whole run on the
+/// travel's step grid when histories are asked for.
 std::vector<double> output_times(const FemOptions& o, const FemSetup& s);
 
 }  // namespace tbeam::fem::planning

@@ -62,9 +62,10 @@ inline constexpr double kForceSteadyFactor = 10.0;
 /// ripple is).
 inline constexpr double kSteadyCheckPointsPerWave = 8.0;
 inline constexpr double kSteadyCheckExclude = 3.0;
-/// Checks are at least this many fitted windows apart (and a step): a check's
-/// window and the final window after it never overlap the next check's.
-inline constexpr double kMinCheckSpacing = 2.0;
+/// Checks are at least this many fitted windows apart (and a sample): a
+/// check's window never overlaps the next one's; the final window after a
+/// check that passes is the next check's window, a sample earlier.
+inline constexpr double kMinCheckSpacing = 1.0;
 /// At most this many checks in a run, and at most kMaxCheckOutputs samples
 /// of their windows (their spacing grows to fit).
 inline constexpr int kMaxSteadyChecks = 1000;
