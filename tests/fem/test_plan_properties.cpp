@@ -157,8 +157,10 @@ TEST(PlanProperties, OutputsAscendAndHoldEveryChecksWindowAndFinalWindow) {
     const long samples = std::lround(window / s.sample_dt);
     for (std::size_t k = 0; k < s.checks.starts.size(); ++k) {
       const double t0 = s.checks.starts[k];
-      if (k > 0) EXPECT_GE(t0 - s.checks.starts[k - 1], window + s.sample_dt - eps);
-      if (k > 0 && t0 - s.checks.starts[k - 1] < 2 * window) ++overlapping;
+      if (k > 0) {
+        EXPECT_GE(t0 - s.checks.starts[k - 1], window + s.sample_dt - eps);
+        overlapping += t0 - s.checks.starts[k - 1] < 2 * window;
+      }
       for (long j = 0; j < 2 * samples; ++j) {
         const double t = t0 + static_cast<double>(j) * s.sample_dt;
         const auto it = std::lower_bound(outputs.begin(), outputs.end(), t - eps);
