@@ -108,7 +108,7 @@ OptionTable<FemOptions> make_table() {
       "as h^2), 2 or 3 = three- or four-node Lagrange (error falls as h^4 or h^6); fem.h "
       "is the element's length, which spans element_order node spacings",
       0,
-      fmt::format("automatic: 2 above v = {} c_shear, 1 below (docs/fem.md)", num(kSpeedAnchor)));
+      fmt::format("automatic: 2 above v = {} c_shear, 1 below (docs/fem.md)", num(kOrderAnchor)));
   t.choice(keys::kFemDefect, &O::defect, kDefects,
            "test only: a deliberate FE error that the gate must catch");
   t.choice(keys::kFemDefectInput, &O::defect_input, kDefectInputs,

@@ -151,7 +151,8 @@ void SteadyMonitor::judge(int k) {
     }
   }
   if (!judged) return;
-  bool steady = true;
+  // before a reflected start-up wave can have come back (SteadyChecks::earliest_pass)
+  bool steady = starts[static_cast<std::size_t>(k)] >= s_.checks.earliest_pass;
   for (std::size_t i = 0; i < 4; ++i) {
     // stated: the smallest bound of a decay seen, else the smallest of any
     const double bound = std::max(best[i] < inf ? best[i] : any[i], spread[i]);

@@ -96,7 +96,8 @@ TEST(PlanProperties, TheMeshKeepsTheElementsPerShortestWave) {
   ASSERT_GE(plans().size(), static_cast<std::size_t>(kCases));
   for (const auto& [c, s] : plans()) {
     const double beta = c.load.v / c.model.shear_wave_speed();
-    EXPECT_EQ(s.layout.element_order, beta > 0.55 ? 2 : 1) << "v/c_shear = " << beta;  // automatic
+    EXPECT_EQ(s.layout.element_order, beta > fem::kOrderAnchor ? 2 : 1)
+        << "v/c_shear = " << beta;  // automatic
     expect_the_documented_count(c, s);
     PlanCase two_node = c;  // the two-node element's rule at every speed
     two_node.options.element_order = 1;
@@ -265,15 +266,15 @@ TEST(PlanProperties, NotesAndWarningsAreTheLogs) {
 }
 
 // At speed the plan grades the rear and shortens the front layer (only waves
-// faster than the load reach a moving beam's front end); above the speed
+// faster than the load reach a moving beam's front end); above the order
 // anchor its element is the three-node one, on a graded beam whose zones hold
 // 2 (coarse + fine) + 1 nodes.
 TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   const Model m = test::plan_rail(1.6e7, 0.1);
-  for (double v : {700.0, 1000.0, 1300.0}) {
+  for (double v : {500.0, 700.0, 1000.0, 1300.0}) {
     fem::FemOptions o;
     const fem::FemSetup s = fem::plan(m, test::plan_load(v, 0.0), o);
-    const bool fast = v / m.shear_wave_speed() > 0.55;
+    const bool fast = v / m.shear_wave_speed() > fem::kOrderAnchor;
     EXPECT_EQ(s.layout.element_order, fast ? 2 : 1) << v;
     if (!fast) continue;
     EXPECT_GE(s.layout.coarse_factor, 2) << v;

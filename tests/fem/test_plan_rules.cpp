@@ -227,6 +227,20 @@ TEST(PlanRules, TheJunctionLiesWhereTheFrontsWavesHaveFallenByTheStatedFactor) {
   EXPECT_NE(kept.log.find(fem::PlanEntryKind::note, "fem.coarse_factor"), nullptr);
 }
 
+TEST(PlanRules, AJunctionReflectionReturnsAtTheFastestWaveSpeed) {
+  // Out at c + v, back at c − v relative to the load, c the faster of
+  // √(EI/J) and √(k'AG/m) (the rail: the first, ~5 km/s); never back when c ≤ v.
+  const Model m = test::plan_rail();
+  const double c = std::max(m.bar_speed(), m.shear_wave_speed());
+  EXPECT_EQ(c, m.bar_speed());
+  EXPECT_NEAR(junction_return(m, 900.0, 449.3), 449.3 / (c + 900) + 449.3 / (c - 900), 1e-15);
+  EXPECT_TRUE(std::isinf(junction_return(m, 1.01 * c, 100.0)));
+  Model no_j = m;
+  no_j.J = 0.0;  // no rotary inertia: the shear branch is the fastest
+  const double cs = m.shear_wave_speed();
+  EXPECT_NEAR(junction_return(no_j, 900.0, 100.0), 100 / (cs + 900) + 100 / (cs - 900), 1e-15);
+}
+
 TEST(PlanLog, KeepsTheOrderAndFindsByKey) {
   fem::PlanLog log;
   log.note("fem.h", "a");

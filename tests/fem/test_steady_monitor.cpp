@@ -219,3 +219,15 @@ TEST(SteadyMonitor, AStartErrorInTheFirstCheckDoesNotHoldTheBoundUp) {
   EXPECT_DOUBLE_EQ(o.stop.bound_time, 1.75);
   EXPECT_LE(o.stop.bound[0], 1e-3);
 }
+
+TEST(SteadyMonitor, NoCheckPassesBeforeAReflectedWaveCanHaveComeBack) {
+  // Steady from the first check: with SteadyChecks::earliest_pass at 3 s (a
+  // graded beam's junction return and a lag) the checks before are judged
+  // and none passes; the first at or after it does.
+  FemSetup s = quarter_lag_setup();
+  s.checks.earliest_pass = 3.0;
+  const Outcome o = feed(s, [](double) { return 1.0; });
+  ASSERT_TRUE(o.stop.on_evidence);
+  EXPECT_DOUBLE_EQ(o.stop.bound_time, 3.0);
+  EXPECT_GT(o.stop.checks, 4);  // judged, not passed, before it
+}

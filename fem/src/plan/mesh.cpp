@@ -26,13 +26,13 @@ double automatic_h_higher_order(const FemOptions& o, const Scales& c, int order)
 
 Decided<int> element_order(const FemOptions& o, const Scales& c) {
   if (o.element_order > 0) return {o.element_order, {}};
-  if (!(c.beta > kSpeedAnchor)) return {1, {}};
+  if (!(c.beta > kOrderAnchor)) return {1, {}};
   Decided<int> d{2, {}};
   d.log.note(
       keys::kFemElementOrder,
       fmt::format("fem.element_order = 2 (auto): v/c_shear = {:.3g} > {:g}, where the "
                   "two-node element's h^2 error grows; the three-node element's falls as h^4",
-                  c.beta, kSpeedAnchor));
+                  c.beta, kOrderAnchor));
   return d;
 }
 

@@ -2,6 +2,7 @@
 // that returns its value and what it says (docs/fem.md, "The planner's rules").
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "layers.hpp"
@@ -70,8 +71,13 @@ void resolve_stop_and_start(const FemOptions& o, const Model& md, const MovingLo
     std::vector<double> offsets;
     for (const TrainLoad& l : b.train) offsets.push_back(l.offset);
     if (offsets.empty()) offsets.push_back(0.0);
-    auto checks = steady_checks(o, md, L, c, samples, grid,
-                                start.value == Start::moving_frame ? 0.0 : b.ramp, b.h, offsets);
+    // a graded beam's junction behind the window's rear edge (or the rearmost load)
+    const double rear = std::min(o.x1_min, *std::min_element(offsets.begin(), offsets.end()));
+    const double junction =
+        b.coarse_length > 0 && b.shift_elements > 0 ? b.x_start + rear - b.coarse_length : 0.0;
+    auto checks =
+        steady_checks(o, md, L, c, samples, grid, start.value == Start::moving_frame ? 0.0 : b.ramp,
+                      b.h, offsets, junction);
     if (!checks.value.starts.empty()) {
       s.start = take(std::move(start), log);
       if (s.start == Start::moving_frame) b.ramp = 0.0;  // the full load from the steady start
@@ -270,9 +276,16 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
     if (next.s.stop != StopRule::evidence) {
       full.cap_refused = fmt::format(
           "a planned end within it ({:.4g} s) leaves the stop on evidence too few checks to "
-          "judge (a stop needs three checks, each at least two fitted windows of {:.4g} s "
-          "apart)",
-          next.s.t_sample, full.s.checks.window);
+          "judge (a stop needs three checks, {:.4g} s apart: an eighth of ln 2/sigma or a fitted "
+          "window and a sample, whichever is longer{})",
+          next.s.t_sample,
+          std::max(std::log(1.0 / kSteadyLagDecay) / full.s.checks.decay_rate / kChecksPerLag,
+                   kMinCheckSpacing * full.s.checks.window + full.s.sample_dt),
+          full.s.checks.earliest_pass > 0
+              ? fmt::format("; and none passes before {:.4g} s, when a start-up wave reflected "
+                            "at the graded beam's junction has come back and a lag passed",
+                            full.s.checks.earliest_pass)
+              : std::string());
       return full;
     }
     if (work_of(next) <= o.work_limit) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tbeam/core/error.hpp"
 
@@ -192,6 +193,10 @@ std::vector<double> check_starts(double first, double last, double spacing, doub
 /// that was judged itself: three checks; steady_monitor.hpp).
 double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
                        double unit, int samples) {
+  // a check that may pass, with two before it
+  const auto passable = [&k]() {
+    return k.starts.size() >= 3 && k.starts.back() >= k.earliest_pass;
+  };
   const auto most = static_cast<std::size_t>(
       std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
   double spacing = std::max({lag / kChecksPerLag, kMinCheckSpacing * k.window + unit * dt,
@@ -200,7 +205,7 @@ double schedule_checks(SteadyChecks& k, double first, double last, double lag, d
   spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
   // the longest lag judged, in checks: the transient falls by kSteadyLagDecay over it
   k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
-  if (k.starts.size() < 3) k.starts.clear();
+  if (!passable()) k.starts.clear();
   return spacing;
 }
 
@@ -224,9 +229,17 @@ std::vector<std::size_t> checked_points(const std::vector<double>& x1, double ex
   return out;
 }
 
+double junction_return(const Model& md, double v, double distance) {
+  const double c =
+      md.J > 0 ? std::max(md.bar_speed(), md.shear_wave_speed()) : md.shear_wave_speed();
+  if (!(c > v)) return std::numeric_limits<double>::infinity();
+  return distance / (c + v) + distance / (c - v);
+}
+
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp, double h, const std::vector<double>& offsets) {
+                                    double ramp, double h, const std::vector<double>& offsets,
+                                    double junction) {
   Decided<SteadyChecks> d;
   SteadyChecks& k = d.value;
   k.tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
@@ -241,6 +254,10 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
     return d;
   }
   const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
+  // What the start sends towards a graded beam's junction comes back
+  // (waves the coarse zone cannot carry are reflected there): the checks
+  // see it arrive, and a lag more shows its decay, before a stop.
+  if (junction > 0) k.earliest_pass = junction_return(md, L.v, junction) + lag;
   // From rest the wake behind the load forms as the load passes: the checks
   // wait until the window's rear edge is over ground it has crossed. A
   // moving-frame start has the wake in it (ramp 0); one step in at the
@@ -251,9 +268,21 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
   const double unit = std::max(1.0, std::round(s.sample_dt / g.dt));
   const double spacing = schedule_checks(k, first, last, lag, g.dt, unit, s.samples);
   if (k.starts.empty()) {
-    d.log.note(keys::kFemStop, "fem.stop = \"planned\": the travel holds too few checks");
+    d.log.note(keys::kFemStop,
+               k.earliest_pass > 0
+                   ? fmt::format("fem.stop = \"planned\": the travel holds too few checks after "
+                                 "{:.4g} s, when a start-up wave reflected at the junction has "
+                                 "come back and a lag passed",
+                                 k.earliest_pass)
+                   : std::string("fem.stop = \"planned\": the travel holds too few checks"));
     return d;
   }
+  if (k.earliest_pass > 0)
+    d.log.note(keys::kFemStop,
+               fmt::format("no stop before {:.4g} s: a start-up wave reflected at the junction, "
+                           "{:.4g} m behind the window, is back by {:.4g} s at the beam's "
+                           "fastest wave speed, and a lag more shows its decay",
+                           k.earliest_pass, junction, k.earliest_pass - lag));
   d.log.note(
       keys::kFemStop,
       fmt::format("fem.stop = \"evidence\"{}: {} checks of the window every {:.4g} s "

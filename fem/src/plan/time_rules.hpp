@@ -77,10 +77,20 @@ Decided<Start> start_rule(const FemOptions& o, StopRule stop);
 /// scaled by m/(m + J max|p|²), the share of a wave's kinetic energy the
 /// dashpot acts on (noted). Empty when fewer than 3 checks fit (a stop needs
 /// a check judged against one that was judged itself).
-/// `offsets`: the loads' moving-frame positions (a train; {0} one load).
+/// `offsets`: the loads' moving-frame positions (a train; {0} one load);
+/// `junction`: a graded beam's junction, its distance [m] behind the
+/// window's rear edge (or the rearmost load), 0 for none: no check passes
+/// before junction_return() of it and a lag more.
 Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const MovingLoad& L,
                                     const Scales& c, const Sampling& s, const TimeGrid& g,
-                                    double ramp, double h, const std::vector<double>& offsets);
+                                    double ramp, double h, const std::vector<double>& offsets,
+                                    double junction = 0.0);
+
+/// The time [s] a wave from the window's rear edge takes to reach a
+/// reflector `distance` [m] behind it and come back at the beam's fastest
+/// wave speed c (√(EI/J) or √((k'AG − N)/m), the larger; the second for
+/// J = 0): d/(c + v) + d/(c − v); infinite when c ≤ v (it never returns).
+double junction_return(const Model& md, double v, double distance);
 
 /// The window points `x1` at least `exclude` from every load (at `offsets`),
 /// each the first at least `spacing` beyond the one before between the same

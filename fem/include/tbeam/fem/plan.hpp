@@ -46,7 +46,7 @@ inline constexpr double kBufferLevel = 1e-4;
 /// D ρ/(1 − ρ), ρ = e^{−σ Δt} (σ the transient's slowest decay rate), and
 /// the smallest of those bounds is the check's. The longest lag is the one
 /// over which the transient's envelope falls by kSteadyLagDecay; checks are
-/// kChecksPerLag per that lag, unless two fitted windows are longer.
+/// kChecksPerLag per that lag, unless a fitted window and a sample are longer.
 inline constexpr double kSteadyLagDecay = 0.5;
 inline constexpr int kChecksPerLag = 8;
 /// fem.steady_tol's default: below the FE's own discretisation error at its
@@ -91,9 +91,12 @@ inline constexpr double kJunctionAttenuation = 1e-2;
 /// planner's constants").
 inline constexpr double kJunctionMinMargin = 20.0;
 /// The speed ratio β = v/c_shear above which the elements per wave grow as
-/// 1/(1 − β²) and the automatic element is the three-node one (docs/fem.md,
-/// "Element order and size"; "Measured basis of the planner's constants").
+/// 1/(1 − β²) (docs/fem.md, "Element order and size"; "Measured basis of the
+/// planner's constants").
 inline constexpr double kSpeedAnchor = 0.55;
+/// The speed ratio above which the automatic element is the three-node one
+/// (docs/fem.md, "The element order follows the speed").
+inline constexpr double kOrderAnchor = 0.45;
 /// The speed factor's bound, a guard for β → 1 (fem.work_limit refuses first).
 inline constexpr double kMaxSpeedFactor = 16.0;
 /// Order 1: automatic elements per shortest wave (docs/fem.md, "Measured
@@ -137,6 +140,11 @@ struct SteadyChecks {
   double point_spacing = 0.0;       ///< the checked points at least this far apart [m]
   std::vector<std::size_t> points;  ///< the checked window points (indices into the window)
   double tol = kDefaultSteadyTol;   ///< fem.steady_tol, resolved
+  /// No check whose window starts before this [s] passes: on a graded beam a
+  /// start-up wave reflected at the junction returns to the window, at the
+  /// beam's fastest wave speed, by then less a lag (docs/fem.md, "Stop on
+  /// evidence"); 0 on a uniform beam.
+  double earliest_pass = 0.0;
 };
 
 /// The resolved run: every automatic choice made, with the reason for each.
