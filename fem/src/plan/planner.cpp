@@ -303,6 +303,35 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
   return full;
 }
 
+/// A graded beam whose stop on evidence cannot pass within fem.work_limit
+/// before a start-up wave reflected at its junction is back
+/// (SteadyChecks::earliest_pass): a uniform beam has no junction, and is
+/// planned instead when it fits the limit (noted); else `run` stays refused.
+void ungraded_if_it_runs(FemOptions& o, const Model& md, const MovingLoad& L, const Scales& c,
+                         double T, const Frame& f, const LoadTrain& train, double t_travel,
+                         const PlanLog& before, Sized& run) {
+  FemOptions u = o;
+  u.coarse_factor = 1;
+  Sized uniform;
+  try {
+    uniform = capped_to_work_limit(u, md, L, c, T, f, train, t_travel, before,
+                                   plan_travel(u, md, L, c, T, f, train, t_travel, before));
+  } catch (const InputError&) {
+    return;  // the graded plan's refusal stands
+  }
+  if (!uniform.cap_refused.empty() || uniform.s.stop != StopRule::evidence ||
+      !(work_of(uniform) <= o.work_limit))
+    return;
+  uniform.log.note(keys::kFemCoarseFactor,
+                   fmt::format("fem.coarse_factor = 1 (auto): graded, the stop on evidence could "
+                               "not pass within fem.work_limit before {:.4g} s, when a start-up "
+                               "wave reflected at the junction is back and a lag passed; a "
+                               "uniform beam has no junction",
+                               run.s.checks.earliest_pass));
+  run = std::move(uniform);
+  o = u;
+}
+
 }  // namespace
 
 FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOptions& options) {
@@ -335,6 +364,8 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   const double t_travel = take(travel_time(o, md, L), log);
   Sized run = capped_to_work_limit(o, md, L, c, T, f, fe_train, t_travel, log,
                                    plan_travel(o, md, L, c, T, f, fe_train, t_travel, log));
+  if (!run.cap_refused.empty() && run.s.checks.earliest_pass > 0 && o.coarse_factor == 0)
+    ungraded_if_it_runs(o, md, L, c, T, f, fe_train, t_travel, log, run);
   FemSetup s = std::move(run.s);
   check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);
