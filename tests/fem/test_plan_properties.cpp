@@ -268,11 +268,14 @@ TEST(PlanProperties, NotesAndWarningsAreTheLogs) {
 // At speed the plan grades the rear and shortens the front layer (only waves
 // faster than the load reach a moving beam's front end); above the order
 // anchor its element is the three-node one, on a graded beam whose zones hold
-// 2 (coarse + fine) + 1 nodes.
+// 2 (coarse + fine) + 1 nodes. (Planned travels, as a study's runs: a stop on
+// evidence may give the grading up for its junction's reflection,
+// SteadyStop.AGradedBeamWaitsForItsJunctionOrGivesWayToAUniformOne.)
 TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   const Model m = test::plan_rail(1.6e7, 0.1);
   for (double v : {500.0, 700.0, 1000.0, 1300.0}) {
     fem::FemOptions o;
+    o.stop = fem::StopRule::planned;
     const fem::FemSetup s = fem::plan(m, test::plan_load(v, 0.0), o);
     const bool fast = v / m.shear_wave_speed() > fem::kOrderAnchor;
     EXPECT_EQ(s.layout.element_order, fast ? 2 : 1) << v;
@@ -285,6 +288,7 @@ TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   }
   // the two-node element's rule at 1000 m/s grades the rear too
   fem::FemOptions o;
+  o.stop = fem::StopRule::planned;
   o.element_order = 1;
   const fem::FemSetup s = fem::plan(m, test::plan_load(1000.0, 0.0), o);
   EXPECT_GE(s.layout.coarse_factor, 2);

@@ -296,30 +296,31 @@ TEST(MovingFrameStart, ARampIsRefusedWithIt) {
 }
 
 // A graded beam's stop cannot pass before a start-up wave reflected at its
-// junction is back (docs/fem.md, "Stop on evidence"). Where that leaves the
-// capped plan too few checks, the automatic grading gives way to a uniform
-// beam, which has no junction (noted); a given fem.coarse_factor is kept and
-// refused as before. ξ = 0.01, 900 m/s, ω = 0: graded, no check passes
-// before 0.33 s, 7.4e9 DOF-steps; fem.work_limit = 6e9 runs it uniform.
-TEST(SteadyStop, AGradedBeamWhoseJunctionFloorDoesNotFitIsPlannedUniform) {
+// junction is back (docs/fem.md, "Stop on evidence"). The automatic grading
+// gives way to a uniform beam, which has no junction, where that one's
+// earliest stop takes less work (noted); a given fem.coarse_factor is kept
+// with its floor, and refused where the floor leaves the capped plan too
+// few checks. ξ = 0.01, 900 m/s, ω = 0: graded by 4, no check passes before
+// 0.33 s; the uniform beam's earliest stop takes 0.16 of that work.
+TEST(SteadyStop, AGradedBeamWaitsForItsJunctionOrGivesWayToAUniformOne) {
   MovingLoad L = load(0.0);
   L.v = 900;
   fem::FemOptions o = window5("newmark");
   o.x1_min = -20;
   o.x1_max = 20;
-  const auto graded = fem::plan(rail(0.01), L, o);
-  ASSERT_GT(graded.layout.coarse_length, 0.0);
-  EXPECT_GT(graded.checks.earliest_pass, 0.0);
-  ASSERT_FALSE(graded.checks.starts.empty());
-  EXPECT_GE(graded.checks.starts.back(), graded.checks.earliest_pass);
-  o.work_limit = 6e9;
   const auto uniform = fem::plan(rail(0.01), L, o);
   EXPECT_EQ(uniform.layout.coarse_length, 0.0);
   EXPECT_EQ(uniform.checks.earliest_pass, 0.0);
   EXPECT_EQ(uniform.stop, fem::StopRule::evidence);
   const auto* note = uniform.log.find(fem::PlanEntryKind::note, keys::kFemCoarseFactor);
   ASSERT_NE(note, nullptr);
-  EXPECT_NE(note->text.find("uniform beam has no junction"), std::string::npos) << note->text;
-  o.coarse_factor = graded.layout.coarse_factor;  // given: kept, and refused
+  EXPECT_NE(note->text.find("a uniform beam has no junction"), std::string::npos) << note->text;
+  o.coarse_factor = 4;  // given: kept, with its floor
+  const auto graded = fem::plan(rail(0.01), L, o);
+  ASSERT_GT(graded.layout.coarse_length, 0.0);
+  EXPECT_GT(graded.checks.earliest_pass, 0.0);
+  ASSERT_FALSE(graded.checks.starts.empty());
+  EXPECT_GE(graded.checks.starts.back(), graded.checks.earliest_pass);
+  o.work_limit = 6e9;  // the floor no longer fits: refused
   test::expect_input_error([&] { fem::plan(rail(0.01), L, o); }, "fem.work_limit");
 }

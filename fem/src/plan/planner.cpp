@@ -303,13 +303,26 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
   return full;
 }
 
-/// A graded beam whose stop on evidence cannot pass within fem.work_limit
-/// before a start-up wave reflected at its junction is back
-/// (SteadyChecks::earliest_pass): a uniform beam has no junction, and is
-/// planned instead when it fits the limit (noted); else `run` stays refused.
-void ungraded_if_it_runs(FemOptions& o, const Model& md, const MovingLoad& L, const Scales& c,
-                         double T, const Frame& f, const LoadTrain& train, double t_travel,
-                         const PlanLog& before, Sized& run) {
+/// The work [DOF-steps] of a run that stops at the first check that may
+/// pass (the third, not before SteadyChecks::earliest_pass), to the end of
+/// the final window after it; the planned work when there is none.
+double earliest_stop_work(const Sized& r) {
+  const SteadyChecks& k = r.s.checks;
+  if (r.s.stop != StopRule::evidence || k.starts.size() < 3) return work_of(r);
+  const auto first = std::find_if(k.starts.begin() + 2, k.starts.end(),
+                                  [&k](double t0) { return t0 >= k.earliest_pass; });
+  if (first == k.starts.end()) return work_of(r);
+  return 2.0 * static_cast<double>(layout_nodes(r.s.layout)) * ((*first + 2 * k.window) / r.s.dt);
+}
+
+/// A graded beam's stop cannot pass before a start-up wave reflected at its
+/// junction is back (SteadyChecks::earliest_pass); a uniform beam has no
+/// junction. The automatic grading gives way to the uniform beam where that
+/// one fits fem.work_limit and either the graded one cannot stop within it
+/// or the uniform one's earliest stop takes less work (noted).
+void graded_or_uniform(FemOptions& o, const Model& md, const MovingLoad& L, const Scales& c,
+                       double T, const Frame& f, const LoadTrain& train, double t_travel,
+                       const PlanLog& before, Sized& run) {
   FemOptions u = o;
   u.coarse_factor = 1;
   Sized uniform;
@@ -317,17 +330,24 @@ void ungraded_if_it_runs(FemOptions& o, const Model& md, const MovingLoad& L, co
     uniform = capped_to_work_limit(u, md, L, c, T, f, train, t_travel, before,
                                    plan_travel(u, md, L, c, T, f, train, t_travel, before));
   } catch (const InputError&) {
-    return;  // the graded plan's refusal stands
+    return;  // the graded plan stands
   }
   if (!uniform.cap_refused.empty() || uniform.s.stop != StopRule::evidence ||
       !(work_of(uniform) <= o.work_limit))
     return;
-  uniform.log.note(keys::kFemCoarseFactor,
-                   fmt::format("fem.coarse_factor = 1 (auto): graded, the stop on evidence could "
-                               "not pass within fem.work_limit before {:.4g} s, when a start-up "
-                               "wave reflected at the junction is back and a lag passed; a "
-                               "uniform beam has no junction",
-                               run.s.checks.earliest_pass));
+  const bool refused = !run.cap_refused.empty();
+  const double share = earliest_stop_work(uniform) / earliest_stop_work(run);
+  if (!refused && !(share < 1.0)) return;
+  uniform.log.note(
+      keys::kFemCoarseFactor,
+      fmt::format("fem.coarse_factor = 1 (auto): graded, no check could pass before {:.4g} s, "
+                  "when a start-up wave reflected at the junction is back and a lag passed; {}",
+                  run.s.checks.earliest_pass,
+                  refused ? std::string("that leaves too few checks within fem.work_limit, and "
+                                        "a uniform beam has no junction")
+                          : fmt::format("a uniform beam has no junction, and its earliest stop "
+                                        "takes {:.2g} of the graded beam's work",
+                                        share)));
   run = std::move(uniform);
   o = u;
 }
@@ -364,8 +384,8 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   const double t_travel = take(travel_time(o, md, L), log);
   Sized run = capped_to_work_limit(o, md, L, c, T, f, fe_train, t_travel, log,
                                    plan_travel(o, md, L, c, T, f, fe_train, t_travel, log));
-  if (!run.cap_refused.empty() && run.s.checks.earliest_pass > 0 && o.coarse_factor == 0)
-    ungraded_if_it_runs(o, md, L, c, T, f, fe_train, t_travel, log, run);
+  if (run.s.checks.earliest_pass > 0 && o.coarse_factor == 0)
+    graded_or_uniform(o, md, L, c, T, f, fe_train, t_travel, log, run);
   FemSetup s = std::move(run.s);
   check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);
