@@ -99,8 +99,8 @@ TEST(SteadyStop, SubcriticalRunStopsEarlyAndTheBoundHolds) {
 
 // From rest, above the critical speed, the start-up transient is of the order
 // of the response itself and decays only at σ: the bound is tight there
-// (measured: what is left 0.62–0.72 of the bound at fem.steady_tol = 1e-3,
-// stopping at 0.77 of the planned travel).
+// (measured: what is left 0.72–0.75 of the bound at fem.steady_tol = 1e-3,
+// stopping at 0.76 of the planned travel).
 TEST(SteadyStop, SupercriticalTransientIsBoundedWhereItIsLarge) {
   Model m = rail(0.1);
   m.kappa = 1.0;
