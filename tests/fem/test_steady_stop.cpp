@@ -83,9 +83,8 @@ void expect_the_bound_holds(const Model& m, const MovingLoad& L, fem::FemOptions
 }  // namespace
 
 // The subcritical point the travel rule over-serves: ξ = 0.02, v = 300 m/s,
-// ω = 0, from the automatic (moving-frame) start (measured: the integrators
-// stop at 0.15–0.21 of the planned travel; IDA's Φ left 2.6e-6 against the
-// bound 4.9e-6).
+// ω = 0, from the automatic (moving-frame) start (measured: IDA stops at 0.04
+// of the planned travel, its Φ left 6.0e-6 against the bound 1.2e-5).
 TEST(SteadyStop, SubcriticalRunStopsEarlyAndTheBoundHolds) {
   MovingLoad L = load(0.0);
   L.v = 300;
