@@ -1,16 +1,19 @@
 // fem/src/steady_monitor.hpp — the stop on evidence (docs/fem.md, "Stop on
 // evidence"): the plan's check windows fitted on a few window points, each
-// judged against the one SteadyChecks::lag checks earlier, and the final
-// window chosen: the one after the first check that passes, else the planned.
+// judged against each of the 1 … SteadyChecks::lag checks before it, and the
+// final window chosen: the one after the first check that passes, else the
+// planned.
 //
 // With Q_k the window fitted at check k and e_k = Q_k − Q_∞ what is left of the
 // transient, |e_k| ≤ ρ |e_m| for ρ = e^{−σ (t_k − t_m)} (σ the envelope's
 // slowest decay), so D = |Q_k − Q_m| ≥ |e_m| − |e_k| ≥ |e_k| (1/ρ − 1), whatever
-// the transient's phase: |e_k| ≤ D ρ/(1 − ρ). Anything that does not decay (a
-// crossing ripple aliased into the fit) enters D and only raises the bound.
-// The decay assumed is checked against the one the checks show: ρ is at least
-// D_k / D_{k−lag} (up to kMaxObservedLagDecay), so a check is only passed once
-// a check a lag before it was judged too.
+// the transient's phase: |e_k| ≤ D ρ/(1 − ρ). Every partner's bound holds; the
+// check's is the smallest, never below its changes from the two checks before
+// (a flicker aliased into the fit, hidden at a lag that is its period). The
+// decay assumed is checked against the one the checks show: at each lag ρ is
+// at least D_k / D_{k−lag} (up to kMaxObservedLagDecay), so a check is only
+// passed at a lag once the check that lag before it was judged at it too; and
+// none before SteadyChecks::earliest_pass (a graded beam's junction).
 #pragma once
 
 #include <array>
