@@ -279,8 +279,7 @@ Sized capped_to_work_limit(const FemOptions& o, const Model& md, const MovingLoa
           "judge (a stop needs three checks, {:.4g} s apart: an eighth of ln 2/sigma or a fitted "
           "window and a sample, whichever is longer{})",
           next.s.t_sample,
-          std::max(std::log(1.0 / kSteadyLagDecay) / full.s.checks.decay_rate / kChecksPerLag,
-                   kMinCheckSpacing * full.s.checks.window + full.s.sample_dt),
+          least_check_spacing(full.s.checks, std::max(full.s.sample_dt, full.s.dt)),
           full.s.checks.earliest_pass > 0
               ? fmt::format("; and none passes before {:.4g} s, when a start-up wave reflected "
                             "at the graded beam's junction has come back and a lag passed",

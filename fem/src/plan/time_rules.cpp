@@ -193,19 +193,16 @@ std::vector<double> check_starts(double first, double last, double spacing, doub
 /// that was judged itself: three checks; steady_monitor.hpp).
 double schedule_checks(SteadyChecks& k, double first, double last, double lag, double dt,
                        double unit, int samples) {
-  // a check that may pass, with two before it
-  const auto passable = [&k]() {
-    return k.starts.size() >= 3 && k.starts.back() >= k.earliest_pass;
-  };
   const auto most = static_cast<std::size_t>(
       std::min<double>(kMaxSteadyChecks, kMaxCheckOutputs / (2.0 * std::max(samples, 1))));
-  double spacing = std::max({lag / kChecksPerLag, kMinCheckSpacing * k.window + unit * dt,
-                             (last - first) / static_cast<double>(std::max<std::size_t>(most, 1))});
+  double spacing = std::max(least_check_spacing(k, unit * dt),
+                            (last - first) / static_cast<double>(std::max<std::size_t>(most, 1)));
   k.starts = check_starts(first, last, spacing, dt, unit, most);
   spacing = k.starts.size() > 1 ? k.starts[1] - k.starts[0] : spacing;
   // the longest lag judged, in checks: the transient falls by kSteadyLagDecay over it
   k.lag = std::max(1, static_cast<int>(std::ceil(lag / spacing - 1e-9)));
-  if (!passable()) k.starts.clear();
+  // a check that may pass, with two before it
+  if (k.starts.size() < 3 || k.starts.back() < k.earliest_pass) k.starts.clear();
   return spacing;
 }
 
@@ -227,6 +224,14 @@ std::vector<std::size_t> checked_points(const std::vector<double>& x1, double ex
       out.push_back(j);
   }
   return out;
+}
+
+double steady_lag(const SteadyChecks& k) {
+  return std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
+}
+
+double least_check_spacing(const SteadyChecks& k, double sample_step) {
+  return std::max(steady_lag(k) / kChecksPerLag, kMinCheckSpacing * k.window + sample_step);
 }
 
 double junction_return(const Model& md, double v, double distance) {
@@ -253,7 +258,7 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
                "load to check");
     return d;
   }
-  const double lag = std::log(1.0 / kSteadyLagDecay) / k.decay_rate;
+  const double lag = steady_lag(k);
   // What the start sends towards a graded beam's junction comes back
   // (waves the coarse zone cannot carry are reflected there): the checks
   // see it arrive, and a lag more shows its decay, before a stop.

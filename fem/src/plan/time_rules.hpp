@@ -86,6 +86,12 @@ Decided<SteadyChecks> steady_checks(const FemOptions& o, const Model& md, const 
                                     double ramp, double h, const std::vector<double>& offsets,
                                     double junction = 0.0);
 
+/// The lag [s] over which the transient falls by kSteadyLagDecay at k.decay_rate.
+double steady_lag(const SteadyChecks& k);
+/// The checks' least spacing [s]: kChecksPerLag per lag ln(1/kSteadyLagDecay)/σ
+/// (k.decay_rate), or a fitted window (k.window) and one sample step, the longer.
+double least_check_spacing(const SteadyChecks& k, double sample_step);
+
 /// The time [s] a wave from the window's rear edge takes to reach a
 /// reflector `distance` [m] behind it and come back at the beam's fastest
 /// wave speed c (√(EI/J) or √((k'AG − N)/m), the larger; the second for
