@@ -148,6 +148,10 @@ void print_plan(const fem::FemSetup& s) {
       l.length, l.h, l.element_order, l.absorb_length, fem::front_layer_length(l), l.coarse_length,
       l.coarse_factor);
   std::cout << fmt::format(
+      "buffers: front {:.6g} m, rear {:.6g} m (the steady field at {:g} at their "
+      "ends)\n",
+      s.buffer_front, s.buffer_rear, s.buffer_level);
+  std::cout << fmt::format(
       "time: dt = {:.6g} s, sampling from {:.6g} s to {:.6g} s every {:.6g} s; {:.0f} DOFs x "
       "{:.6g} steps, predicted {:.3g} s to the planned end{}\n",
       s.dt, s.t_sample, s.t_end, s.sample_dt, s.work.dofs, s.work.steps, s.work.predicted_seconds,

@@ -13,6 +13,6 @@ target_link_libraries(tbeam_fem PUBLIC tbeam_core Eigen3::Eigen
 # and the run (moving_load.cpp: the observer, the drivers).
 target_sources(tbeam_fem PRIVATE
   src/plan/scales.cpp src/plan/mesh.cpp src/plan/layers.cpp src/plan/time_rules.cpp
-  src/plan/limits.cpp src/plan/cost.cpp src/plan/planner.cpp
+  src/plan/limits.cpp src/plan/cost.cpp src/plan/buffer_probe.cpp src/plan/planner.cpp
   src/observer.cpp
   src/steady_monitor.cpp src/moving_frame_start.cpp src/wave_filter.cpp src/drive_newmark.cpp src/drive_ida.cpp)

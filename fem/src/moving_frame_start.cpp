@@ -94,27 +94,35 @@ Eigen::VectorXcd load_amplitude(const FeBeam& beam) {
   return f;
 }
 
-}  // namespace
+/// The moving-frame time derivative iω − v D on the beam's DOFs, and its
+/// square.
+struct FrameDerivatives {
+  CSparse first, second;
+};
 
-InitialState moving_frame_start(const FeBeam& beam) {
+FrameDerivatives frame_derivatives(const FeBeam& beam) {
   const int n = beam.dofs();
   const double v = beam.load().v, w = beam.load().omega;
   CSparse D, D2;
   derivative_operators(beam, D, D2);
-  const CSparse M = beam.M().cast<cplx>(), C = beam.C().cast<cplx>(), K = beam.K().cast<cplx>();
   CSparse I(n, n);
   I.setIdentity();
   const cplx iw(0.0, w);
   // (iω − vD)² = −ω² I − 2iωv D + v² D²
-  const CSparse time_derivative = iw * I - v * D;
-  const CSparse second = (-w * w) * I - (2.0 * iw * v) * D + (v * v) * D2;
-  CSparse A = K + C * time_derivative + M * second;
+  return {iw * I - v * D, (-w * w) * I - (2.0 * iw * v) * D + (v * v) * D2};
+}
+
+Eigen::VectorXcd solve_frame(const FeBeam& beam, const FrameDerivatives& d) {
+  const int n = beam.dofs();
+  const double v = beam.load().v, w = beam.load().omega;
+  const CSparse M = beam.M().cast<cplx>(), C = beam.C().cast<cplx>(), K = beam.K().cast<cplx>();
+  CSparse A = K + C * d.first + M * d.second;
   Eigen::VectorXcd F = load_amplitude(beam);
   if (beam.layout().shift_elements > 0) {  // the moving beam's held front node (FeBeam)
     A.prune([n](Eigen::Index r, Eigen::Index c, const cplx&) { return r < n - 2 || r == c; });
-    for (int d = n - 2; d < n; ++d) {
-      A.coeffRef(d, d) = 1.0;
-      F(d) = 0.0;
+    for (int k = n - 2; k < n; ++k) {
+      A.coeffRef(k, k) = 1.0;
+      F(k) = 0.0;
     }
   }
   A.makeCompressed();
@@ -122,18 +130,35 @@ InitialState moving_frame_start(const FeBeam& beam) {
   lu.compute(A);
   if (lu.info() != Eigen::Success)
     throw NumericalError(fmt::format(
-        "the moving-frame start: its matrix is singular (v = {} m/s, omega = {} rad/s, {} DOFs): "
-        "{}; give fem.start = \"rest\"",
+        "the moving-frame steady state: its matrix is singular (v = {} m/s, omega = {} rad/s, "
+        "{} DOFs): {}; give fem.start = \"rest\"",
         v, w, n, lu.lastErrorMessage()));
-  const Eigen::VectorXcd U = lu.solve(F);
+  Eigen::VectorXcd U = lu.solve(F);
+  if (!U.allFinite())
+    throw NumericalError(fmt::format(
+        "the moving-frame steady state is not finite (v = {} m/s, omega = {} rad/s, {} DOFs); "
+        "give fem.start = \"rest\"",
+        v, w, n));
+  return U;
+}
+
+}  // namespace
+
+Eigen::VectorXcd moving_frame_field(const FeBeam& beam) {
+  return solve_frame(beam, frame_derivatives(beam));
+}
+
+InitialState moving_frame_start(const FeBeam& beam) {
+  const FrameDerivatives d = frame_derivatives(beam);
+  const Eigen::VectorXcd U = solve_frame(beam, d);
   InitialState s;
   s.u = U.real();
-  s.v = (time_derivative * U).real();
-  if (!s.u.allFinite() || !s.v.allFinite())
+  s.v = (d.first * U).real();
+  if (!s.v.allFinite())
     throw NumericalError(fmt::format(
         "the moving-frame start is not finite (v = {} m/s, omega = {} rad/s, {} DOFs); give "
         "fem.start = \"rest\"",
-        v, w, n));
+        beam.load().v, beam.load().omega, beam.dofs()));
   return s;
 }
 

@@ -136,6 +136,13 @@ OptionTable<FemOptions> make_table() {
            "differences in x on its mesh, nothing from the closed form) under the full load; "
            "\"auto\": moving_frame when the run stops on evidence, rest when it runs a "
            "planned travel (docs/fem.md, \"The start\")");
+  t.number(keys::kFemBufferLevel, &O::buffer_level, Interval::closed(1e-12, 1.0), "",
+           "the steady field's level, at its slowest decay, at the ends of the decay buffers "
+           "between the loads and the absorbing layers (a buffer is ln(1/level) decay lengths)",
+           fmt::format("a moving beam's probed: the shortest of 1e-1, 1e-2, 1e-3 whose FE "
+                       "moving-frame steady state in the window is within the stop's bound of "
+                       "the {} beam's; {} otherwise (docs/fem.md)",
+                       num(kBufferLevel), num(kBufferLevel)));
   return t;
 }
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "plan/buffer_probe.hpp"
 #include "plan/time_rules.hpp"
 #include "plan_cases.hpp"
 #include "tbeam/core/error.hpp"
@@ -204,8 +205,23 @@ TEST(PlanProperties, BuffersAndTravelReachTheStatedDecay) {
     const double decay_front = test::slowest_decay(c.model, c.load, true);
     ASSERT_GT(decay_rear, 1e-9);  // damped cases: both sides decay
     ASSERT_GT(decay_front, 1e-9);
-    EXPECT_LE(std::exp(-decay_rear * rear), fem::kBufferLevel * (1 + kRound));
-    EXPECT_LE(std::exp(-decay_front * front), fem::kBufferLevel * (1 + kRound));
+    // the field at the buffers' ends at the level taken: the rule's, or one the probe tried
+    // and found within the stop's bound (plan/buffer_probe.hpp)
+    const double level = s.buffer_level;
+    const bool probed = !std::isnan(s.buffer_probe[0]);
+    EXPECT_TRUE(level == fem::kBufferLevel ||
+                (probed && std::count(std::begin(fem::planning::kProbeLevels),
+                                      std::end(fem::planning::kProbeLevels), level) == 1))
+        << level;
+    if (probed) {
+      const double tol = fem::kDefaultSteadyTol;  // the random cases' fem.steady_tol
+      for (int k = 0; k < 4; ++k)
+        EXPECT_LE(s.buffer_probe[k], k < 2 ? tol : fem::kForceSteadyFactor * tol) << k;
+    }
+    EXPECT_NEAR(rear, s.buffer_rear, 1e-9 * rear);
+    EXPECT_LE(front, s.buffer_front + b.h * (1 + kRound));  // the length on whole elements
+    EXPECT_LE(std::exp(-decay_rear * rear), level * (1 + kRound));
+    EXPECT_LE(std::exp(-decay_front * front), level * (1 + kRound));
     EXPECT_GE(rear, -c.options.x1_min + 2 - kRound);
     EXPECT_GE(front, c.options.x1_max + 2 - kRound);
     // transients e^{−c_d t/2m} decayed by the start of sampling
@@ -276,6 +292,7 @@ TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   for (double v : {500.0, 700.0, 1000.0, 1300.0}) {
     fem::FemOptions o;
     o.stop = fem::StopRule::planned;
+    o.buffer_level = fem::kBufferLevel;  // the probe's shorter buffers may leave no room
     const fem::FemSetup s = fem::plan(m, test::plan_load(v, 0.0), o);
     const bool fast = v / m.shear_wave_speed() > fem::kOrderAnchor;
     EXPECT_EQ(s.layout.element_order, fast ? 2 : 1) << v;
@@ -289,6 +306,7 @@ TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   // the two-node element's rule at 1000 m/s grades the rear too
   fem::FemOptions o;
   o.stop = fem::StopRule::planned;
+  o.buffer_level = fem::kBufferLevel;
   o.element_order = 1;
   const fem::FemSetup s = fem::plan(m, test::plan_load(1000.0, 0.0), o);
   EXPECT_GE(s.layout.coarse_factor, 2);

@@ -72,7 +72,10 @@ TEST(PlanRules, TheOutrunningWaveIsTheFirstWhoseGroupVelocityReachesTheLoad) {
 TEST(PlanRules, ABufferReachesTheDecayLevelAndTheWindowEdge) {
   const auto d = buffer_length(0.05, 20.0, "rear");
   EXPECT_LE(std::exp(-0.05 * d.value), fem::kBufferLevel * (1 + 1e-12));
-  EXPECT_TRUE(d.log.entries().empty());
+  ASSERT_EQ(d.log.entries().size(), 1u);  // the length and its decay, noted
+  EXPECT_EQ(d.log.entries()[0].kind, fem::PlanEntryKind::note);
+  const auto at_1e2 = buffer_length(0.05, 20.0, "rear", 1e-2);  // a given level
+  EXPECT_NEAR(std::exp(-0.05 * at_1e2.value), 1e-2, 1e-14);
   EXPECT_EQ(buffer_length(10.0, 20.0, "front").value, 22.0);  // fast decay: the edge + 2 m
   const auto undamped = buffer_length(0.0, 20.0, "front");
   EXPECT_EQ(undamped.value, 30.0);

@@ -300,11 +300,14 @@ TEST(MovingFrameStart, ARampIsRefusedWithIt) {
 // earliest stop takes less work (noted); a given fem.coarse_factor is kept
 // with its floor, and refused where the floor leaves the capped plan too
 // few checks. ξ = 0.01, 900 m/s, ω = 0: graded by 4, no check passes before
-// 0.33 s; the uniform beam's earliest stop takes 0.16 of that work.
+// 0.33 s; the uniform beam's earliest stop takes 0.16 of that work. The
+// buffers at the rule's level: the probe's (fem.buffer_level = auto) leave no
+// room for a coarse zone here.
 TEST(SteadyStop, AGradedBeamWaitsForItsJunctionOrGivesWayToAUniformOne) {
   MovingLoad L = load(0.0);
   L.v = 900;
   fem::FemOptions o = window5("newmark");
+  o.buffer_level = fem::kBufferLevel;
   o.x1_min = -20;
   o.x1_max = 20;
   const auto uniform = fem::plan(rail(0.01), L, o);

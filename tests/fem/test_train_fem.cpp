@@ -70,10 +70,13 @@ TEST(TrainFem, ABogieAtResonanceIsTheSuperposition) {
 
 // The buffers hold the whole train: loads behind the window lie on the
 // beam, clear of the coarse zone, with the rear buffer beyond the rearmost.
+// The buffers at one level for both plans (the probe of fem.buffer_level =
+// auto may take another for each).
 TEST(TrainFem, TheBeamHoldsTheTrainBehindTheWindow) {
   const Model m = rail(0.1);
   const MovingLoad L = load(0.0);
-  const fem::FemOptions o = window5("newmark");
+  fem::FemOptions o = window5("newmark");
+  o.buffer_level = fem::kBufferLevel;
   LoadTrain t;
   t.loads = {{0.0, 1.0, 0.0}, {-17.5, 1.0, 0.0}, {-20.0, 1.0, 0.0}};
   const auto single = fem::plan(m, L, o);

@@ -194,7 +194,17 @@ nlohmann::json fem_json(const fem::FemResult& r) {
                  {"absorb_length_front", fem::front_layer_length(L)},
                  {"coarse_factor", L.coarse_factor},
                  {"coarse_length", L.coarse_length},
-                 {"element_order", L.element_order}};
+                 {"element_order", L.element_order},
+                 {"buffer_front", r.setup.buffer_front},
+                 {"buffer_rear", r.setup.buffer_rear},
+                 {"buffer_level", r.setup.buffer_level}};
+  // fem.buffer_level = auto: the probe's measure of the taken buffers (docs/fem.md, "Buffers and
+  // layers"); null where nothing was probed.
+  const auto& probe = r.setup.buffer_probe;
+  j["layout"]["buffer_probe"] =
+      std::isnan(probe[0])
+          ? nlohmann::json(nullptr)
+          : nlohmann::json{{"Phi", probe[0]}, {"Psi", probe[1]}, {"M", probe[2]}, {"V", probe[3]}};
   j["time"] = {{"t_sample", r.setup.t_sample},
                {"t_end", r.setup.t_end},
                {"sample_dt", r.setup.sample_dt},

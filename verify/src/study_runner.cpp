@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <future>
 
@@ -11,6 +12,7 @@
 #include "tbeam/core/output.hpp"
 #include "tbeam/core/range.hpp"
 #include "tbeam/fem/moving_load.hpp"
+#include "tbeam/fem/plan.hpp"
 #include "tbeam/verify/verification.hpp"
 
 namespace tbeam::verify {
@@ -99,6 +101,9 @@ fem::FemOptions study_run_options(fem::FemOptions o, StudyParameter param, doubl
                      "travel (its finest error must stay above the transient); allowed in a "
                      "study: \"planned\" or \"auto\"");
   o.stop = fem::StopRule::planned;
+  // Its domain the same at every level: the buffers at the rule's level, not probed per run
+  // (a probe may take another level at another h; docs/fem.md, "Buffers and layers").
+  if (std::isnan(o.buffer_level)) o.buffer_level = fem::kBufferLevel;
   return o;
 }
 

@@ -11,7 +11,7 @@
 
 namespace tbeam::fem::planning {
 
-Decided<double> buffer_length(double decay, double window_edge, const char* side) {
+Decided<double> buffer_length(double decay, double window_edge, const char* side, double level) {
   Decided<double> d;
   if (!(decay > 1e-9)) {
     d.value = window_edge + 10.0;
@@ -21,7 +21,11 @@ Decided<double> buffer_length(double decay, double window_edge, const char* side
                            side));
     return d;
   }
-  d.value = std::max(window_edge + 2.0, std::log(1.0 / kBufferLevel) / decay);
+  d.value = std::max(window_edge + 2.0, std::log(1.0 / level) / decay);
+  d.log.note(keys::kFemLength,
+             fmt::format("{} buffer {:.4g} m: the {} field's slowest decay, {:.4g} 1/m, falls "
+                         "to {:g} over it (at least 2 m past the window edge)",
+                         side, d.value, side, decay, level));
   return d;
 }
 

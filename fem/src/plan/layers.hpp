@@ -6,14 +6,16 @@
 #include "scales.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/options.hpp"
+#include "tbeam/fem/plan.hpp"
 
 namespace tbeam::fem::planning {
 
 /// The buffer from the load to one absorbing layer [m]: the steady field,
-/// decaying at `decay` [1/m], falls to kBufferLevel over it, and it reaches at
-/// least 2 m past the window edge; a field that does not decay is warned of
+/// decaying at `decay` [1/m], falls to `level` over it (noted), and it reaches
+/// at least 2 m past the window edge; a field that does not decay is warned of
 /// and gets the edge + 10 m. `side` is "front" or "rear".
-Decided<double> buffer_length(double decay, double window_edge, const char* side);
+Decided<double> buffer_length(double decay, double window_edge, const char* side,
+                              double level = kBufferLevel);
 
 /// fem.absorb_length, or 3 × the longest wavelength within [10, 200] m (noted).
 Decided<double> absorb_length(const FemOptions& o, const Scales& c);

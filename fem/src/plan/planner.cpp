@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "buffer_probe.hpp"
 #include "layers.hpp"
 #include "limits.hpp"
 #include "mesh.hpp"
@@ -161,14 +162,21 @@ struct Sized {
 };
 
 /// The buffer behind (or ahead of) the window and a train's rearmost (or
-/// foremost) load `extent` m from x1 = 0: the window's, or the load's own
-/// decay buffer beyond that load, whichever reaches further.
-double train_buffer(double decay, double window_edge, double extent, const char* side,
+/// foremost) load `extent` m from x1 = 0, to `level`: the window's, or the
+/// load's own decay buffer beyond that load, whichever reaches further.
+double train_buffer(double decay, double window_edge, double extent, const char* side, double level,
                     PlanLog& log) {
-  const double window = take(buffer_length(decay, window_edge, side), log);
+  const double window = take(buffer_length(decay, window_edge, side, level), log);
   if (!(extent > 0.0)) return window;
   PlanLog quiet;  // the same rule said once
-  return std::max(window, extent + take(buffer_length(decay, 0.0, side), quiet));
+  return std::max(window, extent + take(buffer_length(decay, 0.0, side, level), quiet));
+}
+
+/// Both buffers to `level`.
+Buffers buffers_at(const FemOptions& o, const Scales& c, const LoadTrain& train, double level,
+                   PlanLog& log) {
+  return {level, train_buffer(c.decay_front, o.x1_max, train.max_offset(), "front", level, log),
+          train_buffer(c.decay_rear, -o.x1_min, -train.min_offset(), "rear", level, log)};
 }
 
 Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, const LoadTrain& train,
@@ -177,10 +185,28 @@ Frame plan_frame(const FemOptions& o, const Scales& c, double T, double v, const
   f.order = take(element_order(o, c), log);
   f.h = take(element_size(o, c, f.order, o.periods * T * v), log);
   f.hn = f.h / f.order;  // the node spacing: what the load crosses
-  f.front = train_buffer(c.decay_front, o.x1_max, train.max_offset(), "front", log);
-  f.rear = train_buffer(c.decay_rear, -o.x1_min, -train.min_offset(), "rear", log);
+  const Buffers b =
+      buffers_at(o, c, train, std::isnan(o.buffer_level) ? kBufferLevel : o.buffer_level, log);
+  f.front = b.front;
+  f.rear = b.rear;
   f.La = take(absorb_length(o, c), log);
   return f;
+}
+
+/// fem.buffer_level = auto on a moving beam: the buffers the probe takes
+/// (buffer_probe.hpp) on `run`'s element, layers and loads, into `f`; noted.
+ProbedBuffers probe_frame_buffers(const FemOptions& o, const Model& md, const Scales& c,
+                                  const MovingLoad& L, const LoadTrain& train, const Sized& run,
+                                  Frame& f, PlanLog& log) {
+  PlanLog quiet;  // the buffers' own rule was said for the reference
+  std::vector<Buffers> candidates;
+  for (double level : kProbeLevels) candidates.push_back(buffers_at(o, c, train, level, quiet));
+  const ProbedBuffers p = take(probe_buffers(with_defect(md, o.defect), L, o, run.s.layout,
+                                             Buffers{kBufferLevel, f.front, f.rear}, candidates),
+                               log);
+  f.front = p.taken.front;
+  f.rear = p.taken.rear;
+  return p;
 }
 
 /// The run for a travel of `t_travel` [s]: its time grid, the beam (fixed or
@@ -383,9 +409,21 @@ FemSetup plan(const Model& case_model, const MovingLoad& case_load, const FemOpt
   const double t_travel = take(travel_time(o, md, L), log);
   Sized run = capped_to_work_limit(o, md, L, c, T, f, fe_train, t_travel, log,
                                    plan_travel(o, md, L, c, T, f, fe_train, t_travel, log));
+  ProbedBuffers buffers{
+      {std::isnan(o.buffer_level) ? kBufferLevel : o.buffer_level, f.front, f.rear},
+      {NAN, NAN, NAN, NAN}};
+  if (std::isnan(o.buffer_level) && run.s.layout.shift_elements > 0) {
+    buffers = probe_frame_buffers(o, md, c, L, fe_train, run, f, log);
+    run = capped_to_work_limit(o, md, L, c, T, f, fe_train, t_travel, log,
+                               plan_travel(o, md, L, c, T, f, fe_train, t_travel, log));
+  }
   if (run.s.checks.earliest_pass > 0 && o.coarse_factor == 0)
     graded_or_uniform(o, md, L, c, T, f, fe_train, t_travel, log, run);
   FemSetup s = std::move(run.s);
+  s.buffer_front = f.front;
+  s.buffer_rear = f.rear;
+  s.buffer_level = buffers.taken.level;
+  s.buffer_probe = buffers.difference;
   check_size_and_work(o, run.elements, run.length, s.layout, s.t_end, s.dt, run.cap_refused);
   s.work = planned_work(s, o);
   run.log.append(long_run_warning(s));

@@ -43,6 +43,7 @@ inline constexpr const char* kFemDefectFactor = "fem.defect_factor";
 inline constexpr const char* kFemStop = "fem.stop";
 inline constexpr const char* kFemSteadyTol = "fem.steady_tol";
 inline constexpr const char* kFemStart = "fem.start";
+inline constexpr const char* kFemBufferLevel = "fem.buffer_level";
 /// The keys that only one integrator reads: given under fem.integrator =
 /// "auto", they choose it (verify/resolved_case.cpp).
 inline constexpr const char* kIdaOnlyKeys[] = {kFemRtol, kFemAtol, kFemIdaLinearSolver};
@@ -233,6 +234,11 @@ struct FemOptions {
   /// hundredth of the smallest tolerance gated.
   double steady_tol = kAuto;
   Start start = Start::automatic;
+  /// The steady field's level at the decay buffers' ends (docs/fem.md,
+  /// "Buffers and layers"); NaN: probed on a moving beam (the shortest of
+  /// 1e-1, 1e-2, 1e-3 whose window steady state is within the stop's bound of
+  /// the kBufferLevel beam's; plan/buffer_probe.hpp), kBufferLevel otherwise.
+  double buffer_level = kAuto;
 
   // Not case keys: set by commands.
   std::vector<double> history_x;   ///< fixed points whose w(t) is recorded

@@ -10,6 +10,8 @@
 // plan() (fem/src/plan/planner.cpp).
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <complex>
 #include <limits>
 #include <string>
@@ -171,6 +173,15 @@ struct FemSetup {
   bool work_capped = false;
   /// With work_capped, where the travel rule would have started sampling [s].
   double rule_t_sample = std::numeric_limits<double>::quiet_NaN();
+  /// The decay buffers from the foremost load to the front layer and from the
+  /// rearmost to the rear one [m], and the steady field's level at their ends
+  /// (fem.buffer_level; docs/fem.md, "Buffers and layers").
+  double buffer_front = 0.0, buffer_rear = 0.0, buffer_level = kBufferLevel;
+  /// fem.buffer_level = auto on a moving beam: how far the taken buffers move
+  /// the FE model's moving-frame steady state in the window from the
+  /// kBufferLevel beam's (Phi, Psi, M, V, relative to its largest value; 0
+  /// where the level is kBufferLevel); NaN where nothing was probed.
+  std::array<double, 4> buffer_probe = {NAN, NAN, NAN, NAN};
 };
 
 /// The plan of the run of `options` on `model` under `load`. Throws InputError
