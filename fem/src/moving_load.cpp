@@ -39,13 +39,14 @@ void check_result(const FemResult& r, const MovingLoad& L) {
 }
 
 /// A run whose planned end was brought within fem.work_limit and that did
-/// not stop on evidence by then: its steady state is not known to be one.
-void check_steady_within_work_limit(const FemResult& r, const FemOptions& o) {
+/// not stop on evidence by then: its steady state is not known to be one
+/// (NotSteadyRun, with the run).
+void check_steady_within_work_limit(FemResult& r, const FemOptions& o) {
   const FemSetup& s = r.setup;
   if (!s.work_capped || r.steady.on_evidence) return;
   const auto& b = r.steady.bound;
   const double v = s.travel_speed;
-  throw CannotJudge(fmt::format(
+  std::string message = fmt::format(
       "fem.work_limit: the FE run was not steady on evidence by its end, brought within "
       "fem.work_limit = {:g} ({:.4g} m of travel to sampling, the travel rule's {:.4g} m): {} "
       "(fem.steady_tol {:g}); raise fem.work_limit to run further",
@@ -55,7 +56,8 @@ void check_steady_within_work_limit(const FemResult& r, const FemOptions& o) {
                         "{:.2g}, M {:.2g}, V {:.2g}",
                         r.steady.checks, b[0], b[1], b[2], b[3])
           : std::string("no check was judged"),
-      s.checks.tol));
+      s.checks.tol);
+  throw NotSteadyRun(message, std::move(r));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "plan/buffer_probe.hpp"
 #include "plan/layers.hpp"
 #include "tbeam/fem/plan.hpp"
 
@@ -20,6 +21,13 @@ std::string num(double x) {
 /// 1/kDecayLevel as a power of ten ("1e4").
 std::string decay_factor() {
   return fmt::format("1e{}", std::lround(-std::log10(kDecayLevel)));
+}
+
+/// planning::kProbeLevels as the reference states them ("1, 0.3, 0.1, 0.01, 0.001").
+std::string probe_levels() {
+  std::string out;
+  for (double level : planning::kProbeLevels) out += (out.empty() ? "" : ", ") + num(level);
+  return out;
 }
 
 OptionTable<FemOptions> make_table() {
@@ -139,10 +147,10 @@ OptionTable<FemOptions> make_table() {
   t.number(keys::kFemBufferLevel, &O::buffer_level, Interval::closed(1e-12, 1.0), "",
            "the steady field's level, at its slowest decay, at the ends of the decay buffers "
            "between the loads and the absorbing layers (a buffer is ln(1/level) decay lengths)",
-           fmt::format("a moving beam's probed: the shortest of 1e-1, 1e-2, 1e-3 whose FE "
-                       "moving-frame steady state in the window is within the stop's bound of "
-                       "the {} beam's; {} otherwise (docs/fem.md)",
-                       num(kBufferLevel), num(kBufferLevel)));
+           fmt::format("a moving beam's probed: the shortest of {} whose FE moving-frame "
+                       "steady state in the window is within the stop's bound of the {} beam's; "
+                       "{} otherwise (docs/fem.md)",
+                       probe_levels(), num(kBufferLevel), num(kBufferLevel)));
   return t;
 }
 

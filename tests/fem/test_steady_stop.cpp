@@ -203,8 +203,11 @@ TEST(SteadyStop, ACappedRunStopsOnEvidenceOrCannotBeJudged) {
   try {
     fem::run_moving_load(rail(0.02), L, o);
     ADD_FAILURE() << "a run not steady by its capped end gave a result";
-  } catch (const CannotJudge& e) {
+  } catch (const fem::NotSteadyRun& e) {  // a CannotJudge that carries the run, for the report
     EXPECT_NE(std::string(e.what()).find("fem.work_limit"), std::string::npos) << e.what();
+    EXPECT_TRUE(e.result().setup.work_capped);
+    EXPECT_FALSE(e.result().steady.on_evidence);
+    EXPECT_GT(e.result().steady.checks, 0);
   }
 }
 

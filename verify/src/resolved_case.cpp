@@ -236,6 +236,7 @@ nlohmann::json fem_json(const fem::FemResult& r) {
        r.setup.work_capped ? nlohmann::json(v * r.setup.rule_t_sample) : nlohmann::json(nullptr)},
       {"checks", st.checks},
       {"checks_planned", r.setup.checks.starts.size()},
+      {"earliest_pass", r.setup.checks.earliest_pass},
       {"steady_tol", r.setup.checks.tol},
       {"bound",
        {{"Phi", st.bound[0]}, {"Psi", st.bound[1]}, {"M", st.bound[2]}, {"V", st.bound[3]}}},

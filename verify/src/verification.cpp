@@ -288,6 +288,9 @@ VerifyRun run_verify_reported(const ResolvedCase& rc, const VerifyRequest& reque
                      : fmt::format("external results {} (not judged)", file));
     r.error_kind = cannot ? "cannot_judge" : "numerical_error";
     r.non_default = changed_settings(rc, !file.empty());
+    // a run not steady by its capped end: what it did (its plan, checks, bounds), for the report
+    if (const auto* run = dynamic_cast<const fem::NotSteadyRun*>(&e))
+      r.fem = fem_json(run->result());
     return r;
   }
 }

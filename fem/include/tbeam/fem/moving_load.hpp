@@ -14,9 +14,11 @@
 #include <array>
 #include <complex>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "tbeam/core/error.hpp"
 #include "tbeam/core/model.hpp"
 #include "tbeam/fem/beam.hpp"
 #include "tbeam/fem/cost.hpp"
@@ -74,8 +76,23 @@ struct FemResult {
   History history;
 };
 
+/// A run whose planned end was brought within fem.work_limit and that was not
+/// steady on evidence by then (docs/fem.md, "Stop on evidence"): it cannot be
+/// judged, and carries what it did — its plan, its checks' bounds, its stats —
+/// for the report (its steady state is not known to be one).
+class NotSteadyRun : public CannotJudge {
+ public:
+  NotSteadyRun(const std::string& message, FemResult result)
+      : CannotJudge(message), result_(std::make_shared<const FemResult>(std::move(result))) {}
+  const FemResult& result() const { return *result_; }
+
+ private:
+  std::shared_ptr<const FemResult> result_;
+};
+
 /// The run of `planned`, which must be plan(model, load, options): the plan
-/// is not made again. Progress goes to `progress` (nullptr: none).
+/// is not made again. Progress goes to `progress` (nullptr: none). Throws
+/// NotSteadyRun for a capped run not steady by its end.
 FemResult run_moving_load(const Model& model, const MovingLoad& load, const FemOptions& options,
                           const FemSetup& planned, ProgressSink* progress);
 
