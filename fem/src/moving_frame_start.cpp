@@ -1,8 +1,9 @@
 #include "tbeam/fem/moving_frame_start.hpp"
 
 #include <fmt/format.h>
+#include <klu.h>
 
-#include <Eigen/SparseLU>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <complex>
 
@@ -55,10 +56,10 @@ int stencil_points(int order) {
 /// (a Lagrange element's vertex and interior nodes respond unlike): each
 /// node's w and θ are differentiated over the nearest nodes of its own class
 /// (every p-th node; shifted inwards at the ends). For p = 1 that is every node.
-void derivative_operators(const FeBeam& beam, CSparse& D, CSparse& D2) {
+void derivative_operators(const FeBeam& beam, SparseMatrix& D, SparseMatrix& D2) {
   const int nodes = beam.nodes(), n = beam.dofs(), p = beam.order();
   const int points = stencil_points(p);
-  std::vector<Eigen::Triplet<cplx>> t1, t2;
+  std::vector<Eigen::Triplet<double>> t1, t2;
   for (int i = 0; i < nodes; ++i) {
     const int r = i % p, in_class = (nodes - 1 - r) / p + 1, m = (i - r) / p;
     const int first = std::clamp(m - points / 2, 0, std::max(0, in_class - points));
@@ -94,29 +95,59 @@ Eigen::VectorXcd load_amplitude(const FeBeam& beam) {
   return f;
 }
 
-/// The moving-frame time derivative iω − v D on the beam's DOFs, and its
-/// square.
+/// D and D² of derivative_operators.
 struct FrameDerivatives {
-  CSparse first, second;
+  SparseMatrix D, D2;
 };
 
 FrameDerivatives frame_derivatives(const FeBeam& beam) {
-  const int n = beam.dofs();
-  const double v = beam.load().v, w = beam.load().omega;
-  CSparse D, D2;
-  derivative_operators(beam, D, D2);
-  CSparse I(n, n);
-  I.setIdentity();
-  const cplx iw(0.0, w);
-  // (iω − vD)² = −ω² I − 2iωv D + v² D²
-  return {iw * I - v * D, (-w * w) * I - (2.0 * iw * v) * D + (v * v) * D2};
+  FrameDerivatives d;
+  derivative_operators(beam, d.D, d.D2);
+  return d;
 }
+
+/// The matrix of (∗), K + C (iω − vD) + M (iω − vD)², with
+/// (iω − vD)² = −ω² I − 2iωv D + v² D²: its real part K − ω² M − v C D +
+/// v² M D² and its imaginary part ω C − 2ωv M D, each from real products.
+CSparse frame_matrix(const FeBeam& beam, const FrameDerivatives& d) {
+  const double v = beam.load().v, w = beam.load().omega;
+  const SparseMatrix &M = beam.M(), &C = beam.C(), &K = beam.K();
+  const SparseMatrix CD = C * d.D, MD = M * d.D, MD2 = M * d.D2;
+  const SparseMatrix re = K - (w * w) * M - v * CD + (v * v) * MD2;
+  const SparseMatrix im = w * C - (2.0 * w * v) * MD;
+  return re.cast<cplx>() + cplx(0.0, 1.0) * im.cast<cplx>();
+}
+
+/// KLU (SuiteSparse, as IDA's Newton systems) on a complex matrix, its handles
+/// freed on every path.
+struct KluComplex {
+  klu_common common{};
+  klu_symbolic* symbolic = nullptr;
+  klu_numeric* numeric = nullptr;
+  KluComplex() { klu_defaults(&common); }
+  KluComplex(const KluComplex&) = delete;
+  KluComplex& operator=(const KluComplex&) = delete;
+  ~KluComplex() {
+    if (numeric) klu_z_free_numeric(&numeric, &common);
+    if (symbolic) klu_free_symbolic(&symbolic, &common);
+  }
+  /// x ← A⁻¹ x for compressed (column-major) A; false if A is singular.
+  bool solve(CSparse& A, Eigen::VectorXcd& x) {
+    const int n = static_cast<int>(A.rows());
+    symbolic = klu_analyze(n, A.outerIndexPtr(), A.innerIndexPtr(), &common);
+    if (!symbolic) return false;
+    // std::complex<double> is two doubles (re, im): KLU's complex layout
+    numeric = klu_z_factor(A.outerIndexPtr(), A.innerIndexPtr(),
+                           reinterpret_cast<double*>(A.valuePtr()), symbolic, &common);
+    if (!numeric || common.status != KLU_OK) return false;
+    return klu_z_solve(symbolic, numeric, n, 1, reinterpret_cast<double*>(x.data()), &common) != 0;
+  }
+};
 
 Eigen::VectorXcd solve_frame(const FeBeam& beam, const FrameDerivatives& d) {
   const int n = beam.dofs();
   const double v = beam.load().v, w = beam.load().omega;
-  const CSparse M = beam.M().cast<cplx>(), C = beam.C().cast<cplx>(), K = beam.K().cast<cplx>();
-  CSparse A = K + C * d.first + M * d.second;
+  CSparse A = frame_matrix(beam, d);
   Eigen::VectorXcd F = load_amplitude(beam);
   if (beam.layout().shift_elements > 0) {  // the moving beam's held front node (FeBeam)
     A.prune([n](Eigen::Index r, Eigen::Index c, const cplx&) { return r < n - 2 || r == c; });
@@ -126,14 +157,13 @@ Eigen::VectorXcd solve_frame(const FeBeam& beam, const FrameDerivatives& d) {
     }
   }
   A.makeCompressed();
-  Eigen::SparseLU<CSparse> lu;
-  lu.compute(A);
-  if (lu.info() != Eigen::Success)
+  Eigen::VectorXcd U = F;
+  KluComplex lu;
+  if (!lu.solve(A, U))
     throw NumericalError(fmt::format(
         "the moving-frame steady state: its matrix is singular (v = {} m/s, omega = {} rad/s, "
-        "{} DOFs): {}; give fem.start = \"rest\"",
-        v, w, n, lu.lastErrorMessage()));
-  Eigen::VectorXcd U = lu.solve(F);
+        "{} DOFs; KLU status {}); give fem.start = \"rest\"",
+        v, w, n, lu.common.status));
   if (!U.allFinite())
     throw NumericalError(fmt::format(
         "the moving-frame steady state is not finite (v = {} m/s, omega = {} rad/s, {} DOFs); "
@@ -153,7 +183,8 @@ InitialState moving_frame_start(const FeBeam& beam) {
   const Eigen::VectorXcd U = solve_frame(beam, d);
   InitialState s;
   s.u = U.real();
-  s.v = (d.first * U).real();
+  // u̇(0) = Re((iω − vD) U) = −ω Im U − v D Re U
+  s.v = -beam.load().omega * U.imag() - beam.load().v * (d.D * s.u);
   if (!s.v.allFinite())
     throw NumericalError(fmt::format(
         "the moving-frame start is not finite (v = {} m/s, omega = {} rad/s, {} DOFs); give "
