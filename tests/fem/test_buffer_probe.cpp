@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 
+#include "plan/buffer_probe.hpp"
 #include "plan_cases.hpp"
 #include "rail_runs.hpp"
 #include "tbeam/fem/moving_frame_start.hpp"
@@ -70,8 +71,8 @@ double quantity_difference(const fem::FemResult& a, const fem::FemResult& b, int
 // v = 600 m/s, ω = 0, ξ = 0.1: the static-like field decays slowly and the
 // layers reflect some of it; the probe takes a level it measured, and against
 // a beam whose buffers reach 1e-6 (not the probe's 1e-4 reference) the taken
-// beam's steady state is within the stop's bound (w: fem.steady_tol; M: 10 ×);
-// the shortest buffers the probe refused are not.
+// beam's steady state is within the probe's bound (kProbeShare of the stop's:
+// w fem.steady_tol, M 10 × it); the shortest buffers the probe refused are not.
 TEST(BufferProbe, TakenBuffersKeepTheSteadyStateOfMuchLongerOnes) {
   const Model m = rail(0.1);
   MovingLoad L = load(0.0);
@@ -86,9 +87,10 @@ TEST(BufferProbe, TakenBuffersKeepTheSteadyStateOfMuchLongerOnes) {
   const fem::BeamLayout long_beam =
       lengthened(s.layout, elements_to(1e-6, rear_decay, s.buffer_rear, h),
                  elements_to(1e-6, front_decay, s.buffer_front, h));
+  const double bound = fem::planning::kProbeShare * fem::kDefaultSteadyTol;
   const auto taken = steady_difference(m, L, s.layout, long_beam);
-  EXPECT_LE(taken[0], fem::kDefaultSteadyTol);
-  EXPECT_LE(taken[1], fem::kForceSteadyFactor * fem::kDefaultSteadyTol);
+  EXPECT_LE(taken[0], bound);
+  EXPECT_LE(taken[1], fem::kForceSteadyFactor * bound);
   RecordProperty("buffer_level", sci(s.buffer_level));
   RecordProperty("w_M_against_1e-6", sci(taken[0]) + " " + sci(taken[1]));
   // the floor (the window edge + 2 m), refused: its difference is over the bound
@@ -97,9 +99,7 @@ TEST(BufferProbe, TakenBuffersKeepTheSteadyStateOfMuchLongerOnes) {
   const long front_cut = static_cast<long>(std::floor((s.buffer_front - 7.0) / h));
   const fem::BeamLayout floor_beam = lengthened(s.layout, -rear_cut, -front_cut);
   const auto at_floor = steady_difference(m, L, floor_beam, long_beam);
-  EXPECT_GT(std::max(at_floor[0] / fem::kDefaultSteadyTol,
-                     at_floor[1] / (fem::kForceSteadyFactor * fem::kDefaultSteadyTol)),
-            1.0);
+  EXPECT_GT(std::max(at_floor[0] / bound, at_floor[1] / (fem::kForceSteadyFactor * bound)), 1.0);
   RecordProperty("w_M_at_the_floor", sci(at_floor[0]) + " " + sci(at_floor[1]));
 }
 

@@ -216,7 +216,9 @@ TEST(PlanProperties, BuffersAndTravelReachTheStatedDecay) {
     if (probed) {
       const double tol = fem::kDefaultSteadyTol;  // the random cases' fem.steady_tol
       for (int k = 0; k < 4; ++k)
-        EXPECT_LE(s.buffer_probe[k], k < 2 ? tol : fem::kForceSteadyFactor * tol) << k;
+        EXPECT_LE(s.buffer_probe[k],
+                  fem::planning::kProbeShare * (k < 2 ? tol : fem::kForceSteadyFactor * tol))
+            << k;
     }
     EXPECT_NEAR(rear, s.buffer_rear, 1e-9 * rear);
     EXPECT_LE(front, s.buffer_front + b.h * (1 + kRound));  // the length on whole elements

@@ -110,8 +110,9 @@ Decided<ProbedBuffers> probe_buffers(const Model& md, const MovingLoad& L, const
   for (std::size_t j : checked_points(all, kSteadyCheckExclude * base.h, 0.0, offsets))
     x1.push_back(all[j]);
   const double tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
-  const std::array<double, 4> bound = {tol, tol, kForceSteadyFactor * tol,
-                                       kForceSteadyFactor * tol};
+  const double share = kProbeShare * tol;
+  const std::array<double, 4> bound = {share, share, kForceSteadyFactor * share,
+                                       kForceSteadyFactor * share};
   std::string rejected;
   try {
     const Quantities ref = solve(md, L, ref_layout, x1);

@@ -8,10 +8,11 @@
 // moving_frame_start.hpp on a uniform moving beam whose buffers reach
 // kBufferLevel (the reference) and on beams whose buffers reach the
 // kProbeLevels, shortest first. The first whose window quantities w, θ, M, V
-// (at the stop's checked points) differ from the reference's by at most the
-// stop's bound — fem.steady_tol for w and θ, kForceSteadyFactor times it for
-// M and V, relative to the reference's largest value over those points — is
-// taken. Nothing here comes from the closed form.
+// (at the stop's checked points) differ from the reference's by at most
+// kProbeShare of the stop's bound — fem.steady_tol for w and θ,
+// kForceSteadyFactor times it for M and V, relative to the reference's
+// largest value over those points — is taken. Nothing here comes from the
+// closed form.
 #pragma once
 
 #include <array>
@@ -27,6 +28,10 @@ namespace tbeam::fem::planning {
 
 /// The buffer levels tried, shortest buffers first.
 inline constexpr double kProbeLevels[] = {1.0, 0.3, 1e-1, 1e-2, 1e-3};
+/// The share of the stop's bound the buffers may move the steady state by: a
+/// run's error then moves by at most a tenth of what the stop may leave
+/// (docs/fem.md, "Measured basis of the planner's constants").
+inline constexpr double kProbeShare = 0.1;
 /// Above this many DOFs the reference is not solved (its LU takes ~4.5 kB per
 /// DOF) and the buffers reach kBufferLevel.
 inline constexpr double kMaxProbeDofs = 1e6;
