@@ -281,4 +281,8 @@ void shift_state(double* x, int dofs, int nodes) {
   std::fill(x + dofs - s, x + dofs, 0.0);
 }
 
+std::array<double, 4> FeBeam::quantities(const Field& f) const {
+  return {f.w, f.theta, model_.EI() * f.dtheta, -model_.kAG() * f.gamma + model_.N * f.dw};
+}
+
 }  // namespace tbeam::fem

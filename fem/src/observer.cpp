@@ -72,12 +72,8 @@ void Observer::window_quantities(std::size_t j, double xl, double* q) const {
 }
 
 void Observer::quantities(double x, double* q) const {
-  const auto f = beam_.field(u_, x);
-  // V = k'AG(θ − w') + N w' = −k'AG γ + N w' (eq 16), γ recovered at midpoints
-  q[0] = f.w;
-  q[1] = f.theta;
-  q[2] = md_.EI() * f.dtheta;
-  q[3] = -md_.kAG() * f.gamma + md_.N * f.dw;
+  const auto all = beam_.quantities(beam_.field(u_, x));
+  std::copy(all.begin(), all.end(), q);
 }
 
 std::vector<SteadyPoint> Observer::steady_state() const {

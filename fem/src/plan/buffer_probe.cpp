@@ -33,20 +33,16 @@ BeamLayout probe_layout(const BeamLayout& base, const Buffers& b) {
   return l;
 }
 
-/// w, θ, M = EI θ', V = −k'AG γ + N w' (eq 16) of U at the window points x1
-/// (from the load at t = 0; the front-side limit at a load).
+/// Φ, Ψ, M, V (FeBeam::quantities) of U at the window points x1 (from the
+/// load at t = 0; the front-side limit at a load).
 Quantities window_quantities(const FeBeam& beam, const Eigen::VectorXcd& U,
                              const std::vector<double>& x1) {
   const Vector re = U.real(), im = U.imag();
-  const Model& md = beam.model();
   Quantities q;
   for (double x : x1) {
     const double at = beam.load_position(0.0) + x + 1e-9 * beam.layout().h;
-    const auto a = beam.field(re, at), b = beam.field(im, at);
-    q[0].emplace_back(a.w, b.w);
-    q[1].emplace_back(a.theta, b.theta);
-    q[2].emplace_back(md.EI() * a.dtheta, md.EI() * b.dtheta);
-    q[3].emplace_back(-md.kAG() * a.gamma + md.N * a.dw, -md.kAG() * b.gamma + md.N * b.dw);
+    const auto a = beam.quantities(beam.field(re, at)), b = beam.quantities(beam.field(im, at));
+    for (std::size_t k = 0; k < 4; ++k) q[k].emplace_back(a[k], b[k]);
   }
   return q;
 }
@@ -75,6 +71,35 @@ std::string quantities_text(const std::array<double, 4>& d) {
   return fmt::format("Phi {:.2g}, Psi {:.2g}, M {:.2g}, V {:.2g}", d[0], d[1], d[2], d[3]);
 }
 
+/// The candidates shorter than the reference, each rear buffer a whole number
+/// of elements of size h shorter than the reference's (the load where it
+/// stands in its element), a level whose buffers equal the one before's (at
+/// the floor) left out.
+std::vector<Buffers> aligned(const Buffers& reference, const std::vector<Buffers>& candidates,
+                             double h) {
+  std::vector<Buffers> out;
+  for (Buffers c : candidates) {
+    c.rear = reference.rear - h * std::floor((reference.rear - c.rear) / h + 1e-9);
+    c.front = std::min(c.front, reference.front);
+    const bool shorter = c.rear < reference.rear || c.front < reference.front;
+    const bool same = !out.empty() && c.rear == out.back().rear && c.front == out.back().front;
+    if (shorter && !same) out.push_back(c);
+  }
+  return out;
+}
+
+/// The stop's checked window points, every one (no spacing), clear of every load.
+std::vector<double> probe_points(const FemOptions& o, const BeamLayout& base) {
+  std::vector<double> offsets;
+  for (const TrainLoad& l : base.train) offsets.push_back(l.offset);
+  if (offsets.empty()) offsets.push_back(0.0);
+  const std::vector<double> all = window_points(o);
+  std::vector<double> x1;
+  for (std::size_t j : checked_points(all, kSteadyCheckExclude * base.h, 0.0, offsets))
+    x1.push_back(all[j]);
+  return x1;
+}
+
 }  // namespace
 
 Decided<ProbedBuffers> probe_buffers(const Model& md, const MovingLoad& L, const FemOptions& o,
@@ -82,16 +107,7 @@ Decided<ProbedBuffers> probe_buffers(const Model& md, const MovingLoad& L, const
                                      const std::vector<Buffers>& candidates) {
   Decided<ProbedBuffers> d;
   d.value.taken = reference;
-  // Each candidate's rear buffer a whole number of elements shorter than the reference's.
-  std::vector<Buffers> tried;
-  for (Buffers c : candidates) {
-    c.rear = reference.rear - base.h * std::floor((reference.rear - c.rear) / base.h + 1e-9);
-    c.front = std::min(c.front, reference.front);
-    const bool shorter = c.rear < reference.rear || c.front < reference.front;
-    const bool same = !tried.empty() && c.rear == tried.back().rear &&
-                      c.front == tried.back().front;  // (a level whose buffers are at the floor)
-    if (shorter && !same) tried.push_back(c);
-  }
+  const std::vector<Buffers> tried = aligned(reference, candidates, base.h);
   if (tried.empty()) return d;  // every level gives the reference's buffers
   const BeamLayout ref_layout = probe_layout(base, reference);
   const double dofs = 2.0 * static_cast<double>(layout_nodes(ref_layout));
@@ -102,13 +118,7 @@ Decided<ProbedBuffers> probe_buffers(const Model& md, const MovingLoad& L, const
                            reference.level, dofs, kMaxProbeDofs));
     return d;
   }
-  std::vector<double> offsets;
-  for (const TrainLoad& l : base.train) offsets.push_back(l.offset);
-  if (offsets.empty()) offsets.push_back(0.0);
-  const std::vector<double> all = window_points(o);
-  std::vector<double> x1;
-  for (std::size_t j : checked_points(all, kSteadyCheckExclude * base.h, 0.0, offsets))
-    x1.push_back(all[j]);
+  const std::vector<double> x1 = probe_points(o, base);
   const double tol = std::isnan(o.steady_tol) ? kDefaultSteadyTol : o.steady_tol;
   const double share = kProbeShare * tol;
   const std::array<double, 4> bound = {share, share, kForceSteadyFactor * share,

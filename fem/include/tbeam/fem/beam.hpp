@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Sparse>
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -150,6 +151,9 @@ class FeBeam {
   /// the two nearest elements (superconvergent recovery; O(h²) instead of
   /// O(h)). Orders 2, 3: γ is the element's own (TimoshenkoElement::shear).
   Field field(const Vector& u, double x) const;
+  /// Φ, Ψ, M, V of a field value: w, θ, EI θ' and V = k'AG(θ − w') + N w' =
+  /// −k'AG γ + N w' (eq 16), γ as field() recovers it.
+  std::array<double, 4> quantities(const Field& f) const;
 
  private:
   Model model_;
