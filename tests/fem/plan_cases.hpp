@@ -40,7 +40,10 @@ struct PlanCase {
 /// m/s, ω = 0 or in [0.2, 3] √(k_s/m), fem.elements_per_wave automatic or in
 /// [20, 100], fem.samples_per_period automatic or in [8, 24], fem.integrator
 /// auto, newmark or ida, fem.domain auto or (below 300 m/s) fixed, and
-/// fem.work_limit at its maximum (the plans are made, not run).
+/// fem.work_limit at its maximum (the plans are made, not run). The buffers
+/// at the rule's fem.buffer_level, kBufferLevel: the automatic level solves
+/// the FE model on beams up to 1e6 DOFs (plan/buffer_probe.hpp), which these
+/// plans are not meant to; with_probed_buffers() gives it back.
 inline std::vector<PlanCase> random_plan_cases(int count, unsigned seed = 21) {
   std::mt19937 rng(seed);
   auto uniform = [&](double a, double b) { return std::uniform_real_distribution<>(a, b)(rng); };
@@ -68,9 +71,25 @@ inline std::vector<PlanCase> random_plan_cases(int count, unsigned seed = 21) {
                                 : fem::Integrator::ida;
     if (uniform(0, 1) < 0.25 && v < 300) o.domain = fem::Domain::fixed;
     o.work_limit = 1e14;
+    o.buffer_level = fem::kBufferLevel;
     cases.push_back(c);
   }
   return cases;
+}
+
+/// The same cases with fem.buffer_level automatic (the probe), those whose
+/// buffers at kBufferLevel make at most `max_length` m of beam (a moving
+/// beam's buffers and layers: the probe's reference), so that a unit test
+/// can afford its solves.
+inline std::vector<PlanCase> with_probed_buffers(std::vector<PlanCase> cases, double max_length) {
+  std::vector<PlanCase> out;
+  for (PlanCase& c : cases) {
+    const fem::FemSetup rule = fem::plan(c.model, c.load, c.options);
+    if (rule.layout.shift_elements == 0 || rule.layout.length > max_length) continue;
+    c.options.buffer_level = fem::kAuto;
+    out.push_back(c);
+  }
+  return out;
 }
 
 /// max |p| over the PDE's moving-frame wave numbers.

@@ -205,25 +205,12 @@ TEST(PlanProperties, BuffersAndTravelReachTheStatedDecay) {
     const double decay_front = test::slowest_decay(c.model, c.load, true);
     ASSERT_GT(decay_rear, 1e-9);  // damped cases: both sides decay
     ASSERT_GT(decay_front, 1e-9);
-    // the field at the buffers' ends at the level taken: the rule's, or one the probe tried
-    // and found within the stop's bound (plan/buffer_probe.hpp)
-    const double level = s.buffer_level;
-    const bool probed = !std::isnan(s.buffer_probe[0]);
-    EXPECT_TRUE(level == fem::kBufferLevel ||
-                (probed && std::count(std::begin(fem::planning::kProbeLevels),
-                                      std::end(fem::planning::kProbeLevels), level) == 1))
-        << level;
-    if (probed) {
-      const double tol = fem::kDefaultSteadyTol;  // the random cases' fem.steady_tol
-      for (int k = 0; k < 4; ++k)
-        EXPECT_LE(s.buffer_probe[k],
-                  fem::planning::kProbeShare * (k < 2 ? tol : fem::kForceSteadyFactor * tol))
-            << k;
-    }
+    EXPECT_EQ(s.buffer_level, fem::kBufferLevel);  // given (plan_cases.hpp): the rule's
+    EXPECT_TRUE(std::isnan(s.buffer_probe[0]));    // and nothing probed
     EXPECT_NEAR(rear, s.buffer_rear, 1e-9 * rear);
     EXPECT_LE(front, s.buffer_front + b.h * (1 + kRound));  // the length on whole elements
-    EXPECT_LE(std::exp(-decay_rear * rear), level * (1 + kRound));
-    EXPECT_LE(std::exp(-decay_front * front), level * (1 + kRound));
+    EXPECT_LE(std::exp(-decay_rear * rear), fem::kBufferLevel * (1 + kRound));
+    EXPECT_LE(std::exp(-decay_front * front), fem::kBufferLevel * (1 + kRound));
     EXPECT_GE(rear, -c.options.x1_min + 2 - kRound);
     EXPECT_GE(front, c.options.x1_max + 2 - kRound);
     // transients e^{−c_d t/2m} decayed by the start of sampling
@@ -314,6 +301,45 @@ TEST(PlanProperties, AtSpeedTheRearIsGradedAndTheFrontLayerShort) {
   EXPECT_GE(s.layout.coarse_factor, 2);
   EXPECT_GT(s.layout.coarse_length, 0.0);
   EXPECT_LT(s.layout.absorb_length_front, s.layout.absorb_length);
+}
+
+// fem.buffer_level = auto on the random moving beams small enough to probe in
+// a unit test (buffers and layers at kBufferLevel ≤ 400 m): the level taken
+// is the rule's or one the probe tried and found within its bound
+// (kProbeShare of the stop's: Φ, Ψ fem.steady_tol, M, V 10 × it), the
+// buffers reach it, and they are no longer than the rule's.
+TEST(PlanProperties, ProbedBuffersReachTheirLevelWithinTheProbesBound) {
+  const auto cases = test::with_probed_buffers(test::random_plan_cases(kCases), 400.0);
+  ASSERT_GE(cases.size(), 10u);
+  int shorter = 0;
+  for (const auto& c : cases) {
+    const fem::FemSetup s = fem::plan(c.model, c.load, c.options);
+    fem::FemOptions rule_options = c.options;
+    rule_options.buffer_level = fem::kBufferLevel;
+    const fem::FemSetup rule = fem::plan(c.model, c.load, rule_options);
+    const double level = s.buffer_level;
+    EXPECT_TRUE(level == fem::kBufferLevel ||
+                std::count(std::begin(fem::planning::kProbeLevels),
+                           std::end(fem::planning::kProbeLevels), level) == 1)
+        << level;
+    const double tol = fem::kDefaultSteadyTol;  // the random cases' fem.steady_tol
+    if (!std::isnan(s.buffer_probe[0])) {
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_LE(s.buffer_probe[static_cast<std::size_t>(k)],
+                  fem::planning::kProbeShare * (k < 2 ? tol : fem::kForceSteadyFactor * tol))
+            << k;
+      }
+    }
+    EXPECT_LE(std::exp(-test::slowest_decay(c.model, c.load, false) * s.buffer_rear),
+              level * (1 + kRound));
+    EXPECT_LE(std::exp(-test::slowest_decay(c.model, c.load, true) * s.buffer_front),
+              level * (1 + kRound));
+    EXPECT_LE(s.buffer_rear, rule.buffer_rear * (1 + kRound));
+    EXPECT_LE(s.buffer_front, rule.buffer_front * (1 + kRound));
+    shorter += s.buffer_rear < rule.buffer_rear;
+  }
+  EXPECT_GE(shorter, 3);  // the probe shortens some of them
+  RecordProperty("cases_shorter", std::to_string(cases.size()) + " " + std::to_string(shorter));
 }
 
 // The random cases reach every branch the properties above are about.
