@@ -32,8 +32,9 @@ inline constexpr double kProbeLevels[] = {1.0, 0.3, 1e-1, 1e-2, 1e-3};
 /// run's error then moves by at most a tenth of what the stop may leave
 /// (docs/fem.md, "Measured basis of the planner's constants").
 inline constexpr double kProbeShare = 0.1;
-/// Above this many DOFs the reference is not solved (its LU takes ~4.5 kB per
-/// DOF) and the buffers reach kBufferLevel.
+/// Above this many DOFs the reference is not solved (its memory grows with
+/// its DOFs; docs/fem.md, "Measured basis of the planner's constants") and the
+/// buffers reach kBufferLevel.
 inline constexpr double kMaxProbeDofs = 1e6;
 
 /// A pair of buffers [m]: from the load (or the train's foremost / rearmost
