@@ -49,6 +49,11 @@ int stencil_points(int order) {
   return order == 1 ? 5 : 7;
 }
 
+/// D and D² on the beam's DOFs.
+struct FrameDerivatives {
+  SparseMatrix D, D2;
+};
+
 /// D and D² on the beam's DOFs. On a mesh of elements of p node spacings,
 /// translating by one element maps the semi-discrete beam onto itself, so in
 /// the steady state each class of node (its place r = 0 … p − 1 in its
@@ -56,7 +61,7 @@ int stencil_points(int order) {
 /// (a Lagrange element's vertex and interior nodes respond unlike): each
 /// node's w and θ are differentiated over the nearest nodes of its own class
 /// (every p-th node; shifted inwards at the ends). For p = 1 that is every node.
-void derivative_operators(const FeBeam& beam, SparseMatrix& D, SparseMatrix& D2) {
+FrameDerivatives frame_derivatives(const FeBeam& beam) {
   const int nodes = beam.nodes(), n = beam.dofs(), p = beam.order();
   const int points = stencil_points(p);
   std::vector<Eigen::Triplet<double>> t1, t2;
@@ -75,10 +80,12 @@ void derivative_operators(const FeBeam& beam, SparseMatrix& D, SparseMatrix& D2)
         t2.emplace_back(row, col, w[2][j]);
       }
   }
-  D.resize(n, n);
-  D2.resize(n, n);
-  D.setFromTriplets(t1.begin(), t1.end());
-  D2.setFromTriplets(t2.begin(), t2.end());
+  FrameDerivatives d;
+  d.D.resize(n, n);
+  d.D2.resize(n, n);
+  d.D.setFromTriplets(t1.begin(), t1.end());
+  d.D2.setFromTriplets(t2.begin(), t2.end());
+  return d;
 }
 
 /// The loads' complex amplitude on the DOFs at t = 0: F0, M0 at x_L(0) + o_i,
@@ -93,17 +100,6 @@ Eigen::VectorXcd load_amplitude(const FeBeam& beam) {
     for (int i = 0; i < fe.size(); ++i) f(first + i) += c * fe(i);
   }
   return f;
-}
-
-/// D and D² of derivative_operators.
-struct FrameDerivatives {
-  SparseMatrix D, D2;
-};
-
-FrameDerivatives frame_derivatives(const FeBeam& beam) {
-  FrameDerivatives d;
-  derivative_operators(beam, d.D, d.D2);
-  return d;
 }
 
 /// The matrix of (∗), K + C (iω − vD) + M (iω − vD)², with

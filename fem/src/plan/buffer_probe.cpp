@@ -34,13 +34,13 @@ BeamLayout probe_layout(const BeamLayout& base, const Buffers& b) {
 }
 
 /// Φ, Ψ, M, V (FeBeam::quantities) of U at the window points x1 (from the
-/// load at t = 0; the front-side limit at a load).
+/// load at t = 0; probe_points keeps them clear of every load).
 Quantities window_quantities(const FeBeam& beam, const Eigen::VectorXcd& U,
                              const std::vector<double>& x1) {
   const Vector re = U.real(), im = U.imag();
   Quantities q;
   for (double x : x1) {
-    const double at = beam.load_position(0.0) + x + 1e-9 * beam.layout().h;
+    const double at = beam.load_position(0.0) + x;
     const auto a = beam.quantities(beam.field(re, at)), b = beam.quantities(beam.field(im, at));
     for (std::size_t k = 0; k < 4; ++k) q[k].emplace_back(a[k], b[k]);
   }
